@@ -1,0 +1,64 @@
+#include <algorithm>
+#include <iostream>
+#include <map>
+
+#include "cli/command.hpp"
+#include "common/diagnostic.hpp"
+#include "common/files.hpp"
+
+namespace midas::cli {
+
+std::vector<CommandSpec>& commands() {
+  static std::vector<CommandSpec> all;
+  return all;
+}
+
+void emit(const std::string& path, const std::string& text) {
+  if (path.empty() || path == "-") {
+    std::cout << text << std::flush;
+  } else {
+    write_file_atomically(path, text);
+  }
+}
+
+}  // namespace midas::cli
+
+int main(int argc, char** argv) {
+  using namespace midas::cli;
+  CLI::App app{"midas: an assistive robot that plans its own scenarios and runs them.\n"
+               "Each subcommand has its own --help."};
+  app.set_version_flag("--version", std::string("midas ") + MIDAS_VERSION);
+  app.require_subcommand(1);
+  auto& specs = commands();
+  std::stable_sort(specs.begin(), specs.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
+  std::map<CLI::App*, Runner> runners;
+  for (auto& spec : specs) {
+    CLI::App* sub = app.add_subcommand(spec.name, spec.summary);
+    runners[sub] = spec.setup(*sub);
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kInputError;
+  }
+  for (auto& [sub, run] : runners) {
+    if (!sub->parsed()) continue;
+    try {
+      return run();
+    } catch (const midas::InputError& e) {
+      std::cerr << e.what() << "\n";
+      return kInputError;
+    } catch (const std::exception& e) {
+      std::cerr << "midas " << sub->get_name() << ": error: " << e.what() << "\n";
+      return kFailure;
+    }
+  }
+  return kInputError;
+}

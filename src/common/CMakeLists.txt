@@ -1,0 +1,1 @@
+midas_add_library(common SOURCES diagnostic.cpp files.cpp)

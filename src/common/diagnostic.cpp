@@ -1,0 +1,69 @@
+#include "common/diagnostic.hpp"
+
+namespace midas {
+namespace {
+
+std::string_view line_of(std::string_view source, int line) {
+  int current = 1;
+  std::size_t start = 0;
+  while (current < line) {
+    std::size_t nl = source.find('\n', start);
+    if (nl == std::string_view::npos) return {};
+    start = nl + 1;
+    ++current;
+  }
+  std::size_t end = source.find('\n', start);
+  if (end == std::string_view::npos) end = source.size();
+  std::string_view text = source.substr(start, end - start);
+  if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
+  return text;
+}
+
+std::string join_messages(const std::vector<Diagnostic>& ds) {
+  std::string out;
+  for (const auto& d : ds) {
+    if (!out.empty()) out += '\n';
+    out += format_diagnostic(d);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string format_diagnostic(const Diagnostic& d, std::string_view source, std::string_view severity) {
+  std::string out;
+  if (!d.where.file.empty()) out += d.where.file + ":";
+  if (d.where.line > 0) {
+    out += std::to_string(d.where.line) + ":";
+    if (d.where.column > 0) out += std::to_string(d.where.column) + ":";
+  }
+  if (!out.empty()) out += ' ';
+  out += std::string(severity) + ": " + d.message;
+  if (!source.empty() && d.where.line > 0) {
+    std::string_view text = line_of(source, d.where.line);
+    if (!text.empty()) {
+      out += "\n  " + std::string(text) + "\n  ";
+      // Keep tabs so that the caret lines up under the same column in a terminal.
+      for (int i = 1; i < d.where.column && i - 1 < static_cast<int>(text.size()); ++i)
+        out += text[i - 1] == '\t' ? '\t' : ' ';
+      out += '^';
+    }
+  }
+  return out;
+}
+
+InputError::InputError(Diagnostic d) : InputError(std::vector<Diagnostic>{std::move(d)}) {}
+
+InputError::InputError(std::vector<Diagnostic> ds)
+    : std::runtime_error(join_messages(ds)), diagnostics_(std::move(ds)) {}
+
+std::string InputError::format(std::string_view source) const {
+  std::string out;
+  for (const auto& d : diagnostics_) {
+    if (!out.empty()) out += '\n';
+    out += format_diagnostic(d, source);
+  }
+  return out;
+}
+
+}  // namespace midas

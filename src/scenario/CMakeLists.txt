@@ -1,0 +1,1 @@
+midas_add_library(scenario SOURCES scenario.cpp DEPS midas::common)
