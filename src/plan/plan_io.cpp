@@ -19,7 +19,12 @@ std::string number(double v) {
   return std::string(buf, res.ptr);
 }
 
-std::string sexpr(const PlanStep& s) { return "(" + s.ground_name() + ")"; }
+std::string sexpr(const PlanStep& s) {
+  std::string out(1, '(');
+  out += s.ground_name();
+  out += ')';
+  return out;
+}
 
 std::string lower(std::string_view s) {
   std::string out(s);
