@@ -26,3 +26,9 @@ function(midas_add_library stage)
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/midas/${stage}
     FILES_MATCHING PATTERN "*.hpp")
 endfunction()
+
+if(MIDAS_FUZZ)
+  # Coverage instrumentation for every library; the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()

@@ -1,0 +1,13 @@
+# Each fuzz/<name>.cpp defines LLVMFuzzerTestOneInput and becomes fuzz_<name>; seed inputs live in
+# fuzz/corpus/<name>/. scripts/fuzz runs each for a bounded time.
+file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src IN LISTS fuzz_sources)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(fuzz_${name} ${src})
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  foreach(stage IN LISTS MIDAS_STAGES)
+    if(TARGET midas_${stage})
+      target_link_libraries(fuzz_${name} PRIVATE midas::${stage})
+    endif()
+  endforeach()
+endforeach()
