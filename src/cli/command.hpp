@@ -35,6 +35,11 @@ struct Registrar {
   explicit Registrar(CommandSpec spec) { commands().push_back(std::move(spec)); }
 };
 
+// Thrown by a subcommand that has already told the user what went wrong: main exits with it.
+struct Exit {
+  int status;
+};
+
 // Writes `text` to `path` atomically, or to stdout when path is empty or "-".
 void emit(const std::string& path, const std::string& text);
 

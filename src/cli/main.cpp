@@ -52,6 +52,8 @@ int main(int argc, char** argv) {
     if (!sub->parsed()) continue;
     try {
       return run();
+    } catch (const Exit& e) {
+      return e.status;
     } catch (const midas::InputError& e) {
       std::cerr << e.what() << "\n";
       return kInputError;

@@ -1,0 +1,654 @@
+#include "pddl/parser.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <set>
+#include <unordered_map>
+
+#include "pddl/sexpr.hpp"
+
+namespace midas::pddl {
+namespace {
+
+const std::set<std::string> kSupportedRequirements = {
+    ":strips", ":typing", ":negative-preconditions", ":equality", ":action-costs"};
+const std::set<std::string> kKnownRequirements = {
+    ":adl", ":disjunctive-preconditions", ":existential-preconditions", ":universal-preconditions",
+    ":quantified-preconditions", ":conditional-effects", ":fluents", ":numeric-fluents",
+    ":object-fluents", ":durative-actions", ":duration-inequalities", ":continuous-effects",
+    ":derived-predicates", ":timed-initial-literals", ":preferences", ":constraints",
+    ":domain-axioms", ":action-expansions", ":foreach-expansions", ":dag-expansions",
+    ":subgoals-through-axioms", ":safety-constraints", ":expression-evaluation", ":open-world",
+    ":true-negation", ":ucpop", ":time", ":non-deterministic", ":probabilistic-effects"};
+
+// Why a construct is refused: the requirement it would need.
+std::string unsupported(const std::string& construct, const std::string& requirement) {
+  return "'" + construct + "' is not supported (it needs " + requirement + ", which midas does not support)";
+}
+
+class Parser {
+ public:
+  explicit Parser(const std::string& file) : file_(file) {}
+
+ protected:
+  SourceLocation loc(const SExpr& e) const { return {file_, e.line, e.column}; }
+  [[noreturn]] void fail(const SExpr& e, const std::string& msg) const { throw InputError(Diagnostic{loc(e), msg}); }
+  void warn(std::vector<Diagnostic>& into, const SExpr& e, const std::string& msg) const {
+    into.push_back(Diagnostic{loc(e), msg});
+  }
+  const SExpr& expect_list(const SExpr& e, const std::string& what) const {
+    if (!e.is_list) fail(e, "expected " + what);
+    return e;
+  }
+  const std::string& expect_name(const SExpr& e, const std::string& what) const {
+    if (!e.is_atom() || e.atom.empty()) fail(e, "expected " + what);
+    if (e.atom[0] == '?' || e.atom[0] == ':' || e.atom[0] == '-' || e.atom[0] == '(')
+      fail(e, "expected " + what + ", found '" + e.atom + "'");
+    return e.atom;
+  }
+
+  // "(define (KIND name) sections...)": checks the frame and returns the name.
+  std::string read_frame(const SExpr& root, const std::string& kind) const {
+    if (!root.is_list || root.head() != "define") fail(root, "expected '(define (" + kind + " NAME) ...)'");
+    if (root.items.size() < 2) fail(root, "expected '(" + kind + " NAME)' after 'define'");
+    const SExpr& header = root.items[1];
+    if (!header.is_list || header.head() != kind) {
+      std::string found = header.is_list ? header.head() : header.atom;
+      fail(header, "expected '(" + kind + " NAME)', found '" + found + "'");
+    }
+    if (header.items.size() != 2) fail(header, "expected exactly one name in '(" + kind + " NAME)'");
+    return expect_name(header.items[1], "a " + kind + " name");
+  }
+
+  // Reads "a b - t c - (either u v) d" into names with types, resolving types by `resolve`.
+  template <typename Resolve>
+  std::vector<TypedName> typed_list(const SExpr& list, std::size_t first, bool variables, Resolve resolve,
+                                    bool* used_types = nullptr) const {
+    std::vector<TypedName> out;
+    std::size_t pending = 0;  // names still waiting for their type
+    for (std::size_t i = first; i < list.items.size(); ++i) {
+      const SExpr& e = list.items[i];
+      if (e.is_atom("-")) {
+        if (pending == 0) fail(e, "'-' must follow at least one name");
+        if (i + 1 >= list.items.size()) fail(e, "expected a type after '-'");
+        const SExpr& t = list.items[++i];
+        std::vector<int> types;
+        if (t.is_list) {
+          if (t.head() != "either" || t.items.size() < 2) fail(t, "expected a type name or '(either TYPE...)'");
+          for (std::size_t k = 1; k < t.items.size(); ++k) types.push_back(resolve(t.items[k]));
+        } else {
+          types.push_back(resolve(t));
+        }
+        for (std::size_t k = out.size() - pending; k < out.size(); ++k) out[k].types = types;
+        pending = 0;
+        if (used_types) *used_types = true;
+        continue;
+      }
+      if (!e.is_atom()) fail(e, variables ? "expected a parameter such as ?x" : "expected a name");
+      if (variables) {
+        if (e.atom.size() < 2 || e.atom[0] != '?') fail(e, "expected a parameter such as ?x, found '" + e.atom + "'");
+      } else {
+        expect_name(e, "a name");
+      }
+      for (const auto& prev : out)
+        if (prev.name == e.atom) fail(e, "'" + e.atom + "' is declared twice in this list");
+      out.push_back(TypedName{e.atom, {kRootType}, loc(e)});
+      ++pending;
+    }
+    return out;
+  }
+
+  const std::string& file_;
+};
+
+class DomainParser : Parser {
+ public:
+  using Parser::Parser;
+
+  Domain parse(const SExpr& root) {
+    d_.name = read_frame(root, "domain");
+    d_.types.push_back(Type{"object", -1, {}});
+    const SExpr* requirements = nullptr;
+    const SExpr* types = nullptr;
+    const SExpr* constants = nullptr;
+    const SExpr* predicates = nullptr;
+    const SExpr* functions = nullptr;
+    std::vector<const SExpr*> actions;
+    for (std::size_t i = 2; i < root.items.size(); ++i) {
+      const SExpr& s = root.items[i];
+      if (!s.is_list || s.head().empty() || s.head()[0] != ':') fail(s, "expected a section such as '(:predicates ...)'");
+      const std::string& h = s.head();
+      auto once = [&](const SExpr*& slot) {
+        if (slot) fail(s, "section '" + h + "' appears twice");
+        slot = &s;
+      };
+      if (h == ":requirements") once(requirements);
+      else if (h == ":types") once(types);
+      else if (h == ":constants") once(constants);
+      else if (h == ":predicates") once(predicates);
+      else if (h == ":functions") once(functions);
+      else if (h == ":action") actions.push_back(&s);
+      else if (h == ":durative-action") fail(s, unsupported(h, ":durative-actions"));
+      else if (h == ":derived") fail(s, unsupported(h, ":derived-predicates"));
+      else if (h == ":constraints") fail(s, unsupported(h, ":constraints"));
+      else fail(s, "unknown domain section '" + h + "'");
+    }
+    if (requirements) read_requirements(*requirements);
+    if (types) read_types(*types);
+    if (constants) read_constants(*constants);
+    if (predicates) read_predicates(*predicates);
+    if (functions) read_functions(*functions);
+    for (const SExpr* a : actions) read_action(*a);
+    if (used_typing_ && !has(":typing")) warn(d_.warnings, types ? *types : root, "the domain uses types but does not declare :typing");
+    return std::move(d_);
+  }
+
+ private:
+  bool has(const std::string& r) const {
+    return std::find(d_.requirements.begin(), d_.requirements.end(), r) != d_.requirements.end();
+  }
+  void note_feature(const SExpr& at, const std::string& requirement, bool& warned) {
+    if (!warned && !has(requirement)) {
+      warn(d_.warnings, at, "the domain uses a feature of " + requirement + " but does not declare it");
+      warned = true;
+    }
+  }
+
+  void read_requirements(const SExpr& s) {
+    for (std::size_t i = 1; i < s.items.size(); ++i) {
+      const SExpr& r = s.items[i];
+      if (!r.is_atom() || r.atom.empty() || r.atom[0] != ':') fail(r, "expected a requirement such as :strips");
+      if (kSupportedRequirements.count(r.atom)) {
+        d_.requirements.push_back(r.atom);
+      } else if (kKnownRequirements.count(r.atom)) {
+        fail(r, "requirement " + r.atom + " is not supported (midas supports :strips, :typing, "
+                ":negative-preconditions, :equality and :action-costs)");
+      } else {
+        fail(r, "unknown requirement '" + r.atom + "'");
+      }
+    }
+  }
+
+  int resolve_type(const SExpr& e) const {
+    const std::string& n = expect_name(e, "a type name");
+    int t = d_.find_type(n);
+    if (t < 0) fail(e, "unknown type '" + n + "'");
+    return t;
+  }
+
+  void read_types(const SExpr& s) {
+    used_typing_ = true;
+    // Parents may be named before they are declared ("location vehicle - object"): create them.
+    std::vector<bool> declared(1, true);
+    auto declare = [&](const SExpr& e) {
+      const std::string& n = expect_name(e, "a type name");
+      int t = d_.find_type(n);
+      if (t < 0) {
+        d_.types.push_back(Type{n, kRootType, loc(e)});
+        declared.push_back(false);
+        t = static_cast<int>(d_.types.size()) - 1;
+      }
+      return t;
+    };
+    std::vector<int> pending;
+    for (std::size_t i = 1; i < s.items.size(); ++i) {
+      const SExpr& e = s.items[i];
+      if (e.is_atom("-")) {
+        if (pending.empty()) fail(e, "'-' must follow at least one type name");
+        if (i + 1 >= s.items.size()) fail(e, "expected a parent type after '-'");
+        const SExpr& p = s.items[++i];
+        if (p.is_list) fail(p, "a type's parent must be a single type, not an either-list");
+        int parent = declare(p);
+        for (int t : pending) {
+          if (d_.is_subtype(parent, t)) fail(p, "type '" + d_.types[t].name + "' would be its own ancestor");
+          d_.types[t].parent = parent;
+        }
+        pending.clear();
+        continue;
+      }
+      int t = declare(e);
+      if (t == kRootType) fail(e, "'object' is the root type and cannot be declared");
+      if (declared[t]) fail(e, "type '" + e.atom + "' is declared twice");
+      declared[t] = true;
+      d_.types[t].where = loc(e);
+      pending.push_back(t);
+    }
+  }
+
+  void read_constants(const SExpr& s) {
+    d_.constants = typed_list(s, 1, false, [&](const SExpr& e) { return resolve_type(e); }, &used_typing_);
+  }
+
+  void read_predicates(const SExpr& s) {
+    for (std::size_t i = 1; i < s.items.size(); ++i) {
+      const SExpr& p = expect_list(s.items[i], "a predicate declaration such as '(at ?x ?y)'");
+      if (p.items.empty()) fail(p, "expected a predicate name");
+      Predicate pred;
+      pred.name = expect_name(p.items[0], "a predicate name");
+      if (pred.name == "=") fail(p.items[0], "'=' is built in and cannot be declared");
+      if (d_.find_predicate(pred.name) >= 0) fail(p.items[0], "predicate '" + pred.name + "' is declared twice");
+      pred.where = loc(p.items[0]);
+      pred.params = typed_list(p, 1, true, [&](const SExpr& e) { return resolve_type(e); }, &used_typing_);
+      d_.predicates.push_back(std::move(pred));
+    }
+  }
+
+  void read_functions(const SExpr& s) {
+    for (std::size_t i = 1; i < s.items.size(); ++i) {
+      const SExpr& e = s.items[i];
+      if (e.is_atom("-")) {
+        // The function type: only "number" is meaningful for action costs.
+        if (i + 1 >= s.items.size() || !s.items[i + 1].is_atom("number"))
+          fail(e, "expected '- number' (object fluents are not supported)");
+        ++i;
+        continue;
+      }
+      const SExpr& f = expect_list(e, "a function declaration such as '(total-cost)'");
+      if (f.items.empty()) fail(f, "expected a function name");
+      Function fn;
+      fn.name = expect_name(f.items[0], "a function name");
+      if (d_.find_function(fn.name) >= 0) fail(f.items[0], "function '" + fn.name + "' is declared twice");
+      fn.where = loc(f.items[0]);
+      fn.params = typed_list(f, 1, true, [&](const SExpr& x) { return resolve_type(x); }, &used_typing_);
+      if (fn.name == "total-cost") {
+        if (!fn.params.empty()) fail(f, "(total-cost) takes no arguments");
+        d_.total_cost_function = static_cast<int>(d_.functions.size());
+      }
+      d_.functions.push_back(std::move(fn));
+    }
+  }
+
+  // ---- actions ----
+
+  struct Scope {
+    const std::vector<TypedName>& params;
+    int find(const std::string& n) const {
+      for (std::size_t i = 0; i < params.size(); ++i)
+        if (params[i].name == n) return static_cast<int>(i);
+      return -1;
+    }
+  };
+
+  int find_constant(const std::string& n) const {
+    for (std::size_t i = 0; i < d_.constants.size(); ++i)
+      if (d_.constants[i].name == n) return static_cast<int>(i);
+    return -1;
+  }
+
+  Term term(const SExpr& e, const Scope& scope, std::vector<int>& types) const {
+    if (!e.is_atom()) fail(e, "expected a parameter or a constant, found a list");
+    if (!e.atom.empty() && e.atom[0] == '?') {
+      int v = scope.find(e.atom);
+      if (v < 0) fail(e, "unknown parameter '" + e.atom + "'");
+      types = scope.params[v].types;
+      return Term{true, v};
+    }
+    int c = find_constant(e.atom);
+    if (c < 0) fail(e, "unknown constant '" + e.atom + "' (not declared in :constants)");
+    types = d_.constants[c].types;
+    return Term{false, c};
+  }
+
+  Atom atom(const SExpr& e, const Scope& scope) {
+    if (!e.is_list || e.items.empty()) fail(e, "expected an atom such as '(at ?x ?y)'");
+    Atom a;
+    a.where = loc(e);
+    const SExpr& name = e.items[0];
+    if (!name.is_atom()) fail(name, "expected a predicate name");
+    if (name.atom == "=") {
+      note_feature(name, ":equality", warned_equality_);
+      if (e.items.size() != 3) fail(e, "'=' takes exactly two arguments");
+      a.predicate = kEquality;
+      std::vector<int> ignored;
+      for (std::size_t i = 1; i < 3; ++i) a.args.push_back(term(e.items[i], scope, ignored));
+      return a;
+    }
+    a.predicate = d_.find_predicate(name.atom);
+    if (a.predicate < 0) fail(name, "unknown predicate '" + name.atom + "'");
+    const Predicate& p = d_.predicates[a.predicate];
+    if (e.items.size() - 1 != p.params.size())
+      fail(e, "predicate '" + p.name + "' takes " + std::to_string(p.params.size()) + " argument(s), " +
+                  std::to_string(e.items.size() - 1) + " given");
+    for (std::size_t i = 1; i < e.items.size(); ++i) {
+      std::vector<int> types;
+      a.args.push_back(term(e.items[i], scope, types));
+      if (!d_.fits(types, p.params[i - 1].types))
+        fail(e.items[i], "'" + e.items[i].atom + "' does not have the type of argument " + std::to_string(i) +
+                             " of predicate '" + p.name + "'");
+    }
+    return a;
+  }
+
+  void condition(const SExpr& e, const Scope& scope, std::vector<Literal>& out) {
+    if (!e.is_list) fail(e, "expected a condition in parentheses");
+    if (e.items.empty()) return;  // "()" is the empty conjunction
+    const std::string& h = e.head();
+    if (h == "and") {
+      for (std::size_t i = 1; i < e.items.size(); ++i) condition(e.items[i], scope, out);
+    } else if (h == "not") {
+      if (e.items.size() != 2) fail(e, "'not' takes exactly one condition");
+      const SExpr& inner = e.items[1];
+      if (!inner.is_list || inner.items.empty() || inner.head() == "and" || inner.head() == "or" ||
+          inner.head() == "not" || inner.head() == "exists" || inner.head() == "forall" || inner.head() == "imply")
+        fail(inner, "'not' must apply to an atom (negated formulas need :adl, which midas does not support)");
+      Atom a = atom(inner, scope);
+      if (a.predicate != kEquality) note_feature(e.items[0], ":negative-preconditions", warned_negative_);
+      out.push_back(Literal{std::move(a), true});
+    } else if (h == "or" || h == "imply") {
+      fail(e, unsupported(h, ":disjunctive-preconditions"));
+    } else if (h == "exists") {
+      fail(e, unsupported(h, ":existential-preconditions"));
+    } else if (h == "forall") {
+      fail(e, unsupported(h, ":universal-preconditions"));
+    } else if (h == "<" || h == ">" || h == "<=" || h == ">=") {
+      fail(e, unsupported(h, ":numeric-fluents"));
+    } else {
+      out.push_back(Literal{atom(e, scope), false});
+    }
+  }
+
+  void cost_effect(const SExpr& e, const Scope& scope, Action& act) {
+    if (e.items.size() != 3) fail(e, "expected '(increase (total-cost) N)'");
+    const SExpr& target = e.items[1];
+    if (!target.is_list || target.head() != "total-cost" || target.items.size() != 1)
+      fail(target, "only (total-cost) can be increased (numeric fluents are not supported)");
+    if (d_.total_cost_function < 0) fail(target, "(total-cost) is not declared in :functions");
+    note_feature(e.items[0], ":action-costs", warned_costs_);
+    if (act.cost.kind != CostTerm::Kind::None) fail(e, "the action increases total-cost twice");
+    const SExpr& amount = e.items[2];
+    act.cost.where = loc(amount);
+    if (amount.is_atom()) {
+      std::int64_t v = 0;
+      auto res = std::from_chars(amount.atom.data(), amount.atom.data() + amount.atom.size(), v);
+      if (res.ec != std::errc() || res.ptr != amount.atom.data() + amount.atom.size())
+        fail(amount, "expected a non-negative integer cost, found '" + amount.atom + "'");
+      if (v < 0) fail(amount, "action costs must be non-negative");
+      act.cost.kind = CostTerm::Kind::Constant;
+      act.cost.value = v;
+      return;
+    }
+    if (amount.items.empty() || !amount.items[0].is_atom()) fail(amount, "expected a function term such as (road-length ?a ?b)");
+    int f = d_.find_function(amount.items[0].atom);
+    if (f < 0) fail(amount.items[0], "unknown function '" + amount.items[0].atom + "'");
+    if (f == d_.total_cost_function) fail(amount, "total-cost cannot be increased by itself");
+    const Function& fn = d_.functions[f];
+    if (amount.items.size() - 1 != fn.params.size())
+      fail(amount, "function '" + fn.name + "' takes " + std::to_string(fn.params.size()) + " argument(s), " +
+                       std::to_string(amount.items.size() - 1) + " given");
+    act.cost.kind = CostTerm::Kind::Function;
+    act.cost.function = f;
+    for (std::size_t i = 1; i < amount.items.size(); ++i) {
+      std::vector<int> types;
+      act.cost.args.push_back(term(amount.items[i], scope, types));
+      if (!d_.fits(types, fn.params[i - 1].types))
+        fail(amount.items[i], "'" + amount.items[i].atom + "' does not have the type of argument " +
+                                  std::to_string(i) + " of function '" + fn.name + "'");
+    }
+  }
+
+  void effect(const SExpr& e, const Scope& scope, Action& act) {
+    if (!e.is_list) fail(e, "expected an effect in parentheses");
+    if (e.items.empty()) return;
+    const std::string& h = e.head();
+    if (h == "and") {
+      for (std::size_t i = 1; i < e.items.size(); ++i) effect(e.items[i], scope, act);
+    } else if (h == "not") {
+      if (e.items.size() != 2) fail(e, "'not' takes exactly one atom");
+      Atom a = atom(e.items[1], scope);
+      if (a.predicate == kEquality) fail(e.items[1], "'=' cannot be an effect");
+      act.del.push_back(std::move(a));
+    } else if (h == "increase") {
+      cost_effect(e, scope, act);
+    } else if (h == "decrease" || h == "assign" || h == "scale-up" || h == "scale-down") {
+      fail(e, unsupported(h, ":numeric-fluents"));
+    } else if (h == "forall") {
+      fail(e, unsupported(h, ":conditional-effects"));
+    } else if (h == "when") {
+      fail(e, unsupported(h, ":conditional-effects"));
+    } else {
+      Atom a = atom(e, scope);
+      if (a.predicate == kEquality) fail(e, "'=' cannot be an effect");
+      act.add.push_back(std::move(a));
+    }
+  }
+
+  void read_action(const SExpr& s) {
+    if (s.items.size() < 2) fail(s, "expected an action name");
+    Action act;
+    act.name = expect_name(s.items[1], "an action name");
+    act.where = loc(s.items[1]);
+    for (const auto& other : d_.actions)
+      if (other.name == act.name) fail(s.items[1], "action '" + act.name + "' is declared twice");
+    const SExpr* params = nullptr;
+    const SExpr* pre = nullptr;
+    const SExpr* eff = nullptr;
+    for (std::size_t i = 2; i < s.items.size(); i += 2) {
+      const SExpr& key = s.items[i];
+      if (!key.is_atom() || key.atom.empty() || key.atom[0] != ':') fail(key, "expected :parameters, :precondition or :effect");
+      if (i + 1 >= s.items.size()) fail(key, "expected a value after '" + key.atom + "'");
+      const SExpr* value = &s.items[i + 1];
+      const SExpr** slot = key.atom == ":parameters" ? &params
+                           : key.atom == ":precondition" ? &pre
+                           : key.atom == ":effect" ? &eff : nullptr;
+      if (!slot) fail(key, "unknown action key '" + key.atom + "'");
+      if (*slot) fail(key, "'" + key.atom + "' appears twice");
+      *slot = value;
+    }
+    if (params) {
+      expect_list(*params, "a parameter list");
+      act.params = typed_list(*params, 0, true, [&](const SExpr& e) { return resolve_type(e); }, &used_typing_);
+    }
+    Scope scope{act.params};
+    if (pre) condition(*pre, scope, act.precondition);
+    if (eff) effect(*eff, scope, act);
+    d_.actions.push_back(std::move(act));
+  }
+
+  Domain d_;
+  bool used_typing_ = false;
+  bool warned_equality_ = false, warned_negative_ = false, warned_costs_ = false;
+};
+
+class ProblemParser : Parser {
+ public:
+  ProblemParser(const Domain& d, const std::string& file) : Parser(file), d_(d) {}
+
+  Problem parse(const SExpr& root) {
+    p_.name = read_frame(root, "problem");
+    p_.objects = d_.constants;
+    for (std::size_t i = 0; i < p_.objects.size(); ++i) index_[p_.objects[i].name] = static_cast<int>(i);
+    const SExpr *domain = nullptr, *objects = nullptr, *init = nullptr, *goal = nullptr, *metric = nullptr,
+                *requirements = nullptr;
+    for (std::size_t i = 2; i < root.items.size(); ++i) {
+      const SExpr& s = root.items[i];
+      if (!s.is_list || s.head().empty() || s.head()[0] != ':') fail(s, "expected a section such as '(:init ...)'");
+      const std::string& h = s.head();
+      auto once = [&](const SExpr*& slot) {
+        if (slot) fail(s, "section '" + h + "' appears twice");
+        slot = &s;
+      };
+      if (h == ":domain") once(domain);
+      else if (h == ":objects") once(objects);
+      else if (h == ":init") once(init);
+      else if (h == ":goal") once(goal);
+      else if (h == ":metric") once(metric);
+      else if (h == ":requirements") once(requirements);
+      else if (h == ":constraints") fail(s, unsupported(h, ":constraints"));
+      else fail(s, "unknown problem section '" + h + "'");
+    }
+    if (!domain) fail(root, "missing '(:domain NAME)'");
+    if (domain->items.size() != 2) fail(*domain, "expected '(:domain NAME)'");
+    p_.domain_name = expect_name(domain->items[1], "a domain name");
+    if (p_.domain_name != d_.name)
+      warn(p_.warnings, domain->items[1], "the problem is for domain '" + p_.domain_name + "', not '" + d_.name + "'");
+    if (requirements) {
+      for (std::size_t i = 1; i < requirements->items.size(); ++i) {
+        const SExpr& r = requirements->items[i];
+        if (!r.is_atom() || !kSupportedRequirements.count(r.atom))
+          fail(r, "requirement '" + (r.is_atom() ? r.atom : std::string("(...)")) + "' is not supported");
+      }
+    }
+    if (objects) read_objects(*objects);
+    if (!init) fail(root, "missing '(:init ...)'");
+    read_init(*init);
+    if (!goal) fail(root, "missing '(:goal ...)'");
+    if (goal->items.size() != 2) fail(*goal, "expected '(:goal CONDITION)'");
+    read_goal(goal->items[1]);
+    if (metric) read_metric(*metric);
+    bool has_costs = false;
+    for (const auto& a : d_.actions) has_costs = has_costs || a.cost.kind != CostTerm::Kind::None;
+    if (has_costs && !p_.minimize_total_cost)
+      warn(p_.warnings, root, "no '(:metric minimize (total-cost))': action costs are ignored, every action costs 1");
+    return std::move(p_);
+  }
+
+ private:
+  void read_objects(const SExpr& s) {
+    auto resolve = [&](const SExpr& e) {
+      const std::string& n = expect_name(e, "a type name");
+      int t = d_.find_type(n);
+      if (t < 0) fail(e, "unknown type '" + n + "'");
+      return t;
+    };
+    for (auto& o : typed_list(s, 1, false, resolve)) {
+      auto it = index_.find(o.name);
+      if (it != index_.end()) {
+        // IPC problems sometimes repeat a domain constant among their objects.
+        if (it->second < static_cast<int>(d_.constants.size()) && p_.objects[it->second].types == o.types) {
+          warn(p_.warnings, s, "object '" + o.name + "' is already a constant of the domain");
+          continue;
+        }
+        throw InputError(Diagnostic{o.where, "object '" + o.name + "' is declared twice"});
+      }
+      index_[o.name] = static_cast<int>(p_.objects.size());
+      p_.objects.push_back(std::move(o));
+    }
+  }
+
+  int object(const SExpr& e) const {
+    if (!e.is_atom()) fail(e, "expected an object name, found a list");
+    if (!e.atom.empty() && e.atom[0] == '?') fail(e, "a problem cannot use parameters ('" + e.atom + "')");
+    auto it = index_.find(e.atom);
+    if (it == index_.end()) fail(e, "unknown object '" + e.atom + "'");
+    return it->second;
+  }
+
+  Atom ground_atom(const SExpr& e) const {
+    if (!e.is_list || e.items.empty() || !e.items[0].is_atom()) fail(e, "expected an atom such as '(at truck1 depot)'");
+    Atom a;
+    a.where = loc(e);
+    const std::string& name = e.items[0].atom;
+    if (name == "=") {
+      if (e.items.size() != 3) fail(e, "'=' takes exactly two arguments");
+      a.predicate = kEquality;
+      for (std::size_t i = 1; i < 3; ++i) a.args.push_back(Term{false, object(e.items[i])});
+      return a;
+    }
+    a.predicate = d_.find_predicate(name);
+    if (a.predicate < 0) fail(e.items[0], "unknown predicate '" + name + "'");
+    const Predicate& p = d_.predicates[a.predicate];
+    if (e.items.size() - 1 != p.params.size())
+      fail(e, "predicate '" + p.name + "' takes " + std::to_string(p.params.size()) + " argument(s), " +
+                  std::to_string(e.items.size() - 1) + " given");
+    for (std::size_t i = 1; i < e.items.size(); ++i) {
+      int o = object(e.items[i]);
+      if (!d_.fits(p_.objects[o].types, p.params[i - 1].types))
+        fail(e.items[i], "object '" + p_.objects[o].name + "' does not have the type of argument " +
+                             std::to_string(i) + " of predicate '" + p.name + "'");
+      a.args.push_back(Term{false, o});
+    }
+    return a;
+  }
+
+  void read_init(const SExpr& s) {
+    for (std::size_t i = 1; i < s.items.size(); ++i) {
+      const SExpr& e = s.items[i];
+      if (e.is_list && e.head() == "=" && e.items.size() == 3 && e.items[1].is_list) {
+        read_function_value(e);
+        continue;
+      }
+      if (e.is_list && e.head() == "not") fail(e, "the initial state lists true facts only; 'not' is not allowed here");
+      if (e.is_list && e.head() == "at" && e.items.size() == 3 && e.items[2].is_list)
+        fail(e, unsupported("timed initial literals", ":timed-initial-literals"));
+      Atom a = ground_atom(e);
+      if (a.predicate == kEquality) fail(e, "'=' facts cannot be stated in the initial state");
+      p_.init.push_back(std::move(a));
+    }
+  }
+
+  void read_function_value(const SExpr& e) {
+    const SExpr& f = e.items[1];
+    if (f.items.empty() || !f.items[0].is_atom()) fail(f, "expected a function term");
+    int fn = d_.find_function(f.items[0].atom);
+    if (fn < 0) fail(f.items[0], "unknown function '" + f.items[0].atom + "'");
+    const Function& decl = d_.functions[fn];
+    if (f.items.size() - 1 != decl.params.size())
+      fail(f, "function '" + decl.name + "' takes " + std::to_string(decl.params.size()) + " argument(s), " +
+                  std::to_string(f.items.size() - 1) + " given");
+    FunctionValue key{fn, {}};
+    for (std::size_t i = 1; i < f.items.size(); ++i) {
+      int o = object(f.items[i]);
+      if (!d_.fits(p_.objects[o].types, decl.params[i - 1].types))
+        fail(f.items[i], "object '" + p_.objects[o].name + "' does not have the type of argument " +
+                             std::to_string(i) + " of function '" + decl.name + "'");
+      key.args.push_back(o);
+    }
+    const SExpr& v = e.items[2];
+    if (!v.is_atom()) fail(v, "expected a number");
+    std::int64_t value = 0;
+    auto res = std::from_chars(v.atom.data(), v.atom.data() + v.atom.size(), value);
+    if (res.ec != std::errc() || res.ptr != v.atom.data() + v.atom.size())
+      fail(v, "expected a non-negative integer, found '" + v.atom + "' (action costs are integers)");
+    if (value < 0) fail(v, "action costs must be non-negative");
+    if (fn == d_.total_cost_function) {
+      if (value != 0) warn(p_.warnings, v, "total-cost starts at " + v.atom + "; plan costs are counted from 0");
+      return;
+    }
+    if (!p_.function_values.emplace(key, value).second) fail(e, "the value of this function term is given twice");
+  }
+
+  void read_goal(const SExpr& e) {
+    if (!e.is_list) fail(e, "expected a goal condition in parentheses");
+    if (e.items.empty()) return;
+    const std::string& h = e.head();
+    if (h == "and") {
+      for (std::size_t i = 1; i < e.items.size(); ++i) read_goal(e.items[i]);
+    } else if (h == "not") {
+      if (e.items.size() != 2 || !e.items[1].is_list || e.items[1].head() == "and")
+        fail(e, "'not' must apply to an atom");
+      p_.goal.push_back(Literal{ground_atom(e.items[1]), true});
+    } else if (h == "or" || h == "imply") {
+      fail(e, unsupported(h, ":disjunctive-preconditions"));
+    } else if (h == "exists") {
+      fail(e, unsupported(h, ":existential-preconditions"));
+    } else if (h == "forall") {
+      fail(e, unsupported(h, ":universal-preconditions"));
+    } else {
+      p_.goal.push_back(Literal{ground_atom(e), false});
+    }
+  }
+
+  void read_metric(const SExpr& s) {
+    if (s.items.size() != 3 || !s.items[1].is_atom("minimize") || !s.items[2].is_list ||
+        s.items[2].head() != "total-cost" || s.items[2].items.size() != 1)
+      fail(s, "only '(:metric minimize (total-cost))' is supported");
+    if (d_.total_cost_function < 0) fail(s.items[2], "(total-cost) is not declared in the domain's :functions");
+    p_.minimize_total_cost = true;
+  }
+
+  const Domain& d_;
+  Problem p_;
+  std::unordered_map<std::string, int> index_;
+};
+
+}  // namespace
+
+Domain parse_domain(std::string_view text, const std::string& file) {
+  return DomainParser(file).parse(read_sexpr(text, file));
+}
+
+Problem parse_problem(const Domain& domain, std::string_view text, const std::string& file) {
+  return ProblemParser(domain, file).parse(read_sexpr(text, file));
+}
+
+}  // namespace midas::pddl

@@ -1,0 +1,99 @@
+#include "pddl/sexpr.hpp"
+
+#include <cctype>
+
+namespace midas::pddl {
+namespace {
+
+class Reader {
+ public:
+  Reader(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+
+  SExpr read_top() {
+    skip();
+    if (at_end()) fail(line_, col_, "empty file: expected '(define ...)'");
+    if (peek() != '(') fail(line_, col_, "expected '(' to start the definition");
+    SExpr e = read(0);
+    skip();
+    if (!at_end()) fail(line_, col_, "unexpected text after the end of the definition");
+    return e;
+  }
+
+ private:
+  [[noreturn]] void fail(int line, int col, const std::string& msg) const {
+    throw InputError(Diagnostic{{file_, line, col}, msg});
+  }
+  bool at_end() const { return pos_ >= text_.size(); }
+  char peek() const { return text_[pos_]; }
+  void advance() {
+    if (text_[pos_] == '\n') {
+      ++line_;
+      col_ = 1;
+    } else {
+      ++col_;
+    }
+    ++pos_;
+  }
+  void skip() {
+    while (!at_end()) {
+      char c = peek();
+      if (c == ';') {
+        while (!at_end() && peek() != '\n') advance();
+      } else if (std::isspace(static_cast<unsigned char>(c))) {
+        advance();
+      } else {
+        break;
+      }
+    }
+  }
+
+  SExpr read(int depth) {
+    SExpr e;
+    e.line = line_;
+    e.column = col_;
+    char c = peek();
+    if (c == '(') {
+      if (depth >= kMaxDepth) fail(line_, col_, "expressions nested too deeply");
+      e.is_list = true;
+      advance();
+      for (;;) {
+        skip();
+        if (at_end()) fail(e.line, e.column, "unbalanced parenthesis: this '(' is never closed");
+        if (peek() == ')') {
+          e.end_line = line_;
+          e.end_column = col_;
+          advance();
+          return e;
+        }
+        e.items.push_back(read(depth + 1));
+      }
+    }
+    if (c == ')') fail(line_, col_, "unexpected ')'");
+    while (!at_end()) {
+      c = peek();
+      if (c == '(' || c == ')' || c == ';' || std::isspace(static_cast<unsigned char>(c))) break;
+      unsigned char u = static_cast<unsigned char>(c);
+      if (u < 0x20 || u >= 0x7f) fail(line_, col_, "unexpected character in a name (PDDL names are ASCII)");
+      e.atom += static_cast<char>(std::tolower(u));
+      advance();
+    }
+    return e;
+  }
+
+  std::string_view text_;
+  const std::string& file_;
+  std::size_t pos_ = 0;
+  int line_ = 1, col_ = 1;
+};
+
+}  // namespace
+
+const std::string& SExpr::head() const {
+  static const std::string empty;
+  if (is_list && !items.empty() && items[0].is_atom()) return items[0].atom;
+  return empty;
+}
+
+SExpr read_sexpr(std::string_view text, const std::string& file) { return Reader(text, file).read_top(); }
+
+}  // namespace midas::pddl

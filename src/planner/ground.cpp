@@ -1,0 +1,494 @@
+#include "planner/ground.hpp"
+
+#include <algorithm>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace midas::planner {
+namespace {
+
+using pddl::Atom;
+using pddl::kEquality;
+
+struct VectorHash {
+  std::size_t operator()(const std::vector<int>& v) const {
+    std::size_t h = 1469598103934665603ull;
+    for (int x : v) h = (h ^ static_cast<std::size_t>(x)) * 1099511628211ull;
+    return h;
+  }
+};
+
+// Every ground atom met so far, static or fluent, numbered in order of discovery.
+struct AtomTable {
+  std::unordered_map<std::vector<int>, int, VectorHash> ids;  // key: predicate, then arguments
+  std::vector<std::vector<int>> keys;
+
+  int find(const std::vector<int>& key) const {
+    auto it = ids.find(key);
+    return it == ids.end() ? -1 : it->second;
+  }
+  // Returns the atom's id and whether it is new.
+  std::pair<int, bool> insert(std::vector<int> key) {
+    auto [it, fresh] = ids.emplace(std::move(key), static_cast<int>(keys.size()));
+    if (fresh) keys.push_back(it->first);
+    return {it->second, fresh};
+  }
+};
+
+class Grounder {
+ public:
+  Grounder(const pddl::Domain& d, const pddl::Problem& p) : d_(d), p_(p) {}
+
+  Task run(GroundStats* stats) {
+    classify_predicates();
+    prepare_parameters();
+    prepare_join_orders();
+    explore();
+    Task task = build_task();
+    if (stats) {
+      stats->reachable_facts = atoms_.keys.size();
+      stats->reachable_operators = instances_.size();
+      stats->relevant_operators = task.operators.size();
+    }
+    return task;
+  }
+
+ private:
+  struct Instance {
+    int schema;
+    std::vector<int> args;
+  };
+
+  // ---------------------------------------------------------------- set-up
+
+  void classify_predicates() {
+    fluent_.assign(d_.predicates.size(), false);
+    for (const auto& a : d_.actions) {
+      for (const auto& e : a.add) fluent_[e.predicate] = true;
+      for (const auto& e : a.del) fluent_[e.predicate] = true;
+    }
+  }
+
+  void prepare_parameters() {
+    allowed_.resize(d_.actions.size());
+    candidates_.resize(d_.actions.size());
+    for (std::size_t s = 0; s < d_.actions.size(); ++s) {
+      const auto& params = d_.actions[s].params;
+      allowed_[s].assign(params.size(), std::vector<char>(p_.objects.size(), 0));
+      candidates_[s].resize(params.size());
+      for (std::size_t v = 0; v < params.size(); ++v)
+        for (std::size_t o = 0; o < p_.objects.size(); ++o)
+          if (d_.fits(p_.objects[o].types, params[v].types)) {
+            allowed_[s][v][o] = 1;
+            candidates_[s][v].push_back(static_cast<int>(o));
+          }
+    }
+  }
+
+  // Positive, non-equality preconditions of a schema: the atoms the join runs over.
+  std::vector<int> positive_atoms(int s) const {
+    std::vector<int> out;
+    const auto& pre = d_.actions[s].precondition;
+    for (std::size_t i = 0; i < pre.size(); ++i)
+      if (!pre[i].negated && pre[i].atom.predicate != kEquality) out.push_back(static_cast<int>(i));
+    return out;
+  }
+
+  // A greedy join order: next the atom with most arguments already bound, static ones first.
+  std::vector<int> join_order(int s, int trigger) const {
+    const auto& act = d_.actions[s];
+    std::vector<char> bound(act.params.size(), 0);
+    auto bind_all = [&](int i) {
+      for (const auto& t : act.precondition[i].atom.args)
+        if (t.is_variable) bound[t.index] = 1;
+    };
+    std::vector<int> rest;
+    for (int i : positive_atoms(s))
+      if (i != trigger) rest.push_back(i);
+    if (trigger >= 0) bind_all(trigger);
+    std::vector<int> order;
+    while (!rest.empty()) {
+      auto score = [&](int i) {
+        const auto& atom = act.precondition[i].atom;
+        int unbound = 0, boundn = 0;
+        for (const auto& t : atom.args) {
+          if (t.is_variable && !bound[t.index]) ++unbound; else ++boundn;
+        }
+        // Fewer unbound first; among those, static atoms (fully known up front) first.
+        return std::make_tuple(unbound, boundn == 0 ? 1 : 0, fluent_[atom.predicate] ? 1 : 0);
+      };
+      auto best = std::min_element(rest.begin(), rest.end(), [&](int a, int b) { return score(a) < score(b); });
+      order.push_back(*best);
+      bind_all(*best);
+      rest.erase(best);
+    }
+    return order;
+  }
+
+  void prepare_join_orders() {
+    triggers_.resize(d_.predicates.size());
+    orders_.resize(d_.actions.size());
+    for (std::size_t s = 0; s < d_.actions.size(); ++s) {
+      const auto& pre = d_.actions[s].precondition;
+      orders_[s].resize(pre.size() + 1);
+      bool has_fluent = false;
+      for (int i : positive_atoms(static_cast<int>(s))) {
+        if (!fluent_[pre[i].atom.predicate]) continue;
+        has_fluent = true;
+        triggers_[pre[i].atom.predicate].push_back({static_cast<int>(s), i});
+        orders_[s][i] = join_order(static_cast<int>(s), i);
+      }
+      if (!has_fluent) untriggered_.push_back(static_cast<int>(s));
+      orders_[s][pre.size()] = join_order(static_cast<int>(s), -1);
+    }
+  }
+
+  // ---------------------------------------------------------------- exploration
+
+  std::int64_t index_key(int pred, int pos, int obj) const {
+    return (static_cast<std::int64_t>(pred) * 64 + pos) * static_cast<std::int64_t>(p_.objects.size() + 1) + obj;
+  }
+
+  // Makes a fact visible to the join: it has been "processed".
+  void publish(int id) {
+    const auto& key = atoms_.keys[id];
+    int pred = key[0];
+    if (static_cast<int>(published_.size()) <= id) published_.resize(id + 1, 0);
+    published_[id] = 1;
+    by_predicate_[pred].push_back(id);
+    for (std::size_t pos = 1; pos < key.size(); ++pos) by_argument_[index_key(pred, static_cast<int>(pos - 1), key[pos])].push_back(id);
+  }
+
+  bool is_published(int id) const { return id >= 0 && id < static_cast<int>(published_.size()) && published_[id]; }
+
+  std::vector<int> ground_key(const Atom& a, const std::vector<int>& binding) const {
+    std::vector<int> key;
+    key.reserve(a.args.size() + 1);
+    key.push_back(a.predicate);
+    for (const auto& t : a.args) key.push_back(t.is_variable ? binding[t.index] : t.index);
+    return key;
+  }
+
+  void explore() {
+    by_predicate_.resize(d_.predicates.size());
+    std::vector<int> queue;
+    for (const auto& a : p_.init) {
+      auto [id, fresh] = atoms_.insert(ground_key(a, {}));
+      if (!fresh) continue;
+      if (fluent_[a.predicate]) queue.push_back(id); else publish(id);
+    }
+    init_atoms_.assign(atoms_.keys.size(), 1);
+    auto emit_effects = [&](std::size_t from) {
+      for (std::size_t i = from; i < instances_.size(); ++i) {
+        const auto& inst = instances_[i];
+        for (const auto& e : d_.actions[inst.schema].add) {
+          auto [id, fresh] = atoms_.insert(ground_key(e, inst.args));
+          if (fresh) queue.push_back(id);
+        }
+      }
+    };
+    for (int s : untriggered_) {
+      std::size_t before = instances_.size();
+      std::vector<int> binding(d_.actions[s].params.size(), -1);
+      join(s, orders_[s].back(), 0, binding);
+      emit_effects(before);
+    }
+    for (std::size_t next = 0; next < queue.size(); ++next) {
+      int id = queue[next];
+      publish(id);
+      const auto key = atoms_.keys[id];  // copy: the table may grow below
+      for (auto [s, i] : triggers_[key[0]]) {
+        const auto& act = d_.actions[s];
+        std::vector<int> binding(act.params.size(), -1);
+        if (!unify(s, act.precondition[i].atom, key, binding)) continue;
+        std::size_t before = instances_.size();
+        join(s, orders_[s][i], 0, binding);
+        emit_effects(before);
+      }
+    }
+  }
+
+  // Binds the atom's variables to the fact's arguments; false when they disagree or mistype.
+  bool unify(int s, const Atom& a, const std::vector<int>& key, std::vector<int>& binding) const {
+    for (std::size_t k = 0; k < a.args.size(); ++k) {
+      const auto& t = a.args[k];
+      int obj = key[k + 1];
+      if (!t.is_variable) {
+        if (t.index != obj) return false;
+      } else if (binding[t.index] >= 0) {
+        if (binding[t.index] != obj) return false;
+      } else {
+        if (!allowed_[s][t.index][obj]) return false;
+        binding[t.index] = obj;
+      }
+    }
+    return true;
+  }
+
+  void join(int s, const std::vector<int>& order, std::size_t k, std::vector<int>& binding) {
+    if (k == order.size()) {
+      bind_free(s, 0, binding);
+      return;
+    }
+    const Atom& a = d_.actions[s].precondition[order[k]].atom;
+    // The candidate facts: those sharing the most selective bound argument, or all of the predicate.
+    const std::vector<int>* list = &by_predicate_[a.predicate];
+    bool all_bound = true;
+    for (std::size_t pos = 0; pos < a.args.size(); ++pos) {
+      const auto& t = a.args[pos];
+      int value = t.is_variable ? binding[t.index] : t.index;
+      if (value < 0) {
+        all_bound = false;
+        continue;
+      }
+      auto it = by_argument_.find(index_key(a.predicate, static_cast<int>(pos), value));
+      if (it == by_argument_.end()) return;  // no fact has this argument here
+      if (it->second.size() < list->size()) list = &it->second;
+    }
+    if (all_bound) {
+      if (is_published(atoms_.find(ground_key(a, binding)))) join(s, order, k + 1, binding);
+      return;
+    }
+    std::vector<int> saved = binding;
+    for (std::size_t n = 0; n < list->size(); ++n) {
+      int id = (*list)[n];
+      if (unify(s, a, atoms_.keys[id], binding)) join(s, order, k + 1, binding);
+      binding = saved;
+    }
+  }
+
+  // Parameters that no positive precondition mentions range over every object of their type.
+  void bind_free(int s, std::size_t v, std::vector<int>& binding) {
+    const auto& act = d_.actions[s];
+    while (v < act.params.size() && binding[v] >= 0) ++v;
+    if (v == act.params.size()) {
+      if (static_conditions_hold(s, binding)) {
+        if (seen_.insert(instance_key(s, binding)).second) instances_.push_back({s, binding});
+      }
+      return;
+    }
+    for (int o : candidates_[s][v]) {
+      binding[v] = o;
+      bind_free(s, v + 1, binding);
+    }
+    binding[v] = -1;
+  }
+
+  std::vector<int> instance_key(int s, const std::vector<int>& binding) const {
+    std::vector<int> key;
+    key.reserve(binding.size() + 1);
+    key.push_back(s);
+    key.insert(key.end(), binding.begin(), binding.end());
+    return key;
+  }
+
+  // Equalities and negated static atoms, decided once the binding is complete.
+  bool static_conditions_hold(int s, const std::vector<int>& binding) const {
+    for (const auto& lit : d_.actions[s].precondition) {
+      const Atom& a = lit.atom;
+      if (a.predicate == kEquality) {
+        auto value = [&](const pddl::Term& t) { return t.is_variable ? binding[t.index] : t.index; };
+        if ((value(a.args[0]) == value(a.args[1])) == lit.negated) return false;
+      } else if (lit.negated && !fluent_[a.predicate]) {
+        if (atoms_.find(ground_key(a, binding)) >= 0) return false;
+      }
+    }
+    return true;
+  }
+
+  // ---------------------------------------------------------------- the task
+
+  std::string atom_name(int id) const {
+    const auto& key = atoms_.keys[id];
+    std::string s = "(" + d_.predicates[key[0]].name;
+    for (std::size_t i = 1; i < key.size(); ++i) s += " " + p_.objects[key[i]].name;
+    return s + ")";
+  }
+
+  Cost cost_of(const Instance& inst) const {
+    const auto& act = d_.actions[inst.schema];
+    if (!p_.minimize_total_cost) return 1;
+    switch (act.cost.kind) {
+      case pddl::CostTerm::Kind::None: return 0;
+      case pddl::CostTerm::Kind::Constant: return act.cost.value;
+      case pddl::CostTerm::Kind::Function: {
+        pddl::FunctionValue key{act.cost.function, {}};
+        for (const auto& t : act.cost.args) key.args.push_back(t.is_variable ? inst.args[t.index] : t.index);
+        auto it = p_.function_values.find(key);
+        if (it == p_.function_values.end()) {
+          std::string term = "(" + d_.functions[key.function].name;
+          for (int o : key.args) term += " " + p_.objects[o].name;
+          term += ")";
+          std::string op = act.name;
+          for (int o : inst.args) op += " " + p_.objects[o].name;
+          throw InputError(Diagnostic{act.cost.where, "the problem gives no value for " + term +
+                                                          ", the cost of reachable action (" + op + ")"});
+        }
+        return it->second;
+      }
+    }
+    return 1;
+  }
+
+  Task build_task() {
+    Task task;
+    const std::size_t n_atoms = atoms_.keys.size();
+    auto is_fluent_atom = [&](int id) { return fluent_[atoms_.keys[id][0]]; };
+
+    // Operators over atom ids (renumbered to facts below).
+    std::vector<Operator> ops;
+    ops.reserve(instances_.size());
+    for (const auto& inst : instances_) {
+      const auto& act = d_.actions[inst.schema];
+      Operator op;
+      op.action = act.name;
+      for (int o : inst.args) op.args.push_back(p_.objects[o].name);
+      bool applicable = true;
+      for (const auto& lit : act.precondition) {
+        if (lit.atom.predicate == kEquality || !fluent_[lit.atom.predicate]) continue;  // decided already
+        int id = atoms_.find(ground_key(lit.atom, inst.args));
+        if (!lit.negated) {
+          if (id < 0) { applicable = false; break; }  // cannot happen for a reached operator
+          op.pre.push_back(id);
+        } else if (id >= 0) {
+          op.pre_neg.push_back(id);  // an atom never reached is never true: the condition holds
+        }
+      }
+      if (!applicable) continue;
+      for (const auto& e : act.add) op.add.push_back(atoms_.find(ground_key(e, inst.args)));
+      for (const auto& e : act.del) {
+        int id = atoms_.find(ground_key(e, inst.args));
+        if (id >= 0) op.del.push_back(id);
+      }
+      auto tidy = [](std::vector<FactId>& v) {
+        std::sort(v.begin(), v.end());
+        v.erase(std::unique(v.begin(), v.end()), v.end());
+      };
+      tidy(op.pre), tidy(op.pre_neg), tidy(op.add), tidy(op.del);
+      // PDDL applies deletes before adds: an atom both added and deleted stays true.
+      std::vector<FactId> del;
+      std::set_difference(op.del.begin(), op.del.end(), op.add.begin(), op.add.end(), std::back_inserter(del));
+      op.del = std::move(del);
+      op.cost = cost_of(inst);
+      ops.push_back(std::move(op));
+    }
+
+    // The goal, with static atoms decided now.
+    std::vector<int> goal, goal_neg;
+    for (const auto& lit : p_.goal) {
+      const Atom& a = lit.atom;
+      if (a.predicate == kEquality) {
+        if ((a.args[0].index == a.args[1].index) == lit.negated) {
+          task.trivially_unsolvable = true;
+          task.unsolvable_reason = "the goal contains an equality that is false";
+        }
+        continue;
+      }
+      int id = atoms_.find(ground_key(a, {}));
+      bool fluent = fluent_[a.predicate];
+      if (!lit.negated) {
+        if (id < 0) {
+          task.trivially_unsolvable = true;
+          task.unsolvable_reason = "goal " + pddl::to_string(d_, p_, a) + " can never become true";
+        } else if (fluent) {
+          goal.push_back(id);
+        }
+      } else if (id >= 0) {
+        if (!fluent) {
+          task.trivially_unsolvable = true;
+          task.unsolvable_reason = "goal (not " + pddl::to_string(d_, p_, a) + ") can never hold: the fact is static";
+        } else {
+          goal_neg.push_back(id);
+        }
+      }
+    }
+
+    // Backward relevance: facts the goal or a relevant operator's precondition mentions, and the
+    // operators that add or delete them. Other operators can be dropped from any plan.
+    std::vector<char> relevant_atom(n_atoms, 0), relevant_op(ops.size(), 0);
+    std::vector<std::vector<int>> touching(n_atoms);
+    for (std::size_t o = 0; o < ops.size(); ++o) {
+      for (int f : ops[o].add) touching[f].push_back(static_cast<int>(o));
+      for (int f : ops[o].del) touching[f].push_back(static_cast<int>(o));
+    }
+    std::vector<int> work;
+    auto mark = [&](int f) {
+      if (!relevant_atom[f]) {
+        relevant_atom[f] = 1;
+        work.push_back(f);
+      }
+    };
+    for (int f : goal) mark(f);
+    for (int f : goal_neg) mark(f);
+    while (!work.empty()) {
+      int f = work.back();
+      work.pop_back();
+      for (int o : touching[f]) {
+        if (relevant_op[o]) continue;
+        relevant_op[o] = 1;
+        for (int g : ops[o].pre) mark(g);
+        for (int g : ops[o].pre_neg) mark(g);
+      }
+    }
+
+    std::vector<int> fact_of(n_atoms, -1);
+    for (std::size_t id = 0; id < n_atoms; ++id) {
+      if (relevant_atom[id] && is_fluent_atom(static_cast<int>(id))) {
+        fact_of[id] = task.num_facts();
+        task.facts.push_back(atom_name(static_cast<int>(id)));
+      }
+    }
+    auto renumber = [&](std::vector<FactId>& v) {
+      std::vector<FactId> out;
+      for (int id : v)
+        if (fact_of[id] >= 0) out.push_back(fact_of[id]);
+      v = std::move(out);
+    };
+    for (std::size_t o = 0; o < ops.size(); ++o) {
+      if (!relevant_op[o]) continue;
+      Operator& op = ops[o];
+      renumber(op.pre), renumber(op.pre_neg), renumber(op.add), renumber(op.del);
+      // An operator that changes nothing relevant is useless to an optimal plan.
+      bool changes = !op.del.empty();
+      for (int f : op.add) changes = changes || !std::binary_search(op.pre.begin(), op.pre.end(), f);
+      if (!changes) continue;
+      task.operators.push_back(std::move(op));
+    }
+    for (std::size_t id = 0; id < init_atoms_.size(); ++id)
+      if (fact_of[id] >= 0) task.init.push_back(fact_of[id]);
+    for (int f : goal) task.goal.push_back(fact_of[f]);
+    for (int f : goal_neg) task.goal_neg.push_back(fact_of[f]);
+    task.unit_cost = true;
+    for (const auto& op : task.operators) task.unit_cost = task.unit_cost && op.cost == 1;
+    return task;
+  }
+
+  const pddl::Domain& d_;
+  const pddl::Problem& p_;
+  std::vector<bool> fluent_;
+  std::vector<std::vector<std::vector<char>>> allowed_;  // [schema][param][object]
+  std::vector<std::vector<std::vector<int>>> candidates_;
+  std::vector<std::vector<std::pair<int, int>>> triggers_;  // predicate -> (schema, precondition)
+  std::vector<std::vector<std::vector<int>>> orders_;       // [schema][trigger or size()] -> join order
+  std::vector<int> untriggered_;
+  AtomTable atoms_;
+  std::vector<char> init_atoms_, published_;
+  std::vector<std::vector<int>> by_predicate_;
+  std::unordered_map<std::int64_t, std::vector<int>> by_argument_;
+  std::unordered_set<std::vector<int>, VectorHash> seen_;
+  std::vector<Instance> instances_;
+};
+
+}  // namespace
+
+std::string Operator::name() const {
+  std::string n = action;
+  for (const auto& a : args) n += " " + a;
+  return n;
+}
+
+Task ground(const pddl::Domain& domain, const pddl::Problem& problem, GroundStats* stats) {
+  return Grounder(domain, problem).run(stats);
+}
+
+}  // namespace midas::planner

@@ -1,0 +1,229 @@
+#include <algorithm>
+#include <stdexcept>
+
+#include "planner/heuristic.hpp"
+#include "planner/relaxed.hpp"
+
+namespace midas::planner {
+namespace {
+
+// ------------------------------------------------------------------ blind
+
+class Blind final : public Heuristic {
+ public:
+  explicit Blind(const Task& task) : task_(task) {
+    min_cost_ = kDeadEnd;
+    for (const auto& op : task.operators) min_cost_ = std::min(min_cost_, op.cost);
+  }
+  Cost evaluate(const Word* s) override {
+    for (int f : task_.goal)
+      if (!test(s, f)) return min_cost_ == kDeadEnd ? kDeadEnd : min_cost_;
+    for (int f : task_.goal_neg)
+      if (test(s, f)) return min_cost_ == kDeadEnd ? kDeadEnd : min_cost_;
+    return 0;
+  }
+
+ private:
+  const Task& task_;
+  Cost min_cost_;
+};
+
+// ------------------------------------------------------------------ h^max
+
+// Dijkstra over the relaxed task: the cost of a fact is the cheapest way to reach it where an
+// operator's cost is its own plus the most expensive of its preconditions. Records for each
+// operator its precondition choice (the precondition reached last, i.e. the costliest), which
+// LM-cut needs.
+class HmaxEngine {
+ public:
+  explicit HmaxEngine(const Task& task) : r_(task) {
+    fact_cost_.resize(r_.num_facts);
+    unsatisfied_.resize(r_.num_operators());
+    choice_.resize(r_.num_operators());
+    op_cost_ = r_.cost;
+  }
+
+  const RelaxedTask& relaxed() const { return r_; }
+  std::vector<Cost>& op_cost() { return op_cost_; }
+  Cost fact_cost(int f) const { return fact_cost_[f]; }
+  bool reached(int op) const { return unsatisfied_[op] == 0; }
+  int choice(int op) const { return choice_[op]; }
+
+  void run(const Word* state, int task_facts) {
+    std::fill(fact_cost_.begin(), fact_cost_.end(), kDeadEnd);
+    for (int o = 0; o < r_.num_operators(); ++o) unsatisfied_[o] = r_.pre_begin[o + 1] - r_.pre_begin[o];
+    heap_.clear();
+    auto reach = [&](int f, Cost c) {
+      if (c < fact_cost_[f]) {
+        fact_cost_[f] = c;
+        heap_.push_back({c, f});
+        std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+      }
+    };
+    reach(r_.truth, 0);
+    for (int w = 0; w * 64 < task_facts; ++w) {
+      Word bits = state[w];
+      while (bits) {
+        int f = w * 64 + __builtin_ctzll(bits);
+        bits &= bits - 1;
+        reach(f, 0);
+      }
+    }
+    while (!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+      auto [c, f] = heap_.back();
+      heap_.pop_back();
+      if (c > fact_cost_[f]) continue;
+      for (int i = r_.pre_of_begin[f]; i < r_.pre_of_begin[f + 1]; ++i) {
+        int o = r_.pre_of[i];
+        if (--unsatisfied_[o] != 0) continue;
+        choice_[o] = f;
+        Cost next = c + op_cost_[o];
+        for (int j = r_.eff_begin[o]; j < r_.eff_begin[o + 1]; ++j) reach(r_.eff[j], next);
+      }
+    }
+  }
+
+ private:
+  RelaxedTask r_;
+  std::vector<Cost> fact_cost_, op_cost_;
+  std::vector<int> unsatisfied_, choice_;
+  std::vector<std::pair<Cost, int>> heap_;
+};
+
+class Hmax final : public Heuristic {
+ public:
+  explicit Hmax(const Task& task) : engine_(task), facts_(task.num_facts()) {}
+  Cost evaluate(const Word* s) override {
+    engine_.run(s, facts_);
+    return engine_.fact_cost(engine_.relaxed().goal);
+  }
+
+ private:
+  HmaxEngine engine_;
+  int facts_;
+};
+
+// ------------------------------------------------------------------ LM-cut
+
+// Helmert & Domshlak's landmark-cut heuristic: repeatedly compute h^max, find a cut of the
+// justification graph between the state and the goal zone (facts from which the goal is reached
+// by zero-cost operators), count the cheapest operator of the cut, and lower the cut's costs by
+// that amount, until the goal costs nothing. The sum of the counted costs is admissible.
+class LmCut final : public Heuristic {
+ public:
+  explicit LmCut(const Task& task) : engine_(task), facts_(task.num_facts()) {
+    const RelaxedTask& r = engine_.relaxed();
+    in_zone_.resize(r.num_facts);
+    reached_.resize(r.num_facts);
+    in_cut_.resize(r.num_operators());
+  }
+
+  Cost evaluate(const Word* s) override {
+    const RelaxedTask& r = engine_.relaxed();
+    std::vector<Cost>& cost = engine_.op_cost();
+    std::copy(r.cost.begin(), r.cost.end(), cost.begin());
+    engine_.run(s, facts_);
+    if (engine_.fact_cost(r.goal) == kDeadEnd) return kDeadEnd;
+    Cost total = 0;
+    while (engine_.fact_cost(r.goal) != 0) {
+      mark_goal_zone();
+      Cost cut_cost = find_cut(s);
+      total += cut_cost;
+      for (int o : cut_) cost[o] -= cut_cost;
+      engine_.run(s, facts_);
+    }
+    return total;
+  }
+
+ private:
+  void mark_goal_zone() {
+    const RelaxedTask& r = engine_.relaxed();
+    std::fill(in_zone_.begin(), in_zone_.end(), 0);
+    stack_.clear();
+    in_zone_[r.goal] = 1;
+    stack_.push_back(r.goal);
+    const auto& cost = engine_.op_cost();
+    while (!stack_.empty()) {
+      int f = stack_.back();
+      stack_.pop_back();
+      for (int i = r.achievers_begin[f]; i < r.achievers_begin[f + 1]; ++i) {
+        int o = r.achievers[i];
+        if (cost[o] != 0 || !engine_.reached(o)) continue;
+        int p = engine_.choice(o);
+        if (!in_zone_[p]) {
+          in_zone_[p] = 1;
+          stack_.push_back(p);
+        }
+      }
+    }
+  }
+
+  // Facts reachable from the state without entering the goal zone; the operators that lead from
+  // them into the zone form the cut. Returns the cut's cheapest cost.
+  Cost find_cut(const Word* s) {
+    const RelaxedTask& r = engine_.relaxed();
+    std::fill(reached_.begin(), reached_.end(), 0);
+    for (int o : cut_) in_cut_[o] = 0;
+    cut_.clear();
+    stack_.clear();
+    auto visit = [&](int f) {
+      if (!reached_[f] && !in_zone_[f]) {
+        reached_[f] = 1;
+        stack_.push_back(f);
+      }
+    };
+    visit(r.truth);
+    for (int w = 0; w * 64 < facts_; ++w) {
+      Word bits = s[w];
+      while (bits) {
+        visit(w * 64 + __builtin_ctzll(bits));
+        bits &= bits - 1;
+      }
+    }
+    const auto& cost = engine_.op_cost();
+    Cost cheapest = kDeadEnd;
+    while (!stack_.empty()) {
+      int f = stack_.back();
+      stack_.pop_back();
+      for (int i = r.pre_of_begin[f]; i < r.pre_of_begin[f + 1]; ++i) {
+        int o = r.pre_of[i];
+        if (!engine_.reached(o) || engine_.choice(o) != f) continue;
+        for (int j = r.eff_begin[o]; j < r.eff_begin[o + 1]; ++j) {
+          int e = r.eff[j];
+          if (in_zone_[e]) {
+            if (!in_cut_[o]) {
+              in_cut_[o] = 1;
+              cut_.push_back(o);
+              cheapest = std::min(cheapest, cost[o]);
+            }
+          } else {
+            visit(e);
+          }
+        }
+      }
+    }
+    return cheapest;
+  }
+
+  HmaxEngine engine_;
+  int facts_;
+  std::vector<char> in_zone_, reached_, in_cut_;
+  std::vector<int> stack_, cut_;
+};
+
+}  // namespace
+
+const std::vector<std::string>& heuristic_names() {
+  static const std::vector<std::string> names = {"lmcut", "hmax", "blind"};
+  return names;
+}
+
+std::unique_ptr<Heuristic> make_heuristic(const std::string& name, const Task& task) {
+  if (name == "blind") return std::make_unique<Blind>(task);
+  if (name == "hmax") return std::make_unique<Hmax>(task);
+  if (name == "lmcut") return std::make_unique<LmCut>(task);
+  throw std::invalid_argument("unknown heuristic '" + name + "' (expected lmcut, hmax or blind)");
+}
+
+}  // namespace midas::planner

@@ -1,0 +1,56 @@
+#include "planner/planner.hpp"
+
+#include <chrono>
+
+namespace midas::planner {
+
+const char* to_string(SearchOutcome outcome) {
+  switch (outcome) {
+    case SearchOutcome::PlanFound: return "plan found";
+    case SearchOutcome::Unsolvable: return "proved unsolvable";
+    case SearchOutcome::TimeLimit: return "time limit reached";
+    case SearchOutcome::MemoryLimit: return "memory limit reached";
+  }
+  return "?";
+}
+
+PlannerResult solve(const pddl::Domain& domain, const pddl::Problem& problem, const PlannerOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  PlannerResult result;
+  auto t0 = Clock::now();
+  Task task = ground(domain, problem, &result.ground);
+  result.ground_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  result.facts = task.num_facts();
+  result.operators = static_cast<int>(task.operators.size());
+  result.unsolvable_reason = task.unsolvable_reason;
+
+  auto heuristic = make_heuristic(options.heuristic, task);
+  SearchLimits limits = options.limits;
+  if (limits.time_seconds > 0) {
+    limits.time_seconds -= result.ground_seconds;
+    if (limits.time_seconds <= 0) {
+      result.outcome = SearchOutcome::TimeLimit;
+      return result;
+    }
+  }
+  SearchResult found = astar(task, *heuristic, limits);
+  result.outcome = found.outcome;
+  result.search = found.stats;
+  result.search_seconds = found.stats.seconds;
+  if (found.outcome == SearchOutcome::PlanFound) {
+    result.cost = found.cost;
+    for (OperatorId o : found.plan) {
+      const Operator& op = task.operators[o];
+      plan::PlanStep step;
+      step.action = op.action;
+      step.args = op.args;
+      step.cost = op.cost;
+      step.duration = static_cast<double>(op.cost);
+      result.plan.steps.push_back(std::move(step));
+    }
+    plan::schedule_sequentially(result.plan);
+  }
+  return result;
+}
+
+}  // namespace midas::planner

@@ -1,0 +1,35 @@
+#pragma once
+// The planner as one call: ground a parsed domain and problem, search with A* and the chosen
+// heuristic, and return the plan with the figures of each phase. This is what `midas plan` and a
+// robot's own code (find_package(midas), target midas::planner) call.
+#include <string>
+
+#include "pddl/ast.hpp"
+#include "plan/plan.hpp"
+#include "planner/ground.hpp"
+#include "planner/search.hpp"
+
+namespace midas::planner {
+
+struct PlannerOptions {
+  std::string heuristic = "lmcut";
+  SearchLimits limits;
+};
+
+struct PlannerResult {
+  SearchOutcome outcome = SearchOutcome::Unsolvable;
+  plan::Plan plan;                 // when outcome is PlanFound
+  Cost cost = 0;
+  std::string unsolvable_reason;   // when known before search
+  double ground_seconds = 0, search_seconds = 0;
+  int facts = 0, operators = 0;
+  GroundStats ground;
+  SearchStats search;
+};
+
+// Throws InputError for problems only grounding can see (a cost term without a value).
+PlannerResult solve(const pddl::Domain& domain, const pddl::Problem& problem, const PlannerOptions& options);
+
+const char* to_string(SearchOutcome outcome);
+
+}  // namespace midas::planner

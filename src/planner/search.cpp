@@ -1,0 +1,195 @@
+#include "planner/search.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <new>
+#include <unistd.h>
+
+#include "planner/state.hpp"
+
+namespace midas::planner {
+namespace {
+
+std::size_t resident_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::size_t pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return resident * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+}
+
+// Finds the applicable operators of a state quickly: each operator is filed under one of its
+// preconditions (the one with fewest operators filed so far), so only operators whose filed
+// fact is true are checked in full.
+class SuccessorGenerator {
+ public:
+  explicit SuccessorGenerator(const Task& task) : task_(task), by_fact_(task.num_facts()) {
+    std::vector<std::size_t> load(task.num_facts(), 0);
+    for (const auto& op : task.operators)
+      for (int f : op.pre) ++load[f];
+    for (OperatorId o = 0; o < static_cast<OperatorId>(task.operators.size()); ++o) {
+      const auto& op = task.operators[o];
+      if (op.pre.empty()) {
+        always_.push_back(o);
+        continue;
+      }
+      int best = *std::min_element(op.pre.begin(), op.pre.end(), [&](int a, int b) { return load[a] < load[b]; });
+      by_fact_[best].push_back(o);
+    }
+  }
+
+  template <typename Visit>
+  void for_each_applicable(const Word* s, Visit visit) const {
+    for (OperatorId o : always_)
+      if (applicable(s, task_.operators[o])) visit(o);
+    int words = (task_.num_facts() + 63) / 64;
+    for (int w = 0; w < words; ++w) {
+      Word bits = s[w];
+      while (bits) {
+        int f = w * 64 + __builtin_ctzll(bits);
+        bits &= bits - 1;
+        for (OperatorId o : by_fact_[f])
+          if (applicable(s, task_.operators[o])) visit(o);
+      }
+    }
+  }
+
+ private:
+  static bool applicable(const Word* s, const Operator& op) {
+    for (int f : op.pre)
+      if (!test(s, f)) return false;
+    for (int f : op.pre_neg)
+      if (test(s, f)) return false;
+    return true;
+  }
+
+  const Task& task_;
+  std::vector<std::vector<OperatorId>> by_fact_;
+  std::vector<OperatorId> always_;
+};
+
+bool is_goal(const Task& task, const Word* s) {
+  for (int f : task.goal)
+    if (!test(s, f)) return false;
+  for (int f : task.goal_neg)
+    if (test(s, f)) return false;
+  return true;
+}
+
+struct OpenEntry {
+  Cost f, h;
+  StateId id;
+  // std::push_heap builds a max-heap: "less" means "expanded later". Lower f first, then lower
+  // h (deeper), then the newer state.
+  bool operator<(const OpenEntry& o) const {
+    if (f != o.f) return f > o.f;
+    if (h != o.h) return h > o.h;
+    return id < o.id;
+  }
+};
+
+struct Node {
+  Cost g = kDeadEnd;
+  Cost h = 0;
+  StateId parent = -1;
+  OperatorId op = -1;
+  bool closed = false;
+};
+
+}  // namespace
+
+SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& limits) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  SearchResult result;
+  SearchStats& stats = result.stats;
+  auto finish = [&](SearchOutcome outcome) {
+    result.outcome = outcome;
+    stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return result;
+  };
+  if (task.trivially_unsolvable) return finish(SearchOutcome::Unsolvable);
+
+  try {
+    SuccessorGenerator successors(task);
+    StateRegistry registry(task.num_facts());
+    std::vector<Node> nodes;
+    std::vector<OpenEntry> open;
+    std::vector<Word> buffer(registry.words(), 0), parent(registry.words(), 0);
+
+    for (int f : task.init) set(buffer.data(), f);
+    bool fresh = false;
+    StateId init = registry.insert(buffer.data(), fresh);
+    Cost h0 = heuristic.evaluate(registry.get(init));
+    ++stats.evaluated;
+    stats.initial_h = h0 == kDeadEnd ? -1 : h0;
+    if (h0 == kDeadEnd) return finish(SearchOutcome::Unsolvable);
+    nodes.push_back(Node{0, h0, -1, -1, false});
+    open.push_back({h0, h0, init});
+
+    while (!open.empty()) {
+      std::pop_heap(open.begin(), open.end());
+      OpenEntry top = open.back();
+      open.pop_back();
+      Node& node = nodes[top.id];
+      if (node.closed || top.f != node.g + node.h) continue;  // a stale entry
+      node.closed = true;
+      const Word* state = registry.get(top.id);
+      if (is_goal(task, state)) {
+        for (StateId s = top.id; nodes[s].parent >= 0; s = nodes[s].parent) result.plan.push_back(nodes[s].op);
+        std::reverse(result.plan.begin(), result.plan.end());
+        result.cost = node.g;
+        return finish(SearchOutcome::PlanFound);
+      }
+      ++stats.expanded;
+      if ((stats.expanded & 1023) == 0) {
+        if (limits.time_seconds > 0 &&
+            std::chrono::duration<double>(Clock::now() - start).count() > limits.time_seconds)
+          return finish(SearchOutcome::TimeLimit);
+        if (limits.memory_bytes > 0 && resident_bytes() > limits.memory_bytes) return finish(SearchOutcome::MemoryLimit);
+      }
+      const Cost g = node.g;
+      // Copy the parent: inserting successors may move the registry's pool.
+      std::copy(state, state + registry.words(), parent.begin());
+      successors.for_each_applicable(parent.data(), [&](OperatorId o) {
+        const Operator& op = task.operators[o];
+        std::copy(parent.begin(), parent.end(), buffer.begin());
+        for (int f : op.del) clear(buffer.data(), f);
+        for (int f : op.add) set(buffer.data(), f);
+        ++stats.generated;
+        bool is_new = false;
+        StateId id = registry.insert(buffer.data(), is_new);
+        Cost new_g = g + op.cost;
+        if (is_new) {
+          Cost h = heuristic.evaluate(registry.get(id));
+          ++stats.evaluated;
+          nodes.push_back(Node{new_g, h, top.id, o, false});
+          if (h == kDeadEnd) {
+            ++stats.dead_ends;
+            nodes.back().closed = true;
+            return;
+          }
+          open.push_back({new_g + h, h, id});
+          std::push_heap(open.begin(), open.end());
+          return;
+        }
+        Node& known = nodes[id];
+        if (known.h == kDeadEnd || new_g >= known.g) return;
+        if (known.closed) {
+          known.closed = false;
+          ++stats.reopened;
+        }
+        known.g = new_g;
+        known.parent = top.id;
+        known.op = o;
+        open.push_back({new_g + known.h, known.h, id});
+        std::push_heap(open.begin(), open.end());
+      });
+    }
+    return finish(SearchOutcome::Unsolvable);
+  } catch (const std::bad_alloc&) {
+    return finish(SearchOutcome::MemoryLimit);
+  }
+}
+
+}  // namespace midas::planner

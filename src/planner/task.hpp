@@ -1,0 +1,36 @@
+#pragma once
+// The ground planning task that search works on: STRIPS facts numbered densely, operators with
+// positive and negative preconditions, add and delete effects and an integer cost. Only facts that
+// can change and matter to the goal are kept; static facts were evaluated during grounding.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace midas::planner {
+
+using FactId = int;
+using OperatorId = int;
+using Cost = std::int64_t;
+
+struct Operator {
+  std::string action;             // schema name
+  std::vector<std::string> args;  // object names
+  std::vector<FactId> pre, pre_neg, add, del;
+  Cost cost = 1;
+  std::string name() const;       // "move-mobile-base pt1 pt2 ..."
+};
+
+struct Task {
+  std::vector<std::string> facts;  // "(mobile-base pt1 abm)", for messages and debugging
+  std::vector<Operator> operators;
+  std::vector<FactId> init;        // the facts true initially
+  std::vector<FactId> goal, goal_neg;
+  bool unit_cost = true;           // every operator costs 1 (no metric, or all costs 1)
+  // Known before search: the goal can never hold (a goal fact is unreachable or statically false).
+  bool trivially_unsolvable = false;
+  std::string unsolvable_reason;
+
+  int num_facts() const { return static_cast<int>(facts.size()); }
+};
+
+}  // namespace midas::planner
