@@ -63,7 +63,7 @@ class Parser {
   // Reads "a b - t c - (either u v) d" into names with types, resolving types by `resolve`.
   template <typename Resolve>
   std::vector<TypedName> typed_list(const SExpr& list, std::size_t first, bool variables, Resolve resolve,
-                                    bool* used_types = nullptr) const {
+                                    bool* used_types = nullptr, bool allow_repeats = false) const {
     std::vector<TypedName> out;
     std::size_t pending = 0;  // names still waiting for their type
     for (std::size_t i = first; i < list.items.size(); ++i) {
@@ -90,8 +90,9 @@ class Parser {
       } else {
         expect_name(e, "a name");
       }
+      // A predicate's parameter names only document it; IPC domains repeat them ("(in ?obj ?obj)").
       for (const auto& prev : out)
-        if (prev.name == e.atom) fail(e, "'" + e.atom + "' is declared twice in this list");
+        if (prev.name == e.atom && !allow_repeats) fail(e, "'" + e.atom + "' is declared twice in this list");
       out.push_back(TypedName{e.atom, {kRootType}, loc(e)});
       ++pending;
     }
@@ -228,7 +229,7 @@ class DomainParser : Parser {
       if (pred.name == "=") fail(p.items[0], "'=' is built in and cannot be declared");
       if (d_.find_predicate(pred.name) >= 0) fail(p.items[0], "predicate '" + pred.name + "' is declared twice");
       pred.where = loc(p.items[0]);
-      pred.params = typed_list(p, 1, true, [&](const SExpr& e) { return resolve_type(e); }, &used_typing_);
+      pred.params = typed_list(p, 1, true, [&](const SExpr& e) { return resolve_type(e); }, &used_typing_, true);
       d_.predicates.push_back(std::move(pred));
     }
   }

@@ -1,0 +1,118 @@
+// The `midas plan` and `midas validate` commands as a user meets them: output, exit status,
+// and error messages with the source line and a caret.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+#include "common/files.hpp"
+
+namespace {
+
+struct Outcome {
+  int status;
+  std::string out;  // stdout and stderr together
+};
+
+Outcome run(const std::string& args) {
+  std::string cmd = std::string(MIDAS_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+  int raw = pclose(pipe);
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
+}
+
+std::string temp_file(const std::string& name, const std::string& contents) {
+  auto path = std::filesystem::temp_directory_path() / ("midas-cli-test-" + std::to_string(::getpid()) + "-" + name);
+  std::ofstream(path) << contents;
+  return path.string();
+}
+
+const std::string kSam = "examples/sam/domain.pddl examples/sam/problem.pddl";
+
+}  // namespace
+
+TEST(PlanCommand, PrintsTheSeedsTableFormatAndStatistics) {
+  Outcome r = run("plan " + kSam);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("0: (arm-position-"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("13: (drop-object migralgine pt5 abm ptrd rotrd) [1]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("plan found: 14 actions, cost 14"), std::string::npos);
+  EXPECT_NE(r.out.find("expanded"), std::string::npos);
+  EXPECT_NE(r.out.find("peak memory"), std::string::npos);
+}
+
+TEST(PlanCommand, WritesIpcAndJsonFormats) {
+  Outcome ipc = run("plan -q --format ipc " + kSam);
+  EXPECT_EQ(ipc.status, 0);
+  EXPECT_EQ(ipc.out.rfind("(arm-position-", 0), 0u) << ipc.out;
+  EXPECT_NE(ipc.out.find("; cost = 14 (unit cost)"), std::string::npos) << ipc.out;
+  Outcome json = run("plan -q --format json " + kSam);
+  EXPECT_EQ(json.status, 0);
+  EXPECT_NE(json.out.find("\"status\": \"plan found\""), std::string::npos) << json.out;
+  EXPECT_NE(json.out.find("\"cost\": 14"), std::string::npos);
+}
+
+TEST(PlanCommand, WritesTheOutputFileThatValidateAccepts) {
+  std::string out = temp_file("plan.txt", "old contents");
+  Outcome r = run("plan -q -o " + out + " " + kSam);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.out, "");
+  Outcome v = run("validate " + kSam + " " + out);
+  EXPECT_EQ(v.status, 0);
+  EXPECT_EQ(v.out, "plan valid: 14 actions, cost 14\n");
+  std::filesystem::remove(out);
+}
+
+TEST(PlanCommand, ReportsSyntaxErrorsWithCaretAndStatus2) {
+  std::string domain = temp_file("bad.pddl", "(define (domain d)\n  (:predicates (p)\n");
+  Outcome r = run("plan " + domain + " examples/sam/problem.pddl");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find(domain + ":2:3: error: unbalanced parenthesis"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  (:predicates (p)\n    ^"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("0:"), std::string::npos);  // no plan printed
+  std::filesystem::remove(domain);
+}
+
+TEST(PlanCommand, DistinguishesUnsolvableFromLimitReached) {
+  std::string domain = temp_file("token.pddl",
+                                 "(define (domain token) (:predicates (token) (left) (right))"
+                                 " (:action l :precondition (token) :effect (and (not (token)) (left)))"
+                                 " (:action r :precondition (token) :effect (and (not (token)) (right))))");
+  std::string problem = temp_file("both.pddl", "(define (problem b) (:domain token) (:init (token)) (:goal (and (left) (right))))");
+  Outcome r = run("plan " + domain + " " + problem);
+  EXPECT_EQ(r.status, 3);
+  EXPECT_NE(r.out.find("proved unsolvable"), std::string::npos) << r.out;
+  std::filesystem::remove(domain);
+  std::filesystem::remove(problem);
+  Outcome missing = run("plan no-such-domain.pddl " + kSam.substr(kSam.find(' ') + 1));
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.out.find("no-such-domain.pddl: error: cannot read file"), std::string::npos) << missing.out;
+}
+
+TEST(ValidateCommand, NamesTheFailingStepAndExitsWith1) {
+  std::string plan = temp_file("short.txt", "0: (open-clamp) [1]\n1: (move-mobile-base pt1 pt2 ptr3 rotr3 abm) [1]\n");
+  Outcome r = run("validate " + kSam + " " + plan);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("plan invalid: step 2 (move-mobile-base pt1 pt2 ptr3 rotr3 abm): precondition"), std::string::npos)
+      << r.out;
+  std::string garbage = temp_file("garbage.txt", "0: (open-clamp [1]\n");
+  Outcome g = run("validate " + kSam + " " + garbage);
+  EXPECT_EQ(g.status, 2);
+  EXPECT_NE(g.out.find(garbage + ":1:"), std::string::npos) << g.out;
+  std::filesystem::remove(plan);
+  std::filesystem::remove(garbage);
+}
+
+TEST(Commands, HaveHelp) {
+  for (const char* cmd : {"plan", "validate"}) {
+    Outcome r = run(std::string(cmd) + " --help");
+    EXPECT_EQ(r.status, 0);
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;
+  }
+  EXPECT_EQ(run("plan").status, 2);
+}

@@ -1,0 +1,155 @@
+#include <gtest/gtest.h>
+
+#include "pddl/parser.hpp"
+
+using namespace midas;
+using namespace midas::pddl;
+
+namespace {
+
+const char* kTyped = R"(
+; a comment
+(define (domain Delivery)
+  (:requirements :strips :typing :negative-preconditions :equality :action-costs)
+  (:types truck - vehicle vehicle package - locatable place)
+  (:constants depot - place)
+  (:predicates (at ?x - locatable ?p - place) (road ?a ?b - place) (in ?p - package ?t - truck)
+               (busy ?t - (either truck)))
+  (:functions (road-length ?a ?b - place) - number (total-cost) - number)
+  (:action DRIVE
+    :parameters (?t - truck ?from ?to - place)
+    :precondition (and (at ?t ?from) (road ?from ?to) (not (= ?from ?to)) (not (busy ?t)))
+    :effect (and (not (at ?t ?from)) (at ?t ?to) (increase (total-cost) (road-length ?from ?to))))
+  (:action load
+    :parameters (?p - package ?t - truck ?l - place)
+    :precondition (and (at ?p ?l) (at ?t ?l))
+    :effect (and (not (at ?p ?l)) (in ?p ?t) (increase (total-cost) 1))))
+)";
+
+const char* kProblem = R"(
+(define (problem p1) (:domain delivery)
+  (:objects t1 - truck pk - package a b - place)
+  (:init (at t1 a) (at pk b) (road a b) (road b a) (ROAD a depot)
+         (= (road-length a b) 3) (= (road-length b a) 3) (= (road-length a depot) 1) (= (total-cost) 0))
+  (:goal (and (in pk t1) (not (at t1 a))))
+  (:metric minimize (total-cost)))
+)";
+
+// The error message of parsing `domain` (and `problem`, if given), or "" when both parse.
+std::string error_of(const std::string& domain, const std::string& problem = "") {
+  try {
+    Domain d = parse_domain(domain, "d.pddl");
+    if (!problem.empty()) parse_problem(d, problem, "p.pddl");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string minimal_domain(const std::string& body, const std::string& requirements = ":strips :typing") {
+  return "(define (domain t) (:requirements " + requirements + ")\n" + body + ")";
+}
+
+}  // namespace
+
+TEST(PddlParser, ReadsTypesConstantsCostsAndIsCaseInsensitive) {
+  Domain d = parse_domain(kTyped, "d.pddl");
+  EXPECT_EQ(d.name, "delivery");
+  ASSERT_GE(d.find_type("truck"), 0);
+  EXPECT_TRUE(d.is_subtype(d.find_type("truck"), d.find_type("locatable")));
+  EXPECT_FALSE(d.is_subtype(d.find_type("place"), d.find_type("locatable")));
+  ASSERT_EQ(d.constants.size(), 1u);
+  EXPECT_EQ(d.constants[0].name, "depot");
+  ASSERT_EQ(d.actions.size(), 2u);
+  const Action& drive = d.actions[0];
+  EXPECT_EQ(drive.name, "drive");
+  ASSERT_EQ(drive.precondition.size(), 4u);
+  EXPECT_EQ(drive.precondition[2].atom.predicate, kEquality);
+  EXPECT_TRUE(drive.precondition[2].negated);
+  EXPECT_TRUE(drive.precondition[3].negated);
+  EXPECT_EQ(drive.cost.kind, CostTerm::Kind::Function);
+  EXPECT_EQ(d.actions[1].cost.kind, CostTerm::Kind::Constant);
+  EXPECT_EQ(d.actions[1].cost.value, 1);
+  EXPECT_TRUE(d.warnings.empty());
+
+  Problem p = parse_problem(d, kProblem, "p.pddl");
+  EXPECT_EQ(p.objects.size(), 5u);  // the constant first, then four objects
+  EXPECT_EQ(p.objects[0].name, "depot");
+  EXPECT_EQ(p.init.size(), 5u);
+  EXPECT_EQ(p.function_values.size(), 3u);
+  EXPECT_EQ(p.goal.size(), 2u);
+  EXPECT_TRUE(p.minimize_total_cost);
+}
+
+TEST(PddlParser, ErrorsNameFileLineAndColumn) {
+  // Unknown predicate in line 3, column 28 (the name, after its parenthesis).
+  std::string d = "(define (domain t)\n (:predicates (p))\n (:action a :precondition (q) :effect (p)))";
+  EXPECT_EQ(error_of(d), "d.pddl:3:28: error: unknown predicate 'q'");
+}
+
+TEST(PddlParser, RefusesEachKindOfError) {
+  struct Case {
+    std::string domain, problem, expected;
+  };
+  const std::string ok_preds = "(:types thing) (:predicates (p ?x - thing) (q))";
+  std::vector<Case> cases = {
+      {"(define (domain t) (:predicates (p))", "", "unbalanced parenthesis"},
+      {"(define (domain t)) )", "", "unexpected text after the end"},
+      {"", "", "empty file"},
+      {minimal_domain("(:predicates (p ?x - nothing))"), "", "unknown type 'nothing'"},
+      {minimal_domain(ok_preds + "(:action a :parameters (?x - thing) :precondition (p ?x ?x) :effect (q))"), "",
+       "predicate 'p' takes 1 argument(s), 2 given"},
+      {minimal_domain(ok_preds + "(:action a :parameters (?x) :precondition (p ?y) :effect (q))"), "",
+       "unknown parameter '?y'"},
+      {minimal_domain(ok_preds + "(:predicates (r))"), "", "section ':predicates' appears twice"},
+      {minimal_domain("(:predicates (p) (p))"), "", "predicate 'p' is declared twice"},
+      {minimal_domain(ok_preds + "(:action a :effect (q)) (:action a :effect (q))"), "", "action 'a' is declared twice"},
+      {minimal_domain("(:predicates (p))", ":strips :adl"), "", "requirement :adl is not supported"},
+      {minimal_domain("(:predicates (p))", ":strips :teleportation"), "", "unknown requirement ':teleportation'"},
+      {minimal_domain("(:predicates (p)) (:action a :precondition (or (p) (p)) :effect (p))"), "",
+       "'or' is not supported"},
+      {minimal_domain("(:predicates (p)) (:action a :effect (when (p) (p)))"), "", "'when' is not supported"},
+      {minimal_domain("(:types a b) (:predicates (p ?x - a)) (:action x :parameters (?y - b) :effect (p ?y))"), "",
+       "'?y' does not have the type of argument 1 of predicate 'p'"},
+      {minimal_domain(ok_preds), "(define (problem x) (:domain t) (:objects o - thing) (:init (p z)) (:goal (q)))",
+       "unknown object 'z'"},
+      {minimal_domain(ok_preds), "(define (problem x) (:domain t) (:objects o o - thing) (:init) (:goal (q)))",
+       "'o' is declared twice"},
+      {minimal_domain(ok_preds), "(define (problem x) (:domain t) (:objects o - thing) (:init (p o o)) (:goal (q)))",
+       "takes 1 argument(s), 2 given"},
+      {minimal_domain(ok_preds), "(define (problem x) (:domain t) (:objects o - object) (:init (p o)) (:goal (q)))",
+       "object 'o' does not have the type of argument 1"},
+      {minimal_domain(ok_preds), "(define (problem x) (:domain t) (:init) (:goal (q)) (:metric maximize (total-cost)))",
+       "only '(:metric minimize (total-cost))' is supported"},
+      {minimal_domain(ok_preds), "(define (problem x) (:domain t) (:init))", "missing '(:goal ...)'"},
+  };
+  for (const auto& c : cases) {
+    std::string err = error_of(c.domain, c.problem);
+    EXPECT_NE(err.find(c.expected), std::string::npos) << "domain: " << c.domain << "\nproblem: " << c.problem
+                                                       << "\ngot: " << err;
+    // Every message starts with the file and a position.
+    EXPECT_EQ(err.rfind(c.problem.empty() ? "d.pddl:" : "p.pddl:", 0), 0u) << err;
+  }
+}
+
+TEST(PddlParser, WarnsAboutUndeclaredRequirementsAsReferencePlannersRead) {
+  Domain d = parse_domain(
+      "(define (domain t) (:requirements :strips) (:types a) (:predicates (p ?x - a))"
+      " (:action x :parameters (?x ?y - a) :precondition (and (p ?x) (not (= ?x ?y))) :effect (not (p ?x))))",
+      "d.pddl");
+  ASSERT_EQ(d.warnings.size(), 2u);
+  EXPECT_NE(d.warnings[0].message.find(":equality"), std::string::npos);
+  EXPECT_NE(d.warnings[1].message.find(":typing"), std::string::npos);
+}
+
+TEST(PddlParser, AcceptsRepeatedParameterNamesInPredicateDeclarations) {
+  // logistics00 declares (in ?obj ?obj).
+  Domain d = parse_domain("(define (domain t) (:predicates (in ?obj ?obj)))", "d.pddl");
+  EXPECT_EQ(d.predicates[0].params.size(), 2u);
+}
+
+TEST(PddlParser, RefusesDeepNestingInsteadOfOverflowingTheStack) {
+  std::string deep = "(define (domain t) (:predicates (p)) (:action a :precondition ";
+  for (int i = 0; i < 100000; ++i) deep += "(and ";
+  EXPECT_NE(error_of(deep).find("nested too deeply"), std::string::npos);
+}

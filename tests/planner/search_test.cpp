@@ -1,0 +1,102 @@
+#include <gtest/gtest.h>
+
+#include "plan/plan_io.hpp"
+#include "planner/ground.hpp"
+#include "planner/planner.hpp"
+#include "planner/validate.hpp"
+#include "tasks.hpp"
+
+using namespace midas;
+using namespace midas::planner;
+
+namespace {
+
+PlannerResult solve_with(const fixtures::PddlPair& p, const std::string& heuristic) {
+  PlannerOptions o;
+  o.heuristic = heuristic;
+  return solve(p.domain, p.problem, o);
+}
+
+class EveryHeuristic : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+TEST_P(EveryHeuristic, FindsTheSeedsPlanLengthForSam) {
+  auto p = fixtures::sam();
+  PlannerResult r = solve_with(p, GetParam());
+  ASSERT_EQ(r.outcome, SearchOutcome::PlanFound);
+  EXPECT_EQ(r.plan.steps.size(), 14u);  // Table 2: instants 0 to 13
+  EXPECT_EQ(r.cost, 14);
+  EXPECT_TRUE(validate(p.domain, p.problem, r.plan).valid);
+  EXPECT_EQ(r.plan.steps.back().action, "drop-object");
+  EXPECT_EQ(r.plan.steps.back().args[1], "pt5");
+}
+
+TEST_P(EveryHeuristic, SolvesTheSussmanAnomalyOptimally) {
+  auto p = fixtures::parse_pair(fixtures::kBlocksDomain, fixtures::kSussman);
+  PlannerResult r = solve_with(p, GetParam());
+  ASSERT_EQ(r.outcome, SearchOutcome::PlanFound);
+  EXPECT_EQ(r.cost, 6);
+  EXPECT_TRUE(validate(p.domain, p.problem, r.plan).valid);
+}
+
+TEST_P(EveryHeuristic, PrefersTheCheaperDetourOverTheShorterRoad) {
+  auto p = fixtures::parse_pair(fixtures::kRoadsDomain, fixtures::kRoadsProblem);
+  PlannerResult r = solve_with(p, GetParam());
+  ASSERT_EQ(r.outcome, SearchOutcome::PlanFound);
+  EXPECT_EQ(r.cost, 3);
+  ASSERT_EQ(r.plan.steps.size(), 3u);
+  EXPECT_EQ(r.plan.steps[0].ground_name(), "drive a c");
+  EXPECT_EQ(r.plan.steps[0].duration, 1);
+  EXPECT_EQ(r.plan.steps[2].start, 2);
+}
+
+TEST_P(EveryHeuristic, ProvesUnsolvableByExhaustingTheStates) {
+  auto p = fixtures::parse_pair(fixtures::kTokenDomain, fixtures::kTokenProblem);
+  PlannerResult r = solve_with(p, GetParam());
+  EXPECT_EQ(r.outcome, SearchOutcome::Unsolvable);
+  EXPECT_TRUE(r.plan.steps.empty());
+}
+
+TEST_P(EveryHeuristic, HonoursNegativePreconditionsAndGoals) {
+  auto p = fixtures::parse_pair(fixtures::kLampDomain, fixtures::kLampProblem2);
+  PlannerResult r = solve_with(p, GetParam());
+  ASSERT_EQ(r.outcome, SearchOutcome::PlanFound);
+  EXPECT_EQ(r.cost, 4);  // on, off, on, finish
+  auto q = fixtures::parse_pair(fixtures::kLampDomain, fixtures::kLampProblem);
+  EXPECT_EQ(solve_with(q, GetParam()).outcome, SearchOutcome::Unsolvable);
+}
+
+INSTANTIATE_TEST_SUITE_P(Planner, EveryHeuristic, ::testing::Values("lmcut", "hmax", "blind"));
+
+TEST(Heuristics, AreAdmissibleAndOrderedOnTheInitialState) {
+  auto p = fixtures::sam();
+  Task t = ground(p.domain, p.problem);
+  std::vector<Word> s((t.num_facts() + 63) / 64, 0);
+  for (int f : t.init) set(s.data(), f);
+  Cost blind = make_heuristic("blind", t)->evaluate(s.data());
+  Cost hmax = make_heuristic("hmax", t)->evaluate(s.data());
+  Cost lmcut = make_heuristic("lmcut", t)->evaluate(s.data());
+  EXPECT_EQ(blind, 1);
+  EXPECT_LE(hmax, lmcut);  // LM-cut dominates h^max
+  EXPECT_LE(lmcut, 14);    // and never exceeds the optimum
+  EXPECT_GT(lmcut, hmax);
+}
+
+TEST(Search, StopsAtTheTimeLimitWithoutAPlan) {
+  // Twelve blocks in a tower to reverse: far beyond a millisecond for blind search.
+  std::string objects, init = "(handempty) (ontable b0) (clear b11)", goal = "(ontable b11)";
+  for (int i = 0; i < 12; ++i) objects += " b" + std::to_string(i);
+  for (int i = 1; i < 12; ++i) {
+    init += " (on b" + std::to_string(i) + " b" + std::to_string(i - 1) + ")";
+    goal += " (on b" + std::to_string(i - 1) + " b" + std::to_string(i) + ")";
+  }
+  auto p = fixtures::parse_pair(fixtures::kBlocksDomain, "(define (problem tower) (:domain blocks) (:objects" + objects +
+                                                           ") (:init " + init + ") (:goal (and " + goal + ")))");
+  PlannerOptions o;
+  o.heuristic = "blind";
+  o.limits.time_seconds = 0.05;
+  PlannerResult r = solve(p.domain, p.problem, o);
+  EXPECT_EQ(r.outcome, SearchOutcome::TimeLimit);
+  EXPECT_TRUE(r.plan.steps.empty());
+}

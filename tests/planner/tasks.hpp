@@ -1,0 +1,84 @@
+#pragma once
+// Small planning tasks whose optimal costs are known by hand, for the planner's tests.
+#include <string>
+
+#include "common/files.hpp"
+#include "pddl/parser.hpp"
+
+namespace midas::fixtures {
+
+struct PddlPair {
+  pddl::Domain domain;
+  pddl::Problem problem;
+};
+
+inline PddlPair parse_pair(const std::string& domain, const std::string& problem) {
+  PddlPair p{pddl::parse_domain(domain, "domain.pddl"), {}};
+  p.problem = pddl::parse_problem(p.domain, problem, "problem.pddl");
+  return p;
+}
+
+inline PddlPair sam() {
+  std::string dir = std::string(MIDAS_SOURCE_DIR) + "/examples/sam/";
+  return parse_pair(read_file(dir + "domain.pddl"), read_file(dir + "problem.pddl"));
+}
+
+// Four-operator blocksworld; the Sussman anomaly needs 6 actions.
+inline const char* kBlocksDomain = R"(
+(define (domain blocks) (:requirements :strips)
+  (:predicates (on ?x ?y) (ontable ?x) (clear ?x) (handempty) (holding ?x))
+  (:action pick-up :parameters (?x) :precondition (and (clear ?x) (ontable ?x) (handempty))
+    :effect (and (not (ontable ?x)) (not (clear ?x)) (not (handempty)) (holding ?x)))
+  (:action put-down :parameters (?x) :precondition (holding ?x)
+    :effect (and (not (holding ?x)) (clear ?x) (handempty) (ontable ?x)))
+  (:action stack :parameters (?x ?y) :precondition (and (holding ?x) (clear ?y))
+    :effect (and (not (holding ?x)) (not (clear ?y)) (clear ?x) (handempty) (on ?x ?y)))
+  (:action unstack :parameters (?x ?y) :precondition (and (on ?x ?y) (clear ?x) (handempty))
+    :effect (and (holding ?x) (clear ?y) (not (clear ?x)) (not (handempty)) (not (on ?x ?y)))))
+)";
+inline const char* kSussman = R"(
+(define (problem sussman) (:domain blocks) (:objects a b c)
+  (:init (on c a) (ontable a) (ontable b) (clear c) (clear b) (handempty))
+  (:goal (and (on a b) (on b c))))
+)";
+
+// A road map where the direct road is long: the cheapest plan (cost 3) takes three drives,
+// the shortest (one drive) costs 10.
+inline const char* kRoadsDomain = R"(
+(define (domain roads) (:requirements :typing :action-costs)
+  (:types place)
+  (:predicates (at ?p - place) (road ?a ?b - place))
+  (:functions (length ?a ?b - place) - number (total-cost) - number)
+  (:action drive :parameters (?a ?b - place) :precondition (and (at ?a) (road ?a ?b))
+    :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (length ?a ?b)))))
+)";
+inline const char* kRoadsProblem = R"(
+(define (problem detour) (:domain roads) (:objects a b c d e - place)
+  (:init (at a) (road a b) (road a c) (road c d) (road d b) (road b e)
+         (= (length a b) 10) (= (length a c) 1) (= (length c d) 1) (= (length d b) 1) (= (length b e) 0)
+         (= (total-cost) 0))
+  (:goal (at b)) (:metric minimize (total-cost)))
+)";
+
+// Relaxed-reachable but truly unsolvable: both goals need the one token.
+inline const char* kTokenDomain = R"(
+(define (domain token) (:requirements :strips)
+  (:predicates (token) (left) (right))
+  (:action go-left :precondition (token) :effect (and (not (token)) (left)))
+  (:action go-right :precondition (token) :effect (and (not (token)) (right))))
+)";
+inline const char* kTokenProblem = "(define (problem both) (:domain token) (:init (token)) (:goal (and (left) (right))))";
+
+// Negative preconditions: a lamp may be switched on only while it is off, and the goal wants it
+// toggled on, off, on: (on) and (not (seen-off)) cannot both be initially true.
+inline const char* kLampDomain = R"(
+(define (domain lamp) (:requirements :strips :negative-preconditions)
+  (:predicates (on) (was-off) (done))
+  (:action switch-on :precondition (not (on)) :effect (on))
+  (:action switch-off :precondition (on) :effect (and (not (on)) (was-off)))
+  (:action finish :precondition (and (on) (was-off)) :effect (done)))
+)";
+inline const char* kLampProblem = "(define (problem t) (:domain lamp) (:init) (:goal (and (done) (not (was-off))))) ";
+inline const char* kLampProblem2 = "(define (problem t) (:domain lamp) (:init) (:goal (done)))";
+
+}  // namespace midas::fixtures
