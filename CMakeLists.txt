@@ -23,6 +23,8 @@ find_package(CLI11 2.1 REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
+# Stages in dependency order: each may use only those listed before it.
+set(MIDAS_STAGES common plan pddl planner scenario translate exec world robot supervisor server)
 add_subdirectory(src)
 
 if(MIDAS_BUILD_TESTS)

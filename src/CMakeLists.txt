@@ -1,5 +1,3 @@
-# Stages in dependency order: each may use only those listed before it.
-set(MIDAS_STAGES common plan pddl planner scenario translate exec world robot supervisor server)
 foreach(stage IN LISTS MIDAS_STAGES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
