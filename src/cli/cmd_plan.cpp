@@ -1,5 +1,6 @@
 // `midas plan DOMAIN PROBLEM`: an optimal plan, or a proof that none exists, or a limit reached.
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <sys/resource.h>
 
@@ -20,7 +21,13 @@ struct PlanArgs {
   bool quiet = false;
 };
 
+// The process's peak resident size. VmHWM, unlike getrusage's ru_maxrss, starts afresh at exec and
+// so does not count the memory of the process that started us.
 double peak_memory_mb() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_maxrss) / 1024.0;

@@ -40,6 +40,7 @@ class HmaxEngine {
     fact_cost_.resize(r_.num_facts);
     unsatisfied_.resize(r_.num_operators());
     choice_.resize(r_.num_operators());
+    pre_cost_.resize(r_.num_operators());
     op_cost_ = r_.cost;
   }
 
@@ -78,8 +79,53 @@ class HmaxEngine {
         int o = r_.pre_of[i];
         if (--unsatisfied_[o] != 0) continue;
         choice_[o] = f;
+        pre_cost_[o] = c;
         Cost next = c + op_cost_[o];
         for (int j = r_.eff_begin[o]; j < r_.eff_begin[o + 1]; ++j) reach(r_.eff[j], next);
+      }
+    }
+  }
+
+  // After the costs of `lowered` operators went down: facts can only get cheaper, and only
+  // through those operators or through operators whose chosen precondition got cheaper, so the
+  // change is propagated from there instead of recomputing everything.
+  void update(const std::vector<int>& lowered) {
+    heap_.clear();
+    auto reach = [&](int f, Cost c) {
+      if (c < fact_cost_[f]) {
+        fact_cost_[f] = c;
+        heap_.push_back({c, f});
+        std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+      }
+    };
+    for (int o : lowered) {
+      Cost next = pre_cost_[o] + op_cost_[o];
+      for (int j = r_.eff_begin[o]; j < r_.eff_begin[o + 1]; ++j) reach(r_.eff[j], next);
+    }
+    while (!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+      auto [c, f] = heap_.back();
+      heap_.pop_back();
+      if (c > fact_cost_[f]) continue;
+      for (int i = r_.pre_of_begin[f]; i < r_.pre_of_begin[f + 1]; ++i) {
+        int o = r_.pre_of[i];
+        if (unsatisfied_[o] != 0 || choice_[o] != f) continue;
+        // The chosen (costliest) precondition got cheaper: choose again.
+        Cost most = -1;
+        int chosen = f;
+        for (int j = r_.pre_begin[o]; j < r_.pre_begin[o + 1]; ++j) {
+          int p = r_.pre[j];
+          if (fact_cost_[p] >= most) {  // ties: the later fact, as the first exploration does
+            most = fact_cost_[p];
+            chosen = p;
+          }
+        }
+        choice_[o] = chosen;
+        if (most < pre_cost_[o]) {
+          pre_cost_[o] = most;
+          Cost next = most + op_cost_[o];
+          for (int j = r_.eff_begin[o]; j < r_.eff_begin[o + 1]; ++j) reach(r_.eff[j], next);
+        }
       }
     }
   }
@@ -87,6 +133,7 @@ class HmaxEngine {
  private:
   RelaxedTask r_;
   std::vector<Cost> fact_cost_, op_cost_;
+  std::vector<Cost> pre_cost_;  // per reached operator: the cost of its chosen precondition
   std::vector<int> unsatisfied_, choice_;
   std::vector<std::pair<Cost, int>> heap_;
 };
@@ -131,7 +178,7 @@ class LmCut final : public Heuristic {
       Cost cut_cost = find_cut(s);
       total += cut_cost;
       for (int o : cut_) cost[o] -= cut_cost;
-      engine_.run(s, facts_);
+      engine_.update(cut_);
     }
     return total;
   }
