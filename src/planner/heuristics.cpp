@@ -7,6 +7,50 @@
 namespace midas::planner {
 namespace {
 
+// The priority queue of Dijkstra over small integer costs: one bucket per cost, popped in order,
+// each bucket last-in first-out. Costs beyond kMaxBucket go to a binary heap.
+class BucketQueue {
+ public:
+  void clear() {
+    for (std::size_t k = cursor_; k < buckets_.size(); ++k) buckets_[k].clear();
+    cursor_ = 0;
+    size_ = 0;
+    overflow_.clear();
+  }
+  bool empty() const { return size_ == 0; }
+  void push(Cost key, int value) {
+    ++size_;
+    if (key >= kMaxBucket) {
+      overflow_.push_back({key, value});
+      std::push_heap(overflow_.begin(), overflow_.end(), std::greater<>());
+      return;
+    }
+    std::size_t k = static_cast<std::size_t>(key);
+    if (k >= buckets_.size()) buckets_.resize(k + 1);
+    if (k < cursor_) cursor_ = k;
+    buckets_[k].push_back(value);
+  }
+  std::pair<Cost, int> pop() {
+    --size_;
+    while (cursor_ < buckets_.size() && buckets_[cursor_].empty()) ++cursor_;
+    if (cursor_ < buckets_.size()) {
+      int v = buckets_[cursor_].back();
+      buckets_[cursor_].pop_back();
+      return {static_cast<Cost>(cursor_), v};
+    }
+    std::pop_heap(overflow_.begin(), overflow_.end(), std::greater<>());
+    auto top = overflow_.back();
+    overflow_.pop_back();
+    return top;
+  }
+
+ private:
+  static constexpr Cost kMaxBucket = 1 << 16;
+  std::vector<std::vector<int>> buckets_;
+  std::size_t cursor_ = 0, size_ = 0;
+  std::vector<std::pair<Cost, int>> overflow_;
+};
+
 // ------------------------------------------------------------------ blind
 
 class Blind final : public Heuristic {
@@ -41,6 +85,8 @@ class HmaxEngine {
     unsatisfied_.resize(r_.num_operators());
     choice_.resize(r_.num_operators());
     pre_cost_.resize(r_.num_operators());
+    slot_.resize(r_.num_operators());
+    supported_.resize(r_.num_facts);
     op_cost_ = r_.cost;
   }
 
@@ -49,16 +95,18 @@ class HmaxEngine {
   Cost fact_cost(int f) const { return fact_cost_[f]; }
   bool reached(int op) const { return unsatisfied_[op] == 0; }
   int choice(int op) const { return choice_[op]; }
+  // The reached operators whose chosen precondition is `f`: the justification graph's edges out of f.
+  const std::vector<int>& supported_by(int f) const { return supported_[f]; }
 
   void run(const Word* state, int task_facts) {
     std::fill(fact_cost_.begin(), fact_cost_.end(), kDeadEnd);
+    for (auto& list : supported_) list.clear();
     for (int o = 0; o < r_.num_operators(); ++o) unsatisfied_[o] = r_.pre_begin[o + 1] - r_.pre_begin[o];
-    heap_.clear();
+    queue_.clear();
     auto reach = [&](int f, Cost c) {
       if (c < fact_cost_[f]) {
         fact_cost_[f] = c;
-        heap_.push_back({c, f});
-        std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+        queue_.push(c, f);
       }
     };
     reach(r_.truth, 0);
@@ -70,15 +118,13 @@ class HmaxEngine {
         reach(f, 0);
       }
     }
-    while (!heap_.empty()) {
-      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-      auto [c, f] = heap_.back();
-      heap_.pop_back();
+    while (!queue_.empty()) {
+      auto [c, f] = queue_.pop();
       if (c > fact_cost_[f]) continue;
       for (int i = r_.pre_of_begin[f]; i < r_.pre_of_begin[f + 1]; ++i) {
         int o = r_.pre_of[i];
         if (--unsatisfied_[o] != 0) continue;
-        choice_[o] = f;
+        choose(o, f);
         pre_cost_[o] = c;
         Cost next = c + op_cost_[o];
         for (int j = r_.eff_begin[o]; j < r_.eff_begin[o + 1]; ++j) reach(r_.eff[j], next);
@@ -90,22 +136,19 @@ class HmaxEngine {
   // through those operators or through operators whose chosen precondition got cheaper, so the
   // change is propagated from there instead of recomputing everything.
   void update(const std::vector<int>& lowered) {
-    heap_.clear();
+    queue_.clear();
     auto reach = [&](int f, Cost c) {
       if (c < fact_cost_[f]) {
         fact_cost_[f] = c;
-        heap_.push_back({c, f});
-        std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+        queue_.push(c, f);
       }
     };
     for (int o : lowered) {
       Cost next = pre_cost_[o] + op_cost_[o];
       for (int j = r_.eff_begin[o]; j < r_.eff_begin[o + 1]; ++j) reach(r_.eff[j], next);
     }
-    while (!heap_.empty()) {
-      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-      auto [c, f] = heap_.back();
-      heap_.pop_back();
+    while (!queue_.empty()) {
+      auto [c, f] = queue_.pop();
       if (c > fact_cost_[f]) continue;
       for (int i = r_.pre_of_begin[f]; i < r_.pre_of_begin[f + 1]; ++i) {
         int o = r_.pre_of[i];
@@ -120,7 +163,10 @@ class HmaxEngine {
             chosen = p;
           }
         }
-        choice_[o] = chosen;
+        if (chosen != f) {
+          unchoose(o);
+          choose(o, chosen);
+        }
         if (most < pre_cost_[o]) {
           pre_cost_[o] = most;
           Cost next = most + op_cost_[o];
@@ -131,11 +177,25 @@ class HmaxEngine {
   }
 
  private:
+  void choose(int o, int f) {
+    choice_[o] = f;
+    slot_[o] = static_cast<int>(supported_[f].size());
+    supported_[f].push_back(o);
+  }
+  void unchoose(int o) {
+    auto& list = supported_[choice_[o]];
+    int moved = list.back();
+    list[slot_[o]] = moved;
+    slot_[moved] = slot_[o];
+    list.pop_back();
+  }
+
   RelaxedTask r_;
   std::vector<Cost> fact_cost_, op_cost_;
   std::vector<Cost> pre_cost_;  // per reached operator: the cost of its chosen precondition
-  std::vector<int> unsatisfied_, choice_;
-  std::vector<std::pair<Cost, int>> heap_;
+  std::vector<int> unsatisfied_, choice_, slot_;
+  std::vector<std::vector<int>> supported_;
+  BucketQueue queue_;
 };
 
 class Hmax final : public Heuristic {
@@ -233,9 +293,7 @@ class LmCut final : public Heuristic {
     while (!stack_.empty()) {
       int f = stack_.back();
       stack_.pop_back();
-      for (int i = r.pre_of_begin[f]; i < r.pre_of_begin[f + 1]; ++i) {
-        int o = r.pre_of[i];
-        if (!engine_.reached(o) || engine_.choice(o) != f) continue;
+      for (int o : engine_.supported_by(f)) {
         for (int j = r.eff_begin[o]; j < r.eff_begin[o + 1]; ++j) {
           int e = r.eff[j];
           if (in_zone_[e]) {
