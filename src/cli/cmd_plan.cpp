@@ -18,6 +18,7 @@ struct PlanArgs {
   std::string domain, problem, heuristic = "lmcut", format = "table", output;
   double time_limit = 0;
   double memory_limit_mb = 0;
+  std::string pruning = "stubborn";
   bool quiet = false;
 };
 
@@ -50,6 +51,7 @@ nlohmann::json statistics(const PddlInput& in, const planner::PlannerResult& r) 
           {"expanded", r.search.expanded},
           {"generated", r.search.generated},
           {"evaluated", r.search.evaluated},
+          {"pruned", r.search.pruned},
           {"initial_h", r.search.initial_h},
           {"peak_memory_mb", peak_memory_mb()}};
 }
@@ -59,6 +61,7 @@ int run(const PlanArgs& a) {
   plan::PlanFormat format = plan::parse_plan_format(a.format);
   planner::PlannerOptions options;
   options.heuristic = a.heuristic;
+  options.search.stubborn_sets = a.pruning == "stubborn";
   options.limits.time_seconds = a.time_limit;
   options.limits.memory_bytes = static_cast<std::size_t>(a.memory_limit_mb * 1024 * 1024);
   planner::PlannerResult r;
@@ -102,6 +105,9 @@ const Registrar reg{{"plan", "Find an optimal plan for a PDDL domain and problem
                        app.add_option("problem", a->problem, "PDDL problem file")->required();
                        app.add_option("--heuristic", a->heuristic, "lmcut (default), hmax or blind")
                            ->check(CLI::IsMember({"lmcut", "hmax", "blind"}));
+                       app.add_option("--pruning", a->pruning,
+                                      "stubborn (partial-order reduction, default) or none; plans stay optimal")
+                           ->check(CLI::IsMember({"stubborn", "none"}));
                        app.add_option("--format", a->format, "table (the seed's Table 2, default), ipc or json")
                            ->check(CLI::IsMember({"table", "ipc", "json"}));
                        app.add_option("-o,--output", a->output, "write the plan to FILE (atomically) instead of stdout");

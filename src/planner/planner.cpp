@@ -33,7 +33,7 @@ PlannerResult solve(const pddl::Domain& domain, const pddl::Problem& problem, co
       return result;
     }
   }
-  SearchResult found = astar(task, *heuristic, limits);
+  SearchResult found = astar(task, *heuristic, limits, options.search);
   result.outcome = found.outcome;
   result.search = found.stats;
   result.search_seconds = found.stats.seconds;

@@ -13,6 +13,7 @@ namespace midas::planner {
 
 struct PlannerOptions {
   std::string heuristic = "lmcut";
+  SearchOptions search;
   SearchLimits limits;
 };
 

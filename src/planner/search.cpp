@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <memory>
 #include <new>
 #include <unistd.h>
 
 #include "planner/state.hpp"
+#include "planner/stubborn.hpp"
 
 namespace midas::planner {
 namespace {
@@ -98,7 +100,7 @@ struct Node {
 
 }  // namespace
 
-SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& limits) {
+SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& limits, const SearchOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   SearchResult result;
@@ -112,6 +114,9 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
 
   try {
     SuccessorGenerator successors(task);
+    std::unique_ptr<StubbornSets> stubborn;
+    if (options.stubborn_sets) stubborn = std::make_unique<StubbornSets>(task);
+    std::vector<OperatorId> applicable;
     StateRegistry registry(task.num_facts());
     std::vector<Node> nodes;
     std::vector<OpenEntry> open;
@@ -151,7 +156,10 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
       const Cost g = node.g;
       // Copy the parent: inserting successors may move the registry's pool.
       std::copy(state, state + registry.words(), parent.begin());
-      successors.for_each_applicable(parent.data(), [&](OperatorId o) {
+      applicable.clear();
+      successors.for_each_applicable(parent.data(), [&](OperatorId o) { applicable.push_back(o); });
+      if (stubborn) stubborn->prune(parent.data(), applicable);
+      for (OperatorId o : applicable) {
         const Operator& op = task.operators[o];
         std::copy(parent.begin(), parent.end(), buffer.begin());
         for (int f : op.del) clear(buffer.data(), f);
@@ -167,14 +175,14 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
           if (h == kDeadEnd) {
             ++stats.dead_ends;
             nodes.back().closed = true;
-            return;
+            continue;
           }
           open.push_back({new_g + h, h, id});
           std::push_heap(open.begin(), open.end());
-          return;
+          continue;
         }
         Node& known = nodes[id];
-        if (known.h == kDeadEnd || new_g >= known.g) return;
+        if (known.h == kDeadEnd || new_g >= known.g) continue;
         if (known.closed) {
           known.closed = false;
           ++stats.reopened;
@@ -184,7 +192,8 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
         known.op = o;
         open.push_back({new_g + known.h, known.h, id});
         std::push_heap(open.begin(), open.end());
-      });
+      }
+      if (stubborn) stats.pruned = stubborn->pruned();
     }
     return finish(SearchOutcome::Unsolvable);
   } catch (const std::bad_alloc&) {

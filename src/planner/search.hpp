@@ -10,6 +10,10 @@
 
 namespace midas::planner {
 
+struct SearchOptions {
+  bool stubborn_sets = true;  // partial-order reduction; keeps plans optimal
+};
+
 struct SearchLimits {
   double time_seconds = 0;          // 0: no limit
   std::size_t memory_bytes = 0;     // 0: no limit; checked against the process's resident size
@@ -19,6 +23,7 @@ enum class SearchOutcome { PlanFound, Unsolvable, TimeLimit, MemoryLimit };
 
 struct SearchStats {
   std::size_t expanded = 0, generated = 0, evaluated = 0, reopened = 0, dead_ends = 0;
+  std::size_t pruned = 0;  // applicable operators skipped by partial-order reduction
   Cost initial_h = 0;
   double seconds = 0;
 };
@@ -30,6 +35,6 @@ struct SearchResult {
   SearchStats stats;
 };
 
-SearchResult astar(const Task& task, Heuristic& h, const SearchLimits& limits);
+SearchResult astar(const Task& task, Heuristic& h, const SearchLimits& limits, const SearchOptions& options = {});
 
 }  // namespace midas::planner

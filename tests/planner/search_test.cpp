@@ -83,6 +83,38 @@ TEST(Heuristics, AreAdmissibleAndOrderedOnTheInitialState) {
   EXPECT_GT(lmcut, hmax);
 }
 
+TEST(Search, StubbornSetsPruneIndependentOrderingsAndKeepPlansOptimal) {
+  // Four independent lamps: without pruning A* may try every order of switching them on.
+  auto p = fixtures::parse_pair(
+      "(define (domain lamps) (:predicates (on ?l)) (:action switch :parameters (?l) :precondition (and)"
+      " :effect (on ?l)))",
+      "(define (problem four) (:domain lamps) (:objects a b c d) (:init) (:goal (and (on a) (on b) (on c) (on d))))");
+  PlannerOptions with, without;
+  with.heuristic = without.heuristic = "blind";
+  without.search.stubborn_sets = false;
+  PlannerResult pruned = solve(p.domain, p.problem, with);
+  PlannerResult full = solve(p.domain, p.problem, without);
+  ASSERT_EQ(pruned.outcome, SearchOutcome::PlanFound);
+  EXPECT_EQ(pruned.cost, 4);
+  EXPECT_EQ(full.cost, 4);
+  EXPECT_GT(pruned.search.pruned, 0u);
+  EXPECT_EQ(full.search.pruned, 0u);
+  EXPECT_LT(pruned.search.generated, full.search.generated);
+}
+
+TEST(Search, StubbornSetsDoNotChangeOptimalCosts) {
+  for (auto [domain, problem, cost] : {std::tuple{fixtures::kBlocksDomain, fixtures::kSussman, 6},
+                                       std::tuple{fixtures::kRoadsDomain, fixtures::kRoadsProblem, 3},
+                                       std::tuple{fixtures::kLampDomain, fixtures::kLampProblem2, 4}}) {
+    auto p = fixtures::parse_pair(domain, problem);
+    for (bool stubborn : {true, false}) {
+      PlannerOptions o;
+      o.search.stubborn_sets = stubborn;
+      EXPECT_EQ(solve(p.domain, p.problem, o).cost, cost) << problem;
+    }
+  }
+}
+
 TEST(Search, StopsAtTheTimeLimitWithoutAPlan) {
   // Twelve blocks in a tower to reverse: far beyond a millisecond for blind search.
   std::string objects, init = "(handempty) (ontable b0) (clear b11)", goal = "(ontable b11)";
