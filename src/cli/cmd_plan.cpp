@@ -19,6 +19,7 @@ struct PlanArgs {
   double time_limit = 0;
   double memory_limit_mb = 0;
   std::string pruning = "stubborn";
+  std::string symmetry = "objects";
   bool quiet = false;
 };
 
@@ -52,6 +53,7 @@ nlohmann::json statistics(const PddlInput& in, const planner::PlannerResult& r) 
           {"generated", r.search.generated},
           {"evaluated", r.search.evaluated},
           {"pruned", r.search.pruned},
+          {"symmetric_objects", r.symmetric_objects},
           {"initial_h", r.search.initial_h},
           {"peak_memory_mb", peak_memory_mb()}};
 }
@@ -62,6 +64,7 @@ int run(const PlanArgs& a) {
   planner::PlannerOptions options;
   options.heuristic = a.heuristic;
   options.search.stubborn_sets = a.pruning == "stubborn";
+  options.search.symmetry = a.symmetry == "objects";
   options.limits.time_seconds = a.time_limit;
   options.limits.memory_bytes = static_cast<std::size_t>(a.memory_limit_mb * 1024 * 1024);
   planner::PlannerResult r;
@@ -108,6 +111,9 @@ const Registrar reg{{"plan", "Find an optimal plan for a PDDL domain and problem
                        app.add_option("--pruning", a->pruning,
                                       "stubborn (partial-order reduction, default) or none; plans stay optimal")
                            ->check(CLI::IsMember({"stubborn", "none"}));
+                       app.add_option("--symmetry", a->symmetry,
+                                      "objects (search one state per orbit of interchangeable objects, default) or none")
+                           ->check(CLI::IsMember({"objects", "none"}));
                        app.add_option("--format", a->format, "table (the seed's Table 2, default), ipc or json")
                            ->check(CLI::IsMember({"table", "ipc", "json"}));
                        app.add_option("-o,--output", a->output, "write the plan to FILE (atomically) instead of stdout");

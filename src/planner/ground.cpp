@@ -332,6 +332,7 @@ class Grounder {
 
   Task build_task() {
     Task task;
+    for (const auto& o : p_.objects) task.objects.push_back(o.name);
     const std::size_t n_atoms = atoms_.keys.size();
     auto is_fluent_atom = [&](int id) { return fluent_[atoms_.keys[id][0]]; };
 
@@ -343,6 +344,7 @@ class Grounder {
       Operator op;
       op.action = act.name;
       for (int o : inst.args) op.args.push_back(p_.objects[o].name);
+      op.objects = inst.args;
       bool applicable = true;
       for (const auto& lit : act.precondition) {
         if (lit.atom.predicate == kEquality || !fluent_[lit.atom.predicate]) continue;  // decided already
@@ -436,6 +438,7 @@ class Grounder {
       if (relevant_atom[id] && is_fluent_atom(static_cast<int>(id))) {
         fact_of[id] = task.num_facts();
         task.facts.push_back(atom_name(static_cast<int>(id)));
+        task.fact_terms.push_back(atoms_.keys[id]);
       }
     }
     auto renumber = [&](std::vector<FactId>& v) {

@@ -1,6 +1,9 @@
 #include "planner/planner.hpp"
 
 #include <chrono>
+#include <memory>
+
+#include "planner/symmetry.hpp"
 
 namespace midas::planner {
 
@@ -33,7 +36,13 @@ PlannerResult solve(const pddl::Domain& domain, const pddl::Problem& problem, co
       return result;
     }
   }
-  SearchResult found = astar(task, *heuristic, limits, options.search);
+  std::unique_ptr<ObjectSymmetry> symmetry;
+  if (options.search.symmetry) {
+    symmetry = std::make_unique<ObjectSymmetry>(domain, problem, task);
+    for (const auto& c : symmetry->classes()) result.symmetric_objects += static_cast<int>(c.size());
+    if (symmetry->trivial()) symmetry.reset();
+  }
+  SearchResult found = astar(task, *heuristic, limits, options.search, symmetry.get());
   result.outcome = found.outcome;
   result.search = found.stats;
   result.search_seconds = found.stats.seconds;

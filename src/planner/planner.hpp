@@ -24,6 +24,7 @@ struct PlannerResult {
   std::string unsolvable_reason;   // when known before search
   double ground_seconds = 0, search_seconds = 0;
   int facts = 0, operators = 0;
+  int symmetric_objects = 0;       // objects in classes of interchangeable objects
   GroundStats ground;
   SearchStats search;
 };

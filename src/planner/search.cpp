@@ -9,6 +9,11 @@
 
 #include "planner/state.hpp"
 #include "planner/stubborn.hpp"
+#include "planner/symmetry.hpp"
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
 
 namespace midas::planner {
 namespace {
@@ -100,7 +105,46 @@ struct Node {
 
 }  // namespace
 
-SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& limits, const SearchOptions& options) {
+// Turns a path through canonical states back into operators on the real objects: the real state
+// is kept with the permutation that maps it onto the canonical one, and each canonical operator
+// is mapped back through that permutation's inverse.
+std::vector<OperatorId> unfold_symmetric_path(const Task& task, ObjectSymmetry& symmetry, const std::vector<Word>& init,
+                                              const StateRegistry& registry, const std::vector<StateId>& states,
+                                              const std::vector<OperatorId>& ops) {
+  std::unordered_map<std::string, OperatorId> by_name;
+  for (OperatorId o = 0; o < static_cast<OperatorId>(task.operators.size()); ++o) by_name[task.operators[o].name()] = o;
+  const int words = registry.words();
+  std::vector<Word> real = init, canonical(words), child(words);
+  std::vector<int> sigma, tau, inverse;
+  symmetry.canonicalize(real.data(), canonical.data(), sigma);
+  std::vector<OperatorId> plan;
+  for (std::size_t i = 0; i < ops.size(); ++i) {
+    const Operator& op = task.operators[ops[i]];
+    inverse.assign(sigma.size(), 0);
+    for (std::size_t x = 0; x < sigma.size(); ++x) inverse[sigma[x]] = static_cast<int>(x);
+    std::string name = op.action;
+    for (int o : op.objects) name += " " + task.objects[inverse[o]];
+    auto it = by_name.find(name);
+    if (it == by_name.end()) throw std::logic_error("symmetric image of an operator is missing: " + name);
+    const Operator& real_op = task.operators[it->second];
+    for (int f : real_op.pre)
+      if (!test(real.data(), f)) throw std::logic_error("symmetric image of an operator is not applicable: " + name);
+    for (int f : real_op.del) clear(real.data(), f);
+    for (int f : real_op.add) set(real.data(), f);
+    plan.push_back(it->second);
+    // The canonical child as the search made it, and the permutation that led there.
+    const Word* parent = registry.get(states[i]);
+    std::copy(parent, parent + words, child.begin());
+    for (int f : op.del) clear(child.data(), f);
+    for (int f : op.add) set(child.data(), f);
+    symmetry.canonicalize(child.data(), canonical.data(), tau);
+    for (auto& x : sigma) x = tau[x];
+  }
+  return plan;
+}
+
+SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& limits, const SearchOptions& options,
+                   ObjectSymmetry* symmetry) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   SearchResult result;
@@ -120,11 +164,19 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
     StateRegistry registry(task.num_facts());
     std::vector<Node> nodes;
     std::vector<OpenEntry> open;
-    std::vector<Word> buffer(registry.words(), 0), parent(registry.words(), 0);
+    std::vector<Word> buffer(registry.words(), 0), parent(registry.words(), 0), canonical(registry.words(), 0);
+    std::vector<int> permutation;
+    // The state to store for `state`: itself, or its orbit's canonical state.
+    auto representative = [&](const std::vector<Word>& state) -> const Word* {
+      if (!symmetry) return state.data();
+      symmetry->canonicalize(state.data(), canonical.data(), permutation);
+      return canonical.data();
+    };
 
     for (int f : task.init) set(buffer.data(), f);
+    const std::vector<Word> init_state = buffer;
     bool fresh = false;
-    StateId init = registry.insert(buffer.data(), fresh);
+    StateId init = registry.insert(representative(buffer), fresh);
     Cost h0 = heuristic.evaluate(registry.get(init));
     ++stats.evaluated;
     stats.initial_h = h0 == kDeadEnd ? -1 : h0;
@@ -141,9 +193,15 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
       node.closed = true;
       const Word* state = registry.get(top.id);
       if (is_goal(task, state)) {
-        for (StateId s = top.id; nodes[s].parent >= 0; s = nodes[s].parent) result.plan.push_back(nodes[s].op);
+        std::vector<StateId> path;
+        for (StateId s = top.id; nodes[s].parent >= 0; s = nodes[s].parent) {
+          result.plan.push_back(nodes[s].op);
+          path.push_back(nodes[s].parent);
+        }
         std::reverse(result.plan.begin(), result.plan.end());
+        std::reverse(path.begin(), path.end());
         result.cost = node.g;
+        if (symmetry) result.plan = unfold_symmetric_path(task, *symmetry, init_state, registry, path, result.plan);
         return finish(SearchOutcome::PlanFound);
       }
       ++stats.expanded;
@@ -166,7 +224,7 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
         for (int f : op.add) set(buffer.data(), f);
         ++stats.generated;
         bool is_new = false;
-        StateId id = registry.insert(buffer.data(), is_new);
+        StateId id = registry.insert(representative(buffer), is_new);
         Cost new_g = g + op.cost;
         if (is_new) {
           Cost h = heuristic.evaluate(registry.get(id));

@@ -10,8 +10,11 @@
 
 namespace midas::planner {
 
+class ObjectSymmetry;
+
 struct SearchOptions {
   bool stubborn_sets = true;  // partial-order reduction; keeps plans optimal
+  bool symmetry = true;       // search one state per orbit of object symmetries
 };
 
 struct SearchLimits {
@@ -35,6 +38,9 @@ struct SearchResult {
   SearchStats stats;
 };
 
-SearchResult astar(const Task& task, Heuristic& h, const SearchLimits& limits, const SearchOptions& options = {});
+// With `symmetry`, states are stored in their canonical form and the plan is mapped back onto the
+// real objects at the end.
+SearchResult astar(const Task& task, Heuristic& h, const SearchLimits& limits, const SearchOptions& options = {},
+                   ObjectSymmetry* symmetry = nullptr);
 
 }  // namespace midas::planner

@@ -15,6 +15,7 @@ using Cost = std::int64_t;
 struct Operator {
   std::string action;             // schema name
   std::vector<std::string> args;  // object names
+  std::vector<int> objects;       // the same, as indices into Task::objects
   std::vector<FactId> pre, pre_neg, add, del;
   Cost cost = 1;
   std::string name() const;       // "move-mobile-base pt1 pt2 ..."
@@ -22,6 +23,9 @@ struct Operator {
 
 struct Task {
   std::vector<std::string> facts;  // "(mobile-base pt1 abm)", for messages and debugging
+  // Each fact as its predicate's index followed by its objects' indices (the problem's objects).
+  std::vector<std::vector<int>> fact_terms;
+  std::vector<std::string> objects;  // the problem's objects, constants first
   std::vector<Operator> operators;
   std::vector<FactId> init;        // the facts true initially
   std::vector<FactId> goal, goal_neg;

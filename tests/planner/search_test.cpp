@@ -3,6 +3,7 @@
 #include "plan/plan_io.hpp"
 #include "planner/ground.hpp"
 #include "planner/planner.hpp"
+#include "planner/symmetry.hpp"
 #include "planner/validate.hpp"
 #include "tasks.hpp"
 
@@ -113,6 +114,57 @@ TEST(Search, StubbornSetsDoNotChangeOptimalCosts) {
       EXPECT_EQ(solve(p.domain, p.problem, o).cost, cost) << problem;
     }
   }
+}
+
+namespace {
+
+// Gripper with four balls and two hands: the balls are interchangeable, and so are the hands.
+const char* kGripperDomain = R"(
+(define (domain gripper) (:requirements :strips)
+  (:predicates (room ?r) (ball ?b) (gripper ?g) (at-robby ?r) (at ?b ?r) (free ?g) (carry ?o ?g))
+  (:action move :parameters (?from ?to) :precondition (and (room ?from) (room ?to) (at-robby ?from))
+    :effect (and (at-robby ?to) (not (at-robby ?from))))
+  (:action pick :parameters (?obj ?room ?gripper)
+    :precondition (and (ball ?obj) (room ?room) (gripper ?gripper) (at ?obj ?room) (at-robby ?room) (free ?gripper))
+    :effect (and (carry ?obj ?gripper) (not (at ?obj ?room)) (not (free ?gripper))))
+  (:action drop :parameters (?obj ?room ?gripper)
+    :precondition (and (ball ?obj) (room ?room) (gripper ?gripper) (carry ?obj ?gripper) (at-robby ?room))
+    :effect (and (at ?obj ?room) (free ?gripper) (not (carry ?obj ?gripper)))))
+)";
+const char* kGripperProblem = R"(
+(define (problem four) (:domain gripper) (:objects rooma roomb ball1 ball2 ball3 ball4 left right)
+  (:init (room rooma) (room roomb) (ball ball1) (ball ball2) (ball ball3) (ball ball4) (gripper left) (gripper right)
+         (at-robby rooma) (free left) (free right) (at ball1 rooma) (at ball2 rooma) (at ball3 rooma) (at ball4 rooma))
+  (:goal (and (at ball1 roomb) (at ball2 roomb) (at ball3 roomb) (at ball4 roomb))))
+)";
+
+}  // namespace
+
+TEST(Symmetry, FindsTheInterchangeableObjects) {
+  auto p = fixtures::parse_pair(kGripperDomain, kGripperProblem);
+  Task t = ground(p.domain, p.problem);
+  ObjectSymmetry sym(p.domain, p.problem, t);
+  ASSERT_EQ(sym.classes().size(), 2u);  // the balls, the hands; not the rooms (the goal tells them apart)
+  std::vector<std::string> names;
+  for (int o : sym.classes()[0]) names.push_back(p.problem.objects[o].name);
+  EXPECT_EQ(names, (std::vector<std::string>{"ball1", "ball2", "ball3", "ball4"}));
+  EXPECT_EQ(sym.classes()[1].size(), 2u);
+}
+
+TEST(Symmetry, SearchesFewerStatesAndStillReturnsAnOptimalValidPlan) {
+  auto p = fixtures::parse_pair(kGripperDomain, kGripperProblem);
+  PlannerOptions with, without;
+  without.search.symmetry = false;
+  PlannerResult reduced = solve(p.domain, p.problem, with);
+  PlannerResult full = solve(p.domain, p.problem, without);
+  ASSERT_EQ(reduced.outcome, SearchOutcome::PlanFound);
+  EXPECT_EQ(reduced.cost, 11);  // 4 picks, 4 drops, 3 moves
+  EXPECT_EQ(full.cost, 11);
+  EXPECT_EQ(reduced.symmetric_objects, 6);
+  EXPECT_LT(reduced.search.expanded, full.search.expanded);
+  // The plan is on the real objects: every ball reaches roomb.
+  Validation v = validate(p.domain, p.problem, reduced.plan);
+  EXPECT_TRUE(v.valid) << v.message;
 }
 
 TEST(Search, StopsAtTheTimeLimitWithoutAPlan) {
