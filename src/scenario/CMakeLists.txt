@@ -1,1 +1,4 @@
-midas_add_library(scenario SOURCES scenario.cpp DEPS midas::common)
+midas_add_library(scenario
+  SOURCES scenario.cpp values.cpp source_text.cpp handler_call.cpp check.cpp isen_xml.cpp
+  DEPS midas::common
+  PRIVATE_DEPS pugixml::pugixml)

@@ -29,6 +29,9 @@ struct Variable {
   Value initial;
   bool constant = true;  // <constant> in the XML; a handler may not store into a constant
   SourceLocation where;
+  bool operator==(const Variable& o) const {  // locations aside
+    return name == o.name && type == o.type && initial == o.initial && constant == o.constant;
+  }
 };
 
 // One argument of a handler call: `arg=value`.
@@ -67,7 +70,12 @@ struct Trigger {
   std::vector<HandlerCall> actions;  // run when the trigger fires, before the transition
   std::string next_state;   // empty: stay in the state (the actions still run)
   std::string note;
-  SourceLocation where;
+  SourceLocation where;             // the on_event / on_condition element
+  SourceLocation next_state_where;  // the transition's next_state, for "no such state" errors
+  bool operator==(const Trigger& o) const {  // locations aside
+    return kind == o.kind && event == o.event && condition == o.condition && actions == o.actions &&
+           next_state == o.next_state && note == o.note;
+  }
 };
 
 enum class StateKind { Initial, Normal, Final };
@@ -79,6 +87,10 @@ struct State {
   std::vector<HandlerCall> on_entry, on_do, on_exit;
   std::vector<Trigger> triggers;
   SourceLocation where;
+  bool operator==(const State& o) const {  // locations aside
+    return name == o.name && kind == o.kind && note == o.note && on_entry == o.on_entry && on_do == o.on_do &&
+           on_exit == o.on_exit && triggers == o.triggers;
+  }
 };
 
 // A sequence of states. The state named "AllStates" is held apart: it is always active while the
@@ -91,6 +103,9 @@ struct Sequence {
 
   const State* find(const std::string& state) const;
   const State* initial() const;
+  bool operator==(const Sequence& o) const {  // locations aside
+    return name == o.name && states == o.states && all_states == o.all_states;
+  }
 };
 
 struct Agent {
@@ -98,6 +113,9 @@ struct Agent {
   std::string start_sequence;
   int start_priority = 1;  // lower runs first within a tick
   SourceLocation where;
+  bool operator==(const Agent& o) const {  // locations aside
+    return name == o.name && start_sequence == o.start_sequence && start_priority == o.start_priority;
+  }
 };
 
 struct Scenario {
@@ -108,6 +126,7 @@ struct Scenario {
 
   const Sequence* find_sequence(const std::string& name) const;
   const Variable* find_variable(const std::string& name) const;
+  bool operator==(const Scenario&) const = default;  // locations aside (members compare so)
 };
 
 inline constexpr const char* kAllStates = "AllStates";

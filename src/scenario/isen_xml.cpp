@@ -1,0 +1,522 @@
+#include "scenario/isen_xml.hpp"
+
+#include <cstring>
+#include <initializer_list>
+#include <optional>
+
+#include <pugixml.hpp>
+
+#include "scenario/check.hpp"
+#include "scenario/handler_call.hpp"
+#include "scenario/source_text.hpp"
+#include "scenario/values.hpp"
+
+namespace midas::scenario {
+namespace {
+
+std::string quoted(std::string_view s) { return std::string(1, '\'').append(s).append(1, '\''); }
+std::string tag(std::string_view name) { return std::string(1, '<').append(name).append(1, '>'); }
+
+std::string_view kind_text(StateKind k) {
+  switch (k) {
+    case StateKind::Initial: return "INITIAL_STATE";
+    case StateKind::Normal: return "NORMAL_STATE";
+    case StateKind::Final: return "FINAL_STATE";
+  }
+  return "NORMAL_STATE";
+}
+
+std::optional<StateKind> parse_kind(std::string_view s) {
+  if (s == "INITIAL_STATE") return StateKind::Initial;
+  if (s == "NORMAL_STATE") return StateKind::Normal;
+  if (s == "FINAL_STATE") return StateKind::Final;
+  return std::nullopt;
+}
+
+// UTF-8 length of a code point written as &#N; or &#xN;.
+std::size_t utf8_length(unsigned long cp) { return cp < 0x80 ? 1 : cp < 0x800 ? 2 : cp < 0x10000 ? 3 : 4; }
+
+// How many bytes of `raw` (the source text of a node's value) pugixml turned into the first
+// `decoded` bytes of the value: entities shrink, "\r\n" becomes "\n".
+std::size_t raw_offset(std::string_view raw, std::size_t decoded, bool entities) {
+  std::size_t r = 0, d = 0;
+  while (d < decoded && r < raw.size()) {
+    if (raw[r] == '\r' && r + 1 < raw.size() && raw[r + 1] == '\n') {
+      r += 2;
+      d += 1;
+      continue;
+    }
+    if (entities && raw[r] == '&') {
+      std::size_t semi = raw.find(';', r);
+      if (semi != std::string_view::npos && semi - r <= 12) {
+        std::string_view name = raw.substr(r + 1, semi - r - 1);
+        std::size_t out = 0;
+        if (name == "lt" || name == "gt" || name == "amp" || name == "quot" || name == "apos") {
+          out = 1;
+        } else if (name.size() > 1 && name[0] == '#') {
+          bool hex = name[1] == 'x';
+          std::string digits(name.substr(hex ? 2 : 1));
+          char* end = nullptr;
+          unsigned long cp = std::strtoul(digits.c_str(), &end, hex ? 16 : 10);
+          if (!digits.empty() && end && *end == '\0') out = utf8_length(cp);
+        }
+        if (out > 0) {
+          r = semi + 1;
+          d += out;
+          continue;
+        }
+      }
+    }
+    ++r;
+    ++d;
+  }
+  return r;
+}
+
+class IsenReader {
+ public:
+  IsenReader(std::string_view text, const std::string& file) : source_(text), lines_(text, file), buffer_(text) {}
+
+  Scenario read() {
+    // Parse in place so that every name and value points into buffer_ at its source offset.
+    pugi::xml_parse_result parsed =
+        doc_.load_buffer_inplace(buffer_.data(), buffer_.size(), pugi::parse_default, pugi::encoding_utf8);
+    if (!parsed) {
+      auto off = static_cast<std::size_t>(parsed.offset);
+      std::string message = syntax_message(parsed);
+      if (parsed.status == pugi::status_end_element_mismatch) {
+        std::size_t end = off;
+        while (end < source_.size() && source_[end] != '>' && source_[end] != ' ' && source_[end] != '\n') ++end;
+        message = "XML: closing tag </" + std::string(source_.substr(off, end - off)) +
+                  "> does not match the element it closes";
+      }
+      throw InputError(Diagnostic{lines_.at(off), message});
+    }
+
+    pugi::xml_node root;
+    for (pugi::xml_node n : doc_.children()) {
+      if (n.type() == pugi::node_element) {
+        if (root) report(at(n), "a second root element <" + std::string(n.name()) + ">; a file holds one <Model_Xml>");
+        else root = n;
+      } else if (n.type() == pugi::node_pcdata || n.type() == pugi::node_cdata) {
+        report(at(n), "text outside the root element");
+      }
+    }
+    if (!root) fail(lines_.at(0), "no root element: expected <Model_Xml>");
+    if (std::strcmp(root.name(), "Model_Xml") != 0)
+      fail(at(root), "the root element is <" + std::string(root.name()) + ">, expected <Model_Xml>");
+    allow_attributes(root, {});
+    Scenario scenario;
+    pugi::xml_node set;
+    for (pugi::xml_node n : root.children()) {
+      if (!element(n, "Model_Xml")) continue;
+      if (is(n, "IsenPropertiesSet")) {
+        if (set) report(at(n), "a second <IsenPropertiesSet>; <Model_Xml> holds one");
+        else set = n;
+      } else {
+        unknown(n, "Model_Xml", "IsenPropertiesSet");
+      }
+    }
+    if (!set) fail(at(root), "<Model_Xml> has no <IsenPropertiesSet>");
+    properties(set, scenario);
+
+    // The model's rules; those without a place in the file are put on <IsenPropertiesSet>. One
+    // problem per place: a missing name already reported is not reported again as an empty one.
+    std::size_t found = problems_.size();
+    for (auto& d : check_scenario(scenario)) {
+      if (d.where.line == 0) d.where = at(set);
+      bool seen = false;
+      for (std::size_t i = 0; i < found && !seen; ++i)
+        seen = problems_[i].where.line == d.where.line && problems_[i].where.column == d.where.column;
+      if (!seen) problems_.push_back(std::move(d));
+    }
+    if (!problems_.empty()) {
+      sort_diagnostics(problems_);
+      throw InputError(std::move(problems_));
+    }
+    return scenario;
+  }
+
+ private:
+  static std::string syntax_message(const pugi::xml_parse_result& r) {
+    switch (r.status) {
+      case pugi::status_end_element_mismatch: return "XML: closing tag does not match the element it closes";
+      case pugi::status_bad_end_element: return "XML: malformed closing tag";
+      case pugi::status_bad_start_element: return "XML: malformed start tag";
+      case pugi::status_bad_attribute: return "XML: malformed attribute (expected name=\"value\")";
+      case pugi::status_unrecognized_tag: return "XML: unrecognised tag";
+      case pugi::status_no_document_element: return "no root element: expected <Model_Xml>";
+      default: return std::string("XML: ") + r.description();
+    }
+  }
+
+  [[noreturn]] void fail(const SourceLocation& where, std::string message) {
+    report(where, std::move(message));
+    sort_diagnostics(problems_);
+    throw InputError(std::move(problems_));
+  }
+  void report(const SourceLocation& where, std::string message) { problems_.push_back({where, std::move(message)}); }
+
+  SourceLocation at_ptr(const char* p, std::size_t back = 0) const {
+    const char* begin = buffer_.data();
+    if (!p || p < begin || p > begin + buffer_.size()) return SourceLocation{lines_.file(), 0, 0};
+    std::size_t off = static_cast<std::size_t>(p - begin);
+    return lines_.at(off >= back ? off - back : off);
+  }
+  SourceLocation at(pugi::xml_node n) const {
+    if (n.type() == pugi::node_element) return at_ptr(n.name(), 1);  // the '<'
+    return at_ptr(n.value());
+  }
+  SourceLocation at(pugi::xml_attribute a) const { return at_ptr(a.name()); }
+  SourceLocation value_at(pugi::xml_attribute a) const { return at_ptr(a.value()); }
+
+  static bool is(pugi::xml_node n, const char* name) { return std::strcmp(n.name(), name) == 0; }
+
+  // True for an element child; reports stray text, skips comments and processing instructions.
+  bool element(pugi::xml_node n, const char* parent) {
+    if (n.type() == pugi::node_element) return true;
+    if (n.type() == pugi::node_pcdata || n.type() == pugi::node_cdata) {
+      std::string_view text = n.value();
+      std::size_t first = text.find_first_not_of(" \t\r\n");
+      std::size_t last = text.find_last_not_of(" \t\r\n");
+      text = first == std::string_view::npos ? std::string_view{} : text.substr(first, last - first + 1);
+      std::string shown = text.size() > 30 ? std::string(text.substr(0, 27)) + "..." : std::string(text);
+      SourceLocation where = at(n);
+      if (first != std::string_view::npos) where = at_ptr(n.value() + first);
+      report(where, "unexpected text " + quoted(shown) + " in " + tag(parent));
+    }
+    return false;
+  }
+
+  void unknown(pugi::xml_node n, const char* parent, const char* expected) {
+    report(at(n), "unknown element <" + std::string(n.name()) + "> in <" + parent + "> (expected " + expected + ")");
+  }
+
+  void no_children(pugi::xml_node n) {
+    for (pugi::xml_node c : n.children())
+      if (element(c, n.name())) report(at(c), tag(n.name()) + " holds no elements, found " + tag(c.name()));
+  }
+
+  void allow_attributes(pugi::xml_node n, std::initializer_list<const char*> names) {
+    for (pugi::xml_attribute a : n.attributes()) {
+      std::string_view name = a.name();
+      if (name == "xmlns" || name.substr(0, 6) == "xmlns:") continue;
+      bool known = false;
+      for (const char* k : names) known = known || name == k;
+      if (known) continue;
+      std::string list;
+      for (const char* k : names) list += std::string(list.empty() ? "" : ", ") + k;
+      report(at(a), "unknown attribute " + std::string(name) + " on <" + n.name() + ">" +
+                        (list.empty() ? std::string(" (it takes none)") : " (expected " + list + ")"));
+    }
+  }
+
+  std::optional<std::string> required(pugi::xml_node n, const char* attr, const std::string& what = {}) {
+    pugi::xml_attribute a = n.attribute(attr);
+    if (!a) {
+      report(at(n), "<" + std::string(n.name()) + ">" + what + " needs a " + attr + " attribute");
+      return std::nullopt;
+    }
+    return std::string(a.value());
+  }
+
+  void properties(pugi::xml_node set, Scenario& scenario) {
+    allow_attributes(set, {"name"});
+    scenario.name = set.attribute("name").value();
+    for (pugi::xml_node n : set.children()) {
+      if (!element(n, "IsenPropertiesSet")) continue;
+      if (is(n, "constant") || is(n, "variable")) scenario.variables.push_back(variable(n));
+      else if (is(n, "sequence")) scenario.sequences.push_back(sequence(n));
+      else if (is(n, "agent")) scenario.agents.push_back(agent(n));
+      else unknown(n, "IsenPropertiesSet", "constant, variable, sequence or agent");
+    }
+  }
+
+  Variable variable(pugi::xml_node n) {
+    Variable v;
+    v.constant = is(n, "constant");
+    v.where = at(n);
+    const char* what = v.constant ? "constant" : "variable";
+    allow_attributes(n, {"name", "type", "contents"});
+    no_children(n);
+    v.name = required(n, "name").value_or("");
+    std::string label = std::string(what) + " " + quoted(v.name);
+    pugi::xml_attribute type = n.attribute("type");
+    if (!type) {
+      report(at(n), label + " needs a type attribute (integer, boolean, string or vector)");
+      v.initial = default_value(v.type);
+      return v;
+    }
+    auto t = parse_type_name(type.value());
+    if (!t) {
+      report(value_at(type), "unknown type " + quoted(type.value()) + " of " + label +
+                                 " (expected integer, boolean, string or vector)");
+      v.initial = default_value(v.type);
+      return v;
+    }
+    v.type = *t;
+    v.initial = default_value(v.type);
+    pugi::xml_attribute contents = n.attribute("contents");
+    if (!contents) {
+      if (v.constant) report(at(n), label + " needs a contents attribute");
+      return v;
+    }
+    std::string why;
+    auto value = parse_contents(contents.value(), v.type, why);
+    if (!value) {
+      report(value_at(contents), "the contents of " + label + " do not fit its type " + std::string(type_name(v.type)) +
+                                     ": " + why);
+      return v;
+    }
+    v.initial = std::move(*value);
+    return v;
+  }
+
+  // The handler call held as text by <action> or <condition>.
+  std::optional<HandlerCall> call(pugi::xml_node n) {
+    allow_attributes(n, {});
+    pugi::xml_node text;
+    bool several = false;
+    for (pugi::xml_node c : n.children()) {
+      if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
+        several = several || text;
+        if (!text) text = c;
+      } else if (c.type() == pugi::node_element) {
+        report(at(c), "<" + std::string(n.name()) + "> holds a handler call as text, not an element <" + c.name() + ">");
+        return std::nullopt;
+      }
+    }
+    if (!text) {
+      report(at(n), "empty <" + std::string(n.name()) + ">: expected a handler call such as Name(arg=value)");
+      return std::nullopt;
+    }
+    if (several) {
+      report(at(n), "<" + std::string(n.name()) + "> is split in pieces; write the handler call as one text");
+      return std::nullopt;
+    }
+    std::string_view value = text.value();
+    const char* p = text.value();
+    std::size_t off = static_cast<std::size_t>(p - buffer_.data());
+    bool in_buffer = p >= buffer_.data() && off <= buffer_.size();
+    std::string_view raw = in_buffer ? source_.substr(off) : std::string_view{};
+    bool entities = text.type() == pugi::node_pcdata;
+    auto locate = [&](std::size_t decoded) {
+      return in_buffer ? lines_.at(off + raw_offset(raw, decoded, entities)) : at(n);
+    };
+    try {
+      HandlerCall c = parse_handler_call(value);
+      std::size_t first = value.find_first_not_of(" \t\r\n");
+      c.where = locate(first == std::string_view::npos ? 0 : first);
+      return c;
+    } catch (const HandlerCallError& e) {
+      report(locate(e.offset()), e.what());
+      return std::nullopt;
+    }
+  }
+
+  void calls(pugi::xml_node block, std::vector<HandlerCall>& out) {
+    allow_attributes(block, {});
+    for (pugi::xml_node n : block.children()) {
+      if (!element(n, block.name())) continue;
+      if (is(n, "action")) {
+        if (auto c = call(n)) out.push_back(std::move(*c));
+      } else {
+        unknown(n, block.name(), "action");
+      }
+    }
+  }
+
+  Trigger trigger(pugi::xml_node n, const std::string& state) {
+    Trigger t;
+    t.where = at(n);
+    bool event = is(n, "on_event");
+    t.kind = event ? Trigger::Kind::Event : Trigger::Kind::Condition;
+    if (event) {
+      allow_attributes(n, {"name", "note"});
+      t.event = required(n, "name", " of state " + quoted(state)).value_or("");
+    } else {
+      allow_attributes(n, {"note"});
+    }
+    t.note = n.attribute("note").value();
+    bool has_condition = false, has_transition = false;
+    for (pugi::xml_node c : n.children()) {
+      if (!element(c, n.name())) continue;
+      if (is(c, "action")) {
+        if (auto a = call(c)) t.actions.push_back(std::move(*a));
+      } else if (is(c, "transition")) {
+        if (has_transition) {
+          report(at(c), "a second <transition> in one <" + std::string(n.name()) + ">; a trigger leads to one state");
+          continue;
+        }
+        has_transition = true;
+        allow_attributes(c, {"next_state", "note"});
+        no_children(c);
+        pugi::xml_attribute next = c.attribute("next_state");
+        if (!next) {
+          report(at(c), "<transition> needs a next_state attribute");
+        } else {
+          t.next_state = next.value();
+          t.next_state_where = value_at(next);
+        }
+        if (pugi::xml_attribute note = c.attribute("note")) t.note = note.value();
+      } else if (!event && is(c, "condition")) {
+        if (has_condition) {
+          report(at(c), "a second <condition> in one <on_condition>; write one condition per on_condition");
+          continue;
+        }
+        has_condition = true;
+        if (auto cond = call(c)) t.condition = std::move(*cond);
+        else t.condition.handler = "Unreadable";  // reported already; keeps the checker quiet
+      } else {
+        unknown(c, n.name(), event ? "action or transition" : "condition, action or transition");
+      }
+    }
+    if (!event && !has_condition)
+      report(at(n), "<on_condition> of state " + quoted(state) + " needs a <condition> (a handler call returning BOOLEAN)");
+    return t;
+  }
+
+  State state(pugi::xml_node n) {
+    State st;
+    st.where = at(n);
+    allow_attributes(n, {"name", "type", "note"});
+    st.name = required(n, "name").value_or("");
+    st.note = n.attribute("note").value();
+    if (pugi::xml_attribute type = n.attribute("type")) {
+      if (auto k = parse_kind(type.value())) st.kind = *k;
+      else
+        report(value_at(type), "unknown state type " + quoted(type.value()) + " of state " + quoted(st.name) +
+                                   " (expected INITIAL_STATE, NORMAL_STATE or FINAL_STATE)");
+    }
+    for (pugi::xml_node c : n.children()) {
+      if (!element(c, "state")) continue;
+      if (is(c, "on_entry")) calls(c, st.on_entry);
+      else if (is(c, "on_do")) calls(c, st.on_do);
+      else if (is(c, "on_exit")) calls(c, st.on_exit);
+      else if (is(c, "on_event") || is(c, "on_condition")) st.triggers.push_back(trigger(c, st.name));
+      else unknown(c, "state", "on_entry, on_do, on_exit, on_event or on_condition");
+    }
+    return st;
+  }
+
+  Sequence sequence(pugi::xml_node n) {
+    Sequence seq;
+    seq.where = at(n);
+    allow_attributes(n, {"name"});
+    seq.name = required(n, "name").value_or("");
+    for (pugi::xml_node c : n.children()) {
+      if (!element(c, "sequence")) continue;
+      if (!is(c, "state")) {
+        unknown(c, "sequence", "state");
+        continue;
+      }
+      State st = state(c);
+      if (st.name != kAllStates) {
+        seq.states.push_back(std::move(st));
+      } else if (seq.all_states) {
+        report(st.where, "a second AllStates in sequence " + quoted(seq.name) + " (the first is at line " +
+                             std::to_string(seq.all_states->where.line) + ")");
+      } else {
+        seq.all_states = std::move(st);
+      }
+    }
+    return seq;
+  }
+
+  Agent agent(pugi::xml_node n) {
+    Agent a;
+    a.where = at(n);
+    allow_attributes(n, {"name", "start_sequence", "start_priority"});
+    no_children(n);
+    a.name = required(n, "name").value_or("");
+    a.start_sequence = required(n, "start_sequence", " " + quoted(a.name)).value_or("");
+    if (pugi::xml_attribute p = n.attribute("start_priority")) {
+      auto v = parse_integer(p.value());
+      if (!v || *v < -1000000 || *v > 1000000)
+        report(value_at(p), "start_priority " + quoted(p.value()) + " of agent " + quoted(a.name) + " is not an integer");
+      else
+        a.start_priority = static_cast<int>(*v);
+    }
+    return a;
+  }
+
+  std::string_view source_;
+  LineIndex lines_;
+  std::string buffer_;  // parsed in place by doc_, which points into it
+  pugi::xml_document doc_;
+  std::vector<Diagnostic> problems_;
+};
+
+class StringWriter : public pugi::xml_writer {
+ public:
+  void write(const void* data, std::size_t size) override { out.append(static_cast<const char*>(data), size); }
+  std::string out;
+};
+
+void write_calls(pugi::xml_node parent, const char* block, const std::vector<HandlerCall>& calls) {
+  if (calls.empty()) return;
+  pugi::xml_node b = parent.append_child(block);
+  for (const auto& c : calls) b.append_child("action").text().set(print_handler_call(c).c_str());
+}
+
+void write_state(pugi::xml_node seq, const State& st) {
+  pugi::xml_node n = seq.append_child("state");
+  n.append_attribute("name").set_value(st.name.c_str());
+  n.append_attribute("type").set_value(std::string(kind_text(st.kind)).c_str());
+  if (!st.note.empty()) n.append_attribute("note").set_value(st.note.c_str());
+  write_calls(n, "on_entry", st.on_entry);
+  write_calls(n, "on_do", st.on_do);
+  write_calls(n, "on_exit", st.on_exit);
+  for (const auto& t : st.triggers) {
+    bool event = t.kind == Trigger::Kind::Event;
+    pugi::xml_node tn = n.append_child(event ? "on_event" : "on_condition");
+    if (event) tn.append_attribute("name").set_value(t.event.c_str());
+    if (!t.note.empty() && t.next_state.empty()) tn.append_attribute("note").set_value(t.note.c_str());
+    if (!event) tn.append_child("condition").text().set(print_handler_call(t.condition).c_str());
+    for (const auto& a : t.actions) tn.append_child("action").text().set(print_handler_call(a).c_str());
+    if (!t.next_state.empty()) {
+      pugi::xml_node tr = tn.append_child("transition");
+      if (!t.note.empty()) tr.append_attribute("note").set_value(t.note.c_str());
+      tr.append_attribute("next_state").set_value(t.next_state.c_str());
+    }
+  }
+}
+
+}  // namespace
+
+Scenario read_isen_xml(std::string_view text, const std::string& filename) { return IsenReader(text, filename).read(); }
+
+std::string write_isen_xml(const Scenario& s) {
+  pugi::xml_document doc;
+  pugi::xml_node decl = doc.append_child(pugi::node_declaration);
+  decl.append_attribute("version").set_value("1.0");
+  decl.append_attribute("encoding").set_value("UTF-8");
+  pugi::xml_node root = doc.append_child("Model_Xml");
+  root.append_attribute("xmlns").set_value(kIsenNamespace);
+  pugi::xml_node set = root.append_child("IsenPropertiesSet");
+  set.append_attribute("xmlns").set_value("");
+  if (!s.name.empty()) set.append_attribute("name").set_value(s.name.c_str());
+  for (const auto& v : s.variables) {
+    pugi::xml_node n = set.append_child(v.constant ? "constant" : "variable");
+    n.append_attribute("name").set_value(v.name.c_str());
+    n.append_attribute("type").set_value(std::string(type_name(v.type)).c_str());
+    n.append_attribute("contents").set_value(contents_text(v.initial).c_str());
+  }
+  for (const auto& seq : s.sequences) {
+    pugi::xml_node n = set.append_child("sequence");
+    n.append_attribute("name").set_value(seq.name.c_str());
+    if (seq.all_states) write_state(n, *seq.all_states);
+    for (const auto& st : seq.states) write_state(n, st);
+  }
+  for (const auto& a : s.agents) {
+    pugi::xml_node n = set.append_child("agent");
+    n.append_attribute("name").set_value(a.name.c_str());
+    n.append_attribute("start_sequence").set_value(a.start_sequence.c_str());
+    n.append_attribute("start_priority").set_value(a.start_priority);
+  }
+  StringWriter w;
+  doc.save(w, "  ", pugi::format_indent, pugi::encoding_utf8);
+  return std::move(w.out);
+}
+
+}  // namespace midas::scenario
