@@ -1,0 +1,409 @@
+#include "translate/handler_library.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <initializer_list>
+#include <set>
+
+#include <yaml-cpp/yaml.h>
+
+#include "scenario/handler_call.hpp"
+#include "scenario/source_text.hpp"
+#include "scenario/values.hpp"
+
+namespace midas::translate {
+namespace {
+
+using scenario::HandlerCall;
+using scenario::Trigger;
+
+std::string quoted(std::string_view s) { return std::string(1, '\'').append(s).append(1, '\''); }
+
+bool is_event_name(std::string_view s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-')) return false;
+  return true;
+}
+
+// yaml-cpp recurses once per level of flow nesting; refuse absurd depths before it does.
+std::optional<std::size_t> too_deep(std::string_view text, int limit) {
+  int depth = 0;
+  char quote = 0;
+  bool comment = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    if (comment) {
+      comment = c != '\n';
+    } else if (quote) {
+      if (c == quote) quote = 0;
+    } else if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n')) {
+      comment = true;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '[' || c == '{') {
+      if (++depth > limit) return i;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
+
+class LibraryReader {
+ public:
+  LibraryReader(std::string_view text, const std::string& file) : src_(text), file_(file) {}
+
+  HandlerLibrary read() {
+    HandlerLibrary lib;
+    lib.file = file_;
+    if (auto at = too_deep(src_, 64))
+      fail(scenario::location_at(src_, *at, file_), "brackets nested more than 64 deep");
+    YAML::Node loaded;
+    try {
+      loaded = YAML::Load(std::string(src_));
+    } catch (const YAML::Exception& e) {
+      fail(mark(e.mark), "YAML: " + e.msg);
+    }
+    const YAML::Node& root = loaded;  // const: looking a key up must never add it
+    if (!root.IsMap()) fail(root.IsDefined() && root.Mark().line >= 0 ? at(root) : SourceLocation{file_, 1, 1},
+                            "a handler library is a YAML mapping with an 'operators' key");
+    keys(root, {"domain", "scenario", "sequence", "agent", "constants", "variables", "emergency", "completed", "failed",
+                "operators"},
+         "the library");
+    lib.domain = text(root["domain"], "domain").value_or("");
+    lib.scenario_name = text(root["scenario"], "scenario").value_or("");
+    if (root["sequence"]) lib.sequence = text(root["sequence"], "sequence").value_or(lib.sequence);
+    agent(root["agent"], lib);
+    variables(root["constants"], true, lib);
+    variables(root["variables"], false, lib);
+    if (root["emergency"]) lib.emergency = block(root["emergency"], "emergency");
+    if (root["completed"]) lib.completed = block(root["completed"], "completed");
+    if (root["failed"]) lib.failed = block(root["failed"], "failed");
+    const YAML::Node ops = root["operators"];
+    if (!ops) {
+      report(at(root), "the library has no 'operators' mapping");
+    } else if (!ops.IsMap()) {
+      report(at(ops), "'operators' maps each operator name to its handlers");
+    } else {
+      for (auto it = ops.begin(); it != ops.end(); ++it) {
+        auto name = text(it->first, "an operator name");
+        if (!name) continue;
+        std::string lower = *name;
+        std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+        if (auto* first = lib.find(lower)) {
+          report(at(it->first), "operator " + quoted(lower) + " is described twice (the first at line " +
+                                    std::to_string(first->where.line) + ")");
+          continue;
+        }
+        lib.operators.push_back(operator_handlers(lower, it->first, it->second));
+      }
+    }
+    if (!problems_.empty()) throw InputError(std::move(problems_));
+    return lib;
+  }
+
+ private:
+  [[noreturn]] void fail(const SourceLocation& where, std::string message) {
+    report(where, std::move(message));
+    throw InputError(std::move(problems_));
+  }
+  void report(const SourceLocation& where, std::string message) { problems_.push_back({where, std::move(message)}); }
+
+  SourceLocation mark(const YAML::Mark& m) const {
+    if (m.line < 0) return SourceLocation{file_, 0, 0};
+    return SourceLocation{file_, m.line + 1, m.column + 1};
+  }
+  SourceLocation at(const YAML::Node& n) const { return mark(n.Mark()); }
+
+  void keys(const YAML::Node& map, std::initializer_list<const char*> allowed, const std::string& where) {
+    std::set<std::string> seen;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      if (!it->first.IsScalar()) {
+        report(at(it->first), "a key of " + where + " is not a plain name");
+        continue;
+      }
+      const std::string& k = it->first.Scalar();
+      if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; }) == allowed.end()) {
+        std::string list;
+        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+        report(at(it->first), "unknown key " + quoted(k) + " in " + where + " (expected " + list + ")");
+      } else if (!seen.insert(k).second) {
+        report(at(it->first), "key " + quoted(k) + " is given twice in " + where);
+      }
+    }
+  }
+
+  std::optional<std::string> text(const YAML::Node& n, const std::string& what) {
+    if (!n) return std::nullopt;
+    if (!n.IsScalar()) {
+      report(at(n), what + " should be a single value");
+      return std::nullopt;
+    }
+    return n.Scalar();
+  }
+
+  // A list of scalars, or one scalar standing for a list of one.
+  std::vector<YAML::Node> items(const YAML::Node& n, const std::string& what) {
+    std::vector<YAML::Node> out;
+    if (!n || n.IsNull()) return out;
+    if (n.IsScalar()) {
+      out.push_back(n);
+    } else if (n.IsSequence()) {
+      for (const auto& item : n) {
+        if (item.IsScalar()) out.push_back(item);
+        else report(at(item), what + ": each item is one line of text");
+      }
+    } else {
+      report(at(n), what + " should be a list");
+    }
+    return out;
+  }
+
+  std::optional<HandlerCall> call(const YAML::Node& n, const std::vector<std::string>* params) {
+    SourceLocation where = at(n);
+    // A quoted scalar's text starts one column after its mark.
+    std::size_t pos = n.Mark().pos >= 0 ? static_cast<std::size_t>(n.Mark().pos) : std::string_view::npos;
+    if (pos < src_.size() && (src_[pos] == '\'' || src_[pos] == '"')) ++where.column;
+    try {
+      HandlerCall c = scenario::parse_handler_call_at(n.Scalar(), where, scenario::CallSyntax{params != nullptr});
+      if (params) {
+        for (const auto& a : c.args) {
+          if (a.kind != scenario::Argument::Kind::Word || a.text.empty() || a.text[0] != '?') continue;
+          if (std::find(params->begin(), params->end(), a.text) == params->end())
+            report(c.where, a.text + " in " + c.handler + "(" + a.name + "=...) is not a parameter of the operator" +
+                                (params->empty() ? " (it has none)" : ""));
+        }
+      }
+      return c;
+    } catch (const InputError& e) {
+      for (const auto& d : e.diagnostics()) report(d.where, d.message);
+      return std::nullopt;
+    }
+  }
+
+  std::vector<HandlerCall> calls(const YAML::Node& n, const std::string& what, const std::vector<std::string>* params) {
+    std::vector<HandlerCall> out;
+    for (const auto& item : items(n, what))
+      if (auto c = call(item, params)) out.push_back(std::move(*c));
+    return out;
+  }
+
+  void agent(const YAML::Node& n, HandlerLibrary& lib) {
+    if (!n) return;
+    if (n.IsScalar()) {
+      lib.agent = n.Scalar();
+      return;
+    }
+    if (!n.IsMap()) {
+      report(at(n), "agent is a name, or a mapping with name and priority");
+      return;
+    }
+    keys(n, {"name", "priority"}, "agent");
+    lib.agent = text(n["name"], "agent name").value_or(lib.agent);
+    if (auto p = text(n["priority"], "agent priority")) {
+      auto v = scenario::parse_integer(*p);
+      if (!v || *v < -1000000 || *v > 1000000) report(at(n["priority"]), "agent priority " + quoted(*p) + " is not an integer");
+      else lib.agent_priority = static_cast<int>(*v);
+    }
+  }
+
+  void variables(const YAML::Node& n, bool constant, HandlerLibrary& lib) {
+    if (!n) return;
+    const char* what = constant ? "constants" : "variables";
+    if (!n.IsSequence()) {
+      report(at(n), std::string(what) + " is a list of {name, type, contents}");
+      return;
+    }
+    for (const auto& item : n) {
+      if (!item.IsMap()) {
+        report(at(item), std::string("each of ") + what + " is a mapping {name, type, contents}");
+        continue;
+      }
+      keys(item, {"name", "type", "contents"}, std::string("one of the ") + what);
+      scenario::Variable v;
+      v.constant = constant;
+      v.where = at(item);
+      auto name = text(item["name"], "name");
+      if (!name) {
+        report(at(item), std::string(constant ? "a constant" : "a variable") + " needs a name");
+        continue;
+      }
+      v.name = *name;
+      std::string label = std::string(constant ? "constant " : "variable ") + quoted(v.name);
+      auto type = text(item["type"], "type");
+      if (!type) {
+        report(at(item), label + " needs a type (integer, boolean, string or vector)");
+        continue;
+      }
+      auto t = scenario::parse_type_name(*type);
+      if (!t) {
+        report(at(item["type"]), "unknown type " + quoted(*type) + " of " + label +
+                                     " (expected integer, boolean, string or vector)");
+        continue;
+      }
+      v.type = *t;
+      v.initial = scenario::default_value(v.type);
+      const YAML::Node contents = item["contents"];
+      if (!contents) {
+        if (constant) report(at(item), label + " needs contents");
+      } else if (contents.IsSequence() && v.type == scenario::ValueType::Vector) {
+        scenario::Vector vec;
+        for (const auto& x : contents) {
+          auto d = x.IsScalar() ? scenario::parse_decimal(x.Scalar()) : std::nullopt;
+          if (!d) report(at(x), "an element of vector " + label + " is not a number");
+          else vec.push_back(*d);
+        }
+        v.initial = std::move(vec);
+      } else if (!contents.IsScalar()) {
+        report(at(contents), "the contents of " + label + " should be a single value");
+      } else {
+        std::string why;
+        auto value = scenario::parse_contents(contents.Scalar(), v.type, why);
+        if (!value) report(at(contents), "the contents of " + label + " do not fit its type " +
+                                             std::string(scenario::type_name(v.type)) + ": " + why);
+        else v.initial = std::move(*value);
+      }
+      if (std::any_of(lib.variables.begin(), lib.variables.end(), [&](const auto& o) { return o.name == v.name; }))
+        report(v.where, "two constants or variables named " + quoted(v.name));
+      lib.variables.push_back(std::move(v));
+    }
+  }
+
+  StateBlock block(const YAML::Node& n, const std::string& name) {
+    StateBlock b;
+    if (!n.IsMap()) {
+      report(at(n), name + " is a mapping with on_entry, on_do, on_exit and triggers");
+      return b;
+    }
+    keys(n, {"on_entry", "on_do", "on_exit", "triggers"}, name);
+    b.on_entry = calls(n["on_entry"], name + ".on_entry", nullptr);
+    b.on_do = calls(n["on_do"], name + ".on_do", nullptr);
+    b.on_exit = calls(n["on_exit"], name + ".on_exit", nullptr);
+    const YAML::Node triggers = n["triggers"];
+    if (!triggers) return b;
+    if (!triggers.IsSequence()) {
+      report(at(triggers), name + ".triggers is a list of {event or condition, actions, next_state}");
+      return b;
+    }
+    for (const auto& t : triggers) {
+      if (!t.IsMap()) {
+        report(at(t), "each of " + name + ".triggers is a mapping {event or condition, actions, next_state}");
+        continue;
+      }
+      keys(t, {"event", "condition", "actions", "next_state", "note"}, name + ".triggers");
+      Trigger tr;
+      tr.where = at(t);
+      if (t["event"] && t["condition"]) {
+        report(at(t), "a trigger has an event or a condition, not both");
+        continue;
+      }
+      if (t["event"]) {
+        tr.kind = Trigger::Kind::Event;
+        tr.event = text(t["event"], "event").value_or("");
+        if (!is_event_name(tr.event)) report(at(t["event"]), "event name " + quoted(tr.event) + " is not a name");
+      } else if (t["condition"]) {
+        tr.kind = Trigger::Kind::Condition;
+        if (!t["condition"].IsScalar()) {
+          report(at(t["condition"]), "condition is one handler call");
+          continue;
+        }
+        auto c = call(t["condition"], nullptr);
+        if (!c) continue;
+        tr.condition = std::move(*c);
+      } else {
+        report(at(t), "a trigger needs an event or a condition");
+        continue;
+      }
+      tr.actions = calls(t["actions"], name + ".triggers.actions", nullptr);
+      tr.note = text(t["note"], "note").value_or("");
+      if (auto next = text(t["next_state"], "next_state")) {
+        if (*next != kCompletedState && *next != kFailedState)
+          report(at(t["next_state"]), "next_state " + quoted(*next) + " of a trigger in " + name + " is neither " +
+                                          kFailedState + " nor " + kCompletedState);
+        tr.next_state = *next;
+      }
+      b.triggers.push_back(std::move(tr));
+    }
+    return b;
+  }
+
+  OperatorHandlers operator_handlers(const std::string& name, const YAML::Node& key, const YAML::Node& n) {
+    OperatorHandlers op;
+    op.name = name;
+    op.where = at(key);
+    std::string label = "operator " + quoted(name);
+    if (!n.IsMap()) {
+      report(at(key), label + " maps to its handlers (parameters, on_entry, completion_event, ...)");
+      return op;
+    }
+    keys(n, {"parameters", "note", "on_entry", "on_do", "on_exit", "completion_event", "completion_condition",
+             "on_completion", "failure_events", "failure_conditions", "on_failure", "timeout"},
+         label);
+    // Parameters: "?pt1 ?pt2" as in PDDL, or a list.
+    for (const auto& item : items(n["parameters"], label + " parameters")) {
+      std::string s = item.Scalar();
+      std::size_t i = 0;
+      while (i < s.size()) {
+        while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+        std::size_t j = i;
+        while (j < s.size() && s[j] != ' ' && s[j] != '\t') ++j;
+        if (j == i) break;
+        std::string p = s.substr(i, j - i);
+        std::transform(p.begin(), p.end(), p.begin(), [](unsigned char c) { return std::tolower(c); });
+        if (p.size() < 2 || p[0] != '?' || !scenario::is_word(p.substr(1)))
+          report(at(item), "parameter " + quoted(p) + " of " + label + " should be written ?name");
+        else if (std::find(op.parameters.begin(), op.parameters.end(), p) != op.parameters.end())
+          report(at(item), "parameter " + p + " of " + label + " is declared twice");
+        else
+          op.parameters.push_back(p);
+        i = j;
+      }
+    }
+    op.note = text(n["note"], label + " note").value_or("");
+    op.on_entry = calls(n["on_entry"], label + " on_entry", &op.parameters);
+    op.on_do = calls(n["on_do"], label + " on_do", &op.parameters);
+    op.on_exit = calls(n["on_exit"], label + " on_exit", &op.parameters);
+    if (auto e = text(n["completion_event"], label + " completion_event")) {
+      op.completion_event = *e;
+      if (!is_event_name(*e)) report(at(n["completion_event"]), "event name " + quoted(*e) + " is not a name");
+    }
+    if (n["completion_condition"]) {
+      if (!n["completion_condition"].IsScalar()) report(at(n["completion_condition"]), "completion_condition is one handler call");
+      else op.completion_condition = call(n["completion_condition"], &op.parameters);
+    }
+    if (op.completion_event.empty() && !n["completion_condition"])
+      report(op.where, label + " needs a completion_event or a completion_condition: nothing would end the action");
+    op.on_completion = calls(n["on_completion"], label + " on_completion", &op.parameters);
+    for (const auto& e : items(n["failure_events"], label + " failure_events")) {
+      if (!is_event_name(e.Scalar())) report(at(e), "event name " + quoted(e.Scalar()) + " is not a name");
+      op.failure_events.push_back(e.Scalar());
+    }
+    op.failure_conditions = calls(n["failure_conditions"], label + " failure_conditions", &op.parameters);
+    op.on_failure = calls(n["on_failure"], label + " on_failure", &op.parameters);
+    if (auto t = text(n["timeout"], label + " timeout")) {
+      auto v = scenario::parse_integer(*t);
+      if (!v || *v <= 0) report(at(n["timeout"]), "timeout " + quoted(*t) + " of " + label + " is not a positive whole number of seconds");
+      else op.timeout_seconds = *v;
+    }
+    return op;
+  }
+
+  std::string_view src_;
+  std::string file_;
+  std::vector<Diagnostic> problems_;
+};
+
+}  // namespace
+
+const OperatorHandlers* HandlerLibrary::find(std::string_view op) const {
+  for (const auto& o : operators)
+    if (o.name == op) return &o;
+  return nullptr;
+}
+
+HandlerLibrary read_handler_library(std::string_view text, const std::string& filename) {
+  return LibraryReader(text, filename).read();
+}
+
+}  // namespace midas::translate

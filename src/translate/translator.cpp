@@ -1,0 +1,229 @@
+#include "translate/translator.hpp"
+
+#include <algorithm>
+#include <map>
+#include <unordered_map>
+
+#include "scenario/check.hpp"
+#include "scenario/handler_call.hpp"
+
+namespace midas::translate {
+namespace {
+
+using scenario::Argument;
+using scenario::HandlerCall;
+using scenario::State;
+using scenario::StateKind;
+using scenario::Trigger;
+
+// Parameter -> object of one ground action, longest parameter first so that "?pt" never eats
+// the front of "?pt2" in a string.
+using Bindings = std::vector<std::pair<std::string, std::string>>;
+
+bool word_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+}
+
+std::string fill_text(const std::string& text, const Bindings& b) {
+  if (text.find('?') == std::string::npos) return text;
+  std::string out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    bool replaced = false;
+    if (text[i] == '?') {
+      for (const auto& [param, object] : b) {
+        if (text.compare(i, param.size(), param) != 0) continue;
+        std::size_t end = i + param.size();
+        if (end < text.size() && word_char(text[end])) continue;  // "?pt" inside "?pt2x"
+        out += object;
+        i = end;
+        replaced = true;
+        break;
+      }
+    }
+    if (!replaced) out += text[i++];
+  }
+  return out;
+}
+
+HandlerCall fill(const HandlerCall& tmpl, const Bindings& b) {
+  HandlerCall c = tmpl;
+  for (auto& a : c.args) {
+    if (a.kind == Argument::Kind::Word && !a.text.empty() && a.text[0] == '?') {
+      for (const auto& [param, object] : b) {
+        if (param != a.text) continue;
+        if (scenario::is_word(object)) {
+          a.text = object;
+        } else {  // an object that the call syntax cannot write as a bare word ("true")
+          a.kind = Argument::Kind::Literal;
+          a.literal = object;
+          a.text.clear();
+        }
+        break;
+      }
+    } else if (a.kind == Argument::Kind::Literal && std::holds_alternative<std::string>(a.literal)) {
+      a.literal = fill_text(std::get<std::string>(a.literal), b);
+    }
+  }
+  return c;
+}
+
+std::vector<HandlerCall> fill(const std::vector<HandlerCall>& calls, const Bindings& b) {
+  std::vector<HandlerCall> out;
+  out.reserve(calls.size());
+  for (const auto& c : calls) out.push_back(fill(c, b));
+  return out;
+}
+
+State block_state(const std::string& name, StateKind kind, const std::string& note, const StateBlock& b) {
+  State st;
+  st.name = name;
+  st.kind = kind;
+  st.note = note;
+  st.on_entry = b.on_entry;
+  st.on_do = b.on_do;
+  st.on_exit = b.on_exit;
+  st.triggers = b.triggers;
+  return st;
+}
+
+Trigger event_trigger(const std::string& event, std::vector<HandlerCall> actions, const std::string& next,
+                      const std::string& note, const SourceLocation& where) {
+  Trigger t;
+  t.kind = Trigger::Kind::Event;
+  t.event = event;
+  t.actions = std::move(actions);
+  t.next_state = next;
+  t.note = note;
+  t.where = where;
+  return t;
+}
+
+Trigger condition_trigger(HandlerCall condition, std::vector<HandlerCall> actions, const std::string& next,
+                          const std::string& note, const SourceLocation& where) {
+  Trigger t;
+  t.kind = Trigger::Kind::Condition;
+  t.condition = std::move(condition);
+  t.actions = std::move(actions);
+  t.next_state = next;
+  t.note = note;
+  t.where = where;
+  return t;
+}
+
+std::string step_text(const plan::PlanStep& s, std::size_t index) {
+  return "step " + std::to_string(index) + " (" + s.ground_name() + ")";
+}
+
+// Every reason not to translate, all at once.
+void check_plan_against(const plan::Plan& plan, const HandlerLibrary& lib, const std::string& plan_file) {
+  std::vector<Diagnostic> problems;
+  SourceLocation plan_at{plan_file, 0, 0};
+  if (plan.steps.empty())
+    problems.push_back({plan_at, "the plan has no steps, so there is nothing to execute (its goal already holds)"});
+  std::map<std::string, std::vector<std::size_t>> missing;  // operator -> steps using it
+  std::vector<std::string> missing_order;
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    const auto& s = plan.steps[i];
+    const OperatorHandlers* op = lib.find(s.action);
+    if (!op) {
+      auto& steps = missing[s.action];
+      if (steps.empty()) missing_order.push_back(s.action);
+      steps.push_back(i);
+      continue;
+    }
+    if (op->parameters.size() != s.args.size())
+      problems.push_back({plan_at, step_text(s, i) + " has " + std::to_string(s.args.size()) + " argument" +
+                                       (s.args.size() == 1 ? "" : "s") + ", but " + lib.file + ":" +
+                                       std::to_string(op->where.line) + " describes " + op->name + " with " +
+                                       std::to_string(op->parameters.size()) + " parameter" +
+                                       (op->parameters.size() == 1 ? "" : "s")});
+  }
+  for (const auto& name : missing_order) {
+    const auto& steps = missing[name];
+    std::string where = "used by step";
+    where += steps.size() == 1 ? " " : "s ";
+    for (std::size_t k = 0; k < steps.size() && k < 5; ++k) where += (k ? ", " : "") + std::to_string(steps[k]);
+    if (steps.size() > 5) where += ", ...";
+    problems.push_back({plan_at, "operator '" + name + "' (" + where + ") has no handlers in " +
+                                     (lib.file.empty() ? std::string("the library") : lib.file)});
+  }
+  if (!problems.empty()) throw InputError(std::move(problems));
+}
+
+}  // namespace
+
+std::vector<std::string> state_names(const plan::Plan& plan) {
+  std::vector<std::string> names;
+  names.reserve(plan.steps.size());
+  std::unordered_map<std::string, int> seen;
+  for (const auto& s : plan.steps) {
+    std::string name = s.ground_name();
+    int n = ++seen[name];
+    if (n > 1) name += " #" + std::to_string(n);
+    names.push_back(std::move(name));
+  }
+  return names;
+}
+
+scenario::Scenario translate(const plan::Plan& plan, const HandlerLibrary& lib, const std::string& plan_file) {
+  check_plan_against(plan, lib, plan_file);
+
+  scenario::Scenario out;
+  out.name = !lib.scenario_name.empty() ? lib.scenario_name : (lib.domain.empty() ? "" : lib.domain + " scenario");
+  out.variables = lib.variables;
+
+  scenario::Sequence seq;
+  seq.name = lib.sequence;
+  seq.states.reserve(plan.steps.size() + 2);
+  std::vector<std::string> names = state_names(plan);
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    const auto& step = plan.steps[i];
+    const OperatorHandlers& op = *lib.find(step.action);
+    Bindings b;
+    for (std::size_t k = 0; k < op.parameters.size(); ++k) b.emplace_back(op.parameters[k], step.args[k]);
+    std::stable_sort(b.begin(), b.end(), [](const auto& x, const auto& y) { return x.first.size() > y.first.size(); });
+
+    State st;
+    st.name = names[i];
+    st.kind = i == 0 ? StateKind::Initial : StateKind::Normal;
+    st.note = fill_text(op.note, b);
+    st.on_entry = fill(op.on_entry, b);
+    st.on_do = fill(op.on_do, b);
+    st.on_exit = fill(op.on_exit, b);
+    st.where = op.where;
+    const std::string& next = i + 1 < plan.steps.size() ? names[i + 1] : std::string(kCompletedState);
+    // Completion first: when an action both completes and fails in one tick, it has completed.
+    if (!op.completion_event.empty())
+      st.triggers.push_back(event_trigger(op.completion_event, fill(op.on_completion, b), next, op.completion_event, op.where));
+    if (op.completion_condition)
+      st.triggers.push_back(condition_trigger(fill(*op.completion_condition, b), fill(op.on_completion, b), next,
+                                              "completed", op.where));
+    for (const auto& e : op.failure_events)
+      st.triggers.push_back(event_trigger(e, fill(op.on_failure, b), kFailedState, "failed: " + e, op.where));
+    for (const auto& c : op.failure_conditions)
+      st.triggers.push_back(condition_trigger(fill(c, b), fill(op.on_failure, b), kFailedState,
+                                              "failed: " + c.handler, op.where));
+    if (op.timeout_seconds) {
+      HandlerCall timeout;
+      timeout.handler = kTimeoutHandler;
+      timeout.args.push_back(Argument{"Seconds", Argument::Kind::Literal, *op.timeout_seconds, ""});
+      timeout.where = op.where;
+      st.triggers.push_back(condition_trigger(std::move(timeout), fill(op.on_failure, b), kFailedState,
+                                              "time-out after " + std::to_string(*op.timeout_seconds) + " s", op.where));
+    }
+    seq.states.push_back(std::move(st));
+  }
+  seq.states.push_back(block_state(kCompletedState, StateKind::Final, "every action of the plan is done", lib.completed));
+  seq.states.push_back(block_state(kFailedState, StateKind::Final, "an action failed or timed out", lib.failed));
+  seq.all_states = block_state(scenario::kAllStates, StateKind::Normal, "emergency catcher, always active", lib.emergency);
+  out.sequences.push_back(std::move(seq));
+  out.agents.push_back(scenario::Agent{lib.agent, lib.sequence, lib.agent_priority, {}});
+
+  // What the library wrote may still break a rule of the scenario ($reference to an undeclared
+  // constant, a result stored into a constant...): those come out here, at their library line.
+  scenario::require_valid(out);
+  return out;
+}
+
+}  // namespace midas::translate
