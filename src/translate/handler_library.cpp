@@ -7,6 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "scenario/check.hpp"
 #include "scenario/handler_call.hpp"
 #include "scenario/source_text.hpp"
 #include "scenario/values.hpp"
@@ -99,7 +100,10 @@ class LibraryReader {
         lib.operators.push_back(operator_handlers(lower, it->first, it->second));
       }
     }
-    if (!problems_.empty()) throw InputError(std::move(problems_));
+    if (!problems_.empty()) {
+      scenario::sort_diagnostics(problems_);
+      throw InputError(std::move(problems_));
+    }
     return lib;
   }
 

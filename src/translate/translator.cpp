@@ -20,9 +20,9 @@ using scenario::Trigger;
 // the front of "?pt2" in a string.
 using Bindings = std::vector<std::pair<std::string, std::string>>;
 
-bool word_char(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-}
+// In a string, a parameter ends at anything but a letter, digit or '_' ("?from->?to"); a longer
+// parameter ("?pt-2") is tried before a shorter one ("?pt").
+bool name_char(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_'; }
 
 std::string fill_text(const std::string& text, const Bindings& b) {
   if (text.find('?') == std::string::npos) return text;
@@ -34,7 +34,7 @@ std::string fill_text(const std::string& text, const Bindings& b) {
       for (const auto& [param, object] : b) {
         if (text.compare(i, param.size(), param) != 0) continue;
         std::size_t end = i + param.size();
-        if (end < text.size() && word_char(text[end])) continue;  // "?pt" inside "?pt2x"
+        if (end < text.size() && name_char(text[end])) continue;  // "?to" is not the front of "?tox"
         out += object;
         i = end;
         replaced = true;
