@@ -1,2 +1,3 @@
 midas_add_test(scenario_handler_call_test SOURCES handler_call_test.cpp DEPS midas::scenario)
 midas_add_test(scenario_xml_test SOURCES isen_xml_test.cpp DEPS midas::scenario)
+midas_add_test(scenario_views_test SOURCES views_test.cpp DEPS midas::scenario pugixml::pugixml)
