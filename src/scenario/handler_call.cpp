@@ -14,6 +14,13 @@ bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z')
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_ident_char(char c) { return is_letter(c) || is_digit(c); }
 bool is_word_char(char c) { return is_ident_char(c) || c == '-'; }
+// "?pt2", "?true": a parameter of a library template.
+bool is_parameter(std::string_view s) {
+  if (s.size() < 2 || s[0] != '?' || !is_letter(s[1])) return false;
+  for (char c : s.substr(1))
+    if (!is_word_char(c)) return false;
+  return true;
+}
 bool is_number_char(char c) { return is_digit(c) || c == '+' || c == '-' || c == '.' || c == 'e' || c == 'E'; }
 
 class CallParser {
@@ -236,7 +243,7 @@ std::string print_argument_value(const Argument& arg) {
     case Argument::Kind::Word:
       if (is_word(arg.text)) return arg.text;
       // A template parameter "?pt2" prints as itself; anything else unreadable as a word is quoted.
-      if (arg.text.size() > 1 && arg.text.front() == '?' && is_word(arg.text.substr(1))) return arg.text;
+      if (is_parameter(arg.text)) return arg.text;
       return quote(arg.text);
   }
   return {};

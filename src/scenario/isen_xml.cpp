@@ -447,39 +447,117 @@ class IsenReader {
   std::vector<Diagnostic> problems_;
 };
 
-class StringWriter : public pugi::xml_writer {
+// Writes XML straight into one string (no DOM): a 1,000-state scenario is about 1 MB, and
+// building pugixml nodes for it cost more than the rest of the translation. The layout is
+// pugixml's: two-space indent, `<e a="v" />` for an empty element, text inline.
+class XmlOut {
  public:
-  void write(const void* data, std::size_t size) override { out.append(static_cast<const char*>(data), size); }
-  std::string out;
+  explicit XmlOut(std::size_t estimate) { out_.reserve(estimate); }
+
+  void open(const char* name) {
+    close_start_tag(false);
+    out_.append(2 * static_cast<std::size_t>(depth_), ' ').append(1, '<').append(name);
+    open_.push_back(name);
+    has_children_.push_back(false);
+    ++depth_;
+    in_start_tag_ = true;
+  }
+  void attr(const char* name, std::string_view value) {
+    out_.append(1, ' ').append(name).append("=\"");
+    for (char c : value) {
+      switch (c) {
+        case '&': out_ += "&amp;"; break;
+        case '<': out_ += "&lt;"; break;
+        case '>': out_ += "&gt;"; break;
+        case '"': out_ += "&quot;"; break;
+        default: control_or(c);
+      }
+    }
+    out_ += '"';
+  }
+  // <name>text</name> as one line.
+  void text_element(const char* name, std::string_view text) {
+    close_start_tag(false);
+    out_.append(2 * static_cast<std::size_t>(depth_), ' ').append(1, '<').append(name).append(1, '>');
+    for (char c : text) {
+      switch (c) {
+        case '&': out_ += "&amp;"; break;
+        case '<': out_ += "&lt;"; break;
+        case '>': out_ += "&gt;"; break;
+        case '\n': case '\t': out_ += c; break;
+        default: control_or(c);
+      }
+    }
+    out_.append("</").append(name).append(">\n");
+    if (!has_children_.empty()) has_children_.back() = true;
+  }
+  void close() {
+    --depth_;
+    if (in_start_tag_) {
+      out_ += " />\n";
+      in_start_tag_ = false;
+    } else {
+      out_.append(2 * static_cast<std::size_t>(depth_), ' ').append("</").append(open_.back()).append(">\n");
+    }
+    open_.pop_back();
+    has_children_.pop_back();
+  }
+  std::string take() { return std::move(out_); }
+  void raw(std::string_view s) { out_ += s; }
+
+ private:
+  // Characters that attribute normalisation or end-of-line handling would change on reading
+  // are written as character references.
+  void control_or(char c) {
+    auto u = static_cast<unsigned char>(c);
+    if (u < 0x20) out_.append("&#").append(std::to_string(u)).append(1, ';');
+    else out_ += c;
+  }
+  void close_start_tag(bool) {
+    if (!in_start_tag_) return;
+    out_ += ">\n";
+    in_start_tag_ = false;
+    if (!has_children_.empty()) has_children_.back() = true;
+  }
+
+  std::string out_;
+  std::vector<const char*> open_;
+  std::vector<bool> has_children_;
+  int depth_ = 0;
+  bool in_start_tag_ = false;
 };
 
-void write_calls(pugi::xml_node parent, const char* block, const std::vector<HandlerCall>& calls) {
+void write_calls(XmlOut& x, const char* block, const std::vector<HandlerCall>& calls) {
   if (calls.empty()) return;
-  pugi::xml_node b = parent.append_child(block);
-  for (const auto& c : calls) b.append_child("action").text().set(print_handler_call(c).c_str());
+  x.open(block);
+  for (const auto& c : calls) x.text_element("action", print_handler_call(c));
+  x.close();
 }
 
-void write_state(pugi::xml_node seq, const State& st) {
-  pugi::xml_node n = seq.append_child("state");
-  n.append_attribute("name").set_value(st.name.c_str());
-  n.append_attribute("type").set_value(std::string(kind_text(st.kind)).c_str());
-  if (!st.note.empty()) n.append_attribute("note").set_value(st.note.c_str());
-  write_calls(n, "on_entry", st.on_entry);
-  write_calls(n, "on_do", st.on_do);
-  write_calls(n, "on_exit", st.on_exit);
+void write_state(XmlOut& x, const State& st) {
+  x.open("state");
+  x.attr("name", st.name);
+  x.attr("type", kind_text(st.kind));
+  if (!st.note.empty()) x.attr("note", st.note);
+  write_calls(x, "on_entry", st.on_entry);
+  write_calls(x, "on_do", st.on_do);
+  write_calls(x, "on_exit", st.on_exit);
   for (const auto& t : st.triggers) {
     bool event = t.kind == Trigger::Kind::Event;
-    pugi::xml_node tn = n.append_child(event ? "on_event" : "on_condition");
-    if (event) tn.append_attribute("name").set_value(t.event.c_str());
-    if (!t.note.empty() && t.next_state.empty()) tn.append_attribute("note").set_value(t.note.c_str());
-    if (!event) tn.append_child("condition").text().set(print_handler_call(t.condition).c_str());
-    for (const auto& a : t.actions) tn.append_child("action").text().set(print_handler_call(a).c_str());
+    x.open(event ? "on_event" : "on_condition");
+    if (event) x.attr("name", t.event);
+    if (!t.note.empty() && t.next_state.empty()) x.attr("note", t.note);
+    if (!event) x.text_element("condition", print_handler_call(t.condition));
+    for (const auto& a : t.actions) x.text_element("action", print_handler_call(a));
     if (!t.next_state.empty()) {
-      pugi::xml_node tr = tn.append_child("transition");
-      if (!t.note.empty()) tr.append_attribute("note").set_value(t.note.c_str());
-      tr.append_attribute("next_state").set_value(t.next_state.c_str());
+      x.open("transition");
+      if (!t.note.empty()) x.attr("note", t.note);
+      x.attr("next_state", t.next_state);
+      x.close();
     }
+    x.close();
   }
+  x.close();
 }
 
 }  // namespace
@@ -487,36 +565,39 @@ void write_state(pugi::xml_node seq, const State& st) {
 Scenario read_isen_xml(std::string_view text, const std::string& filename) { return IsenReader(text, filename).read(); }
 
 std::string write_isen_xml(const Scenario& s) {
-  pugi::xml_document doc;
-  pugi::xml_node decl = doc.append_child(pugi::node_declaration);
-  decl.append_attribute("version").set_value("1.0");
-  decl.append_attribute("encoding").set_value("UTF-8");
-  pugi::xml_node root = doc.append_child("Model_Xml");
-  root.append_attribute("xmlns").set_value(kIsenNamespace);
-  pugi::xml_node set = root.append_child("IsenPropertiesSet");
-  set.append_attribute("xmlns").set_value("");
-  if (!s.name.empty()) set.append_attribute("name").set_value(s.name.c_str());
+  std::size_t states = 0;
+  for (const auto& seq : s.sequences) states += seq.states.size() + 1;
+  XmlOut x(4096 + 1024 * states);
+  x.raw("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+  x.open("Model_Xml");
+  x.attr("xmlns", kIsenNamespace);
+  x.open("IsenPropertiesSet");
+  x.attr("xmlns", "");
+  if (!s.name.empty()) x.attr("name", s.name);
   for (const auto& v : s.variables) {
-    pugi::xml_node n = set.append_child(v.constant ? "constant" : "variable");
-    n.append_attribute("name").set_value(v.name.c_str());
-    n.append_attribute("type").set_value(std::string(type_name(v.type)).c_str());
-    n.append_attribute("contents").set_value(contents_text(v.initial).c_str());
+    x.open(v.constant ? "constant" : "variable");
+    x.attr("name", v.name);
+    x.attr("type", type_name(v.type));
+    x.attr("contents", contents_text(v.initial));
+    x.close();
   }
   for (const auto& seq : s.sequences) {
-    pugi::xml_node n = set.append_child("sequence");
-    n.append_attribute("name").set_value(seq.name.c_str());
-    if (seq.all_states) write_state(n, *seq.all_states);
-    for (const auto& st : seq.states) write_state(n, st);
+    x.open("sequence");
+    x.attr("name", seq.name);
+    if (seq.all_states) write_state(x, *seq.all_states);
+    for (const auto& st : seq.states) write_state(x, st);
+    x.close();
   }
   for (const auto& a : s.agents) {
-    pugi::xml_node n = set.append_child("agent");
-    n.append_attribute("name").set_value(a.name.c_str());
-    n.append_attribute("start_sequence").set_value(a.start_sequence.c_str());
-    n.append_attribute("start_priority").set_value(a.start_priority);
+    x.open("agent");
+    x.attr("name", a.name);
+    x.attr("start_sequence", a.start_sequence);
+    x.attr("start_priority", std::to_string(a.start_priority));
+    x.close();
   }
-  StringWriter w;
-  doc.save(w, "  ", pugi::format_indent, pugi::encoding_utf8);
-  return std::move(w.out);
+  x.close();
+  x.close();
+  return x.take();
 }
 
 }  // namespace midas::scenario

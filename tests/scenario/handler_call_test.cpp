@@ -76,6 +76,9 @@ TEST(HandlerCall, ParametersOnlyWhenAllowed) {
   EXPECT_EQ(c.args[0].kind, Kind::Word);
   EXPECT_EQ(c.args[0].text, "?pt2");
   EXPECT_EQ(print_handler_call(c), "Base(Target=?pt2)");
+  c = parse_handler_call("Base(Flag=?true)", CallSyntax{true});  // found by fuzzing
+  EXPECT_EQ(print_handler_call(c), "Base(Flag=?true)");
+  EXPECT_EQ(parse_handler_call(print_handler_call(c), CallSyntax{true}), c);
 }
 
 struct Refusal {
