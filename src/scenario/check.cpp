@@ -1,6 +1,7 @@
 #include "scenario/check.hpp"
 
 #include <algorithm>
+#include <string_view>
 #include <unordered_map>
 
 #include "scenario/values.hpp"
@@ -30,7 +31,7 @@ class Checker {
   std::vector<Diagnostic> run() {
     variables();
     if (s_.sequences.empty()) report({}, "the scenario has no <sequence>");
-    std::unordered_map<std::string, const Sequence*> sequences;
+    std::unordered_map<std::string_view, const Sequence*> sequences;
     for (const auto& seq : s_.sequences) {
       auto [it, fresh] = sequences.emplace(seq.name, &seq);
       if (!fresh) report(seq.where, "two sequences named " + quoted(seq.name) + first_at(it->second->where));
@@ -59,8 +60,10 @@ class Checker {
     }
   }
 
-  void call(const HandlerCall& c, const std::string& place) {
-    if (!is_identifier(c.handler)) report(c.where, "handler name " + quoted(c.handler) + " in " + place + " is not a name");
+  static std::string place(const State& st) { return "state " + quoted(st.name); }
+
+  void call(const HandlerCall& c, const State& st) {
+    if (!is_identifier(c.handler)) report(c.where, "handler name " + quoted(c.handler) + " in " + place(st) + " is not a name");
     for (const auto& a : c.args) {
       if (a.kind != Argument::Kind::Variable) continue;
       if (!vars_.count(a.text))
@@ -78,36 +81,36 @@ class Checker {
   }
 
   void state_calls(const State& st) {
-    std::string place = "state " + quoted(st.name);
     for (const auto* list : {&st.on_entry, &st.on_do, &st.on_exit})
-      for (const auto& c : *list) call(c, place);
+      for (const auto& c : *list) call(c, st);
     for (const auto& t : st.triggers) {
-      if (t.kind == Trigger::Kind::Event && t.event.empty()) report(t.where, "an on_event of " + place + " has no event name");
+      if (t.kind == Trigger::Kind::Event && t.event.empty()) report(t.where, "an on_event of " + place(st) + " has no event name");
       if (t.kind == Trigger::Kind::Condition) {
-        if (t.condition.handler.empty()) report(t.where, "an on_condition of " + place + " has no condition");
-        else call(t.condition, place);
+        if (t.condition.handler.empty()) report(t.where, "an on_condition of " + place(st) + " has no condition");
+        else call(t.condition, st);
       }
-      for (const auto& c : t.actions) call(c, place);
+      for (const auto& c : t.actions) call(c, st);
     }
   }
 
   void sequence(const Sequence& seq) {
-    std::string in = " in sequence " + quoted(seq.name);
+    auto in = [&] { return " in sequence " + quoted(seq.name); };
     if (seq.states.empty()) report(seq.where, "sequence " + quoted(seq.name) + " has no states");
-    std::unordered_map<std::string, const State*> names;
+    std::unordered_map<std::string_view, const State*> names;
+    names.reserve(seq.states.size());
     std::vector<const State*> initials;
     for (const auto& st : seq.states) {
-      if (st.name.empty()) report(st.where, "a state" + in + " has an empty name");
+      if (st.name.empty()) report(st.where, "a state" + in() + " has an empty name");
       if (st.name == kAllStates)
-        report(st.where, "AllStates" + in + " is held apart; it cannot also be an ordinary state");
+        report(st.where, "AllStates" + in() + " is held apart; it cannot also be an ordinary state");
       auto [it, fresh] = names.emplace(st.name, &st);
-      if (!fresh) report(st.where, "two states named " + quoted(st.name) + in + first_at(it->second->where));
+      if (!fresh) report(st.where, "two states named " + quoted(st.name) + in() + first_at(it->second->where));
       if (st.kind == StateKind::Initial) initials.push_back(&st);
     }
     if (!seq.states.empty() && initials.empty())
       report(seq.where, "sequence " + quoted(seq.name) + " has no initial state (type=\"INITIAL_STATE\")");
     for (std::size_t i = 1; i < initials.size(); ++i)
-      report(initials[i]->where, "state " + quoted(initials[i]->name) + " is a second initial state" + in +
+      report(initials[i]->where, "state " + quoted(initials[i]->name) + " is a second initial state" + in() +
                                      " (the first is " + quoted(initials[0]->name) + "); a sequence starts in one state");
     if (seq.all_states && seq.all_states->kind != StateKind::Normal)
       report(seq.all_states->where, "AllStates is always active, so it cannot be " +
@@ -120,7 +123,7 @@ class Checker {
           report(at, "state " + quoted(st.name) + " has a transition to AllStates, which is always active and cannot be entered");
         else if (!names.count(t.next_state))
           report(at, "state " + quoted(st.name) + " has a transition to " + quoted(t.next_state) +
-                         ", which is not a state" + in);
+                         ", which is not a state" + in());
       }
     };
     for (const auto& st : seq.states) {
@@ -135,7 +138,7 @@ class Checker {
 
   void agents() {
     if (s_.agents.empty()) report({}, "the scenario has no <agent>, so nothing would run it");
-    std::unordered_map<std::string, const Agent*> names;
+    std::unordered_map<std::string_view, const Agent*> names;
     for (const auto& a : s_.agents) {
       auto [it, fresh] = names.emplace(a.name, &a);
       if (!fresh) report(a.where, "two agents named " + quoted(a.name) + first_at(it->second->where));
@@ -146,7 +149,7 @@ class Checker {
   }
 
   const Scenario& s_;
-  std::unordered_map<std::string, const Variable*> vars_;
+  std::unordered_map<std::string_view, const Variable*> vars_;
   std::vector<Diagnostic> out_;
 };
 

@@ -34,12 +34,14 @@ class CallParser {
       ++pos_;
       call.result = identifier("the name of the variable that receives the result");
       skip();
-      expect('=', "expected '=' after the result variable $" + call.result);
+      if (peek() != '=') fail(pos_, "expected '=' after the result variable $" + call.result);
+      ++pos_;
       skip();
     }
     call.handler = identifier("a handler name");
     skip();
-    expect('(', "expected '(' after the handler name " + call.handler);
+    if (peek() != '(') fail(pos_, "expected '(' after the handler name " + call.handler);
+    ++pos_;
     skip();
     if (peek() != ')') {
       while (true) {
@@ -49,7 +51,8 @@ class CallParser {
         for (const auto& a : call.args)
           if (a.name == arg.name) fail(arg_start, "argument " + arg.name + " is given twice");
         skip();
-        expect('=', "expected '=' after the argument name " + arg.name);
+        if (peek() != '=') fail(pos_, "expected '=' after the argument name " + arg.name);
+        ++pos_;
         skip();
         value(arg);
         call.args.push_back(std::move(arg));
@@ -77,13 +80,10 @@ class CallParser {
   void skip() {
     while (!at_end() && is_blank(s_[pos_])) ++pos_;
   }
-  void expect(char c, const std::string& message) {
-    if (peek() != c) fail(pos_, message);
-    ++pos_;
-  }
-  std::string identifier(const std::string& what) {
+  // `what` is only turned into a message on failure: parsing a good call builds no strings.
+  std::string identifier(const char* what) {
     std::size_t start = pos_;
-    if (!is_letter(peek())) fail(pos_, "expected " + what);
+    if (!is_letter(peek())) fail(pos_, std::string("expected ") + what);
     while (!at_end() && is_ident_char(s_[pos_])) ++pos_;
     return std::string(s_.substr(start, pos_ - start));
   }

@@ -199,11 +199,12 @@ class IsenReader {
 
   void allow_attributes(pugi::xml_node n, std::initializer_list<const char*> names) {
     for (pugi::xml_attribute a : n.attributes()) {
-      std::string_view name = a.name();
-      if (name == "xmlns" || name.substr(0, 6) == "xmlns:") continue;
+      const char* raw = a.name();
       bool known = false;
-      for (const char* k : names) known = known || name == k;
+      for (const char* k : names) known = known || std::strcmp(raw, k) == 0;
       if (known) continue;
+      std::string_view name = raw;
+      if (name == "xmlns" || name.substr(0, 6) == "xmlns:") continue;
       std::string list;
       for (const char* k : names) list += std::string(list.empty() ? "" : ", ") + k;
       report(at(a), "unknown attribute " + std::string(name) + " on <" + n.name() + ">" +
@@ -211,10 +212,13 @@ class IsenReader {
     }
   }
 
-  std::optional<std::string> required(pugi::xml_node n, const char* attr, const std::string& what = {}) {
+  // `context` names the owner in the message ("of state 'x'"); built only when the attribute is missing.
+  std::optional<std::string> required(pugi::xml_node n, const char* attr, const std::string* context = nullptr,
+                                      const char* context_kind = nullptr) {
     pugi::xml_attribute a = n.attribute(attr);
     if (!a) {
-      report(at(n), "<" + std::string(n.name()) + ">" + what + " needs a " + attr + " attribute");
+      std::string what = context ? std::string(" ") + context_kind + " " + quoted(*context) : std::string();
+      report(at(n), tag(n.name()) + what + " needs a " + attr + " attribute");
       return std::nullopt;
     }
     return std::string(a.value());
@@ -333,7 +337,7 @@ class IsenReader {
     t.kind = event ? Trigger::Kind::Event : Trigger::Kind::Condition;
     if (event) {
       allow_attributes(n, {"name", "note"});
-      t.event = required(n, "name", " of state " + quoted(state)).value_or("");
+      t.event = required(n, "name", &state, "of state").value_or("");
     } else {
       allow_attributes(n, {"note"});
     }
@@ -429,7 +433,7 @@ class IsenReader {
     allow_attributes(n, {"name", "start_sequence", "start_priority"});
     no_children(n);
     a.name = required(n, "name").value_or("");
-    a.start_sequence = required(n, "start_sequence", " " + quoted(a.name)).value_or("");
+    a.start_sequence = required(n, "start_sequence", &a.name, "of agent").value_or("");
     if (pugi::xml_attribute p = n.attribute("start_priority")) {
       auto v = parse_integer(p.value());
       if (!v || *v < -1000000 || *v > 1000000)
@@ -464,30 +468,14 @@ class XmlOut {
   }
   void attr(const char* name, std::string_view value) {
     out_.append(1, ' ').append(name).append("=\"");
-    for (char c : value) {
-      switch (c) {
-        case '&': out_ += "&amp;"; break;
-        case '<': out_ += "&lt;"; break;
-        case '>': out_ += "&gt;"; break;
-        case '"': out_ += "&quot;"; break;
-        default: control_or(c);
-      }
-    }
+    escape(value, true);
     out_ += '"';
   }
   // <name>text</name> as one line.
   void text_element(const char* name, std::string_view text) {
     close_start_tag(false);
     out_.append(2 * static_cast<std::size_t>(depth_), ' ').append(1, '<').append(name).append(1, '>');
-    for (char c : text) {
-      switch (c) {
-        case '&': out_ += "&amp;"; break;
-        case '<': out_ += "&lt;"; break;
-        case '>': out_ += "&gt;"; break;
-        case '\n': case '\t': out_ += c; break;
-        default: control_or(c);
-      }
-    }
+    escape(text, false);
     out_.append("</").append(name).append(">\n");
     if (!has_children_.empty()) has_children_.back() = true;
   }
@@ -506,12 +494,25 @@ class XmlOut {
   void raw(std::string_view s) { out_ += s; }
 
  private:
-  // Characters that attribute normalisation or end-of-line handling would change on reading
-  // are written as character references.
-  void control_or(char c) {
-    auto u = static_cast<unsigned char>(c);
-    if (u < 0x20) out_.append("&#").append(std::to_string(u)).append(1, ';');
-    else out_ += c;
+  // Markup characters become entities; so do the characters that reading would change
+  // (attribute normalisation turns tabs and line breaks into spaces, end-of-line handling turns
+  // "\r" into "\n"). Runs of plain characters are copied at once.
+  void escape(std::string_view s, bool attribute) {
+    std::size_t run = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      auto u = static_cast<unsigned char>(s[i]);
+      const char* entity = nullptr;
+      if (u == '&') entity = "&amp;";
+      else if (u == '<') entity = "&lt;";
+      else if (u == '>') entity = "&gt;";
+      else if (u == '"' && attribute) entity = "&quot;";
+      else if (u >= 0x20 || (!attribute && (u == '\n' || u == '\t'))) continue;
+      out_.append(s.substr(run, i - run));
+      if (entity) out_ += entity;
+      else out_.append("&#").append(std::to_string(u)).append(1, ';');
+      run = i + 1;
+    }
+    out_.append(s.substr(run));
   }
   void close_start_tag(bool) {
     if (!in_start_tag_) return;

@@ -1,6 +1,7 @@
 #include "scenario/source_text.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace midas::scenario {
 
@@ -25,9 +26,16 @@ SourceLocation advance(const SourceLocation& start, std::string_view text, std::
 }
 
 LineIndex::LineIndex(std::string_view text, std::string file) : size_(text.size()), file_(std::move(file)) {
+  starts_.reserve(text.size() / 40 + 1);
   starts_.push_back(0);
-  for (std::size_t i = 0; i < text.size(); ++i)
-    if (text[i] == '\n') starts_.push_back(i + 1);
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  for (const char* p = begin; p < end;) {
+    const void* nl = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+    if (!nl) break;
+    p = static_cast<const char*>(nl) + 1;
+    starts_.push_back(static_cast<std::size_t>(p - begin));
+  }
 }
 
 SourceLocation LineIndex::at(std::size_t offset) const {

@@ -192,6 +192,7 @@ scenario::Scenario translate(const plan::Plan& plan, const HandlerLibrary& lib, 
     st.on_do = fill(op.on_do, b);
     st.on_exit = fill(op.on_exit, b);
     st.where = op.where;
+    st.triggers.reserve(2 + op.failure_events.size() + op.failure_conditions.size() + 1);
     const std::string& next = i + 1 < plan.steps.size() ? names[i + 1] : std::string(kCompletedState);
     // Completion first: when an action both completes and fails in one tick, it has completed.
     if (!op.completion_event.empty())
