@@ -81,7 +81,10 @@ class ScxmlWriter {
     root.append_attribute("version").set_value("1.0");
     root.append_attribute("datamodel").set_value("ecmascript");
     if (!s_.name.empty()) root.append_attribute("name").set_value(s_.name.c_str());
+    // Data and state ids share one id space in SCXML: data take the variables' names as they are
+    // (scripts refer to them), so they are reserved before any state is named.
     ids_.make("end");
+    for (const auto& v : s_.variables) ids_.make(v.name);
     if (!s_.variables.empty()) {
       pugi::xml_node dm = root.append_child("datamodel");
       for (const auto& v : s_.variables) {

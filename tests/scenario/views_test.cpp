@@ -159,6 +159,16 @@ TEST_F(ScxmlChart, HandlersAndTriggersMapToScxml) {
   EXPECT_STREQ(cond.attribute("cond").value(), "seen = IsSeen({What: 'a <b> & \\'c\\''})");
 }
 
+TEST(Scxml, StateIdsNeverTakeADataId) {
+  Scenario s = table3();
+  s.sequences[0].states[1].name = "c1";
+  s.sequences[0].states[0].triggers[0].next_state = "c1";
+  std::string text = write_scxml(s);
+  EXPECT_NE(text.find("<data id=\"c1\""), std::string::npos);
+  EXPECT_NE(text.find("<state id=\"c1_2\" isen:name=\"c1\""), std::string::npos);
+  EXPECT_NE(text.find("target=\"c1_2\""), std::string::npos);
+}
+
 TEST(Scxml, FinalStatesWithoutTriggersAreFinal) {
   Scenario s = table3();
   s.sequences[0].states.back().triggers.clear();
