@@ -1,8 +1,9 @@
 # Shared settings for every midas target: warnings, sanitizers, and one function that declares
 # a stage library so that each stage's CMakeLists.txt stays a few lines long.
 
-# GCC 12 reports false -Wmaybe-uninitialized on std::string members of aggregate temporaries.
-set(MIDAS_WARNINGS -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+# GCC 12 reports false -Wmaybe-uninitialized and -Wrestrict warnings inside std::string (GCC bugs
+# 105562 and 105329).
+set(MIDAS_WARNINGS -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized -Wno-restrict>)
 if(MIDAS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
