@@ -1,0 +1,540 @@
+#include "exec/executor.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace midas::exec {
+
+std::string_view status_name(AgentStatus s) {
+  switch (s) {
+    case AgentStatus::Running: return "running";
+    case AgentStatus::Final: return "final";
+    case AgentStatus::Failed: return "failed";
+    case AgentStatus::Stopped: return "stopped";
+  }
+  return "?";
+}
+
+std::string_view reason_name(EndReason r) {
+  switch (r) {
+    case EndReason::AllAgentsEnded: return "all agents ended";
+    case EndReason::StopRequested: return "stop requested";
+    case EndReason::TickLimit: return "tick limit reached";
+  }
+  return "?";
+}
+
+bool RunResult::all_final() const {
+  return std::all_of(agents.begin(), agents.end(), [](const AgentOutcome& a) { return a.status == AgentStatus::Final; });
+}
+
+// ---------------------------------------------------------------------------------------------
+// CallContext: the executor's services, seen from a handler.
+
+const Value& CallContext::arg(std::string_view name) const {
+  const HandlerSpec& h = executor_->scenario_.handlers[executor_->scenario_.calls[call_].handler];
+  for (std::size_t i = 0; i < h.params.size(); ++i)
+    if (h.params[i].name == name) return *args_[i];
+  throw HandlerError("handler '" + h.name + "' declares no parameter '" + std::string(name) + "'");
+}
+
+void CallContext::bad_argument(std::size_t i) const {
+  const HandlerSpec& h = executor_->scenario_.handlers[executor_->scenario_.calls[call_].handler];
+  std::string name = i < h.params.size() ? h.params[i].name : std::to_string(i);
+  if (i >= arg_count_) throw HandlerError("handler '" + h.name + "' read argument " + name + " it does not have");
+  throw HandlerError("handler '" + h.name + "' read argument '" + name + "' as another type than its " +
+                     std::string(type_name(scenario::type_of(*args_[i]))));
+}
+
+Duration CallContext::now() const { return executor_->now_; }
+std::uint64_t CallContext::tick() const { return executor_->tick_; }
+Duration CallContext::time_in_state() const { return executor_->now_ - executor_->agents_[agent_].entered_at; }
+std::string_view CallContext::agent() const {
+  return executor_->scenario_.agents[executor_->agents_[agent_].agent].name;
+}
+std::string_view CallContext::state() const { return executor_->scenario_.states[executor_->agents_[agent_].state].name; }
+std::string_view CallContext::handler() const {
+  return executor_->scenario_.handlers[executor_->scenario_.calls[call_].handler].name;
+}
+void CallContext::raise(std::string_view event) { executor_->raise(event); }
+void CallContext::display(std::string_view message, std::string_view type) {
+  executor_->message("display", type, message);
+}
+void CallContext::log(std::string_view message, std::string_view level) { executor_->message("log", level, message); }
+void CallContext::request_stop() { executor_->request_stop(); }
+
+// ---------------------------------------------------------------------------------------------
+
+Executor::Executor(const CompiledScenario& scenario, ExecOptions options)
+    : scenario_(scenario), options_(std::move(options)) {
+  if (options_.tick_period <= Duration::zero()) throw std::invalid_argument("the tick period must be positive");
+  if (!options_.trace_path.empty()) trace_ = std::make_unique<TraceWriter>(options_.trace_path);
+  variables_.reserve(scenario_.variables.size());
+  for (const auto& v : scenario_.variables) variables_.push_back(v.initial);
+  arg_values_.reserve(scenario_.args.size());
+  for (const ArgSource& a : scenario_.args)
+    arg_values_.push_back(a.variable ? &variables_[a.index] : &scenario_.literals[a.index]);
+  agents_.resize(scenario_.agents.size());
+  for (std::uint32_t i = 0; i < agents_.size(); ++i) agents_[i].agent = i;
+  ctx_.executor_ = this;
+  pending_.reserve(16);
+  raised_.reserve(16);
+  posted_.reserve(16);
+}
+
+Executor::~Executor() = default;
+
+void Executor::post_event(std::string_view name) {
+  PendingEvent e = make_event(name, true);
+  {
+    std::lock_guard lock(queue_mutex_);
+    posted_.push_back(e);
+    has_posted_.store(true, std::memory_order_release);
+  }
+  queue_cv_.notify_one();
+}
+
+void Executor::request_stop() { stop_.store(true, std::memory_order_relaxed); }
+
+void Executor::schedule_event(std::string_view name, Duration at) {
+  ScheduledEvent s{at, make_event(name, true)};
+  auto pos = std::upper_bound(scheduled_.begin() + static_cast<std::ptrdiff_t>(next_scheduled_), scheduled_.end(), at,
+                              [](Duration t, const ScheduledEvent& e) { return t < e.at; });
+  scheduled_.insert(pos, s);
+}
+
+Executor::PendingEvent Executor::make_event(std::string_view name, bool external) {
+  std::uint32_t id = scenario_.find_event(name);
+  if (id != kNone) return {id, external, &scenario_.events[id]};
+  // A name no trigger waits for: kept (once) only so that the trace can name it.
+  std::lock_guard lock(queue_mutex_);
+  auto it = extra_ids_.find(name);
+  if (it == extra_ids_.end()) {
+    extra_names_.emplace_back(name);
+    it = extra_ids_.emplace(extra_names_.back(), &extra_names_.back()).first;
+  }
+  return {kNone, external, it->second};
+}
+
+void Executor::raise(std::string_view event) { raised_.push_back(make_event(event, false)); }
+
+RunResult Executor::run() {
+  while (!finished_) {
+    if (started_ && options_.clock == ClockKind::RealTime) wait_for_next_tick();
+    step();
+  }
+  return result();
+}
+
+bool Executor::step() {
+  if (finished_) return false;
+  if (!started_) {
+    start();
+    return !finished_;
+  }
+  if (stop_.load(std::memory_order_relaxed)) {
+    stop_all();
+    finish(EndReason::StopRequested);
+    return false;
+  }
+  ++tick_;
+  advance_clock();
+  deliver_events();
+  for (AgentRun& a : agents_)
+    if (a.status == AgentStatus::Running) step_agent(a);
+  if (running_ == 0) {
+    finish(EndReason::AllAgentsEnded);
+  } else if (stop_.load(std::memory_order_relaxed)) {
+    stop_all();
+    finish(EndReason::StopRequested);
+  } else if (options_.max_ticks != 0 && tick_ >= options_.max_ticks) {
+    finish(EndReason::TickLimit);
+  }
+  return !finished_;
+}
+
+void Executor::advance_clock() {
+  if (options_.clock == ClockKind::Simulated)
+    now_ = options_.tick_period * static_cast<std::int64_t>(tick_);
+  else
+    now_ = std::chrono::duration_cast<Duration>(std::chrono::steady_clock::now() - started_at_);
+}
+
+void Executor::wait_for_next_tick() {
+  {
+    std::unique_lock lock(queue_mutex_);
+    queue_cv_.wait_until(lock, next_deadline_, [&] {
+      return stop_.load(std::memory_order_relaxed) || (options_.wake_on_event && !posted_.empty());
+    });
+  }
+  // A tick woken early by an event leaves the periodic schedule as it was; a tick that comes
+  // late moves it, rather than running the missed ticks in a burst.
+  auto now = std::chrono::steady_clock::now();
+  if (now >= next_deadline_) {
+    next_deadline_ += options_.tick_period;
+    if (next_deadline_ <= now) next_deadline_ = now + options_.tick_period;
+  }
+}
+
+void Executor::start() {
+  started_ = true;
+  tick_ = 0;
+  now_ = Duration::zero();
+  started_at_ = std::chrono::steady_clock::now();
+  next_deadline_ = started_at_ + options_.tick_period;
+  if (trace_) {
+    trace_->begin(0, now_, "run_start");
+    trace_->field("scenario", scenario_.name);
+    trace_->field("clock", options_.clock == ClockKind::Simulated ? "simulated" : "real time");
+    trace_->key("tick_period");
+    append_json_number(trace_->buffer(), static_cast<double>(options_.tick_period.count()) / 1e9);
+    trace_->key("agents");
+    std::string& b = trace_->buffer();
+    b += '[';
+    for (std::size_t i = 0; i < scenario_.agents.size(); ++i) {
+      const CompiledAgent& ag = scenario_.agents[i];
+      if (i) b += ',';
+      b += "{\"name\":";
+      append_json_string(b, ag.name);
+      b += ",\"sequence\":";
+      append_json_string(b, scenario_.sequences[ag.sequence].name);
+      b += ",\"priority\":" + std::to_string(ag.priority) + "}";
+    }
+    b += ']';
+    trace_->end();
+  }
+  running_ = agents_.size();
+  for (AgentRun& a : agents_) {
+    const CompiledSequence& seq = scenario_.sequences[scenario_.agents[a.agent].sequence];
+    a.state = seq.initial;
+    a.all_states = seq.all_states;
+    a.entered_at = now_;
+    try {
+      if (a.all_states != kNone) run_calls(scenario_.states[a.all_states].on_entry, a.all_states, a);
+      a.state = kNone;  // entering from nowhere
+      transition_into(a, seq.initial);
+    } catch (const std::exception& e) {
+      if (a.state == kNone) a.state = seq.initial;
+      fail_agent(a, e.what());
+    } catch (...) {
+      if (a.state == kNone) a.state = seq.initial;
+      fail_agent(a, "unknown exception");
+    }
+  }
+  if (running_ == 0) finish(EndReason::AllAgentsEnded);
+}
+
+void Executor::deliver_events() {
+  pending_.clear();
+  pending_.swap(raised_);  // internal events first, in the order raised
+  if (has_posted_.load(std::memory_order_acquire)) {
+    std::lock_guard lock(queue_mutex_);
+    pending_.insert(pending_.end(), posted_.begin(), posted_.end());
+    posted_.clear();
+    has_posted_.store(false, std::memory_order_relaxed);
+  }
+  while (next_scheduled_ < scheduled_.size() && scheduled_[next_scheduled_].at <= now_)
+    pending_.push_back(scheduled_[next_scheduled_++].event);
+  if (trace_) {
+    for (const PendingEvent& e : pending_) {
+      trace_->begin(tick_, now_, "event");
+      trace_->field("name", *e.name);
+      trace_->field("source", e.external ? "external" : "internal");
+      if (e.id == kNone) trace_->field("awaited", false);  // no trigger of the scenario waits for it
+      trace_->end();
+    }
+  }
+}
+
+void Executor::step_agent(AgentRun& a) {
+  try {
+    std::size_t consumed = static_cast<std::size_t>(-1);
+    if (a.all_states != kNone) {
+      const std::uint32_t all = a.all_states;
+      const CompiledState& s = scenario_.states[all];
+      run_calls(s.on_do, all, a);
+      std::uint32_t t = check_triggers(s, all, a, consumed);
+      if (t != kNone) {
+        fire(t, all, a, consumed);
+        // A transition from AllStates preempts the current state for this tick.
+        if (scenario_.triggers[t].next_state != kNone || a.status != AgentStatus::Running) return;
+      }
+    }
+    const std::uint32_t current = a.state;
+    const CompiledState& s = scenario_.states[current];
+    run_calls(s.on_do, current, a);
+    std::size_t slot = consumed;
+    std::uint32_t t = check_triggers(s, current, a, slot);
+    if (t != kNone) fire(t, current, a, slot);
+  } catch (const std::exception& e) {
+    fail_agent(a, e.what());
+  } catch (...) {
+    fail_agent(a, "unknown exception");
+  }
+}
+
+// The first trigger of `s` that holds, or kNone. On entry `slot` is the pending event this agent
+// already used this tick (by an AllStates trigger); on exit, the one the trigger found used.
+std::uint32_t Executor::check_triggers(const CompiledState& s, std::uint32_t owner, AgentRun& a, std::size_t& slot) {
+  const std::uint32_t end = s.triggers.first + s.triggers.count;
+  for (std::uint32_t i = s.triggers.first; i < end; ++i) {
+    const CompiledTrigger& t = scenario_.triggers[i];
+    if (t.on_event) {
+      for (std::size_t k = 0; k < pending_.size(); ++k) {
+        if (pending_[k].id == t.event && k != slot) {
+          slot = k;
+          return i;
+        }
+      }
+    } else if (invoke(t.condition, owner, a)) {
+      return i;
+    }
+  }
+  return kNone;
+}
+
+void Executor::fire(std::uint32_t trigger, std::uint32_t owner, AgentRun& a, std::size_t slot) {
+  const CompiledTrigger& t = scenario_.triggers[trigger];
+  if (trace_) {
+    trace_head("trigger", a, owner);
+    if (t.on_event) {
+      trace_->field("on", "event");
+      trace_->field("event", *pending_[slot].name);
+    } else {
+      trace_->field("on", "condition");
+      trace_->field("handler", scenario_.handlers[scenario_.calls[t.condition].handler].name);
+    }
+    if (t.next_state != kNone)
+      trace_->field("next", scenario_.states[t.next_state].name);
+    else
+      trace_->null_field("next");
+    trace_->end();
+  }
+  run_calls(t.actions, owner, a);
+  if (t.next_state != kNone && a.status == AgentStatus::Running) transition(a, t.next_state);
+}
+
+void Executor::transition(AgentRun& a, std::uint32_t target) {
+  run_calls(scenario_.states[a.state].on_exit, a.state, a);
+  ++transitions_;
+  transition_into(a, target);
+}
+
+void Executor::transition_into(AgentRun& a, std::uint32_t target) {
+  const std::uint32_t from = a.state;
+  a.state = target;
+  a.entered_at = now_;
+  const CompiledState& s = scenario_.states[target];
+  if (trace_) {
+    trace_head("transition", a, kNone);
+    if (from != kNone)
+      trace_->field("from", scenario_.states[from].name);
+    else
+      trace_->null_field("from");
+    trace_->field("to", s.name);
+    trace_->end();
+  }
+  if (options_.listener) options_.listener->state_entered(scenario_.agents[a.agent].name, s.name, tick_, now_);
+  run_calls(s.on_entry, target, a);
+  if (s.kind == scenario::StateKind::Final) end_agent(a, AgentStatus::Final);
+}
+
+void Executor::run_calls(Span calls, std::uint32_t owner, AgentRun& a) {
+  const std::uint32_t end = calls.first + calls.count;
+  for (std::uint32_t i = calls.first; i < end; ++i) invoke(i, owner, a);
+}
+
+bool Executor::invoke(std::uint32_t call, std::uint32_t owner, AgentRun& a) {
+  const CompiledCall& c = scenario_.calls[call];
+  running_call_ = call;
+  owner_ = owner;
+  ctx_.args_ = arg_values_.data() + c.args.first;
+  ctx_.arg_count_ = c.args.count;
+  ctx_.result_ = &scratch_;
+  ctx_.has_result_ = false;
+  ctx_.category_ = c.category;
+  ctx_.call_ = call;
+  ctx_.agent_ = static_cast<std::uint32_t>(&a - agents_.data());
+  scenario_.handlers[c.handler].fn(ctx_);
+  ++calls_;
+  bool holds = false;
+  if (c.has_result) {
+    if (!ctx_.has_result_) throw HandlerError("returned no result although it declares one");
+    if (scratch_.index() != static_cast<std::size_t>(c.result_type))
+      throw HandlerError("returned " + std::string(type_name(scenario::type_of(scratch_))) + " instead of " +
+                         std::string(type_name(c.result_type)));
+    if (const bool* b = std::get_if<bool>(&scratch_)) holds = *b;
+  }
+  if (trace_) trace_call(call, owner, a);
+  if (c.result_var != kNone) store(c.result_var, owner, a);
+  running_call_ = kNone;
+  return holds;
+}
+
+void Executor::store(std::uint32_t var, std::uint32_t owner, AgentRun& a) {
+  Value& v = variables_[var];
+  if (trace_ && v != scratch_) {
+    trace_head("set", a, owner);
+    trace_->field("variable", scenario_.variables[var].name);
+    trace_->value_field("value", scratch_);
+    trace_->value_field("previous", v);
+    trace_->end();
+  }
+  // A swap, not a move: the scratch keeps the old value's storage for the next string result.
+  std::swap(v, scratch_);
+}
+
+void Executor::leave(AgentRun& a) {
+  run_calls(scenario_.states[a.state].on_exit, a.state, a);
+  if (a.all_states != kNone) run_calls(scenario_.states[a.all_states].on_exit, a.all_states, a);
+}
+
+void Executor::end_agent(AgentRun& a, AgentStatus status) {
+  leave(a);
+  a.status = status;
+  a.ended_tick = tick_;
+  --running_;
+  trace_agent_end(a);
+  if (options_.listener) options_.listener->agent_ended(outcome(a), now_);
+}
+
+void Executor::fail_agent(AgentRun& a, std::string what) {
+  if (a.status != AgentStatus::Running) return;
+  std::string where;
+  if (running_call_ != kNone) {
+    const CompiledCall& c = scenario_.calls[running_call_];
+    where = "state '" + scenario_.states[owner_].name + "', " + std::string(category_name(c.category)) +
+            " handler '" + scenario_.handlers[c.handler].name + "': ";
+  }
+  a.status = AgentStatus::Failed;
+  a.ended_tick = tick_;
+  a.error = where + what;
+  --running_;
+  if (trace_) {
+    trace_head("error", a, running_call_ != kNone ? owner_ : a.state);
+    if (running_call_ != kNone) {
+      const CompiledCall& c = scenario_.calls[running_call_];
+      trace_->field("category", category_name(c.category));
+      trace_->field("handler", scenario_.handlers[c.handler].name);
+    }
+    trace_->field("message", what);
+    trace_->end();
+  }
+  running_call_ = kNone;
+  trace_agent_end(a);
+  if (options_.listener) options_.listener->agent_ended(outcome(a), now_);
+}
+
+void Executor::stop_all() {
+  for (AgentRun& a : agents_) {
+    if (a.status != AgentStatus::Running) continue;
+    try {
+      end_agent(a, AgentStatus::Stopped);
+    } catch (const std::exception& e) {
+      fail_agent(a, e.what());
+    } catch (...) {
+      fail_agent(a, "unknown exception");
+    }
+  }
+}
+
+void Executor::finish(EndReason reason) {
+  finished_ = true;
+  reason_ = reason;
+  if (trace_) {
+    trace_->begin(tick_, now_, "run_end");
+    trace_->field("reason", reason_name(reason));
+    trace_->field("transitions", static_cast<std::int64_t>(transitions_));
+    trace_->field("calls", static_cast<std::int64_t>(calls_));
+    trace_->field("all_final", result().all_final());
+    trace_->end();
+  }
+}
+
+void Executor::message(std::string_view kind, std::string_view type, std::string_view text) {
+  const AgentRun& a = agents_[ctx_.agent_];
+  if (trace_) {
+    trace_head(kind, a, owner_);
+    trace_->field(kind == "log" ? "level" : "type", type);
+    trace_->field("message", text);
+    trace_->end();
+  }
+  if (options_.listener) options_.listener->message(scenario_.agents[a.agent].name, kind, type, text);
+}
+
+void Executor::trace_head(std::string_view kind, const AgentRun& a, std::uint32_t state) {
+  trace_->begin(tick_, now_, kind);
+  trace_->field("agent", scenario_.agents[a.agent].name);
+  if (state != kNone) trace_->field("state", scenario_.states[state].name);
+}
+
+void Executor::trace_call(std::uint32_t call, std::uint32_t owner, const AgentRun& a) {
+  const CompiledCall& c = scenario_.calls[call];
+  const HandlerSpec& h = scenario_.handlers[c.handler];
+  trace_head("call", a, owner);
+  trace_->field("category", category_name(c.category));
+  trace_->field("handler", h.name);
+  trace_->key("args");
+  std::string& b = trace_->buffer();
+  b += '{';
+  for (std::uint32_t i = 0; i < c.args.count; ++i) {
+    if (i) b += ',';
+    append_json_string(b, h.params[i].name);
+    b += ':';
+    append_json_value(b, *arg_values_[c.args.first + i]);
+  }
+  b += '}';
+  if (c.has_result) trace_->value_field("result", scratch_);
+  if (c.result_var != kNone) trace_->field("into", scenario_.variables[c.result_var].name);
+  trace_->end();
+}
+
+void Executor::trace_agent_end(const AgentRun& a) {
+  if (!trace_) return;
+  trace_head("agent_end", a, a.state);
+  trace_->field("status", status_name(a.status));
+  if (!a.error.empty()) trace_->field("error", a.error);
+  trace_->end();
+}
+
+AgentOutcome Executor::outcome(const AgentRun& a) const {
+  AgentOutcome o;
+  o.name = scenario_.agents[a.agent].name;
+  o.status = a.status;
+  o.state = a.state != kNone ? scenario_.states[a.state].name : std::string();
+  o.tick = a.status == AgentStatus::Running ? tick_ : a.ended_tick;
+  o.error = a.error;
+  return o;
+}
+
+RunResult Executor::result() const {
+  RunResult r;
+  r.reason = reason_;
+  r.ticks = tick_;
+  r.time = now_;
+  r.transitions = transitions_;
+  r.calls = calls_;
+  for (const AgentRun& a : agents_) r.agents.push_back(outcome(a));
+  if (trace_) r.trace_error = trace_->error();
+  return r;
+}
+
+const Value& Executor::variable(std::string_view name) const {
+  std::uint32_t i = scenario_.find_variable(name);
+  if (i == kNone) throw std::out_of_range("no variable '" + std::string(name) + "'");
+  return variables_[i];
+}
+
+std::string_view Executor::state_of(std::string_view agent) const {
+  for (const AgentRun& a : agents_)
+    if (scenario_.agents[a.agent].name == agent) return a.state != kNone ? scenario_.states[a.state].name : "";
+  throw std::out_of_range("no agent '" + std::string(agent) + "'");
+}
+
+AgentStatus Executor::status_of(std::string_view agent) const {
+  for (const AgentRun& a : agents_)
+    if (scenario_.agents[a.agent].name == agent) return a.status;
+  throw std::out_of_range("no agent '" + std::string(agent) + "'");
+}
+
+}  // namespace midas::exec

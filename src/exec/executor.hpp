@@ -1,0 +1,206 @@
+#pragma once
+// The automaton executor: runs a compiled scenario tick by tick (docs/executor.md has the rules).
+//
+//   auto compiled = midas::exec::compile(scenario, handlers);
+//   midas::exec::Executor executor(compiled, {.trace_path = "run.jsonl"});
+//   std::thread sensor([&] { executor.post_event("Manus_ArmCommandFulfilled"); });
+//   midas::exec::RunResult r = executor.run();
+//   bool ok = r.all_final();
+//
+// In short: tick 0 starts every agent (AllStates ON_ENTRY, then the initial state's ON_ENTRY).
+// At each later tick the events that arrived since the previous tick are delivered, then each
+// running agent, by priority, runs AllStates' ON_DO and checks its triggers, then the current
+// state's ON_DO and triggers; the first trigger that holds runs its actions and, if it has a
+// next state, the transition: ON_EXIT of the state left, ON_ENTRY of the state entered.
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "exec/compiled.hpp"
+#include "exec/trace_writer.hpp"
+
+namespace midas::exec {
+
+enum class ClockKind {
+  Simulated,  // tick k happens at time k * tick_period, as fast as the machine goes; deterministic
+  RealTime,   // a tick every tick_period of wall-clock time (and sooner when an event arrives)
+};
+
+enum class AgentStatus { Running, Final, Failed, Stopped };
+std::string_view status_name(AgentStatus s);  // "running", "final", "failed", "stopped"
+
+struct AgentOutcome {
+  std::string name;
+  AgentStatus status = AgentStatus::Running;
+  std::string state;        // the state it is in or ended in
+  std::uint64_t tick = 0;   // when it ended (or the last tick, while running)
+  std::string error;        // AgentStatus::Failed: which handler failed and why
+};
+
+enum class EndReason { AllAgentsEnded, StopRequested, TickLimit };
+std::string_view reason_name(EndReason r);
+
+struct RunResult {
+  EndReason reason = EndReason::AllAgentsEnded;
+  std::uint64_t ticks = 0;        // the last tick run (tick 0 is the start)
+  Duration time{0};               // its time
+  std::uint64_t transitions = 0;  // state changes caused by triggers
+  std::uint64_t calls = 0;        // handler calls
+  std::vector<AgentOutcome> agents;  // in stepping order
+  std::string trace_error;        // empty when the whole trace was written
+  bool all_final() const;         // every agent reached a final state
+};
+
+// Told what happens, on the executor's thread, as it happens: for progress output and tests.
+class ExecutionListener {
+ public:
+  virtual ~ExecutionListener() = default;
+  virtual void state_entered(std::string_view /*agent*/, std::string_view /*state*/, std::uint64_t /*tick*/,
+                             Duration /*time*/) {}
+  virtual void agent_ended(const AgentOutcome& /*outcome*/, Duration /*time*/) {}
+  // kind is "display" (DisplayMessage: type INFO, HIGH, ...) or "log" (Log: level info, warning, ...).
+  virtual void message(std::string_view /*agent*/, std::string_view /*kind*/, std::string_view /*type*/,
+                       std::string_view /*text*/) {}
+};
+
+struct ExecOptions {
+  ClockKind clock = ClockKind::Simulated;
+  Duration tick_period = std::chrono::milliseconds(10);
+  // Real time only: an external event starts a tick at once instead of waiting for the period.
+  bool wake_on_event = true;
+  std::uint64_t max_ticks = 0;  // stop after this many ticks (not counting tick 0); 0: no limit
+  std::string trace_path;       // JSON Lines trace; empty: none
+  ExecutionListener* listener = nullptr;
+};
+
+class Executor {
+ public:
+  // `scenario` must outlive the executor. Throws std::invalid_argument for a non-positive tick
+  // period and std::runtime_error when the trace file cannot be created.
+  explicit Executor(const CompiledScenario& scenario, ExecOptions options = {});
+  ~Executor();
+  Executor(const Executor&) = delete;
+  Executor& operator=(const Executor&) = delete;
+
+  // --- Thread-safe: components call these from their own threads.
+  // An external event, delivered at the next tick. A name no trigger waits for is traced and dropped.
+  void post_event(std::string_view name);
+  // Ends the run at the next tick boundary: agents still running leave their current state and
+  // AllStates (ON_EXIT) and end as stopped. Only sets an atomic flag, so a signal handler may call it.
+  void request_stop();
+
+  // An external event posted at a given time of the run: the first tick whose time reaches `at`
+  // receives it. With the simulated clock this makes runs with external events reproducible.
+  void schedule_event(std::string_view name, Duration at);
+
+  // Runs until every agent has ended, a stop request, or max_ticks.
+  RunResult run();
+  // One tick (the first call is tick 0, the start). False once the run is over.
+  bool step();
+  bool finished() const { return finished_; }
+
+  // --- Inspection, from the executor's thread or after the run.
+  RunResult result() const;
+  const Value& variable(std::string_view name) const;  // throws std::out_of_range for an unknown name
+  std::string_view state_of(std::string_view agent) const;
+  AgentStatus status_of(std::string_view agent) const;
+  std::uint64_t tick() const { return tick_; }
+  Duration now() const { return now_; }
+
+ private:
+  friend class CallContext;
+
+  struct AgentRun {
+    std::uint32_t agent = 0;        // index into scenario_.agents
+    std::uint32_t state = kNone;    // current state
+    std::uint32_t all_states = kNone;
+    Duration entered_at{0};
+    AgentStatus status = AgentStatus::Running;
+    std::uint64_t ended_tick = 0;
+    std::string error;
+  };
+  struct PendingEvent {
+    std::uint32_t id = kNone;  // index into scenario_.events, or kNone for a name no trigger waits for
+    bool external = true;
+    const std::string* name = nullptr;  // stable: scenario_.events or extra_names_
+  };
+  struct ScheduledEvent {
+    Duration at;
+    PendingEvent event;
+  };
+
+  void start();
+  void advance_clock();
+  void wait_for_next_tick();
+  void deliver_events();
+  void step_agent(AgentRun& a);
+  std::uint32_t check_triggers(const CompiledState& s, std::uint32_t owner, AgentRun& a, std::size_t& slot);
+  void fire(std::uint32_t trigger, std::uint32_t owner, AgentRun& a, std::size_t slot);
+  void transition(AgentRun& a, std::uint32_t target);       // leaves the current state, then enters
+  void transition_into(AgentRun& a, std::uint32_t target);  // enters (ends the agent on a final state)
+  void run_calls(Span calls, std::uint32_t owner, AgentRun& a);
+  bool invoke(std::uint32_t call, std::uint32_t owner, AgentRun& a);
+  void store(std::uint32_t var, std::uint32_t owner, AgentRun& a);
+  void end_agent(AgentRun& a, AgentStatus status);
+  void leave(AgentRun& a);
+  void fail_agent(AgentRun& a, std::string what);
+  void stop_all();
+  void finish(EndReason reason);
+  PendingEvent make_event(std::string_view name, bool external);  // locks queue_mutex_ for new names
+
+  void trace_call(std::uint32_t call, std::uint32_t owner, const AgentRun& a);
+  void trace_head(std::string_view kind, const AgentRun& a, std::uint32_t state);
+  void trace_agent_end(const AgentRun& a);
+  AgentOutcome outcome(const AgentRun& a) const;
+
+  // CallContext services
+  void raise(std::string_view event);
+  void message(std::string_view kind, std::string_view type, std::string_view text);
+
+  const CompiledScenario& scenario_;
+  ExecOptions options_;
+  std::unique_ptr<TraceWriter> trace_;
+
+  std::vector<Value> variables_;
+  std::vector<const Value*> arg_values_;  // per compiled argument: the literal or the variable it reads
+  std::vector<AgentRun> agents_;
+  Value scratch_;  // where a call's result lands before it is stored or tested
+  CallContext ctx_;
+  std::uint32_t owner_ = kNone;  // the state (current or AllStates) whose call is running
+  std::uint32_t running_call_ = kNone;
+
+  std::uint64_t tick_ = 0;
+  Duration now_{0};
+  bool started_ = false;
+  bool finished_ = false;
+  EndReason reason_ = EndReason::AllAgentsEnded;
+  std::uint64_t transitions_ = 0;
+  std::uint64_t calls_ = 0;
+  std::size_t running_ = 0;
+
+  std::vector<PendingEvent> pending_;  // delivered this tick
+  std::vector<PendingEvent> raised_;   // internal, raised during this tick, for the next
+  std::vector<ScheduledEvent> scheduled_;  // sorted by time
+  std::size_t next_scheduled_ = 0;
+
+  std::chrono::steady_clock::time_point started_at_;
+  std::chrono::steady_clock::time_point next_deadline_;
+
+  std::atomic<bool> stop_{false};
+  std::atomic<bool> has_posted_{false};
+  std::mutex queue_mutex_;  // guards posted_, extra_names_, extra_ids_
+  std::condition_variable queue_cv_;
+  std::vector<PendingEvent> posted_;
+  std::deque<std::string> extra_names_;
+  std::unordered_map<std::string, const std::string*, StringHash, std::equal_to<>> extra_ids_;
+};
+
+}  // namespace midas::exec
