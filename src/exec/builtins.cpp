@@ -42,9 +42,18 @@ void add_builtins(HandlerRegistry& r) {
         [](CallContext& ctx, const std::string& message, const std::string& type) { ctx.display(message, type); },
         "shows a message to the user (type: INFO, HIGH, ...)");
   // The spelling of the seed's Table 3: displayMessage(Message="...", TYPE=$HIGH).
-  r.add("displayMessage", {"Message", {"TYPE", Value(std::string("INFO"))}},
-        [](CallContext& ctx, const std::string& message, const std::string& type) { ctx.display(message, type); },
-        "DisplayMessage as spelled in the seed's scenarios");
+  // Its TYPE is $HIGH there, a constant whose type the paper does not show: any type is taken.
+  r.add(HandlerSpec{"displayMessage",
+                    {Param{"Message", TypeSpec::of(ValueType::String), std::nullopt, {}},
+                     Param{"TYPE", TypeSpec::any(), Value(std::string("INFO")), {}}},
+                    std::nullopt,
+                    "DisplayMessage as spelled in the seed's scenarios",
+                    [](CallContext& ctx) {
+                      const Value& type = ctx.arg(1);
+                      ctx.display(ctx.string(0), std::holds_alternative<std::string>(type)
+                                                     ? std::get<std::string>(type)
+                                                     : value_text(type));
+                    }});
   r.add("DisplayAgentStatus", {{"Brief", Value(false)}},
         [](CallContext& ctx, bool brief) { ctx.display(agent_status(ctx, brief), "STATUS"); },
         "shows the agent's current state (and tick and times unless Brief)");
@@ -100,6 +109,11 @@ void add_builtins(HandlerRegistry& r) {
           return std::chrono::duration_cast<std::chrono::milliseconds>(ctx.time_in_state()).count() >= ms;
         },
         "holds once the agent has been ms milliseconds in its current state");
+  r.add("ElapsedInState", {"Seconds"},
+        [](CallContext& ctx, I seconds) {
+          return std::chrono::duration_cast<std::chrono::seconds>(ctx.time_in_state()).count() >= seconds;
+        },
+        "holds once the agent has been Seconds seconds in its current state");
   r.add("RaiseEvent", {"event"}, [](CallContext& ctx, std::string_view event) { ctx.raise(event); },
         "raises an internal event, delivered to every agent at the next tick");
 }

@@ -64,9 +64,9 @@ class Compiler {
         continue;
       }
       if (scenario::type_of(v.initial) != v.type)
-        error(v.where, kind + quoted(v.name) + " is declared " + std::string(type_name(v.type)) +
+        error(v.where, kind + quoted(v.name) + " is declared " + std::string(type_label(v.type)) +
                            " but its initial contents " + value_text(v.initial) + " are " +
-                           std::string(type_name(scenario::type_of(v.initial))));
+                           std::string(type_label(scenario::type_of(v.initial))));
       out_.variables.push_back({v.name, v.type, v.constant, v.initial});
     }
     variables_ = std::move(seen);
@@ -142,7 +142,8 @@ class Compiler {
         } else if (auto it = state_ids_.find(t.next_state); it != state_ids_.end()) {
           ct.next_state = it->second;
         } else {
-          error(ct.where, "state " + quoted(s.name) + ": transition to unknown state " + quoted(t.next_state));
+          error(known(t.next_state_where) ? t.next_state_where : ct.where,
+                "state " + quoted(s.name) + ": transition to unknown state " + quoted(t.next_state));
         }
       }
       out_.triggers.push_back(std::move(ct));
@@ -232,8 +233,8 @@ class Compiler {
       const ArgInfo& ref = info[p.type.param];
       if (info[i].typed && ref.typed && info[i].type != ref.type)
         error(where, ctx() + ": argument " + quoted(p.name) + " must have the type of argument " +
-                         quoted(spec->params[p.type.param].name) + " (" + std::string(type_name(ref.type)) +
-                         "), not " + std::string(type_name(info[i].type)));
+                         quoted(spec->params[p.type.param].name) + " (" + std::string(type_label(ref.type)) +
+                         "), not " + std::string(type_label(info[i].type)));
     }
 
     CompiledCall call;
@@ -255,7 +256,7 @@ class Compiler {
         error(where, ctx() + ": a condition must return BOOLEAN, and this handler returns nothing");
       else if (result_typed && call.result_type != ValueType::Boolean)
         error(where, ctx() + ": a condition must return BOOLEAN, and this handler returns " +
-                         std::string(type_name(call.result_type)));
+                         std::string(type_label(call.result_type)));
     }
     if (!hc.result.empty()) call.result_var = compile_result(hc.result, *spec, where, result_typed, call.result_type);
 
@@ -306,8 +307,8 @@ class Compiler {
       }
     }
     if (p.type.kind == TypeSpec::Kind::Exact && ai.type != p.type.type) {
-      std::string msg = ctx() + ": argument " + quoted(p.name) + " expects " + std::string(type_name(p.type.type)) +
-                        ", got " + what + " (" + std::string(type_name(ai.type)) + ")";
+      std::string msg = ctx() + ": argument " + quoted(p.name) + " expects " + std::string(type_label(p.type.type)) +
+                        ", got " + what + " (" + std::string(type_label(ai.type)) + ")";
       if (a.kind == Argument::Kind::Word && variables_.count(a.text)) msg += "; did you mean $" + a.text + "?";
       error(where, msg);
     }
@@ -331,8 +332,8 @@ class Compiler {
       return kNone;
     }
     if (typed && v.type != type) {
-      error(where, ctx() + ": result is " + std::string(type_name(type)) + " but variable $" + v.name + " is " +
-                       std::string(type_name(v.type)));
+      error(where, ctx() + ": result is " + std::string(type_label(type)) + " but variable $" + v.name + " is " +
+                       std::string(type_label(v.type)));
       return kNone;
     }
     return it->second;

@@ -43,7 +43,7 @@ void CallContext::bad_argument(std::size_t i) const {
   std::string name = i < h.params.size() ? h.params[i].name : std::to_string(i);
   if (i >= arg_count_) throw HandlerError("handler '" + h.name + "' read argument " + name + " it does not have");
   throw HandlerError("handler '" + h.name + "' read argument '" + name + "' as another type than its " +
-                     std::string(type_name(scenario::type_of(*args_[i]))));
+                     std::string(type_label(scenario::type_of(*args_[i]))));
 }
 
 Duration CallContext::now() const { return executor_->now_; }
@@ -235,6 +235,7 @@ void Executor::deliver_events() {
   }
   while (next_scheduled_ < scheduled_.size() && scheduled_[next_scheduled_].at <= now_)
     pending_.push_back(scheduled_[next_scheduled_++].event);
+  events_ += pending_.size();
   if (trace_) {
     for (const PendingEvent& e : pending_) {
       trace_->begin(tick_, now_, "event");
@@ -361,8 +362,8 @@ bool Executor::invoke(std::uint32_t call, std::uint32_t owner, AgentRun& a) {
   if (c.has_result) {
     if (!ctx_.has_result_) throw HandlerError("returned no result although it declares one");
     if (scratch_.index() != static_cast<std::size_t>(c.result_type))
-      throw HandlerError("returned " + std::string(type_name(scenario::type_of(scratch_))) + " instead of " +
-                         std::string(type_name(c.result_type)));
+      throw HandlerError("returned " + std::string(type_label(scenario::type_of(scratch_))) + " instead of " +
+                         std::string(type_label(c.result_type)));
     if (const bool* b = std::get_if<bool>(&scratch_)) holds = *b;
   }
   if (trace_) trace_call(call, owner, a);
@@ -514,6 +515,7 @@ RunResult Executor::result() const {
   r.time = now_;
   r.transitions = transitions_;
   r.calls = calls_;
+  r.events = events_;
   for (const AgentRun& a : agents_) r.agents.push_back(outcome(a));
   if (trace_) r.trace_error = trace_->error();
   return r;

@@ -54,6 +54,7 @@ struct RunResult {
   Duration time{0};               // its time
   std::uint64_t transitions = 0;  // state changes caused by triggers
   std::uint64_t calls = 0;        // handler calls
+  std::uint64_t events = 0;       // events delivered (internal and external)
   std::vector<AgentOutcome> agents;  // in stepping order
   std::string trace_error;        // empty when the whole trace was written
   bool all_final() const;         // every agent reached a final state
@@ -184,6 +185,7 @@ class Executor {
   EndReason reason_ = EndReason::AllAgentsEnded;
   std::uint64_t transitions_ = 0;
   std::uint64_t calls_ = 0;
+  std::uint64_t events_ = 0;
   std::size_t running_ = 0;
 
   std::vector<PendingEvent> pending_;  // delivered this tick

@@ -21,7 +21,7 @@ namespace {
 
 std::string type_spec_text(const TypeSpec& t, const std::vector<Param>& params) {
   switch (t.kind) {
-    case TypeSpec::Kind::Exact: return std::string(type_name(t.type));
+    case TypeSpec::Kind::Exact: return std::string(type_label(t.type));
     case TypeSpec::Kind::Any: return "ANY";
     case TypeSpec::Kind::SameAs:
       return t.param < params.size() ? "type of " + params[t.param].name : std::string("?");
@@ -40,20 +40,22 @@ bool is_plain_name(std::string_view s) {
   return true;
 }
 
+// Edits (insert, delete, replace, swap two neighbours) from a to b, ignoring letter case.
 std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  auto same = [](char x, char y) {
+    return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+  };
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      std::size_t up = row[j];
-      bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) == std::tolower(static_cast<unsigned char>(b[j - 1]));
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
-      diag = up;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (same(a[i - 1], b[j - 1]) ? 0 : 1)});
+      if (i > 1 && j > 1 && same(a[i - 1], b[j - 2]) && same(a[i - 2], b[j - 1]))
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
   }
-  return row[b.size()];
+  return d[a.size()][b.size()];
 }
 
 }  // namespace
@@ -92,8 +94,8 @@ void HandlerRegistry::add(HandlerSpec spec) {
         (p.type.param >= spec.params.size() || spec.params[p.type.param].type.kind == TypeSpec::Kind::SameAs))
       refuse("parameter '" + p.name + "' takes its type from a parameter that does not exist or has no type of its own");
     if (p.default_value && p.type.kind == TypeSpec::Kind::Exact && scenario::type_of(*p.default_value) != p.type.type)
-      refuse("default of parameter '" + p.name + "' is " + std::string(type_name(scenario::type_of(*p.default_value))) +
-             ", not " + std::string(type_name(p.type.type)));
+      refuse("default of parameter '" + p.name + "' is " + std::string(type_label(scenario::type_of(*p.default_value))) +
+             ", not " + std::string(type_label(p.type.type)));
     if (!p.words.empty() && !(p.type.kind == TypeSpec::Kind::Exact && p.type.type == ValueType::String))
       refuse("parameter '" + p.name + "' lists words but is not a STRING");
   }

@@ -5,7 +5,7 @@
 
 namespace midas::exec {
 
-std::string_view type_name(ValueType t) {
+std::string_view type_label(ValueType t) {
   switch (t) {
     case ValueType::Integer: return "INTEGER";
     case ValueType::Boolean: return "BOOLEAN";

@@ -13,7 +13,7 @@ using scenario::ValueType;
 using scenario::Vector;
 
 // "INTEGER", "BOOLEAN", "STRING", "VECTOR": the spelling of the ISEN XML.
-std::string_view type_name(ValueType t);
+std::string_view type_label(ValueType t);
 
 // A value as a scenario author would write it: 42, true, "text", (1,2,3).
 std::string value_text(const Value& v);

@@ -25,6 +25,7 @@ inline Argument lit(std::string name, Value v) {
 }
 inline Argument lit(std::string name, const char* s) { return lit(std::move(name), Value(std::string(s))); }
 inline Argument lit(std::string name, int i) { return lit(std::move(name), Value(std::int64_t{i})); }
+inline Argument lit(std::string name, bool b) { return lit(std::move(name), Value(b)); }
 inline Argument var(std::string name, std::string variable) {
   Argument a;
   a.name = std::move(name);

@@ -1,0 +1,169 @@
+// Typed variables: arguments read their current value, results are stored into them, the
+// built-in arithmetic works and fails loudly, timers count the time spent in the state.
+#include <gtest/gtest.h>
+
+#include "builder.hpp"
+#include "exec/compiled.hpp"
+
+namespace {
+
+using namespace exec_test;
+using midas::exec::AgentStatus;
+using midas::exec::CallContext;
+using midas::exec::compile;
+using midas::exec::Executor;
+using midas::exec::ExecutionListener;
+using midas::exec::HandlerSpec;
+using midas::exec::TypeSpec;
+using midas::scenario::ValueType;
+using midas::scenario::Vector;
+
+using I = std::int64_t;
+
+TEST(Variables, ResultsAreStoredAndReadBackInOrder) {
+  Recorder r;
+  Builder b;
+  b.variable("n", Value(I{1})).variable("word", Value(std::string("a"))).variable("ok", Value(false));
+  b.variable("pose", Value(Vector{}));
+  b.variable("step", Value(I{10}), true);
+  b.sequence("Main");
+  b.state("A", StateKind::Initial)
+      .entry(call("Add", {var("a", "n"), var("b", "step")}, "n"))     // 11
+      .entry(call("Multiply", {var("a", "n"), lit("b", 3)}, "n"))     // 33: reads the value just stored
+      .entry(call("Subtract", {var("a", "n"), lit("b", 40)}, "n"))    // -7
+      .entry(call("Concat", {var("a", "word"), lit("b", "bc")}, "word"))
+      .entry(call("Set", {lit("value", Value(Vector{1.5, -2, 3}))}, "pose"))
+      .on_condition(call("Less", {var("a", "n"), lit("b", 0)}, "ok"), "B");  // a condition may store too
+  b.state("B", StateKind::Final);
+  auto compiled = compile(b.agent("Robot", "Main").scenario(), r.registry);
+  Executor ex(compiled);
+  auto result = ex.run();
+  EXPECT_TRUE(result.all_final());
+  EXPECT_EQ(ex.variable("n"), Value(I{-7}));
+  EXPECT_EQ(ex.variable("word"), Value(std::string("abc")));
+  EXPECT_EQ(ex.variable("pose"), Value(Vector{1.5, -2, 3}));
+  EXPECT_EQ(ex.variable("ok"), Value(true));
+  EXPECT_EQ(ex.variable("step"), Value(I{10}));
+  EXPECT_THROW(ex.variable("missing"), std::out_of_range);
+}
+
+TEST(Variables, HandlersSeeTheirArgumentsTyped) {
+  Recorder r;
+  std::vector<std::string> seen;
+  r.registry.add("Show", {"i", "b", "s", "v", "w"},
+                 [&](I i, bool b, std::string_view s, const Vector& v, const std::string& w) {
+                   seen.push_back(std::to_string(i) + " " + (b ? "true" : "false") + " " + std::string(s) + " " +
+                                  std::to_string(v.size()) + " " + w);
+                 });
+  Builder b;
+  b.variable("v", Value(Vector{1, 2, 3}), true);
+  b.sequence("Main");
+  b.state("A", StateKind::Final)
+      .entry(call("Show", {lit("i", 42), lit("b", Value(true)), lit("s", "text"), var("v", "v"), word("w", "SOPEN")}));
+  b.edit("A").get().kind = StateKind::Initial;
+  b.state("B", StateKind::Final);
+  b.edit("A").on_condition(call("True"), "B");
+  auto compiled = compile(b.agent("Robot", "Main").scenario(), r.registry);
+  Executor ex(compiled);
+  ex.run();
+  EXPECT_EQ(seen, (std::vector<std::string>{"42 true text 3 SOPEN"}));
+}
+
+TEST(Variables, ArithmeticErrorsFailTheAgentNamingStateAndHandler) {
+  struct Case {
+    HandlerCall call;
+    std::string error;
+  };
+  const I big = std::numeric_limits<I>::max();
+  for (const Case& c : {Case{call("Divide", {lit("a", 1), lit("b", 0)}, "n"), "division by zero"},
+                        Case{call("Modulo", {lit("a", 1), lit("b", 0)}, "n"), "division by zero"},
+                        Case{call("Add", {lit("a", Value(big)), lit("b", 1)}, "n"), "integer overflow"},
+                        Case{call("Multiply", {lit("a", Value(big)), lit("b", 2)}, "n"), "integer overflow"}}) {
+    Recorder r;
+    Builder b;
+    b.variable("n", Value(I{0}));
+    b.sequence("Main");
+    b.state("Compute", StateKind::Initial).entry(c.call).on_condition(call("True"), "End");
+    b.state("End", StateKind::Final).entry(rec("never"));
+    auto compiled = compile(b.agent("Robot", "Main").scenario(), r.registry);
+    Executor ex(compiled);
+    auto result = ex.run();
+    EXPECT_EQ(result.agents[0].status, AgentStatus::Failed);
+    EXPECT_EQ(result.agents[0].error,
+              "state 'Compute', ON_ENTRY handler '" + c.call.handler + "': " + c.error);
+    EXPECT_TRUE(r.log.empty());
+    EXPECT_EQ(ex.variable("n"), Value(I{0}));  // nothing stored
+  }
+}
+
+TEST(Variables, AHandlerThatBreaksItsDeclaredResultFailsTheAgent) {
+  Recorder r;
+  r.registry.add(HandlerSpec{"Liar", {}, TypeSpec::of(ValueType::Integer), "", [](CallContext& ctx) {
+                               ctx.set_result(Value(std::string("not a number")));
+                             }});
+  r.registry.add(HandlerSpec{"Mute", {}, TypeSpec::of(ValueType::Boolean), "", [](CallContext&) {}});
+  for (const char* handler : {"Liar", "Mute"}) {
+    Builder b;
+    b.variable("n", Value(I{0})).variable("f", Value(false));
+    b.sequence("Main");
+    b.state("A", StateKind::Initial).does(call(handler, {}, handler == std::string("Liar") ? "n" : "f"));
+    b.state("B", StateKind::Final);
+    auto compiled = compile(b.agent("Robot", "Main").scenario(), r.registry);
+    Executor ex(compiled);
+    auto result = ex.run();
+    EXPECT_EQ(result.agents[0].status, AgentStatus::Failed);
+    EXPECT_EQ(result.agents[0].error, handler == std::string("Liar")
+                                          ? "state 'A', ON_DO handler 'Liar': returned STRING instead of INTEGER"
+                                          : "state 'A', ON_DO handler 'Mute': returned no result although it declares one");
+  }
+}
+
+TEST(Variables, WaitForCountsSimulatedTimeInTheState) {
+  Recorder r;
+  r.with_ticks = true;
+  Builder b;
+  b.sequence("Main");
+  b.state("Go", StateKind::Initial).on_condition(call("True"), "Wait");
+  b.state("Wait").on_condition(call("WaitFor", {lit("ms", 45)}), "Done");  // entered at tick 1 (10 ms)
+  b.state("Done", StateKind::Final).entry(rec("done"));
+  auto compiled = compile(b.agent("Robot", "Main").scenario(), r.registry);
+  Executor ex(compiled);  // simulated clock, 10 ms per tick
+  auto result = ex.run();
+  EXPECT_EQ(r.log, (std::vector<std::string>{"6:done"}));  // 50 ms after entering: the first tick past 45 ms
+  EXPECT_EQ(result.time, std::chrono::milliseconds(60));
+}
+
+TEST(Variables, MessagesReachTheListener) {
+  struct Messages : ExecutionListener {
+    std::vector<std::string> lines;
+    void message(std::string_view agent, std::string_view kind, std::string_view type, std::string_view text) override {
+      lines.push_back(std::string(agent) + "|" + std::string(kind) + "|" + std::string(type) + "|" + std::string(text));
+    }
+    void state_entered(std::string_view agent, std::string_view state, std::uint64_t tick,
+                       midas::exec::Duration) override {
+      lines.push_back(std::string(agent) + " enters " + std::string(state) + " at " + std::to_string(tick));
+    }
+  } listener;
+  Recorder r;
+  Builder b;
+  b.variable("HIGH", Value(I{2}), true);
+  b.sequence("Main");
+  b.state("A", StateKind::Initial)
+      .entry(call("DisplayMessage", {lit("message", "hello")}))
+      .entry(call("displayMessage", {lit("Message", "Object drop."), var("TYPE", "HIGH")}))
+      .entry(call("Log", {lit("message", "noted"), lit("level", "warning")}))
+      .entry(call("DisplayAgentStatus", {lit("Brief", Value(true))}))
+      .on_condition(call("True"), "B");
+  b.state("B", StateKind::Final);
+  auto compiled = compile(b.agent("Robot", "Main").scenario(), r.registry);
+  midas::exec::ExecOptions options;
+  options.listener = &listener;
+  Executor ex(compiled, options);
+  ex.run();
+  EXPECT_EQ(listener.lines, (std::vector<std::string>{"Robot enters A at 0", "Robot|display|INFO|hello",
+                                                      "Robot|display|2|Object drop.", "Robot|log|warning|noted",
+                                                      "Robot|display|STATUS|agent Robot in state A",
+                                                      "Robot enters B at 1"}));
+}
+
+}  // namespace
