@@ -30,6 +30,52 @@ using scenario::Trigger;
 
 bool known(const SourceLocation& w) { return !w.file.empty() || w.line > 0; }
 
+// State names to indices: an open-addressing table, several times faster than a node-based map
+// on a 100,000-state scenario, where building it is most of the compile time.
+class NameIndex {
+ public:
+  void reset(std::size_t count) {
+    std::size_t capacity = 16;
+    while (capacity < count * 2) capacity *= 2;
+    slots_.assign(capacity, Slot{});
+    names_.clear();
+    names_.reserve(count);
+    mask_ = capacity - 1;
+  }
+  // False when the name is there already.
+  bool add(std::string_view name, std::uint32_t id) {
+    std::uint64_t h = hash(name);
+    for (std::size_t i = h & mask_;; i = (i + 1) & mask_) {
+      Slot& slot = slots_[i];
+      if (slot.entry == kNone) {
+        slot = {h, static_cast<std::uint32_t>(names_.size())};
+        names_.push_back({name, id});
+        return true;
+      }
+      if (slot.hash == h && names_[slot.entry].first == name) return false;
+    }
+  }
+  std::uint32_t find(std::string_view name) const {
+    if (slots_.empty()) return kNone;
+    std::uint64_t h = hash(name);
+    for (std::size_t i = h & mask_;; i = (i + 1) & mask_) {
+      const Slot& slot = slots_[i];
+      if (slot.entry == kNone) return kNone;
+      if (slot.hash == h && names_[slot.entry].first == name) return names_[slot.entry].second;
+    }
+  }
+
+ private:
+  static std::uint64_t hash(std::string_view s) { return std::hash<std::string_view>{}(s); }
+  struct Slot {
+    std::uint64_t hash = 0;
+    std::uint32_t entry = kNone;  // into names_
+  };
+  std::vector<Slot> slots_;
+  std::vector<std::pair<std::string_view, std::uint32_t>> names_;
+  std::size_t mask_ = 0;
+};
+
 std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
 
 class Compiler {
@@ -38,6 +84,7 @@ class Compiler {
 
   std::vector<Diagnostic> run() {
     out_.name = scenario_.name;
+    reserve();
     compile_variables();
     for (const auto& seq : scenario_.sequences) compile_sequence(seq);
     compile_agents();
@@ -49,6 +96,34 @@ class Compiler {
  private:
   void error(const SourceLocation& where, std::string message) {
     diagnostics_.push_back({where, std::move(message)});
+  }
+
+  // One pass to size the tables, so that compiling a large scenario never moves them.
+  void reserve() {
+    std::size_t states = 0, calls = 0, args = 0, triggers = 0;
+    auto count = [&](const State& s) {
+      ++states;
+      auto add = [&](const HandlerCall& c) {
+        ++calls;
+        args += c.args.size() + 2;  // defaults may add some
+      };
+      for (const auto* list : {&s.on_entry, &s.on_do, &s.on_exit})
+        for (const auto& c : *list) add(c);
+      for (const auto& t : s.triggers) {
+        ++triggers;
+        if (t.kind == Trigger::Kind::Condition) add(t.condition);
+        for (const auto& c : t.actions) add(c);
+      }
+    };
+    for (const auto& seq : scenario_.sequences) {
+      for (const auto& s : seq.states) count(s);
+      if (seq.all_states) count(*seq.all_states);
+    }
+    out_.states.reserve(states);
+    out_.calls.reserve(calls);
+    out_.args.reserve(args);
+    out_.literals.reserve(args);
+    out_.triggers.reserve(triggers);
   }
 
   void compile_variables() {
@@ -82,8 +157,7 @@ class Compiler {
       if (other.name == seq.name && !seq.name.empty()) error(seq.where, "sequence " + quoted(seq.name) + " declared twice");
 
     // Every state gets its index first, so that transitions may point forward.
-    state_ids_.clear();
-    state_ids_.reserve(seq.states.size());
+    state_ids_.reset(seq.states.size());
     std::uint32_t initial_count = 0;
     for (std::uint32_t i = 0; i < seq.states.size(); ++i) {
       const State& s = seq.states[i];
@@ -91,7 +165,7 @@ class Compiler {
       if (s.name.empty()) error(s.where, "state without a name in sequence " + quoted(seq.name));
       if (s.name == scenario::kAllStates)
         error(s.where, "state 'AllStates' is special and must be the sequence's AllStates, not an ordinary state");
-      else if (!state_ids_.emplace(s.name, id).second)
+      else if (!state_ids_.add(s.name, id))
         error(s.where, "state " + quoted(s.name) + " declared twice in sequence " + quoted(seq.name));
       if (s.kind == StateKind::Initial) {
         if (++initial_count == 1) cs.initial = id;
@@ -112,6 +186,8 @@ class Compiler {
       out_.states.push_back(std::move(st));
     }
 
+    sequence_ = &seq;
+    first_state_ = cs.states.first;
     for (std::uint32_t i = 0; i < seq.states.size(); ++i) compile_state(seq.states[i], cs.states.first + i);
     if (seq.all_states) compile_state(*seq.all_states, cs.all_states);
     out_.sequences.push_back(std::move(cs));
@@ -126,23 +202,23 @@ class Compiler {
     Span triggers{static_cast<std::uint32_t>(out_.triggers.size()), 0};
     for (const Trigger& t : s.triggers) {
       CompiledTrigger ct;
-      ct.where = known(t.where) ? t.where : s.where;
+      const SourceLocation& where = known(t.where) ? t.where : s.where;
       if (t.kind == Trigger::Kind::Event) {
         ct.on_event = true;
-        if (t.event.empty()) error(ct.where, "state " + quoted(s.name) + ": event trigger without an event name");
+        if (t.event.empty()) error(where, "state " + quoted(s.name) + ": event trigger without an event name");
         else ct.event = intern_event(t.event);
       } else {
         ct.on_event = false;
-        ct.condition = compile_call(t.condition, Category::Condition, ct.where);
+        ct.condition = compile_call(t.condition, Category::Condition, where);
       }
-      ct.actions = compile_calls(t.actions, Category::Action, ct.where);
+      ct.actions = compile_calls(t.actions, Category::Action, where);
       if (!t.next_state.empty()) {
         if (t.next_state == scenario::kAllStates) {
-          error(ct.where, "state " + quoted(s.name) + ": a transition cannot lead to AllStates");
-        } else if (auto it = state_ids_.find(t.next_state); it != state_ids_.end()) {
-          ct.next_state = it->second;
+          error(where, "state " + quoted(s.name) + ": a transition cannot lead to AllStates");
+        } else if (std::uint32_t next = find_state(t.next_state, id); next != kNone) {
+          ct.next_state = next;
         } else {
-          error(known(t.next_state_where) ? t.next_state_where : ct.where,
+          error(known(t.next_state_where) ? t.next_state_where : where,
                 "state " + quoted(s.name) + ": transition to unknown state " + quoted(t.next_state));
         }
       }
@@ -150,6 +226,13 @@ class Compiler {
       ++triggers.count;
     }
     out_.states[id].triggers = triggers;
+  }
+
+  // Plans give chains of states, so the state declared next is tried before the table.
+  std::uint32_t find_state(const std::string& name, std::uint32_t from) const {
+    std::size_t local = from + 1 - first_state_;
+    if (local < sequence_->states.size() && sequence_->states[local].name == name) return from + 1;
+    return state_ids_.find(name);
   }
 
   std::uint32_t intern_event(const std::string& name) {
@@ -182,7 +265,7 @@ class Compiler {
   };
 
   std::uint32_t compile_call(const HandlerCall& hc, Category category, const SourceLocation& fallback) {
-    SourceLocation where = known(hc.where) ? hc.where : known(fallback) ? fallback : state_->where;
+    const SourceLocation& where = known(hc.where) ? hc.where : known(fallback) ? fallback : state_->where;
     category_ = category;
     handler_ = &hc.handler;
     const HandlerSpec* spec = registry_.find(hc.handler);
@@ -199,7 +282,8 @@ class Compiler {
     }
     std::size_t errors_before = diagnostics_.size();
 
-    std::vector<ArgInfo> info(spec->params.size());
+    std::vector<ArgInfo>& info = info_;  // reused: no allocation per call
+    info.assign(spec->params.size(), ArgInfo{});
     for (const Argument& a : hc.args) {
       auto p = std::find_if(spec->params.begin(), spec->params.end(), [&](const Param& q) { return q.name == a.name; });
       if (p == spec->params.end()) {
@@ -239,7 +323,6 @@ class Compiler {
 
     CompiledCall call;
     call.category = category;
-    call.where = where;
     call.has_result = spec->result.has_value();
     bool result_typed = false;
     if (spec->result) {
@@ -379,9 +462,12 @@ class Compiler {
   CompiledScenario out_;
   std::vector<Diagnostic> diagnostics_;
   std::unordered_map<std::string_view, std::uint32_t> variables_;
-  std::unordered_map<std::string_view, std::uint32_t> state_ids_;  // of the sequence being compiled
+  NameIndex state_ids_;  // of the sequence being compiled
+  const scenario::Sequence* sequence_ = nullptr;
+  std::uint32_t first_state_ = 0;
   std::unordered_map<const HandlerSpec*, std::uint32_t> handler_ids_;
   const State* state_ = nullptr;
+  std::vector<ArgInfo> info_;
   Category category_ = Category::OnEntry;
   const std::string* handler_ = nullptr;
 };

@@ -38,7 +38,6 @@ struct CompiledCall {
   bool has_result = false;           // the handler declares a result
   ValueType result_type = ValueType::Integer;  // its type for this call (SameAs resolved)
   Category category = Category::OnEntry;
-  SourceLocation where;
 };
 
 // Where an argument's value comes from: a literal (or default) of the scenario, or a variable.
@@ -53,7 +52,6 @@ struct CompiledTrigger {
   std::uint32_t condition = kNone;  // !on_event: index into CompiledScenario::calls
   Span actions;                     // into calls
   std::uint32_t next_state = kNone; // index into states; kNone: stay
-  SourceLocation where;
 };
 
 struct CompiledState {

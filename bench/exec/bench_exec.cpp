@@ -1,0 +1,220 @@
+// The executor's figures, as a table: loading a 100,000-state chain from ISEN XML, running it
+// (transitions per second), and the latency from an external event to its handler in real time.
+//
+//   build/bench/exec/bench_exec [STATES] [RUNS]      (defaults: 100000 states, 5 runs)
+//
+// Each state of the chain has one ON_ENTRY handler reading one INTEGER argument, and leaves on
+// the condition True() for the next; the last is final. Figures are medians of RUNS runs.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <thread>
+#include <unistd.h>
+#include <vector>
+
+#include "common/files.hpp"
+#include "exec/compiled.hpp"
+#include "exec/executor.hpp"
+#include "scenario/isen_xml.hpp"
+
+namespace {
+
+using namespace midas;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+}
+
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  if (v.empty()) return 0;
+  auto i = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5);
+  return v[std::min(i, v.size() - 1)];
+}
+
+std::string chain_xml(int states) {
+  std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<Model_Xml xmlns=\"http://www.Root.com/schema\">\n"
+                    "<IsenPropertiesSet xmlns=\"\" name=\"chain\">\n<sequence name=\"Chain\">\n";
+  for (int i = 0; i < states; ++i) {
+    const char* type = i == 0 ? "INITIAL_STATE" : i + 1 == states ? "FINAL_STATE" : "NORMAL_STATE";
+    xml += "<state name=\"s" + std::to_string(i) + "\" type=\"" + type + "\">\n  <on_entry><action>Work(n=" +
+           std::to_string(i) + ")</action></on_entry>\n";
+    if (i + 1 < states)
+      xml += "  <on_condition><condition>True()</condition><transition next_state=\"s" + std::to_string(i + 1) +
+             "\"/></on_condition>\n";
+    xml += "</state>\n";
+  }
+  xml += "</sequence>\n<agent name=\"Runner\" start_sequence=\"Chain\" start_priority=\"1\"/>\n"
+         "</IsenPropertiesSet>\n</Model_Xml>\n";
+  return xml;
+}
+
+std::atomic<std::int64_t> g_sink{0};
+
+exec::HandlerRegistry chain_handlers() {
+  exec::HandlerRegistry r = exec::HandlerRegistry::with_builtins();
+  r.add("Work", {"n"}, [](std::int64_t n) { g_sink.fetch_add(n, std::memory_order_relaxed); });
+  return r;
+}
+
+struct Latency {
+  double median_us = 0, p99_us = 0;
+};
+
+// One real-time run: a poster thread sends `samples` events at random moments; the handler of
+// the event's trigger measures how long after the post it runs.
+Latency event_latency(std::chrono::milliseconds tick, bool wake_on_event, int samples) {
+  std::atomic<std::int64_t> posted_at{0};
+  std::atomic<int> handled{0};
+  std::vector<double> latencies;
+  latencies.reserve(static_cast<std::size_t>(samples));
+  exec::HandlerRegistry r = exec::HandlerRegistry::with_builtins();
+  r.add("Stamp", {}, [&] {
+    auto now = Clock::now().time_since_epoch().count();
+    latencies.push_back(static_cast<double>(now - posted_at.load()) / 1e3);
+    handled.fetch_add(1);
+  });
+  scenario::Scenario s;
+  scenario::Sequence seq;
+  seq.name = "Main";
+  scenario::State wait;
+  wait.name = "Wait";
+  wait.kind = scenario::StateKind::Initial;
+  scenario::Trigger on_ping;
+  on_ping.kind = scenario::Trigger::Kind::Event;
+  on_ping.event = "Ping";
+  scenario::HandlerCall stamp;
+  stamp.handler = "Stamp";
+  on_ping.actions.push_back(stamp);
+  wait.triggers.push_back(on_ping);
+  seq.states.push_back(wait);
+  s.sequences.push_back(seq);
+  s.agents.push_back({"Listener", "Main", 1, {}});
+  auto compiled = exec::compile(s, r);
+  exec::ExecOptions options;
+  options.clock = exec::ClockKind::RealTime;
+  options.tick_period = tick;
+  options.wake_on_event = wake_on_event;
+  exec::Executor ex(compiled, options);
+  std::thread poster([&] {
+    std::mt19937 rng(42);
+    std::uniform_int_distribution<int> pause_us(0, static_cast<int>(tick.count()) * 1000);
+    for (int i = 0; i < samples; ++i) {
+      std::this_thread::sleep_for(std::chrono::microseconds(200 + pause_us(rng)));
+      posted_at.store(Clock::now().time_since_epoch().count());
+      ex.post_event("Ping");
+      while (handled.load() <= i) std::this_thread::sleep_for(std::chrono::microseconds(20));
+    }
+    ex.request_stop();
+  });
+  ex.run();
+  poster.join();
+  return {median(latencies), percentile(latencies, 0.99)};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int states = argc > 1 ? std::atoi(argv[1]) : 100000;
+  int runs = argc > 2 ? std::atoi(argv[2]) : 5;
+  if (states < 2 || runs < 1) {
+    std::fprintf(stderr, "usage: bench_exec [STATES>=2] [RUNS>=1]\n");
+    return 2;
+  }
+  std::string path = (std::filesystem::temp_directory_path() / ("midas-bench-chain-" + std::to_string(::getpid()) + ".xml")).string();
+  std::string trace_path = path + ".trace.jsonl";
+  write_file_atomically(path, chain_xml(states));
+  exec::HandlerRegistry handlers = chain_handlers();
+
+  std::vector<double> read_s, compile_s, load_s, run_rate, trace_rate;
+  std::uint64_t transitions = 0;
+  for (int i = 0; i < runs; ++i) {
+    auto t0 = Clock::now();
+    std::string text = read_file(path);
+    scenario::Scenario sc = scenario::read_isen_xml(text, path);
+    double read = seconds_since(t0);
+    auto t1 = Clock::now();
+    exec::CompiledScenario compiled = exec::compile(sc, handlers);
+    double comp = seconds_since(t1);
+    read_s.push_back(read);
+    compile_s.push_back(comp);
+    load_s.push_back(read + comp);
+
+    exec::Executor ex(compiled);
+    auto t2 = Clock::now();
+    exec::RunResult r = ex.run();
+    double run = seconds_since(t2);
+    if (!r.all_final() || r.transitions != static_cast<std::uint64_t>(states - 1)) {
+      std::fprintf(stderr, "bench_exec: the chain did not run to its end\n");
+      return 1;
+    }
+    transitions = r.transitions;
+    run_rate.push_back(static_cast<double>(r.transitions) / run);
+
+    exec::ExecOptions traced;
+    traced.trace_path = trace_path;
+    exec::Executor ex2(compiled, traced);
+    auto t3 = Clock::now();
+    ex2.run();
+    trace_rate.push_back(static_cast<double>(r.transitions) / seconds_since(t3));
+  }
+  auto trace_bytes = std::filesystem::file_size(trace_path);
+  std::filesystem::remove(path);
+  std::filesystem::remove(trace_path);
+
+  struct LatencyRow {
+    const char* config;
+    std::chrono::milliseconds tick;
+    bool wake;
+  };
+  const LatencyRow latency_rows[] = {{"10 ms tick, wake on event", std::chrono::milliseconds(10), true},
+                                     {"10 ms tick, no wake (wait for the tick)", std::chrono::milliseconds(10), false},
+                                     {"1 ms tick, no wake (wait for the tick)", std::chrono::milliseconds(1), false}};
+  std::vector<std::pair<double, double>> latency;
+  const int latency_runs = std::min(runs, 3);
+  for (const auto& row : latency_rows) {
+    std::vector<double> medians, p99s;
+    for (int i = 0; i < latency_runs; ++i) {
+      Latency l = event_latency(row.tick, row.wake, 200);
+      medians.push_back(l.median_us);
+      p99s.push_back(l.p99_us);
+    }
+    latency.emplace_back(median(medians), median(p99s));
+  }
+
+  std::printf("midas exec benchmark: chain of %d states, one ON_ENTRY handler reading one INTEGER each,\n"
+              "leaving on True(); medians of %d runs (latency: %d runs of 200 events)\n\n",
+              states, runs, latency_runs);
+  std::printf("| %-74s | %14s | %16s | %10s |\n", "measure", "midas", "BT.CPP 4.10 ref.", "target");
+  std::printf("|%s|%s|%s|%s|\n", std::string(76, '-').c_str(), std::string(16, '-').c_str(),
+              std::string(18, '-').c_str(), std::string(12, '-').c_str());
+  std::printf("| %-74s | %12.3f s | %14s | %10s |\n", "load the XML: read, parse, check, compile", median(load_s),
+              "0.34 s", "< 0.17 s");
+  std::printf("| %-74s | %12.3f s | %16s | %10s |\n", "  of which ISEN XML read and model check (src/scenario)",
+              median(read_s), "", "");
+  std::printf("| %-74s | %12.3f s | %16s | %10s |\n", "  of which check and compile against the registry",
+              median(compile_s), "", "");
+  std::printf("| %-74s | %10.2f M/s | %12s | %10s |\n", "transitions per second, trace off", median(run_rate) / 1e6,
+              "2.0 M/s", ">= 4 M/s");
+  char label[96];
+  std::snprintf(label, sizeof label, "transitions per second, JSON Lines trace on (%.0f MB)",
+                static_cast<double>(trace_bytes) / 1e6);
+  std::printf("| %-74s | %10.2f M/s | %16s | %10s |\n", label, median(trace_rate) / 1e6, "", "");
+  for (std::size_t i = 0; i < latency.size(); ++i) {
+    std::snprintf(label, sizeof label, "event-to-handler latency, %s: median", latency_rows[i].config);
+    std::printf("| %-74s | %11.1f us | %16s | %10s |\n", label, latency[i].first, "", "");
+    std::snprintf(label, sizeof label, "event-to-handler latency, %s: p99", latency_rows[i].config);
+    std::printf("| %-74s | %11.1f us | %16s | %10s |\n", label, latency[i].second, "", "");
+  }
+  std::printf("\n(%llu transitions per run; handler checksum %lld)\n", static_cast<unsigned long long>(transitions),
+              static_cast<long long>(g_sink.load()));
+  return 0;
+}
