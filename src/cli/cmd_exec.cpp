@@ -12,6 +12,7 @@
 #include "common/files.hpp"
 #include "exec/compiled.hpp"
 #include "exec/executor.hpp"
+#include "exec/stubs.hpp"
 #include "scenario/isen_xml.hpp"
 
 namespace {
@@ -67,6 +68,7 @@ struct Options {
   long long max_ticks = -1;  // -1: the default of the clock
   std::vector<std::string> events;
   bool list_handlers = false;
+  bool stub_unknown = false;
 };
 
 // "Name" or "Name@250" (milliseconds after the start).
@@ -105,7 +107,16 @@ int run(const Options& o) {
   std::string text = read_file(o.scenario);
   exec::CompiledScenario compiled;
   try {
-    compiled = exec::compile(scenario::read_isen_xml(text, o.scenario), handlers);
+    scenario::Scenario sc = scenario::read_isen_xml(text, o.scenario);
+    if (o.stub_unknown) {
+      auto stubs = exec::add_stub_handlers(sc, handlers);
+      if (!stubs.empty()) {
+        std::cout << "stubs for " << stubs.size() << " unknown handlers:";
+        for (const auto& n : stubs) std::cout << ' ' << n;
+        std::cout << '\n';
+      }
+    }
+    compiled = exec::compile(sc, handlers);
   } catch (const InputError& e) {
     std::cerr << e.format(text) << "\n";
     return cli::kInputError;
@@ -170,6 +181,8 @@ const cli::Registrar reg{{"exec", "Run a scenario (ISEN XML) with the built-in h
                                            "Post external event NAME at MS milliseconds (NAME@MS, or NAME for 0); "
                                            "repeatable");
                             app.add_flag("--handlers", o->list_handlers, "List the built-in handlers and exit");
+                            app.add_flag("--stub-unknown", o->stub_unknown,
+                                         "Run unknown handlers as stubs that log their call (conditions hold at once)");
                             return cli::Runner([o] { return run(*o); });
                           },
                           40}};
