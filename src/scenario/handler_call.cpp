@@ -14,6 +14,13 @@ bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z')
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_ident_char(char c) { return is_letter(c) || is_digit(c); }
 bool is_word_char(char c) { return is_ident_char(c) || c == '-'; }
+// "?pt2", "?true": a parameter of a library template.
+bool is_parameter(std::string_view s) {
+  if (s.size() < 2 || s[0] != '?' || !is_letter(s[1])) return false;
+  for (char c : s.substr(1))
+    if (!is_word_char(c)) return false;
+  return true;
+}
 bool is_number_char(char c) { return is_digit(c) || c == '+' || c == '-' || c == '.' || c == 'e' || c == 'E'; }
 
 class CallParser {
@@ -27,12 +34,14 @@ class CallParser {
       ++pos_;
       call.result = identifier("the name of the variable that receives the result");
       skip();
-      expect('=', "expected '=' after the result variable $" + call.result);
+      if (peek() != '=') fail(pos_, "expected '=' after the result variable $" + call.result);
+      ++pos_;
       skip();
     }
     call.handler = identifier("a handler name");
     skip();
-    expect('(', "expected '(' after the handler name " + call.handler);
+    if (peek() != '(') fail(pos_, "expected '(' after the handler name " + call.handler);
+    ++pos_;
     skip();
     if (peek() != ')') {
       while (true) {
@@ -42,7 +51,8 @@ class CallParser {
         for (const auto& a : call.args)
           if (a.name == arg.name) fail(arg_start, "argument " + arg.name + " is given twice");
         skip();
-        expect('=', "expected '=' after the argument name " + arg.name);
+        if (peek() != '=') fail(pos_, "expected '=' after the argument name " + arg.name);
+        ++pos_;
         skip();
         value(arg);
         call.args.push_back(std::move(arg));
@@ -70,13 +80,10 @@ class CallParser {
   void skip() {
     while (!at_end() && is_blank(s_[pos_])) ++pos_;
   }
-  void expect(char c, const std::string& message) {
-    if (peek() != c) fail(pos_, message);
-    ++pos_;
-  }
-  std::string identifier(const std::string& what) {
+  // `what` is only turned into a message on failure: parsing a good call builds no strings.
+  std::string identifier(const char* what) {
     std::size_t start = pos_;
-    if (!is_letter(peek())) fail(pos_, "expected " + what);
+    if (!is_letter(peek())) fail(pos_, std::string("expected ") + what);
     while (!at_end() && is_ident_char(s_[pos_])) ++pos_;
     return std::string(s_.substr(start, pos_ - start));
   }
@@ -236,7 +243,7 @@ std::string print_argument_value(const Argument& arg) {
     case Argument::Kind::Word:
       if (is_word(arg.text)) return arg.text;
       // A template parameter "?pt2" prints as itself; anything else unreadable as a word is quoted.
-      if (arg.text.size() > 1 && arg.text.front() == '?' && is_word(arg.text.substr(1))) return arg.text;
+      if (is_parameter(arg.text)) return arg.text;
       return quote(arg.text);
   }
   return {};

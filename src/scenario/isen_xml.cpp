@@ -199,11 +199,12 @@ class IsenReader {
 
   void allow_attributes(pugi::xml_node n, std::initializer_list<const char*> names) {
     for (pugi::xml_attribute a : n.attributes()) {
-      std::string_view name = a.name();
-      if (name == "xmlns" || name.substr(0, 6) == "xmlns:") continue;
+      const char* raw = a.name();
       bool known = false;
-      for (const char* k : names) known = known || name == k;
+      for (const char* k : names) known = known || std::strcmp(raw, k) == 0;
       if (known) continue;
+      std::string_view name = raw;
+      if (name == "xmlns" || name.substr(0, 6) == "xmlns:") continue;
       std::string list;
       for (const char* k : names) list += std::string(list.empty() ? "" : ", ") + k;
       report(at(a), "unknown attribute " + std::string(name) + " on <" + n.name() + ">" +
@@ -211,10 +212,13 @@ class IsenReader {
     }
   }
 
-  std::optional<std::string> required(pugi::xml_node n, const char* attr, const std::string& what = {}) {
+  // `context` names the owner in the message ("of state 'x'"); built only when the attribute is missing.
+  std::optional<std::string> required(pugi::xml_node n, const char* attr, const std::string* context = nullptr,
+                                      const char* context_kind = nullptr) {
     pugi::xml_attribute a = n.attribute(attr);
     if (!a) {
-      report(at(n), "<" + std::string(n.name()) + ">" + what + " needs a " + attr + " attribute");
+      std::string what = context ? std::string(" ") + context_kind + " " + quoted(*context) : std::string();
+      report(at(n), tag(n.name()) + what + " needs a " + attr + " attribute");
       return std::nullopt;
     }
     return std::string(a.value());
@@ -333,7 +337,7 @@ class IsenReader {
     t.kind = event ? Trigger::Kind::Event : Trigger::Kind::Condition;
     if (event) {
       allow_attributes(n, {"name", "note"});
-      t.event = required(n, "name", " of state " + quoted(state)).value_or("");
+      t.event = required(n, "name", &state, "of state").value_or("");
     } else {
       allow_attributes(n, {"note"});
     }
@@ -429,7 +433,7 @@ class IsenReader {
     allow_attributes(n, {"name", "start_sequence", "start_priority"});
     no_children(n);
     a.name = required(n, "name").value_or("");
-    a.start_sequence = required(n, "start_sequence", " " + quoted(a.name)).value_or("");
+    a.start_sequence = required(n, "start_sequence", &a.name, "of agent").value_or("");
     if (pugi::xml_attribute p = n.attribute("start_priority")) {
       auto v = parse_integer(p.value());
       if (!v || *v < -1000000 || *v > 1000000)
@@ -447,39 +451,114 @@ class IsenReader {
   std::vector<Diagnostic> problems_;
 };
 
-class StringWriter : public pugi::xml_writer {
+// Writes XML straight into one string (no DOM): a 1,000-state scenario is about 1 MB, and
+// building pugixml nodes for it cost more than the rest of the translation. The layout is
+// pugixml's: two-space indent, `<e a="v" />` for an empty element, text inline.
+class XmlOut {
  public:
-  void write(const void* data, std::size_t size) override { out.append(static_cast<const char*>(data), size); }
-  std::string out;
+  explicit XmlOut(std::size_t estimate) { out_.reserve(estimate); }
+
+  void open(const char* name) {
+    close_start_tag(false);
+    out_.append(2 * static_cast<std::size_t>(depth_), ' ').append(1, '<').append(name);
+    open_.push_back(name);
+    has_children_.push_back(false);
+    ++depth_;
+    in_start_tag_ = true;
+  }
+  void attr(const char* name, std::string_view value) {
+    out_.append(1, ' ').append(name).append("=\"");
+    escape(value, true);
+    out_ += '"';
+  }
+  // <name>text</name> as one line.
+  void text_element(const char* name, std::string_view text) {
+    close_start_tag(false);
+    out_.append(2 * static_cast<std::size_t>(depth_), ' ').append(1, '<').append(name).append(1, '>');
+    escape(text, false);
+    out_.append("</").append(name).append(">\n");
+    if (!has_children_.empty()) has_children_.back() = true;
+  }
+  void close() {
+    --depth_;
+    if (in_start_tag_) {
+      out_ += " />\n";
+      in_start_tag_ = false;
+    } else {
+      out_.append(2 * static_cast<std::size_t>(depth_), ' ').append("</").append(open_.back()).append(">\n");
+    }
+    open_.pop_back();
+    has_children_.pop_back();
+  }
+  std::string take() { return std::move(out_); }
+  void raw(std::string_view s) { out_ += s; }
+
+ private:
+  // Markup characters become entities; so do the characters that reading would change
+  // (attribute normalisation turns tabs and line breaks into spaces, end-of-line handling turns
+  // "\r" into "\n"). Runs of plain characters are copied at once.
+  void escape(std::string_view s, bool attribute) {
+    std::size_t run = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      auto u = static_cast<unsigned char>(s[i]);
+      const char* entity = nullptr;
+      if (u == '&') entity = "&amp;";
+      else if (u == '<') entity = "&lt;";
+      else if (u == '>') entity = "&gt;";
+      else if (u == '"' && attribute) entity = "&quot;";
+      else if (u >= 0x20 || (!attribute && (u == '\n' || u == '\t'))) continue;
+      out_.append(s.substr(run, i - run));
+      if (entity) out_ += entity;
+      else out_.append("&#").append(std::to_string(u)).append(1, ';');
+      run = i + 1;
+    }
+    out_.append(s.substr(run));
+  }
+  void close_start_tag(bool) {
+    if (!in_start_tag_) return;
+    out_ += ">\n";
+    in_start_tag_ = false;
+    if (!has_children_.empty()) has_children_.back() = true;
+  }
+
+  std::string out_;
+  std::vector<const char*> open_;
+  std::vector<bool> has_children_;
+  int depth_ = 0;
+  bool in_start_tag_ = false;
 };
 
-void write_calls(pugi::xml_node parent, const char* block, const std::vector<HandlerCall>& calls) {
+void write_calls(XmlOut& x, const char* block, const std::vector<HandlerCall>& calls) {
   if (calls.empty()) return;
-  pugi::xml_node b = parent.append_child(block);
-  for (const auto& c : calls) b.append_child("action").text().set(print_handler_call(c).c_str());
+  x.open(block);
+  for (const auto& c : calls) x.text_element("action", print_handler_call(c));
+  x.close();
 }
 
-void write_state(pugi::xml_node seq, const State& st) {
-  pugi::xml_node n = seq.append_child("state");
-  n.append_attribute("name").set_value(st.name.c_str());
-  n.append_attribute("type").set_value(std::string(kind_text(st.kind)).c_str());
-  if (!st.note.empty()) n.append_attribute("note").set_value(st.note.c_str());
-  write_calls(n, "on_entry", st.on_entry);
-  write_calls(n, "on_do", st.on_do);
-  write_calls(n, "on_exit", st.on_exit);
+void write_state(XmlOut& x, const State& st) {
+  x.open("state");
+  x.attr("name", st.name);
+  x.attr("type", kind_text(st.kind));
+  if (!st.note.empty()) x.attr("note", st.note);
+  write_calls(x, "on_entry", st.on_entry);
+  write_calls(x, "on_do", st.on_do);
+  write_calls(x, "on_exit", st.on_exit);
   for (const auto& t : st.triggers) {
     bool event = t.kind == Trigger::Kind::Event;
-    pugi::xml_node tn = n.append_child(event ? "on_event" : "on_condition");
-    if (event) tn.append_attribute("name").set_value(t.event.c_str());
-    if (!t.note.empty() && t.next_state.empty()) tn.append_attribute("note").set_value(t.note.c_str());
-    if (!event) tn.append_child("condition").text().set(print_handler_call(t.condition).c_str());
-    for (const auto& a : t.actions) tn.append_child("action").text().set(print_handler_call(a).c_str());
+    x.open(event ? "on_event" : "on_condition");
+    if (event) x.attr("name", t.event);
+    if (!t.note.empty() && t.next_state.empty()) x.attr("note", t.note);
+    if (!event) x.text_element("condition", print_handler_call(t.condition));
+    for (const auto& a : t.actions) x.text_element("action", print_handler_call(a));
     if (!t.next_state.empty()) {
-      pugi::xml_node tr = tn.append_child("transition");
-      if (!t.note.empty()) tr.append_attribute("note").set_value(t.note.c_str());
-      tr.append_attribute("next_state").set_value(t.next_state.c_str());
+      x.open("transition");
+      if (!t.note.empty()) x.attr("note", t.note);
+      x.attr("next_state", t.next_state);
+      x.close();
     }
+    x.close();
   }
+  x.close();
 }
 
 }  // namespace
@@ -487,36 +566,39 @@ void write_state(pugi::xml_node seq, const State& st) {
 Scenario read_isen_xml(std::string_view text, const std::string& filename) { return IsenReader(text, filename).read(); }
 
 std::string write_isen_xml(const Scenario& s) {
-  pugi::xml_document doc;
-  pugi::xml_node decl = doc.append_child(pugi::node_declaration);
-  decl.append_attribute("version").set_value("1.0");
-  decl.append_attribute("encoding").set_value("UTF-8");
-  pugi::xml_node root = doc.append_child("Model_Xml");
-  root.append_attribute("xmlns").set_value(kIsenNamespace);
-  pugi::xml_node set = root.append_child("IsenPropertiesSet");
-  set.append_attribute("xmlns").set_value("");
-  if (!s.name.empty()) set.append_attribute("name").set_value(s.name.c_str());
+  std::size_t states = 0;
+  for (const auto& seq : s.sequences) states += seq.states.size() + 1;
+  XmlOut x(4096 + 1024 * states);
+  x.raw("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+  x.open("Model_Xml");
+  x.attr("xmlns", kIsenNamespace);
+  x.open("IsenPropertiesSet");
+  x.attr("xmlns", "");
+  if (!s.name.empty()) x.attr("name", s.name);
   for (const auto& v : s.variables) {
-    pugi::xml_node n = set.append_child(v.constant ? "constant" : "variable");
-    n.append_attribute("name").set_value(v.name.c_str());
-    n.append_attribute("type").set_value(std::string(type_name(v.type)).c_str());
-    n.append_attribute("contents").set_value(contents_text(v.initial).c_str());
+    x.open(v.constant ? "constant" : "variable");
+    x.attr("name", v.name);
+    x.attr("type", type_name(v.type));
+    x.attr("contents", contents_text(v.initial));
+    x.close();
   }
   for (const auto& seq : s.sequences) {
-    pugi::xml_node n = set.append_child("sequence");
-    n.append_attribute("name").set_value(seq.name.c_str());
-    if (seq.all_states) write_state(n, *seq.all_states);
-    for (const auto& st : seq.states) write_state(n, st);
+    x.open("sequence");
+    x.attr("name", seq.name);
+    if (seq.all_states) write_state(x, *seq.all_states);
+    for (const auto& st : seq.states) write_state(x, st);
+    x.close();
   }
   for (const auto& a : s.agents) {
-    pugi::xml_node n = set.append_child("agent");
-    n.append_attribute("name").set_value(a.name.c_str());
-    n.append_attribute("start_sequence").set_value(a.start_sequence.c_str());
-    n.append_attribute("start_priority").set_value(a.start_priority);
+    x.open("agent");
+    x.attr("name", a.name);
+    x.attr("start_sequence", a.start_sequence);
+    x.attr("start_priority", std::to_string(a.start_priority));
+    x.close();
   }
-  StringWriter w;
-  doc.save(w, "  ", pugi::format_indent, pugi::encoding_utf8);
-  return std::move(w.out);
+  x.close();
+  x.close();
+  return x.take();
 }
 
 }  // namespace midas::scenario
