@@ -182,7 +182,7 @@ const cli::Registrar reg{{"exec", "Run a scenario (ISEN XML) with the built-in h
                                            "repeatable");
                             app.add_flag("--handlers", o->list_handlers, "List the built-in handlers and exit");
                             app.add_flag("--stub-unknown", o->stub_unknown,
-                                         "Run unknown handlers as stubs that log their call (conditions hold at once)");
+                                         "Run unknown handlers as stubs that log their call (as conditions they never hold)");
                             return cli::Runner([o] { return run(*o); });
                           },
                           40}};

@@ -32,7 +32,7 @@ class HandlerError : public std::runtime_error {
 };
 
 // The type of a parameter or of a result: one of the four scenario types, any type, or the
-// type of another parameter of the same call (so that Set(value=...) returns what it was given).
+// type of another parameter of the same call (so that Set(Value=...) returns what it was given).
 struct TypeSpec {
   enum class Kind { Exact, Any, SameAs };
   Kind kind = Kind::Exact;

@@ -2,8 +2,9 @@
 // Stand-ins for the handlers a scenario calls that the registry does not know, so that the
 // structure of a scenario (states, triggers, events) can be run before its robot exists:
 // `midas exec --stub-unknown`. A stub logs its call and does nothing else; as a condition it
-// holds at once; when a call stores its result, it returns the default value of the variable's
-// type (0, false, "", ()).
+// never holds (an emergency catcher stays quiet, a state leaves on its events or its time-out);
+// when a call stores its result, it returns the default value of the variable's type (0, false,
+// "", ()).
 #include <string>
 #include <vector>
 

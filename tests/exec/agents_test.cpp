@@ -91,11 +91,11 @@ TEST(Agents, AHigherPriorityAgentsChangesAreSeenInTheSameTick) {
   Builder b;
   b.variable("flag", Value(false));
   b.sequence("Writer");
-  b.state("W", StateKind::Initial).does(call("Set", {lit("value", Value(true))}, "flag")).on_condition(call("True"), "WEnd");
+  b.state("W", StateKind::Initial).does(call("Set", {lit("Value", Value(true))}, "flag")).on_condition(call("True"), "WEnd");
   b.state("WEnd", StateKind::Final);
   b.sequence("Reader");
   b.state("R", StateKind::Initial)
-      .on_condition(call("Equal", {var("a", "flag"), lit("b", Value(true))}), "Saw")
+      .on_condition(call("Equal", {var("A", "flag"), lit("B", Value(true))}), "Saw")
       .on_condition(call("True"), "Missed");
   b.state("Saw", StateKind::Final);
   b.state("Missed", StateKind::Final);
@@ -114,7 +114,7 @@ TEST(Agents, AnEventRaisedByOneAgentReachesEveryAgentAtTheNextTick) {
   r.with_ticks = true;
   Builder b;
   b.sequence("Caller");
-  b.state("Call", StateKind::Initial).does(call("RaiseEvent", {lit("event", "Hello")})).on_condition(call("True"), "CallEnd");
+  b.state("Call", StateKind::Initial).does(call("RaiseEvent", {lit("Event", "Hello")})).on_condition(call("True"), "CallEnd");
   b.state("CallEnd", StateKind::Final);
   b.sequence("Listener");
   b.state("Listen", StateKind::Initial).on_event("Hello", "Heard", {rec("heard")});
@@ -135,7 +135,7 @@ TEST(Agents, OneFailingAgentDoesNotStopTheOthers) {
   b.variable("out", Value(std::int64_t{0}));
   b.sequence("Bad");
   b.state("Divide", StateKind::Initial)
-      .does(call("Divide", {lit("a", 1), var("b", "zero")}, "out"))
+      .does(call("Divide", {lit("A", 1), var("B", "zero")}, "out"))
       .on_condition(call("True"), "BadEnd");
   b.state("BadEnd", StateKind::Final);
   counting_sequence(b, "Good", "g", 3);

@@ -77,7 +77,7 @@ TEST(ExecCommand, RefusesAScenarioItsHandlersCannotRunListingEveryProblem) {
                           "variable $name is STRING"),
             std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("refused.xml:12:22: error: state 'Start', condition 'Less': argument 'a' expects INTEGER, "
+  EXPECT_NE(r.output.find("refused.xml:12:22: error: state 'Start', condition 'Less': argument 'A' expects INTEGER, "
                           "got $name (STRING)"),
             std::string::npos)
       << r.output;
@@ -102,7 +102,7 @@ TEST(ExecCommand, RefusesBadOptionsAndMissingFiles) {
   EXPECT_EQ(midas("exec tests/data/exec/pick.xml --event Go@soon").status, 2);
   Outcome list = midas("exec --handlers");
   EXPECT_EQ(list.status, 0);
-  EXPECT_NE(list.output.find("WaitFor(ms: INTEGER) -> BOOLEAN"), std::string::npos) << list.output;
+  EXPECT_NE(list.output.find("WaitFor(Milliseconds: INTEGER) -> BOOLEAN"), std::string::npos) << list.output;
 }
 
 TEST(TraceCommand, PrintsTheTraceOfARun) {
@@ -111,7 +111,7 @@ TEST(TraceCommand, PrintsTheTraceOfARun) {
   ASSERT_EQ(r.status, 0) << r.output;
   Outcome printed = midas("trace " + trace);
   EXPECT_EQ(printed.status, 0) << printed.output;
-  EXPECT_NE(printed.output.find("Picker  Count ON_DO Add(a=0, b=1) = 1 -> $n"), std::string::npos) << printed.output;
+  EXPECT_NE(printed.output.find("Picker  Count ON_DO Add(A=0, B=1) = 1 -> $n"), std::string::npos) << printed.output;
   EXPECT_NE(printed.output.find("event Go (external)"), std::string::npos) << printed.output;
   EXPECT_NE(printed.output.find("Picker  Wait -> Done"), std::string::npos) << printed.output;
   Outcome transitions = midas("trace " + trace + " --kind transition");

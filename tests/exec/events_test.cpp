@@ -71,8 +71,8 @@ TEST(Events, AnInternalEventIsDeliveredAtTheNextTick) {
   r.with_ticks = true;
   Builder b;
   b.sequence("Main");
-  b.state("A", StateKind::Initial).entry(call("RaiseEvent", {lit("event", "Ready")})).on_event("Ready", "B");
-  b.state("B").entry(rec("B.entry")).does(call("RaiseEvent", {lit("event", "Next")})).on_event("Next", "C");
+  b.state("A", StateKind::Initial).entry(call("RaiseEvent", {lit("Event", "Ready")})).on_event("Ready", "B");
+  b.state("B").entry(rec("B.entry")).does(call("RaiseEvent", {lit("Event", "Next")})).on_event("Next", "C");
   b.state("C", StateKind::Final).entry(rec("C.entry"));
   auto compiled = compile(b.agent("Robot", "Main").scenario(), r.registry);
   Executor ex(compiled);
@@ -90,7 +90,7 @@ TEST(Events, AnEventLastsOneTickThenIsDropped) {
   // Go arrives at tick 1, while A waits only for Other; B, entered at tick 1, waited for Go too
   // late, and ends by the timer instead.
   b.state("A", StateKind::Initial).on_event("Other", "X").on_condition(call("True"), "B");
-  b.state("B").on_event("Go", "X").on_condition(call("WaitFor", {lit("ms", 50)}), "Y");
+  b.state("B").on_event("Go", "X").on_condition(call("WaitFor", {lit("Milliseconds", 50)}), "Y");
   b.state("X", StateKind::Final);
   b.state("Y", StateKind::Final);
   auto compiled = compile(b.agent("Robot", "Main").scenario(), r.registry);
@@ -106,13 +106,13 @@ TEST(Events, TheTriggerDeclaredFirstWinsWhetherItsEventIsInternalOrExternal) {
     Builder b;
     b.sequence("Main");
     b.state("Init", StateKind::Initial)
-        .entry(call("RaiseEvent", {lit("event", "Internal")}))
+        .entry(call("RaiseEvent", {lit("Event", "Internal")}))
         .on_condition(call("True"), "Wait");
     auto wait = b.state("Wait");
     b.state("ByInternal", StateKind::Final);
     b.state("ByExternal", StateKind::Final);
     // Both events are waiting at tick 2 when Wait checks its triggers.
-    wait.entry(call("RaiseEvent", {lit("event", "Internal")}));
+    wait.entry(call("RaiseEvent", {lit("Event", "Internal")}));
     if (internal_first)
       wait.on_event("Internal", "ByInternal").on_event("External", "ByExternal");
     else
@@ -130,7 +130,7 @@ TEST(Events, AllStatesAndTheStateEachUseTheirOwnOccurrence) {
     Recorder r;
     Builder b;
     b.sequence("Main");
-    b.state("A", StateKind::Initial).on_event("Ping", "Done", {rec("state")}).on_condition(call("WaitFor", {lit("ms", 100)}), "Done");
+    b.state("A", StateKind::Initial).on_event("Ping", "Done", {rec("state")}).on_condition(call("WaitFor", {lit("Milliseconds", 100)}), "Done");
     b.state("Done", StateKind::Final);
     b.all_states().on_event("Ping", "", {rec("all")});
     auto compiled = compile(b.agent("Robot", "Main").scenario(), r.registry);
@@ -247,7 +247,7 @@ TEST(Events, RealTimeTicksFollowTheClock) {
   Recorder r;
   Builder b;
   b.sequence("Main");
-  b.state("A", StateKind::Initial).on_condition(call("WaitFor", {lit("ms", 30)}), "B");
+  b.state("A", StateKind::Initial).on_condition(call("WaitFor", {lit("Milliseconds", 30)}), "B");
   b.state("B", StateKind::Final);
   auto compiled = compile(b.agent("Robot", "Main").scenario(), r.registry);
   ExecOptions options;

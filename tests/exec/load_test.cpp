@@ -4,6 +4,7 @@
 
 #include "builder.hpp"
 #include "exec/compiled.hpp"
+#include "exec/stubs.hpp"
 
 namespace {
 
@@ -129,7 +130,7 @@ TEST_F(Load, RefusesStoringAResultOfTheWrongType) {
   EXPECT_NE(m.find("result is INTEGER but variable $found is BOOLEAN"), std::string::npos) << m;
   // Set takes the type of its argument.
   b.edit("A").get().on_entry.clear();
-  b.edit("A").entry(call("Set", {lit("value", "text")}, "count"));
+  b.edit("A").entry(call("Set", {lit("Value", "text")}, "count"));
   EXPECT_NE(only_problem().find("result is STRING but variable $count is INTEGER"), std::string::npos);
 }
 
@@ -150,9 +151,9 @@ TEST_F(Load, RefusesAConditionThatIsNotBoolean) {
 }
 
 TEST_F(Load, RefusesArgumentsThatMustShareAType) {
-  b.edit("A").on_condition(call("Equal", {lit("a", 1), lit("b", "one")}), "B");
+  b.edit("A").on_condition(call("Equal", {lit("A", 1), lit("B", "one")}), "B");
   std::string m = only_problem();
-  EXPECT_NE(m.find("argument 'b' must have the type of argument 'a' (INTEGER), not STRING"), std::string::npos) << m;
+  EXPECT_NE(m.find("argument 'B' must have the type of argument 'A' (INTEGER), not STRING"), std::string::npos) << m;
 }
 
 TEST_F(Load, RefusesATransitionToAnUnknownState) {
@@ -240,6 +241,40 @@ TEST_F(Load, CompilesNamesToIndices) {
   EXPECT_TRUE(c.args[entry.args.first].variable);  // x reads $limit
   EXPECT_FALSE(c.args[entry.args.first + 1].variable);
   EXPECT_EQ(c.literals[c.args[entry.args.first + 1].index], Value(std::int64_t{0}));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Stubs, StandInForUnknownHandlersThatCanHaveOne) {
+  Builder b;
+  b.variable("n", Value(std::int64_t{5}));
+  b.sequence("Main");
+  b.state("A", StateKind::Initial)
+      .entry(call("Grab", {lit("x", 1), word("mode", "FIRM")}))
+      .entry(call("Grab", {lit("y", 2)}))
+      .entry(call("Measure", {}, "n"))
+      .on_condition(call("Probe"), "X")
+      .on_condition(call("Mixed"), "X")
+      .on_condition(call("WaitFor", {lit("Milliseconds", 20)}), "Y");
+  b.state("B").entry(call("Mixed", {}, "n"));
+  b.state("X", StateKind::Final);
+  b.state("Y", StateKind::Final);
+  b.agent("Robot", "Main");
+  HandlerRegistry registry = HandlerRegistry::with_builtins();
+  auto added = midas::exec::add_stub_handlers(b.scenario(), registry);
+  EXPECT_EQ(added, (std::vector<std::string>{"Grab", "Measure", "Probe"}));  // Mixed: BOOLEAN and INTEGER
+  EXPECT_EQ(midas::exec::signature_text(*registry.find("Grab")), "Grab(x: ANY = false, mode: ANY = false, y: ANY = false)");
+  auto ds = check(b.scenario(), registry);
+  ASSERT_EQ(ds.size(), 2u);  // the two calls of Mixed
+  b.edit("A").get().triggers.erase(b.edit("A").get().triggers.begin() + 1);
+  b.edit("B").get().on_entry.clear();
+  auto compiled = compile(b.scenario(), registry);
+  midas::exec::Executor ex(compiled);
+  auto result = ex.run();
+  EXPECT_EQ(result.agents[0].state, "Y");         // a stub condition never holds
+  EXPECT_EQ(ex.variable("n"), Value(std::int64_t{0}));  // a stub result is the type's default
 }
 
 }  // namespace

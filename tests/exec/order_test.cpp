@@ -151,7 +151,7 @@ TEST(AllStates, ItsEventCatcherWorksFromAnyState) {
     b.state("Stopped", StateKind::Final);
     b.all_states().on_event("EmergencyStop", "Stopped", {call("Rec", {var("tag", "where")})});
     b.variable("where", Value(std::string("?")));
-    b.edit("S1").get().on_exit.push_back(call("Set", {lit("value", "left S1")}, "where"));
+    b.edit("S1").get().on_exit.push_back(call("Set", {lit("Value", "left S1")}, "where"));
     auto compiled = compile(b.agent("Robot", "Main").scenario(), r.registry);
     Executor ex(compiled);
     ex.schedule_event("EmergencyStop", std::chrono::milliseconds(10) * at);  // tick `at`

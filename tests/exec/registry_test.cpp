@@ -63,8 +63,8 @@ TEST(Registry, BuiltinsAreThere) {
                            "Equal", "Less", "Not", "True", "WaitFor", "ElapsedInState", "RaiseEvent",
                            "DisplayAgentStatus"})
     EXPECT_NE(r.find(name), nullptr) << name;
-  EXPECT_EQ(signature_text(*r.find("Set")), "Set(value: ANY) -> type of value");
-  EXPECT_EQ(signature_text(*r.find("WaitFor")), "WaitFor(ms: INTEGER) -> BOOLEAN");
+  EXPECT_EQ(signature_text(*r.find("Set")), "Set(Value: ANY) -> type of Value");
+  EXPECT_EQ(signature_text(*r.find("WaitFor")), "WaitFor(Milliseconds: INTEGER) -> BOOLEAN");
 }
 
 }  // namespace

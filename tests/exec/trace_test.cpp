@@ -46,9 +46,9 @@ class TraceContents : public ::testing::Test {
     b.variable("count", Value(std::int64_t{0}));
     b.sequence("Main");
     b.state("A", StateKind::Initial)
-        .entry(call("Add", {var("a", "count"), lit("b", 2)}, "count"))
-        .on_event("Go", "B", {call("DisplayMessage", {lit("message", "bye \"now\"")})});
-    b.state("B", StateKind::Final).entry(call("Log", {lit("message", "done")}));
+        .entry(call("Add", {var("A", "count"), lit("B", 2)}, "count"))
+        .on_event("Go", "B", {call("DisplayMessage", {lit("Message", "bye \"now\"")})});
+    b.state("B", StateKind::Final).entry(call("Log", {lit("Message", "done")}));
     b.agent("Robot", "Main");
     auto compiled = compile(b.scenario(), r.registry);
     ExecOptions options;
@@ -102,7 +102,7 @@ TEST_F(TraceContents, RecordsCallsWithArgumentsResultAndVariable) {
   EXPECT_EQ(add["state"], "A");
   EXPECT_EQ(add["category"], "ON_ENTRY");
   EXPECT_EQ(add["handler"], "Add");
-  EXPECT_EQ(add["args"], json({{"a", 0}, {"b", 2}}));
+  EXPECT_EQ(add["args"], json({{"A", 0}, {"B", 2}}));
   EXPECT_EQ(add["result"], 2);
   EXPECT_EQ(add["into"], "count");
   const json& set = lines[3];
@@ -124,7 +124,7 @@ TEST_F(TraceContents, RecordsEventsTriggersTransitionsAndTheEnd) {
   EXPECT_EQ(trig["next"], "B");
   EXPECT_EQ(lines[7]["message"], "bye \"now\"");  // written by the handler, before its call line
   EXPECT_EQ(lines[8]["category"], "action");
-  EXPECT_EQ(lines[8]["args"]["type"], "INFO");   // the default, filled in
+  EXPECT_EQ(lines[8]["args"]["Type"], "INFO");   // the default, filled in
   const json& tr = lines[9];
   EXPECT_EQ(tr["from"], "A");
   EXPECT_EQ(tr["to"], "B");
@@ -147,7 +147,7 @@ TEST_F(TraceContents, ReadsBackAndPrintsReadably) {
   };
   has(0, "run of scenario \"test\", simulated clock");
   has(1, "Robot  starts in A");
-  has(2, "A ON_ENTRY Add(a=0, b=2) = 2 -> $count");
+  has(2, "A ON_ENTRY Add(A=0, B=2) = 2 -> $count");
   has(3, "$count = 2 (was 0)");
   has(4, "event Unheard (external, awaited by no trigger)");
   has(6, "A fires on event Go, to B");
@@ -199,7 +199,7 @@ TEST(TraceWriter, KeepsEveryLineValidJsonWhateverTheStrings) {
   Builder b;
   b.sequence("Main");
   std::string nasty = "tab\there \x01 ctl, bad utf-8 \xff\xfe, good utf-8 \xc3\xa9, quote \" backslash \\";
-  b.state("A", StateKind::Initial).entry(call("Log", {lit("message", nasty.c_str())})).on_condition(call("True"), "B");
+  b.state("A", StateKind::Initial).entry(call("Log", {lit("Message", nasty.c_str())})).on_condition(call("True"), "B");
   b.state("B", StateKind::Final);
   auto compiled = compile(b.agent("Robot", "Main").scenario(), r.registry);
   std::string path = temp_path("nasty.jsonl");
@@ -293,11 +293,11 @@ TEST(TraceSurvival, AKilledMidasExecLeavesOnlyWholeLines) {
   <variable name="n" type="integer" contents="0"/>
   <sequence name="Loop">
     <state name="Ping" type="INITIAL_STATE">
-      <on_entry><action>$n = Add(a=$n, b=1)</action></on_entry>
+      <on_entry><action>$n = Add(A=$n, B=1)</action></on_entry>
       <on_condition><condition>True()</condition><transition next_state="Pong"/></on_condition>
     </state>
     <state name="Pong" type="NORMAL_STATE">
-      <on_do><action>Log(message="pong")</action></on_do>
+      <on_do><action>Log(Message="pong")</action></on_do>
       <on_condition><condition>True()</condition><transition next_state="Ping"/></on_condition>
     </state>
   </sequence>

@@ -23,12 +23,12 @@ int main(int argc, char** argv) {
     st.kind = std::string(name) == "Ping" ? StateKind::Initial : StateKind::Normal;
     HandlerCall add;
     add.handler = "Add";
-    add.args = {{"a", Argument::Kind::Variable, {}, "n"}, {"b", Argument::Kind::Literal, Value(std::int64_t{1}), ""}};
+    add.args = {{"A", Argument::Kind::Variable, {}, "n"}, {"B", Argument::Kind::Literal, Value(std::int64_t{1}), ""}};
     add.result = "n";
     st.on_entry.push_back(add);
     HandlerCall msg;
     msg.handler = "Log";
-    msg.args = {{"message", Argument::Kind::Literal, Value(std::string("a \"quoted\" line\nwith a break")), ""}};
+    msg.args = {{"Message", Argument::Kind::Literal, Value(std::string("a \"quoted\" line\nwith a break")), ""}};
     st.on_do.push_back(msg);
     Trigger t;
     t.kind = Trigger::Kind::Condition;

@@ -28,12 +28,12 @@ TEST(Variables, ResultsAreStoredAndReadBackInOrder) {
   b.variable("step", Value(I{10}), true);
   b.sequence("Main");
   b.state("A", StateKind::Initial)
-      .entry(call("Add", {var("a", "n"), var("b", "step")}, "n"))     // 11
-      .entry(call("Multiply", {var("a", "n"), lit("b", 3)}, "n"))     // 33: reads the value just stored
-      .entry(call("Subtract", {var("a", "n"), lit("b", 40)}, "n"))    // -7
-      .entry(call("Concat", {var("a", "word"), lit("b", "bc")}, "word"))
-      .entry(call("Set", {lit("value", Value(Vector{1.5, -2, 3}))}, "pose"))
-      .on_condition(call("Less", {var("a", "n"), lit("b", 0)}, "ok"), "B");  // a condition may store too
+      .entry(call("Add", {var("A", "n"), var("B", "step")}, "n"))     // 11
+      .entry(call("Multiply", {var("A", "n"), lit("B", 3)}, "n"))     // 33: reads the value just stored
+      .entry(call("Subtract", {var("A", "n"), lit("B", 40)}, "n"))    // -7
+      .entry(call("Concat", {var("A", "word"), lit("B", "bc")}, "word"))
+      .entry(call("Set", {lit("Value", Value(Vector{1.5, -2, 3}))}, "pose"))
+      .on_condition(call("Less", {var("A", "n"), lit("B", 0)}, "ok"), "B");  // a condition may store too
   b.state("B", StateKind::Final);
   auto compiled = compile(b.agent("Robot", "Main").scenario(), r.registry);
   Executor ex(compiled);
@@ -58,11 +58,10 @@ TEST(Variables, HandlersSeeTheirArgumentsTyped) {
   Builder b;
   b.variable("v", Value(Vector{1, 2, 3}), true);
   b.sequence("Main");
-  b.state("A", StateKind::Final)
-      .entry(call("Show", {lit("i", 42), lit("b", Value(true)), lit("s", "text"), var("v", "v"), word("w", "SOPEN")}));
-  b.edit("A").get().kind = StateKind::Initial;
+  b.state("A", StateKind::Initial)
+      .entry(call("Show", {lit("i", 42), lit("b", Value(true)), lit("s", "text"), var("v", "v"), word("w", "SOPEN")}))
+      .on_condition(call("True"), "B");
   b.state("B", StateKind::Final);
-  b.edit("A").on_condition(call("True"), "B");
   auto compiled = compile(b.agent("Robot", "Main").scenario(), r.registry);
   Executor ex(compiled);
   ex.run();
@@ -75,10 +74,10 @@ TEST(Variables, ArithmeticErrorsFailTheAgentNamingStateAndHandler) {
     std::string error;
   };
   const I big = std::numeric_limits<I>::max();
-  for (const Case& c : {Case{call("Divide", {lit("a", 1), lit("b", 0)}, "n"), "division by zero"},
-                        Case{call("Modulo", {lit("a", 1), lit("b", 0)}, "n"), "division by zero"},
-                        Case{call("Add", {lit("a", Value(big)), lit("b", 1)}, "n"), "integer overflow"},
-                        Case{call("Multiply", {lit("a", Value(big)), lit("b", 2)}, "n"), "integer overflow"}}) {
+  for (const Case& c : {Case{call("Divide", {lit("A", 1), lit("B", 0)}, "n"), "division by zero"},
+                        Case{call("Modulo", {lit("A", 1), lit("B", 0)}, "n"), "division by zero"},
+                        Case{call("Add", {lit("A", Value(big)), lit("B", 1)}, "n"), "integer overflow"},
+                        Case{call("Multiply", {lit("A", Value(big)), lit("B", 2)}, "n"), "integer overflow"}}) {
     Recorder r;
     Builder b;
     b.variable("n", Value(I{0}));
@@ -124,7 +123,7 @@ TEST(Variables, WaitForCountsSimulatedTimeInTheState) {
   Builder b;
   b.sequence("Main");
   b.state("Go", StateKind::Initial).on_condition(call("True"), "Wait");
-  b.state("Wait").on_condition(call("WaitFor", {lit("ms", 45)}), "Done");  // entered at tick 1 (10 ms)
+  b.state("Wait").on_condition(call("WaitFor", {lit("Milliseconds", 45)}), "Done");  // entered at tick 1 (10 ms)
   b.state("Done", StateKind::Final).entry(rec("done"));
   auto compiled = compile(b.agent("Robot", "Main").scenario(), r.registry);
   Executor ex(compiled);  // simulated clock, 10 ms per tick
@@ -149,9 +148,9 @@ TEST(Variables, MessagesReachTheListener) {
   b.variable("HIGH", Value(I{2}), true);
   b.sequence("Main");
   b.state("A", StateKind::Initial)
-      .entry(call("DisplayMessage", {lit("message", "hello")}))
+      .entry(call("DisplayMessage", {lit("Message", "hello")}))
       .entry(call("displayMessage", {lit("Message", "Object drop."), var("TYPE", "HIGH")}))
-      .entry(call("Log", {lit("message", "noted"), lit("level", "warning")}))
+      .entry(call("Log", {lit("Message", "noted"), lit("Level", "warning")}))
       .entry(call("DisplayAgentStatus", {lit("Brief", Value(true))}))
       .on_condition(call("True"), "B");
   b.state("B", StateKind::Final);
@@ -161,7 +160,7 @@ TEST(Variables, MessagesReachTheListener) {
   Executor ex(compiled, options);
   ex.run();
   EXPECT_EQ(listener.lines, (std::vector<std::string>{"Robot enters A at 0", "Robot|display|INFO|hello",
-                                                      "Robot|display|2|Object drop.", "Robot|log|warning|noted",
+                                                      "Robot|display|HIGH|Object drop.", "Robot|log|warning|noted",
                                                       "Robot|display|STATUS|agent Robot in state A",
                                                       "Robot enters B at 1"}));
 }

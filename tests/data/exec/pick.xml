@@ -6,10 +6,10 @@
     <variable name="n" type="integer" contents="0"/>
     <sequence name="Main">
       <state name="Count" type="INITIAL_STATE">
-        <on_do><action>$n = Add(a=$n, b=1)</action></on_do>
+        <on_do><action>$n = Add(A=$n, B=1)</action></on_do>
         <on_condition>
-          <condition>GreaterEqual(a=$n, b=$limit)</condition>
-          <action>DisplayMessage(message="counted")</action>
+          <condition>GreaterEqual(A=$n, B=$limit)</condition>
+          <action>DisplayMessage(Message="counted")</action>
           <transition next_state="Wait"/>
         </on_condition>
       </state>
@@ -19,7 +19,7 @@
         </on_event>
       </state>
       <state name="Done" type="FINAL_STATE">
-        <on_entry><action>Log(message="done")</action></on_entry>
+        <on_entry><action>Log(Message="done")</action></on_entry>
       </state>
       <state name="AllStates" type="NORMAL_STATE">
         <on_event name="Emergency">

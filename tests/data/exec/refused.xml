@@ -6,10 +6,10 @@
     <variable name="name" type="string" contents="robot"/>
     <sequence name="Main">
       <state name="Start" type="INITIAL_STATE">
-        <on_entry><action>DisplayMesage(message="hello")</action></on_entry>
-        <on_do><action>$name = Add(a=1, b=2)</action></on_do>
+        <on_entry><action>DisplayMesage(Message="hello")</action></on_entry>
+        <on_do><action>$name = Add(A=1, B=2)</action></on_do>
         <on_condition>
-          <condition>Less(a=$name, b=3)</condition>
+          <condition>Less(A=$name, B=3)</condition>
           <transition next_state="End"/>
         </on_condition>
       </state>
