@@ -8,6 +8,7 @@ namespace midas::exec {
 namespace {
 
 using I = std::int64_t;
+constexpr std::size_t kMaxString = std::size_t{1} << 20;
 
 void arithmetic(HandlerRegistry& r, std::string name, std::string summary, I (*op)(I, I)) {
   r.add(std::move(name), {"A", "B"}, op, std::move(summary));
@@ -97,7 +98,13 @@ void add_builtins(HandlerRegistry& r) {
     if (b == 0) throw HandlerError("division by zero");
     return b == -1 ? I{0} : a % b;
   });
-  r.add("Concat", {"A", "B"}, [](const std::string& a, const std::string& b) { return a + b; }, "the string A then B");
+  r.add("Concat", {"A", "B"},
+        [](const std::string& a, const std::string& b) {
+          // A scenario that doubles a string at every tick would otherwise exhaust the memory.
+          if (a.size() + b.size() > kMaxString) throw HandlerError("string longer than 1 MiB");
+          return a + b;
+        },
+        "the string A then B (at most 1 MiB)");
 
   // Comparisons and logic, for conditions.
   comparison(r, "Less", "A < B", [](I a, I b) { return a < b; });

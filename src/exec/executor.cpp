@@ -529,7 +529,8 @@ const Value& Executor::variable(std::string_view name) const {
 
 std::string_view Executor::state_of(std::string_view agent) const {
   for (const AgentRun& a : agents_)
-    if (scenario_.agents[a.agent].name == agent) return a.state != kNone ? scenario_.states[a.state].name : "";
+    if (scenario_.agents[a.agent].name == agent)
+      return a.state != kNone ? std::string_view(scenario_.states[a.state].name) : std::string_view();
   throw std::out_of_range("no agent '" + std::string(agent) + "'");
 }
 

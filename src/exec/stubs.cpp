@@ -51,7 +51,9 @@ std::vector<std::string> add_stub_handlers(const scenario::Scenario& scenario, H
   }
 
   std::vector<std::string> added;
-  for (auto& [name, usage] : unknown) {
+  for (const auto& entry : unknown) {
+    const std::string& name = entry.first;
+    const Usage& usage = entry.second;
     std::optional<ValueType> result;
     bool consistent = true;
     for (ValueType t : usage.results) {
@@ -67,7 +69,7 @@ std::vector<std::string> add_stub_handlers(const scenario::Scenario& scenario, H
     Value returned = result ? default_of(*result) : Value(false);
     bool has_result = result.has_value();
     std::vector<std::string> params = usage.params;
-    spec.fn = [name, params, returned, has_result](CallContext& ctx) {
+    spec.fn = [name = name, params, returned, has_result](CallContext& ctx) {
       std::string text = name + "(";
       for (std::size_t i = 0; i < params.size(); ++i) text += (i ? ", " : "") + params[i] + "=" + value_text(ctx.arg(i));
       ctx.log(text + ")", "stub");

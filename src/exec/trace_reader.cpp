@@ -1,5 +1,6 @@
 #include "exec/trace_reader.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -63,7 +64,9 @@ TraceLine parse_line(std::string_view text, int number, const std::string& file)
   try {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
-    return fail(static_cast<int>(e.byte), std::string("not a JSON trace record: ") + e.what());
+    return fail(static_cast<int>(std::max<std::size_t>(e.byte, 1)), std::string("not a JSON trace record: ") + e.what());
+  } catch (const json::exception& e) {  // a number too large for a double, ...
+    return fail(1, std::string("not a JSON trace record: ") + e.what());
   }
   if (!j.is_object()) return fail(1, "a trace record is a JSON object");
   TraceLine line;
@@ -152,8 +155,9 @@ std::string format_trace_line(const TraceLine& l) {
           if (a.is_object()) {
             out += ' ';
             out += a.value("name", std::string("?"));
+            auto priority = a.find("priority");
             out += " (" + a.value("sequence", std::string("?")) + ", priority " +
-                   std::to_string(a.value("priority", 0)) + ")";
+                   (priority == a.end() ? std::string("?") : priority->dump()) + ")";
           }
       }
     } catch (const json::exception&) {
