@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -27,6 +28,12 @@ using namespace midas;
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+double cpu_seconds() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) / 1e9;
+}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -134,30 +141,38 @@ int main(int argc, char** argv) {
   write_file_atomically(path, chain_xml(states));
   exec::HandlerRegistry handlers = chain_handlers();
 
-  std::vector<double> read_s, compile_s, load_s, run_rate, trace_rate;
+  // Wall time and CPU time of this process: on a shared machine the CPU time is the steadier.
+  std::vector<double> read_s, compile_s, load_s, read_cpu, compile_cpu, load_cpu, run_rate, run_rate_cpu, trace_rate;
   std::uint64_t transitions = 0;
   for (int i = 0; i < runs; ++i) {
     auto t0 = Clock::now();
+    double c0 = cpu_seconds();
     std::string text = read_file(path);
     scenario::Scenario sc = scenario::read_isen_xml(text, path);
-    double read = seconds_since(t0);
+    double read = seconds_since(t0), read_c = cpu_seconds() - c0;
     auto t1 = Clock::now();
+    double c1 = cpu_seconds();
     exec::CompiledScenario compiled = exec::compile(sc, handlers);
-    double comp = seconds_since(t1);
+    double comp = seconds_since(t1), comp_c = cpu_seconds() - c1;
     read_s.push_back(read);
     compile_s.push_back(comp);
     load_s.push_back(read + comp);
+    read_cpu.push_back(read_c);
+    compile_cpu.push_back(comp_c);
+    load_cpu.push_back(read_c + comp_c);
 
     exec::Executor ex(compiled);
     auto t2 = Clock::now();
+    double c2 = cpu_seconds();
     exec::RunResult r = ex.run();
-    double run = seconds_since(t2);
+    double run = seconds_since(t2), run_c = cpu_seconds() - c2;
     if (!r.all_final() || r.transitions != static_cast<std::uint64_t>(states - 1)) {
       std::fprintf(stderr, "bench_exec: the chain did not run to its end\n");
       return 1;
     }
     transitions = r.transitions;
     run_rate.push_back(static_cast<double>(r.transitions) / run);
+    run_rate_cpu.push_back(static_cast<double>(r.transitions) / run_c);
 
     exec::ExecOptions traced;
     traced.trace_path = trace_path;
@@ -176,8 +191,8 @@ int main(int argc, char** argv) {
     bool wake;
   };
   const LatencyRow latency_rows[] = {{"10 ms tick, wake on event", std::chrono::milliseconds(10), true},
-                                     {"10 ms tick, no wake (wait for the tick)", std::chrono::milliseconds(10), false},
-                                     {"1 ms tick, no wake (wait for the tick)", std::chrono::milliseconds(1), false}};
+                                     {"10 ms tick, no wake", std::chrono::milliseconds(10), false},
+                                     {"1 ms tick, no wake", std::chrono::milliseconds(1), false}};
   std::vector<std::pair<double, double>> latency;
   const int latency_runs = std::min(runs, 3);
   for (const auto& row : latency_rows) {
@@ -193,26 +208,33 @@ int main(int argc, char** argv) {
   std::printf("midas exec benchmark: chain of %d states, one ON_ENTRY handler reading one INTEGER each,\n"
               "leaving on True(); medians of %d runs (latency: %d runs of 200 events)\n\n",
               states, runs, latency_runs);
-  std::printf("| %-74s | %14s | %16s | %10s |\n", "measure", "midas", "BT.CPP 4.10 ref.", "target");
-  std::printf("|%s|%s|%s|%s|\n", std::string(76, '-').c_str(), std::string(16, '-').c_str(),
-              std::string(18, '-').c_str(), std::string(12, '-').c_str());
-  std::printf("| %-74s | %12.3f s | %14s | %10s |\n", "load the XML: read, parse, check, compile", median(load_s),
-              "0.34 s", "< 0.17 s");
-  std::printf("| %-74s | %12.3f s | %16s | %10s |\n", "  of which ISEN XML read and model check (src/scenario)",
-              median(read_s), "", "");
-  std::printf("| %-74s | %12.3f s | %16s | %10s |\n", "  of which check and compile against the registry",
-              median(compile_s), "", "");
-  std::printf("| %-74s | %10.2f M/s | %12s | %10s |\n", "transitions per second, trace off", median(run_rate) / 1e6,
-              "2.0 M/s", ">= 4 M/s");
-  char label[96];
-  std::snprintf(label, sizeof label, "transitions per second, JSON Lines trace on (%.0f MB)",
-                static_cast<double>(trace_bytes) / 1e6);
-  std::printf("| %-74s | %10.2f M/s | %16s | %10s |\n", label, median(trace_rate) / 1e6, "", "");
+  auto row = [](const std::string& measure, const std::string& wall, const std::string& cpu, const char* ref,
+                const char* target) {
+    std::printf("| %-62s | %12s | %12s | %12s | %9s |\n", measure.c_str(), wall.c_str(), cpu.c_str(), ref, target);
+  };
+  auto fmt = [](const char* f, double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, f, v);
+    return std::string(buf);
+  };
+  row("measure", "wall", "CPU", "BT.CPP 4.10", "target");
+  std::printf("|%s|%s|%s|%s|%s|\n", std::string(64, '-').c_str(), std::string(14, '-').c_str(),
+              std::string(14, '-').c_str(), std::string(14, '-').c_str(), std::string(11, '-').c_str());
+  row("load the XML: read, parse, check, compile", fmt("%.3f s", median(load_s)), fmt("%.3f s", median(load_cpu)),
+      "0.34 s", "< 0.17 s");
+  row("  of which ISEN XML read and model check (src/scenario)", fmt("%.3f s", median(read_s)),
+      fmt("%.3f s", median(read_cpu)), "", "");
+  row("  of which check and compile against the registry (src/exec)", fmt("%.3f s", median(compile_s)),
+      fmt("%.3f s", median(compile_cpu)), "", "");
+  row("transitions per second, trace off", fmt("%.2f M/s", median(run_rate) / 1e6),
+      fmt("%.2f M/s", median(run_rate_cpu) / 1e6), "2.0 M/s", ">= 4 M/s");
+  row("transitions per second, JSON Lines trace on (" + fmt("%.0f", static_cast<double>(trace_bytes) / 1e6) + " MB)",
+      fmt("%.2f M/s", median(trace_rate) / 1e6), "", "", "");
   for (std::size_t i = 0; i < latency.size(); ++i) {
-    std::snprintf(label, sizeof label, "event-to-handler latency, %s: median", latency_rows[i].config);
-    std::printf("| %-74s | %11.1f us | %16s | %10s |\n", label, latency[i].first, "", "");
-    std::snprintf(label, sizeof label, "event-to-handler latency, %s: p99", latency_rows[i].config);
-    std::printf("| %-74s | %11.1f us | %16s | %10s |\n", label, latency[i].second, "", "");
+    row(std::string("event-to-handler latency, ") + latency_rows[i].config + ": median",
+        fmt("%.1f us", latency[i].first), "", "", "");
+    row(std::string("event-to-handler latency, ") + latency_rows[i].config + ": p99",
+        fmt("%.1f us", latency[i].second), "", "", "");
   }
   std::printf("\n(%llu transitions per run; handler checksum %lld)\n", static_cast<unsigned long long>(transitions),
               static_cast<long long>(g_sink.load()));
