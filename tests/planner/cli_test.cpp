@@ -34,6 +34,24 @@ std::string temp_file(const std::string& name, const std::string& contents) {
 
 const std::string kSam = "examples/sam/domain.pddl examples/sam/problem.pddl";
 
+// A SAM problem with a 400-waypoint corridor, too long for blind search within a megabyte:
+// "DOMAIN PROBLEM" arguments.
+std::string long_corridor_problem() {
+  std::string init = "(mobile-base w0 abm) (arm-pose ptrt rotrt) (not-clamp-open) (arm-transport ptrt rotrt)"
+                     " (arm-drop ptrd rotrd) (approach-x-y-z it pto) (approach-rx-ry-rz it roto)"
+                     " (approach-x-y-z sc pts) (approach-rx-ry-rz sc rots) (usr-selected-zone sc it) (position it w0)";
+  std::string points;
+  for (int i = 0; i < 400; ++i) {
+    points += " w" + std::to_string(i);
+    if (i > 0) init += " (path w" + std::to_string(i - 1) + " w" + std::to_string(i) + ") (path w" + std::to_string(i) +
+                       " w" + std::to_string(i - 1) + ")";
+  }
+  return "examples/sam/domain.pddl " +
+         temp_file("long.pddl", "(define (problem long) (:domain sam) (:objects" + points +
+                                    " - point2D ptrt ptrd pto pts - point3D rotrt rotrd roto rots - rotation3D abm - angle"
+                                    " sc - scene it - item) (:init " + init + ") (:goal (position it w399)))");
+}
+
 }  // namespace
 
 TEST(PlanCommand, PrintsTheSeedsTableFormatAndStatistics) {
@@ -89,6 +107,9 @@ TEST(PlanCommand, DistinguishesUnsolvableFromLimitReached) {
   EXPECT_NE(r.out.find("proved unsolvable"), std::string::npos) << r.out;
   std::filesystem::remove(domain);
   std::filesystem::remove(problem);
+  Outcome limited = run("plan --heuristic blind --memory-limit 1 " + long_corridor_problem());
+  EXPECT_EQ(limited.status, 4) << limited.out;
+  EXPECT_NE(limited.out.find("memory limit reached"), std::string::npos) << limited.out;
   Outcome missing = run("plan no-such-domain.pddl " + kSam.substr(kSam.find(' ') + 1));
   EXPECT_EQ(missing.status, 2);
   EXPECT_NE(missing.out.find("no-such-domain.pddl: error: cannot read file"), std::string::npos) << missing.out;

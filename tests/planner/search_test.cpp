@@ -167,20 +167,38 @@ TEST(Symmetry, SearchesFewerStatesAndStillReturnsAnOptimalValidPlan) {
   EXPECT_TRUE(v.valid) << v.message;
 }
 
-TEST(Search, StopsAtTheTimeLimitWithoutAPlan) {
-  // Twelve blocks in a tower to reverse: far beyond a millisecond for blind search.
+namespace {
+
+// Twelve blocks in a tower to reverse: far beyond a millisecond, or a megabyte, for blind search.
+fixtures::PddlPair tower() {
   std::string objects, init = "(handempty) (ontable b0) (clear b11)", goal = "(ontable b11)";
   for (int i = 0; i < 12; ++i) objects += " b" + std::to_string(i);
   for (int i = 1; i < 12; ++i) {
     init += " (on b" + std::to_string(i) + " b" + std::to_string(i - 1) + ")";
     goal += " (on b" + std::to_string(i - 1) + " b" + std::to_string(i) + ")";
   }
-  auto p = fixtures::parse_pair(fixtures::kBlocksDomain, "(define (problem tower) (:domain blocks) (:objects" + objects +
-                                                           ") (:init " + init + ") (:goal (and " + goal + ")))");
+  return fixtures::parse_pair(fixtures::kBlocksDomain, "(define (problem tower) (:domain blocks) (:objects" + objects +
+                                                         ") (:init " + init + ") (:goal (and " + goal + ")))");
+}
+
+}  // namespace
+
+TEST(Search, StopsAtTheTimeLimitWithoutAPlan) {
+  auto p = tower();
   PlannerOptions o;
   o.heuristic = "blind";
   o.limits.time_seconds = 0.05;
   PlannerResult r = solve(p.domain, p.problem, o);
   EXPECT_EQ(r.outcome, SearchOutcome::TimeLimit);
+  EXPECT_TRUE(r.plan.steps.empty());
+}
+
+TEST(Search, StopsAtTheMemoryLimitWithoutAPlan) {
+  auto p = tower();
+  PlannerOptions o;
+  o.heuristic = "blind";
+  o.limits.memory_bytes = 1 << 20;  // less than the process already holds: the first check stops it
+  PlannerResult r = solve(p.domain, p.problem, o);
+  EXPECT_EQ(r.outcome, SearchOutcome::MemoryLimit);
   EXPECT_TRUE(r.plan.steps.empty());
 }
