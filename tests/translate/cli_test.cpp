@@ -65,6 +65,19 @@ TEST_F(Cli, TranslateToAFileInEachFormat) {
   EXPECT_NE(scxml.out.find("<scxml xmlns=\"http://www.w3.org/2005/07/scxml\""), std::string::npos);
 }
 
+TEST_F(Cli, GraphvizRendersTheDotView) {
+  // The view is meant for `dot`: Graphviz itself must accept it (scripts/setup installs it).
+  std::string gv = file("sam.dot");
+  ASSERT_EQ(midas("translate " + kPlan + " " + kLibrary + " --format dot -o " + gv).status, 0);
+  std::string svg = file("sam.svg");
+  int raw = std::system(("dot -Tsvg " + gv + " -o " + svg + " 2>" + file("dot.err")).c_str());
+  ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << "dot refused the view: " << midas::read_file(file("dot.err"));
+  std::string picture = midas::read_file(svg);
+  EXPECT_NE(picture.find("<svg"), std::string::npos);
+  EXPECT_NE(picture.find("AllStates"), std::string::npos);
+  EXPECT_NE(picture.find("drop&#45;object migralgine pt5 abm ptrd rotrd"), std::string::npos);  // SVG escapes '-'
+}
+
 TEST_F(Cli, TranslateReadsEveryPlanFormat) {
   std::string ipc = file("plan.ipc", "(arm-position-for-transportation ptr3 rotr3 ptrt rotrt)\n(open-clamp)\n; cost = 2\n");
   std::string json = file("plan.json", R"({"plan": [{"action": "open-clamp", "args": []}]})");
