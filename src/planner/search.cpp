@@ -5,15 +5,14 @@
 #include <fstream>
 #include <memory>
 #include <new>
+#include <stdexcept>
+#include <string>
 #include <unistd.h>
+#include <unordered_map>
 
 #include "planner/state.hpp"
 #include "planner/stubborn.hpp"
 #include "planner/symmetry.hpp"
-#include <numeric>
-#include <stdexcept>
-#include <string>
-#include <unordered_map>
 
 namespace midas::planner {
 namespace {

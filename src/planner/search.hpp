@@ -18,7 +18,7 @@ struct SearchOptions {
 };
 
 struct SearchLimits {
-  double time_seconds = 0;          // 0: no limit
+  double time_seconds = 0;          // wall-clock seconds; 0: no limit
   std::size_t memory_bytes = 0;     // 0: no limit; checked against the process's resident size
 };
 
