@@ -62,6 +62,7 @@ class Grounder {
   // ---------------------------------------------------------------- set-up
 
   void classify_predicates() {
+    for (const auto& pred : d_.predicates) max_arity_ = std::max(max_arity_, static_cast<std::int64_t>(pred.params.size()));
     fluent_.assign(d_.predicates.size(), false);
     for (const auto& a : d_.actions) {
       for (const auto& e : a.add) fluent_[e.predicate] = true;
@@ -146,7 +147,7 @@ class Grounder {
   // ---------------------------------------------------------------- exploration
 
   std::int64_t index_key(int pred, int pos, int obj) const {
-    return (static_cast<std::int64_t>(pred) * 64 + pos) * static_cast<std::int64_t>(p_.objects.size() + 1) + obj;
+    return (static_cast<std::int64_t>(pred) * max_arity_ + pos) * static_cast<std::int64_t>(p_.objects.size() + 1) + obj;
   }
 
   // Makes a fact visible to the join: it has been "processed".
@@ -469,6 +470,7 @@ class Grounder {
   const pddl::Domain& d_;
   const pddl::Problem& p_;
   std::vector<bool> fluent_;
+  std::int64_t max_arity_ = 1;
   std::vector<std::vector<std::vector<char>>> allowed_;  // [schema][param][object]
   std::vector<std::vector<std::vector<int>>> candidates_;
   std::vector<std::vector<std::pair<int, int>>> triggers_;  // predicate -> (schema, precondition)
