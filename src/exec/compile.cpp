@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "exec/compiled.hpp"
+#include "scenario/name_index.hpp"
 
 namespace midas::exec {
 
@@ -23,58 +24,13 @@ namespace {
 
 using scenario::Argument;
 using scenario::HandlerCall;
+using scenario::NameIndex;
 using scenario::Scenario;
 using scenario::State;
 using scenario::StateKind;
 using scenario::Trigger;
 
 bool known(const SourceLocation& w) { return !w.file.empty() || w.line > 0; }
-
-// State names to indices: an open-addressing table, several times faster than a node-based map
-// on a 100,000-state scenario, where building it is most of the compile time.
-class NameIndex {
- public:
-  void reset(std::size_t count) {
-    std::size_t capacity = 16;
-    while (capacity < count * 2) capacity *= 2;
-    slots_.assign(capacity, Slot{});
-    names_.clear();
-    names_.reserve(count);
-    mask_ = capacity - 1;
-  }
-  // False when the name is there already.
-  bool add(std::string_view name, std::uint32_t id) {
-    std::uint64_t h = hash(name);
-    for (std::size_t i = h & mask_;; i = (i + 1) & mask_) {
-      Slot& slot = slots_[i];
-      if (slot.entry == kNone) {
-        slot = {h, static_cast<std::uint32_t>(names_.size())};
-        names_.push_back({name, id});
-        return true;
-      }
-      if (slot.hash == h && names_[slot.entry].first == name) return false;
-    }
-  }
-  std::uint32_t find(std::string_view name) const {
-    if (slots_.empty()) return kNone;
-    std::uint64_t h = hash(name);
-    for (std::size_t i = h & mask_;; i = (i + 1) & mask_) {
-      const Slot& slot = slots_[i];
-      if (slot.entry == kNone) return kNone;
-      if (slot.hash == h && names_[slot.entry].first == name) return names_[slot.entry].second;
-    }
-  }
-
- private:
-  static std::uint64_t hash(std::string_view s) { return std::hash<std::string_view>{}(s); }
-  struct Slot {
-    std::uint64_t hash = 0;
-    std::uint32_t entry = kNone;  // into names_
-  };
-  std::vector<Slot> slots_;
-  std::vector<std::pair<std::string_view, std::uint32_t>> names_;
-  std::size_t mask_ = 0;
-};
 
 std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
 
@@ -165,7 +121,7 @@ class Compiler {
       if (s.name.empty()) error(s.where, "state without a name in sequence " + quoted(seq.name));
       if (s.name == scenario::kAllStates)
         error(s.where, "state 'AllStates' is special and must be the sequence's AllStates, not an ordinary state");
-      else if (!state_ids_.add(s.name, id))
+      else if (state_ids_.add(s.name, id) != NameIndex::kNone)
         error(s.where, "state " + quoted(s.name) + " declared twice in sequence " + quoted(seq.name));
       if (s.kind == StateKind::Initial) {
         if (++initial_count == 1) cs.initial = id;
@@ -353,19 +309,16 @@ class Compiler {
   }
 
   void evaluate_argument(const Argument& a, const Param& p, const SourceLocation& where, ArgInfo& ai) {
-    std::string what;  // the argument as written, for messages
     switch (a.kind) {
       case Argument::Kind::Literal:
         ai.typed = true;
         ai.type = scenario::type_of(a.literal);
         ai.source = {false, add_literal(a.literal)};
-        what = value_text(a.literal);
         break;
       case Argument::Kind::Word: {
         ai.typed = true;
         ai.type = ValueType::String;
         ai.source = {false, add_literal(Value(a.text))};
-        what = "the word " + a.text;
         if (!p.words.empty() && std::find(p.words.begin(), p.words.end(), a.text) == p.words.end()) {
           std::string list;
           for (const auto& w : p.words) list += (list.empty() ? "" : ", ") + w;
@@ -385,16 +338,25 @@ class Compiler {
         ai.typed = true;
         ai.type = out_.variables[it->second].type;
         ai.source = {true, it->second};
-        what = "$" + std::string(name);
         break;
       }
     }
     if (p.type.kind == TypeSpec::Kind::Exact && ai.type != p.type.type) {
       std::string msg = ctx() + ": argument " + quoted(p.name) + " expects " + std::string(type_label(p.type.type)) +
-                        ", got " + what + " (" + std::string(type_label(ai.type)) + ")";
+                        ", got " + written(a) + " (" + std::string(type_label(ai.type)) + ")";
       if (a.kind == Argument::Kind::Word && variables_.count(a.text)) msg += "; did you mean $" + a.text + "?";
       error(where, msg);
     }
+  }
+
+  // An argument's value as written, for messages: built only when there is something to say.
+  static std::string written(const Argument& a) {
+    switch (a.kind) {
+      case Argument::Kind::Literal: return value_text(a.literal);
+      case Argument::Kind::Word: return "the word " + a.text;
+      case Argument::Kind::Variable: return a.text.starts_with('$') ? a.text : "$" + a.text;
+    }
+    return {};
   }
 
   std::uint32_t compile_result(std::string_view name, const HandlerSpec& spec, const SourceLocation& where,

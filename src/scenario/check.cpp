@@ -4,6 +4,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "scenario/name_index.hpp"
 #include "scenario/values.hpp"
 
 namespace midas::scenario {
@@ -96,15 +97,17 @@ class Checker {
   void sequence(const Sequence& seq) {
     auto in = [&] { return " in sequence " + quoted(seq.name); };
     if (seq.states.empty()) report(seq.where, "sequence " + quoted(seq.name) + " has no states");
-    std::unordered_map<std::string_view, const State*> names;
-    names.reserve(seq.states.size());
+    NameIndex& names = state_names_;
+    names.reset(seq.states.size());
     std::vector<const State*> initials;
-    for (const auto& st : seq.states) {
+    for (std::uint32_t i = 0; i < seq.states.size(); ++i) {
+      const State& st = seq.states[i];
       if (st.name.empty()) report(st.where, "a state" + in() + " has an empty name");
       if (st.name == kAllStates)
         report(st.where, "AllStates" + in() + " is held apart; it cannot also be an ordinary state");
-      auto [it, fresh] = names.emplace(st.name, &st);
-      if (!fresh) report(st.where, "two states named " + quoted(st.name) + in() + first_at(it->second->where));
+      std::uint32_t first = names.add(st.name, i);
+      if (first != NameIndex::kNone)
+        report(st.where, "two states named " + quoted(st.name) + in() + first_at(seq.states[first].where));
       if (st.kind == StateKind::Initial) initials.push_back(&st);
     }
     if (!seq.states.empty() && initials.empty())
@@ -115,24 +118,29 @@ class Checker {
     if (seq.all_states && seq.all_states->kind != StateKind::Normal)
       report(seq.all_states->where, "AllStates is always active, so it cannot be " +
                                         std::string(kind_name(seq.all_states->kind)) + "; write type=\"NORMAL_STATE\"");
-    auto transitions = [&](const State& st) {
+    // Plans give chains of states, so the state declared after `from` is tried before the table.
+    auto is_state = [&](const std::string& name, std::size_t from) {
+      return (from + 1 < seq.states.size() && seq.states[from + 1].name == name) ||
+             names.find(name) != NameIndex::kNone;
+    };
+    auto transitions = [&](const State& st, std::size_t index) {
       for (const auto& t : st.triggers) {
         if (t.next_state.empty()) continue;
         const SourceLocation& at = t.next_state_where.line > 0 ? t.next_state_where : t.where;
         if (t.next_state == kAllStates)
           report(at, "state " + quoted(st.name) + " has a transition to AllStates, which is always active and cannot be entered");
-        else if (!names.count(t.next_state))
+        else if (!is_state(t.next_state, index))
           report(at, "state " + quoted(st.name) + " has a transition to " + quoted(t.next_state) +
                          ", which is not a state" + in());
       }
     };
-    for (const auto& st : seq.states) {
-      state_calls(st);
-      transitions(st);
+    for (std::size_t i = 0; i < seq.states.size(); ++i) {
+      state_calls(seq.states[i]);
+      transitions(seq.states[i], i);
     }
     if (seq.all_states) {
       state_calls(*seq.all_states);
-      transitions(*seq.all_states);
+      transitions(*seq.all_states, seq.states.size());
     }
   }
 
@@ -150,6 +158,7 @@ class Checker {
 
   const Scenario& s_;
   std::unordered_map<std::string_view, const Variable*> vars_;
+  NameIndex state_names_;  // of the sequence being checked; reused so that its slots are allocated once
   std::vector<Diagnostic> out_;
 };
 

@@ -408,6 +408,11 @@ class IsenReader {
     seq.where = at(n);
     allow_attributes(n, {"name"});
     seq.name = required(n, "name").value_or("");
+    // A plan's sequence may hold 100,000 states: size the vector once instead of moving them all
+    // each time it grows.
+    std::size_t states = 0;
+    for (pugi::xml_node c : n.children("state")) (void)c, ++states;
+    seq.states.reserve(states);
     for (pugi::xml_node c : n.children()) {
       if (!element(c, "sequence")) continue;
       if (!is(c, "state")) {

@@ -25,24 +25,45 @@ SourceLocation advance(const SourceLocation& start, std::string_view text, std::
   return loc;
 }
 
-LineIndex::LineIndex(std::string_view text, std::string file) : size_(text.size()), file_(std::move(file)) {
-  starts_.reserve(text.size() / 40 + 1);
-  starts_.push_back(0);
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  for (const char* p = begin; p < end;) {
+LineIndex::LineIndex(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {}
+
+namespace {
+
+// Counts the line breaks in [from, to) of `text`.
+std::size_t line_breaks(std::string_view text, std::size_t from, std::size_t to) {
+  std::size_t n = 0;
+  const char* end = text.data() + to;
+  for (const char* p = text.data() + from; p < end; ++n) {
     const void* nl = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
     if (!nl) break;
     p = static_cast<const char*>(nl) + 1;
-    starts_.push_back(static_cast<std::size_t>(p - begin));
   }
+  return n;
 }
 
+}  // namespace
+
 SourceLocation LineIndex::at(std::size_t offset) const {
-  offset = std::min(offset, size_);
-  auto it = std::upper_bound(starts_.begin(), starts_.end(), offset);
-  std::size_t line = static_cast<std::size_t>(it - starts_.begin());  // >= 1: starts_[0] == 0
-  return SourceLocation{file_, static_cast<int>(line), static_cast<int>(offset - starts_[line - 1]) + 1};
+  offset = std::min(offset, text_.size());
+  if (offset >= offset_) {
+    const char* begin = text_.data();
+    const char* end = begin + offset;
+    for (const char* p = begin + offset_; p < end;) {
+      const void* nl = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+      if (!nl) break;
+      p = static_cast<const char*>(nl) + 1;
+      ++line_;
+      line_start_ = static_cast<std::size_t>(p - begin);
+    }
+  } else if (std::size_t back = line_breaks(text_, offset, offset_); back > 0) {
+    // Behind the previous look-up and on an earlier line: count back, then find that line's start.
+    line_ -= back;
+    std::string_view before = text_.substr(0, offset);
+    std::size_t nl = before.rfind('\n');
+    line_start_ = nl == std::string_view::npos ? 0 : nl + 1;
+  }
+  offset_ = offset;
+  return SourceLocation{file_, static_cast<int>(line_), static_cast<int>(offset - line_start_) + 1};
 }
 
 }  // namespace midas::scenario

@@ -17,7 +17,10 @@ SourceLocation location_at(std::string_view text, std::size_t offset, const std:
 // follows line breaks inside `text`.
 SourceLocation advance(const SourceLocation& start, std::string_view text, std::size_t offset);
 
-// Line starts of a text, for many look-ups in a large file (binary search instead of a scan).
+// Line and column of many offsets in one large text. A reader asks in document order, so each
+// look-up counts line breaks forward from the previous one (memchr over the bytes in between):
+// no index of every line is built on the good path. A look-up behind the previous one (an error
+// found late) counts again from the start. `text` must outlive the index.
 class LineIndex {
  public:
   LineIndex(std::string_view text, std::string file);
@@ -25,9 +28,10 @@ class LineIndex {
   const std::string& file() const { return file_; }
 
  private:
-  std::vector<std::size_t> starts_;
-  std::size_t size_;
+  std::string_view text_;
   std::string file_;
+  // The previous look-up: its offset, its line, and where that line starts.
+  mutable std::size_t offset_ = 0, line_ = 1, line_start_ = 0;
 };
 
 }  // namespace midas::scenario
