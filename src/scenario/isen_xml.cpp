@@ -1,7 +1,7 @@
 #include "scenario/isen_xml.hpp"
 
+#include <array>
 #include <cstring>
-#include <initializer_list>
 #include <optional>
 
 #include <pugixml.hpp>
@@ -105,7 +105,7 @@ class IsenReader {
     if (!root) fail(lines_.at(0), "no root element: expected <Model_Xml>");
     if (std::strcmp(root.name(), "Model_Xml") != 0)
       fail(at(root), "the root element is <" + std::string(root.name()) + ">, expected <Model_Xml>");
-    allow_attributes(root, {});
+    no_attributes(root);
     Scenario scenario;
     pugi::xml_node set;
     for (pugi::xml_node n : root.children()) {
@@ -170,7 +170,12 @@ class IsenReader {
   SourceLocation at(pugi::xml_attribute a) const { return at_ptr(a.name()); }
   SourceLocation value_at(pugi::xml_attribute a) const { return at_ptr(a.value()); }
 
-  static bool is(pugi::xml_node n, const char* name) { return std::strcmp(n.name(), name) == 0; }
+  // Element and attribute names are short: comparing inline beats a call to strcmp per test.
+  static bool same(const char* a, const char* b) {
+    while (*a && *a == *b) ++a, ++b;
+    return *a == *b;
+  }
+  static bool is(pugi::xml_node n, const char* name) { return same(n.name(), name); }
 
   // True for an element child; reports stray text, skips comments and processing instructions.
   bool element(pugi::xml_node n, const char* parent) {
@@ -197,25 +202,39 @@ class IsenReader {
       if (element(c, n.name())) report(at(c), tag(n.name()) + " holds no elements, found " + tag(c.name()));
   }
 
-  void allow_attributes(pugi::xml_node n, std::initializer_list<const char*> names) {
+  // Reports every attribute of `n` not in `names`, and returns those found in the order of
+  // `names` (a null attribute when absent): one walk over the attributes instead of one look-up
+  // per name. The first of repeated attributes counts, as with pugixml's attribute().
+  template <std::size_t N>
+  std::array<pugi::xml_attribute, N> allow_attributes(pugi::xml_node n, const char* const (&names)[N]) {
+    std::array<pugi::xml_attribute, N> found;
     for (pugi::xml_attribute a : n.attributes()) {
       const char* raw = a.name();
-      bool known = false;
-      for (const char* k : names) known = known || std::strcmp(raw, k) == 0;
-      if (known) continue;
-      std::string_view name = raw;
-      if (name == "xmlns" || name.substr(0, 6) == "xmlns:") continue;
-      std::string list;
-      for (const char* k : names) list += std::string(list.empty() ? "" : ", ") + k;
-      report(at(a), "unknown attribute " + std::string(name) + " on <" + n.name() + ">" +
-                        (list.empty() ? std::string(" (it takes none)") : " (expected " + list + ")"));
+      std::size_t k = 0;
+      while (k < N && !same(raw, names[k])) ++k;
+      if (k < N) {
+        if (!found[k]) found[k] = a;
+        continue;
+      }
+      unknown_attribute(n, a, names, N);
     }
+    return found;
+  }
+  void no_attributes(pugi::xml_node n) {
+    for (pugi::xml_attribute a : n.attributes()) unknown_attribute(n, a, nullptr, 0);
+  }
+  void unknown_attribute(pugi::xml_node n, pugi::xml_attribute a, const char* const* names, std::size_t count) {
+    std::string_view name = a.name();
+    if (name == "xmlns" || name.substr(0, 6) == "xmlns:") return;
+    std::string list;
+    for (std::size_t k = 0; k < count; ++k) list += std::string(list.empty() ? "" : ", ") + names[k];
+    report(at(a), "unknown attribute " + std::string(name) + " on <" + n.name() + ">" +
+                      (list.empty() ? std::string(" (it takes none)") : " (expected " + list + ")"));
   }
 
   // `context` names the owner in the message ("of state 'x'"); built only when the attribute is missing.
-  std::optional<std::string> required(pugi::xml_node n, const char* attr, const std::string* context = nullptr,
-                                      const char* context_kind = nullptr) {
-    pugi::xml_attribute a = n.attribute(attr);
+  std::optional<std::string> required(pugi::xml_node n, pugi::xml_attribute a, const char* attr,
+                                      const std::string* context = nullptr, const char* context_kind = nullptr) {
     if (!a) {
       std::string what = context ? std::string(" ") + context_kind + " " + quoted(*context) : std::string();
       report(at(n), tag(n.name()) + what + " needs a " + attr + " attribute");
@@ -225,8 +244,8 @@ class IsenReader {
   }
 
   void properties(pugi::xml_node set, Scenario& scenario) {
-    allow_attributes(set, {"name"});
-    scenario.name = set.attribute("name").value();
+    auto [name] = allow_attributes(set, {"name"});
+    scenario.name = name.value();
     for (pugi::xml_node n : set.children()) {
       if (!element(n, "IsenPropertiesSet")) continue;
       if (is(n, "constant") || is(n, "variable")) scenario.variables.push_back(variable(n));
@@ -241,11 +260,10 @@ class IsenReader {
     v.constant = is(n, "constant");
     v.where = at(n);
     const char* what = v.constant ? "constant" : "variable";
-    allow_attributes(n, {"name", "type", "contents"});
+    auto [name, type, contents] = allow_attributes(n, {"name", "type", "contents"});
     no_children(n);
-    v.name = required(n, "name").value_or("");
+    v.name = required(n, name, "name").value_or("");
     std::string label = std::string(what) + " " + quoted(v.name);
-    pugi::xml_attribute type = n.attribute("type");
     if (!type) {
       report(at(n), label + " needs a type attribute (integer, boolean, string or vector)");
       v.initial = default_value(v.type);
@@ -260,7 +278,6 @@ class IsenReader {
     }
     v.type = *t;
     v.initial = default_value(v.type);
-    pugi::xml_attribute contents = n.attribute("contents");
     if (!contents) {
       if (v.constant) report(at(n), label + " needs a contents attribute");
       return v;
@@ -278,7 +295,7 @@ class IsenReader {
 
   // The handler call held as text by <action> or <condition>.
   std::optional<HandlerCall> call(pugi::xml_node n) {
-    allow_attributes(n, {});
+    no_attributes(n);
     pugi::xml_node text;
     bool several = false;
     for (pugi::xml_node c : n.children()) {
@@ -319,7 +336,7 @@ class IsenReader {
   }
 
   void calls(pugi::xml_node block, std::vector<HandlerCall>& out) {
-    allow_attributes(block, {});
+    no_attributes(block);
     for (pugi::xml_node n : block.children()) {
       if (!element(n, block.name())) continue;
       if (is(n, "action")) {
@@ -336,12 +353,13 @@ class IsenReader {
     bool event = is(n, "on_event");
     t.kind = event ? Trigger::Kind::Event : Trigger::Kind::Condition;
     if (event) {
-      allow_attributes(n, {"name", "note"});
-      t.event = required(n, "name", &state, "of state").value_or("");
+      auto [name, note] = allow_attributes(n, {"name", "note"});
+      t.event = required(n, name, "name", &state, "of state").value_or("");
+      t.note = note.value();
     } else {
-      allow_attributes(n, {"note"});
+      auto [note] = allow_attributes(n, {"note"});
+      t.note = note.value();
     }
-    t.note = n.attribute("note").value();
     bool has_condition = false, has_transition = false;
     for (pugi::xml_node c : n.children()) {
       if (!element(c, n.name())) continue;
@@ -353,16 +371,15 @@ class IsenReader {
           continue;
         }
         has_transition = true;
-        allow_attributes(c, {"next_state", "note"});
+        auto [next, note] = allow_attributes(c, {"next_state", "note"});
         no_children(c);
-        pugi::xml_attribute next = c.attribute("next_state");
         if (!next) {
           report(at(c), "<transition> needs a next_state attribute");
         } else {
           t.next_state = next.value();
           t.next_state_where = value_at(next);
         }
-        if (pugi::xml_attribute note = c.attribute("note")) t.note = note.value();
+        if (note) t.note = note.value();
       } else if (!event && is(c, "condition")) {
         if (has_condition) {
           report(at(c), "a second <condition> in one <on_condition>; write one condition per on_condition");
@@ -383,10 +400,10 @@ class IsenReader {
   State state(pugi::xml_node n) {
     State st;
     st.where = at(n);
-    allow_attributes(n, {"name", "type", "note"});
-    st.name = required(n, "name").value_or("");
-    st.note = n.attribute("note").value();
-    if (pugi::xml_attribute type = n.attribute("type")) {
+    auto [name, type, note] = allow_attributes(n, {"name", "type", "note"});
+    st.name = required(n, name, "name").value_or("");
+    st.note = note.value();
+    if (type) {
       if (auto k = parse_kind(type.value())) st.kind = *k;
       else
         report(value_at(type), "unknown state type " + quoted(type.value()) + " of state " + quoted(st.name) +
@@ -406,8 +423,8 @@ class IsenReader {
   Sequence sequence(pugi::xml_node n) {
     Sequence seq;
     seq.where = at(n);
-    allow_attributes(n, {"name"});
-    seq.name = required(n, "name").value_or("");
+    auto [name] = allow_attributes(n, {"name"});
+    seq.name = required(n, name, "name").value_or("");
     // A plan's sequence may hold 100,000 states: size the vector once instead of moving them all
     // each time it grows.
     std::size_t states = 0;
@@ -435,11 +452,11 @@ class IsenReader {
   Agent agent(pugi::xml_node n) {
     Agent a;
     a.where = at(n);
-    allow_attributes(n, {"name", "start_sequence", "start_priority"});
+    auto [name, start_sequence, p] = allow_attributes(n, {"name", "start_sequence", "start_priority"});
     no_children(n);
-    a.name = required(n, "name").value_or("");
-    a.start_sequence = required(n, "start_sequence", &a.name, "of agent").value_or("");
-    if (pugi::xml_attribute p = n.attribute("start_priority")) {
+    a.name = required(n, name, "name").value_or("");
+    a.start_sequence = required(n, start_sequence, "start_sequence", &a.name, "of agent").value_or("");
+    if (p) {
       auto v = parse_integer(p.value());
       if (!v || *v < -1000000 || *v > 1000000)
         report(value_at(p), "start_priority " + quoted(p.value()) + " of agent " + quoted(a.name) + " is not an integer");
