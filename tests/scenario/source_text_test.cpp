@@ -1,0 +1,59 @@
+// Line and column of offsets: LineIndex counts forward from its previous look-up, so it is
+// checked against the plain scan (location_at) for look-ups in every order.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "scenario/name_index.hpp"
+#include "scenario/source_text.hpp"
+
+namespace midas::scenario {
+namespace {
+
+void expect_same(const SourceLocation& got, const SourceLocation& want, std::size_t offset) {
+  EXPECT_EQ(got.file, want.file) << "offset " << offset;
+  EXPECT_EQ(got.line, want.line) << "offset " << offset;
+  EXPECT_EQ(got.column, want.column) << "offset " << offset;
+}
+
+const std::string kText = "<a>\n  <b x=\"1\"/>\n\n<c>\r\ntext</c>\n</a>";  // ends without a line break
+
+TEST(LineIndex, ForwardLookupsMatchTheScan) {
+  LineIndex lines(kText, "f.xml");
+  for (std::size_t off = 0; off <= kText.size(); ++off) expect_same(lines.at(off), location_at(kText, off, "f.xml"), off);
+}
+
+TEST(LineIndex, BackwardAndRepeatedLookupsMatchTheScan) {
+  LineIndex lines(kText, "f.xml");
+  for (std::size_t off = kText.size() + 1; off-- > 0;) expect_same(lines.at(off), location_at(kText, off, "f.xml"), off);
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<std::size_t> pick(0, kText.size());
+  for (int i = 0; i < 500; ++i) {
+    std::size_t off = pick(rng);
+    expect_same(lines.at(off), location_at(kText, off, "f.xml"), off);
+  }
+}
+
+TEST(LineIndex, OffsetsPastTheEndStopAtTheEnd) {
+  LineIndex lines(kText, "f.xml");
+  expect_same(lines.at(kText.size() + 100), location_at(kText, kText.size(), "f.xml"), kText.size() + 100);
+}
+
+TEST(NameIndex, FindsWhatWasAddedAndReportsTheFirstOfTwins) {
+  std::vector<std::string> names;
+  for (int i = 0; i < 1000; ++i) names.push_back("s" + std::to_string(i));
+  NameIndex index;
+  index.reset(10);  // fewer than added: the table grows
+  for (std::uint32_t i = 0; i < names.size(); ++i) EXPECT_EQ(index.add(names[i], i), NameIndex::kNone);
+  EXPECT_EQ(index.add("s17", 5000), 17u);
+  for (std::uint32_t i = 0; i < names.size(); ++i) EXPECT_EQ(index.find(names[i]), i);
+  EXPECT_EQ(index.find("s1000"), NameIndex::kNone);
+  EXPECT_EQ(index.find(""), NameIndex::kNone);
+  NameIndex never_reset;
+  EXPECT_EQ(never_reset.find("x"), NameIndex::kNone);
+  EXPECT_EQ(never_reset.add("x", 3), NameIndex::kNone);
+  EXPECT_EQ(never_reset.find("x"), 3u);
+}
+
+}  // namespace
+}  // namespace midas::scenario
