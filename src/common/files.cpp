@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -13,6 +14,8 @@
 namespace midas {
 
 std::string read_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(Diagnostic{{path, 0, 0}, "is a directory, not a file"});
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(Diagnostic{{path, 0, 0}, std::string("cannot read file: ") + std::strerror(errno)});
   std::ostringstream buffer;

@@ -110,6 +110,9 @@ TEST(PlanCommand, DistinguishesUnsolvableFromLimitReached) {
   Outcome limited = run("plan --heuristic blind --memory-limit 1 " + long_corridor_problem());
   EXPECT_EQ(limited.status, 4) << limited.out;
   EXPECT_NE(limited.out.find("memory limit reached"), std::string::npos) << limited.out;
+  Outcome directory = run("plan examples " + kSam.substr(kSam.find(' ') + 1));
+  EXPECT_EQ(directory.status, 2);
+  EXPECT_NE(directory.out.find("examples: error: is a directory, not a file"), std::string::npos) << directory.out;
   Outcome missing = run("plan no-such-domain.pddl " + kSam.substr(kSam.find(' ') + 1));
   EXPECT_EQ(missing.status, 2);
   EXPECT_NE(missing.out.find("no-such-domain.pddl: error: cannot read file"), std::string::npos) << missing.out;
