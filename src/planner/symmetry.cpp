@@ -27,14 +27,43 @@ AtomSet atoms_of(const std::vector<pddl::Atom>& atoms, const std::vector<char>* 
   return out;
 }
 
-// The set with objects a and b exchanged (terms from index `first` on are objects).
-AtomSet swapped(const AtomSet& set, int a, int b, std::size_t first) {
-  AtomSet out = set;
-  for (auto& t : out)
-    for (std::size_t i = first; i < t.size(); ++i) t[i] = t[i] == a ? b : t[i] == b ? a : t[i];
-  std::sort(out.begin(), out.end());
-  return out;
-}
+// A set of atoms (terms from index `first` on are objects) with, per object, the atoms that
+// mention it, so that exchanging two objects is checked on their own atoms only.
+class AtomIndex {
+ public:
+  AtomIndex(const AtomSet& atoms, std::size_t first, std::size_t objects)
+      : atoms_(atoms), first_(first), mentioning_(objects) {
+    for (std::size_t k = 0; k < atoms_.size(); ++k)
+      for (std::size_t i = first_; i < atoms_[k].size(); ++i)
+        if (mentioning_[atoms_[k][i]].empty() || mentioning_[atoms_[k][i]].back() != static_cast<int>(k))
+          mentioning_[atoms_[k][i]].push_back(static_cast<int>(k));
+  }
+
+  std::size_t mentions(int o) const { return mentioning_[o].size(); }
+
+  // Whether exchanging a and b maps the set onto itself: the atoms that mention neither stay
+  // as they are, and the exchange is a bijection, so it suffices that each image of an atom
+  // mentioning a or b is in the set.
+  bool invariant_under_swap(int a, int b) const {
+    for (int o : {a, b})
+      for (int k : mentioning_[o]) {
+        image_ = atoms_[k];
+        for (std::size_t i = first_; i < image_.size(); ++i) image_[i] = image_[i] == a ? b : image_[i] == b ? a : image_[i];
+        if (!std::binary_search(atoms_.begin(), atoms_.end(), image_)) return false;
+      }
+    return true;
+  }
+
+ private:
+  const AtomSet& atoms_;  // sorted
+  std::size_t first_;
+  std::vector<std::vector<int>> mentioning_;
+  mutable std::vector<int> image_;
+};
+
+// Objects compared with at most this many candidate classes each: detection stays cheap on
+// large maps whose many waypoints look alike but are not interchangeable.
+constexpr std::size_t kMaxComparisons = 64;
 
 }  // namespace
 
@@ -55,22 +84,26 @@ ObjectSymmetry::ObjectSymmetry(const pddl::Domain& d, const pddl::Problem& p, co
     values.push_back(std::move(t));
   }
   std::sort(values.begin(), values.end());
+  const std::size_t n = p.objects.size();
+  AtomIndex init_index(init, 2, n), goal_index(goal, 2, n), value_index(values, 3, n);
   auto symmetric = [&](int a, int b) {
-    return swapped(init, a, b, 2) == init && swapped(goal, a, b, 2) == goal && swapped(values, a, b, 3) == values;
+    return init_index.invariant_under_swap(a, b) && goal_index.invariant_under_swap(a, b) &&
+           value_index.invariant_under_swap(a, b);
   };
   // Objects that could be exchanged at all: not a constant (actions name those), and the same
-  // types and number of mentions in init and goal.
-  std::vector<std::vector<int>> mentions(p.objects.size(), std::vector<int>(2, 0));
-  for (const auto& t : init)
-    for (std::size_t i = 2; i < t.size(); ++i) ++mentions[t[i]][0];
-  for (const auto& t : goal)
-    for (std::size_t i = 2; i < t.size(); ++i) ++mentions[t[i]][1];
+  // types and number of mentions in init, goal and function values.
+  auto alike = [&](int a, int b) {
+    return p.objects[a].types == p.objects[b].types && init_index.mentions(a) == init_index.mentions(b) &&
+           goal_index.mentions(a) == goal_index.mentions(b) && value_index.mentions(a) == value_index.mentions(b);
+  };
   std::vector<std::vector<int>> groups;
-  for (int o = static_cast<int>(d.constants.size()); o < static_cast<int>(p.objects.size()); ++o) {
+  for (int o = static_cast<int>(d.constants.size()); o < static_cast<int>(n); ++o) {
     bool placed = false;
+    std::size_t compared = 0;
     for (auto& g : groups) {
       int rep = g[0];
-      if (p.objects[rep].types != p.objects[o].types || mentions[rep] != mentions[o]) continue;
+      if (!alike(rep, o)) continue;
+      if (++compared > kMaxComparisons) break;
       if (symmetric(rep, o)) {
         g.push_back(o);
         placed = true;
