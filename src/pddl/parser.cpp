@@ -47,6 +47,12 @@ class Parser {
     return e.atom;
   }
 
+  // Records section `s` in `slot`, refusing a second section of the same kind.
+  void claim_section(const SExpr& s, const SExpr*& slot) const {
+    if (slot) fail(s, "section '" + s.head() + "' appears twice");
+    slot = &s;
+  }
+
   // "(define (KIND name) sections...)": checks the frame and returns the name.
   std::string read_frame(const SExpr& root, const std::string& kind) const {
     if (!root.is_list || root.head() != "define") fail(root, "expected '(define (" + kind + " NAME) ...)'");
@@ -119,10 +125,7 @@ class DomainParser : Parser {
       const SExpr& s = root.items[i];
       if (!s.is_list || s.head().empty() || s.head()[0] != ':') fail(s, "expected a section such as '(:predicates ...)'");
       const std::string& h = s.head();
-      auto once = [&](const SExpr*& slot) {
-        if (slot) fail(s, "section '" + h + "' appears twice");
-        slot = &s;
-      };
+      auto once = [&](const SExpr*& slot) { claim_section(s, slot); };
       if (h == ":requirements") once(requirements);
       else if (h == ":types") once(types);
       else if (h == ":constants") once(constants);
@@ -464,10 +467,7 @@ class ProblemParser : Parser {
       const SExpr& s = root.items[i];
       if (!s.is_list || s.head().empty() || s.head()[0] != ':') fail(s, "expected a section such as '(:init ...)'");
       const std::string& h = s.head();
-      auto once = [&](const SExpr*& slot) {
-        if (slot) fail(s, "section '" + h + "' appears twice");
-        slot = &s;
-      };
+      auto once = [&](const SExpr*& slot) { claim_section(s, slot); };
       if (h == ":domain") once(domain);
       else if (h == ":objects") once(objects);
       else if (h == ":init") once(init);
