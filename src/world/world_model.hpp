@@ -1,0 +1,151 @@
+#pragma once
+// What the robot knows of its home: the metric map, named places, doors, scenes, objects, the
+// person, and the robot itself. Loaded from a world file (YAML) that names a ROS map_server map
+// (PGM occupancy grid + YAML); see docs/world.md. Plain data: the loader fills it, the init-state
+// extraction, the route planner and the simulated robot read it.
+//
+// Coordinates are metres in the map frame (x right, y up, as map_server's origin); angles are
+// radians, counter-clockwise from +x.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/diagnostic.hpp"
+
+namespace midas::world {
+
+struct Point2 {
+  double x = 0;
+  double y = 0;
+  friend bool operator==(const Point2&, const Point2&) = default;
+};
+
+struct Pose2 {
+  Point2 at;
+  double theta = 0;
+};
+
+struct Point3 {
+  double x = 0;
+  double y = 0;
+  double z = 0;
+};
+
+// A closed polygon (the last vertex joins the first).
+struct Polygon {
+  std::vector<Point2> vertices;
+};
+
+// A place the base can be sent to: a PDDL point2D object.
+struct Waypoint {
+  std::string name;  // pt1 ... as in the seed
+  Pose2 pose;
+  std::string room;  // the room it lies in (empty if none)
+  SourceLocation where;
+};
+
+struct Room {
+  std::string name;
+  Polygon area;
+  SourceLocation where;
+};
+
+// A door is a polygon over the doorway: when closed its cells are blocked for the base.
+struct Door {
+  std::string name;
+  Polygon area;
+  bool open = true;
+  std::vector<std::string> rooms;  // the rooms it joins (for messages: "the kitchen door")
+  SourceLocation where;
+};
+
+struct ForbiddenZone {
+  std::string name;
+  Polygon area;
+  SourceLocation where;
+};
+
+// A pose of the gripper's base, relative to the robot: a PDDL point3D and rotation3D pair. The
+// position and rotation have their own names because the domain passes them as two symbols.
+struct ArmPose {
+  std::string position;  // point3D object, e.g. ptr1
+  std::string rotation;  // rotation3D object, e.g. rotr1
+  Point3 xyz;            // metres, in the robot's frame
+  Point3 rpy;            // roll, pitch, yaw in radians
+};
+
+// The arm's named poses (the domain's arm-pose facts other than approach poses).
+struct ArmPoses {
+  ArmPose rest;       // where the arm starts
+  ArmPose transport;  // for driving around
+  ArmPose drop;       // for putting an item down at a waypoint
+  ArmPose hand_over;  // in front of the person's mouth
+};
+
+// A place things lie on (table, shelf, counter): the arm faces it from its waypoint.
+struct Scene {
+  std::string name;
+  std::string waypoint;  // the base stands here to work at the scene
+  ArmPose approach;      // the arm's pose for looking at the scene
+  std::string room;
+  SourceLocation where;
+};
+
+// Something the robot can grasp.
+struct Item {
+  std::string name;
+  std::string label;     // what the person reads ("migraine tablets"); defaults to the name
+  std::string icon;      // a short pictogram for the web page (an emoji), may be empty
+  std::string scene;     // where it lies now; empty when it lies at `waypoint` with no scene
+  std::string waypoint;  // the waypoint it can be grasped from (the scene's, when in a scene)
+  ArmPose approach;      // the arm's pose for grasping it from there
+  SourceLocation where;
+};
+
+struct Person {
+  std::string name;      // for messages
+  std::string waypoint;  // where the robot stands to serve the person (pt5 in the seed)
+};
+
+struct Robot {
+  std::string start;              // its start waypoint
+  std::string heading = "abm";    // the seed's single angle object
+  double radius_m = 0.35;         // obstacles are inflated by this much for the base
+  double speed_m_s = 0.2;         // the seed's speed
+  double arm_speed_m_s = 0.05;    // gripper speed for arm moves
+  ArmPoses arm;
+};
+
+// The map_server map: an occupancy grid (row 0 is the top of the image, as in the PGM).
+struct OccupancyGrid {
+  std::string image;           // path of the PGM, as resolved from the map YAML
+  double resolution_m = 0.05;  // metres per cell
+  Pose2 origin;                // map frame pose of the lower-left cell
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> occupied;  // width*height, 1 = occupied or unknown, row-major from the top
+  bool is_occupied(int col, int row) const { return occupied[static_cast<std::size_t>(row) * width + col] != 0; }
+};
+
+struct World {
+  std::string file;   // the world file it was loaded from
+  OccupancyGrid map;
+  Robot robot;
+  Person person;
+  std::vector<Waypoint> waypoints;
+  std::vector<Room> rooms;
+  std::vector<Door> doors;
+  std::vector<ForbiddenZone> forbidden;
+  std::vector<Scene> scenes;
+  std::vector<Item> items;
+
+  const Waypoint* waypoint(std::string_view name) const;
+  const Door* door(std::string_view name) const;
+  const Scene* scene(std::string_view name) const;
+  const Item* item(std::string_view name) const;
+  const Room* room(std::string_view name) const;
+};
+
+}  // namespace midas::world
