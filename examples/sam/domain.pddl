@@ -10,10 +10,16 @@
 ;  - Graspable things are typed `item`, not `object`: `object` is PDDL's root type, so under the
 ;    seed's typing every point, angle and scene would also be a graspable object.
 ;  - Approach poses are given for scenes and items alike: (either scene item).
-;  - close-clamp-on-object consumes the barrier event and takes the item off its waypoint: without
-;    that a second grasp could skip the barrier check, and an item would be in two places at once.
+;  - close-clamp-on-object consumes the barrier and selection events and takes the item off its
+;    waypoint and scene: without that a second grasp could skip the barrier check, and an item
+;    would be in two places at once.
 ;  - :action-costs: driving costs the drive time of the path (a static function of the problem),
 ;    every other action costs 1. With unit drive times this is the seed's plan length.
+;  - Scenes have a place: (scene-at ?s ?pt) is the waypoint the base stands at to work at the scene,
+;    and the arm can face a scene only from there (the seed lets it face the table from anywhere).
+;  - Added for the apartment's other scenarios: handing an item to the person (the arm's
+;    hand-over pose in front of the person's mouth, at the person's waypoint) and putting an item
+;    on a scene; (in-scene ?o ?s) says which scene an item lies in, and a grasp takes it off.
 ; The seed's "strict STRIPS" encoding (not-clamp-open instead of a negated clamp-open) is kept.
 (define (domain sam)
   (:requirements :strips :typing :action-costs)
@@ -24,12 +30,17 @@
     (arm-pose ?pt - point3D ?r - rotation3D)        ; the gripper's current pose
     (arm-transport ?pt - point3D ?r - rotation3D)   ; the pose for driving around
     (arm-drop ?pt - point3D ?r - rotation3D)        ; the pose for putting an item down
+    (arm-hand-over ?pt - point3D ?r - rotation3D)   ; the pose in front of the person's mouth
     (approach-x-y-z ?x - (either scene item) ?pt - point3D)
     (approach-rx-ry-rz ?x - (either scene item) ?r - rotation3D)
     (clamp-open)
     (not-clamp-open)
     (clamp-holds ?o - item)
     (position ?o - item ?pt - point2D)
+    (scene-at ?s - scene ?pt - point2D)             ; the base works at scene ?s from ?pt
+    (in-scene ?o - item ?s - scene)                 ; ?o lies in scene ?s
+    (person-at ?pt - point2D)                       ; the robot serves the person from ?pt
+    (person-holds ?o - item)                        ; the person has taken ?o from the gripper
     (usr-selected-zone ?s - scene ?o - item)        ; the person points ?o out in scene ?s
     (evt-selected-object ?o - item)                 ; the camera has recognised the chosen item
     (evt-optical-barrier-crossed))                  ; an item is between the jaws
@@ -50,9 +61,11 @@
     :effect (and (not (arm-pose ?pt ?rot)) (arm-pose ?pt2 ?rot2) (increase (total-cost) 1)))
 
   (:action arm-position-in-front-of-scene
-    :parameters (?s - scene ?pt2 - point3D ?rot2 - rotation3D ?pt - point3D ?rot - rotation3D)
+    :parameters (?s - scene ?pt2 - point3D ?rot2 - rotation3D ?pt - point3D ?rot - rotation3D
+                 ?p - point2D ?a - angle)
     :precondition (and (approach-x-y-z ?s ?pt) (approach-rx-ry-rz ?s ?rot)
-                       (arm-pose ?pt2 ?rot2) (not-clamp-open))
+                       (arm-pose ?pt2 ?rot2) (not-clamp-open)
+                       (scene-at ?s ?p) (mobile-base ?p ?a))
     :effect (and (arm-pose ?pt ?rot) (not (arm-pose ?pt2 ?rot2)) (increase (total-cost) 1)))
 
   (:action arm-position-in-front-of-object
@@ -91,17 +104,37 @@
     :effect (and (evt-optical-barrier-crossed) (increase (total-cost) 1)))
 
   (:action close-clamp-on-object
-    :parameters (?o - item ?pt - point3D ?r - rotation3D ?pto - point2D ?a - angle)
+    :parameters (?o - item ?pt - point3D ?r - rotation3D ?pto - point2D ?a - angle ?s - scene)
     :precondition (and (arm-pose ?pt ?r) (evt-selected-object ?o)
                        (approach-x-y-z ?o ?pt) (approach-rx-ry-rz ?o ?r)
-                       (position ?o ?pto) (mobile-base ?pto ?a)
+                       (position ?o ?pto) (mobile-base ?pto ?a) (in-scene ?o ?s)
                        (clamp-open) (evt-optical-barrier-crossed))
     :effect (and (not-clamp-open) (not (clamp-open)) (clamp-holds ?o)
                  (not (evt-optical-barrier-crossed)) (not (position ?o ?pto))
+                 (not (in-scene ?o ?s)) (not (evt-selected-object ?o))
                  (increase (total-cost) 1)))
 
   (:action choose-object-in-scene
     :parameters (?s - scene ?o - item ?pt - point3D ?r - rotation3D)
     :precondition (and (approach-x-y-z ?s ?pt) (approach-rx-ry-rz ?s ?r)
                        (arm-pose ?pt ?r) (usr-selected-zone ?s ?o))
-    :effect (and (evt-selected-object ?o) (increase (total-cost) 1))))
+    :effect (and (evt-selected-object ?o) (increase (total-cost) 1)))
+
+  (:action arm-position-for-hand-over
+    :parameters (?pt - point3D ?rot - rotation3D ?pt2 - point3D ?rot2 - rotation3D)
+    :precondition (and (arm-pose ?pt ?rot) (arm-hand-over ?pt2 ?rot2))
+    :effect (and (not (arm-pose ?pt ?rot)) (arm-pose ?pt2 ?rot2) (increase (total-cost) 1)))
+
+  (:action hand-over-object
+    :parameters (?o - item ?p - point2D ?a - angle ?pt - point3D ?rot - rotation3D)
+    :precondition (and (clamp-holds ?o) (mobile-base ?p ?a) (person-at ?p)
+                       (arm-hand-over ?pt ?rot) (arm-pose ?pt ?rot))
+    :effect (and (not (clamp-holds ?o)) (person-holds ?o) (not (not-clamp-open)) (clamp-open)
+                 (increase (total-cost) 1)))
+
+  (:action place-object-in-scene
+    :parameters (?o - item ?s - scene ?p - point2D ?a - angle ?pt - point3D ?rot - rotation3D)
+    :precondition (and (clamp-holds ?o) (scene-at ?s ?p) (mobile-base ?p ?a)
+                       (approach-x-y-z ?s ?pt) (approach-rx-ry-rz ?s ?rot) (arm-pose ?pt ?rot))
+    :effect (and (not (clamp-holds ?o)) (in-scene ?o ?s) (position ?o ?p)
+                 (not (not-clamp-open)) (clamp-open) (increase (total-cost) 1))))

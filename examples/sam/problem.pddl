@@ -5,8 +5,8 @@
   (:domain sam)
   (:objects
     pt1 pt2 pt3 pt4 pt5 - point2D
-    ptr1 ptr2 ptr3 ptrt ptrd - point3D
-    rotr1 rotr2 rotr3 rotrt rotrd - rotation3D
+    ptr1 ptr2 ptr3 ptrt ptrd ptrh - point3D
+    rotr1 rotr2 rotr3 rotrt rotrd rotrh - rotation3D
     abm - angle
     table - scene
     migralgine - item)
@@ -16,9 +16,11 @@
     (not-clamp-open)
     (arm-transport ptrt rotrt)
     (arm-drop ptrd rotrd)
+    (arm-hand-over ptrh rotrh)
     (approach-x-y-z table ptr1) (approach-rx-ry-rz table rotr1)
     (approach-x-y-z migralgine ptr2) (approach-rx-ry-rz migralgine rotr2)
-    (position migralgine pt2)
+    (position migralgine pt2) (in-scene migralgine table) (scene-at table pt2)
+    (person-at pt5)
     (usr-selected-zone table migralgine)
     (path pt1 pt2) (path pt2 pt1) (path pt2 pt3) (path pt3 pt2)
     (path pt3 pt4) (path pt4 pt3) (path pt4 pt5) (path pt5 pt4)
