@@ -35,7 +35,8 @@ def main():
         at, to = rng.sample(cells, 2)
         init += [f"(approach-x-y-z scene{i} pts{i})", f"(approach-rx-ry-rz scene{i} rots{i})",
                  f"(approach-x-y-z item{i} pto{i})", f"(approach-rx-ry-rz item{i} roto{i})",
-                 f"(position item{i} {wp(*at)})", f"(usr-selected-zone scene{i} item{i})"]
+                 f"(position item{i} {wp(*at)})", f"(usr-selected-zone scene{i} item{i})",
+                 f"(scene-at scene{i} {wp(*at)})", f"(in-scene item{i} scene{i})"]
         goal.append(f"(position item{i} {wp(*to)})")
     for x, y in cells:
         for nx, ny in ((x + 1, y), (x, y + 1)):

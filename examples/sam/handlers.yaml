@@ -1,5 +1,5 @@
 # Handler library of the SAM robot (examples/sam/domain.pddl): how `midas translate` turns each
-# of the eleven operators into a state of the ISEN scenario. Format: docs/scenarios.md.
+# of the fourteen operators into a state of the ISEN scenario. Format: docs/scenarios.md.
 # Handlers and events, with their arguments and what they do: docs/handlers.md. In short:
 #
 #   command handlers (start an action; its end comes back as an event)
@@ -96,7 +96,7 @@ operators:
     timeout: 60
 
   arm-position-in-front-of-scene:
-    parameters: ?s ?pt2 ?rot2 ?pt ?rot
+    parameters: ?s ?pt2 ?rot2 ?pt ?rot ?p ?a
     note: bring the gripper in front of the ?s
     on_entry:
       - CommandArmMoveCartesian(Position=?pt, Rotation=?rot)
@@ -168,7 +168,7 @@ operators:
     timeout: 30
 
   close-clamp-on-object:
-    parameters: ?o ?pt ?r ?pto ?a
+    parameters: ?o ?pt ?r ?pto ?a ?s
     note: close the gripper on the ?o
     on_entry:
       - CommandGripperClose(GripperAction=SCLOSE_GRIPPER_ON_OBJECT)
@@ -185,3 +185,38 @@ operators:
     completion_event: Camera_ObjectRecognized
     failure_events: Camera_ObjectNotFound
     timeout: 60
+
+  arm-position-for-hand-over:
+    parameters: ?pt ?rot ?pt2 ?rot2
+    note: bring the gripper in front of the person's mouth
+    on_entry:
+      - CommandArmMoveCartesian(Position=?pt2, Rotation=?rot2)
+    completion_event: Manus_ArmCommandFulfilled
+    failure_events: Manus_ArmCommandFailed
+    on_failure:
+      - CommandArmStop()
+    timeout: 60
+
+  hand-over-object:
+    parameters: ?o ?p ?a ?pt ?rot
+    note: give the ?o to the person
+    on_entry:
+      - DisplayMessage(Message="Here is the ?o", Type=$HIGH)
+      - CommandGripperOpen(GripperAction=SOPEN_GRIPPER_FULL)
+    completion_event: Manus_ArmCommandFulfilled
+    on_completion:
+      - DisplayMessage(Message="The ?o is yours", Type=$NORMAL)
+    failure_events: Manus_ArmCommandFailed
+    timeout: 20
+
+  place-object-in-scene:
+    parameters: ?o ?s ?p ?a ?pt ?rot
+    note: put the ?o down on the ?s
+    on_entry:
+      - DisplayAgentStatus(Brief=true)
+      - CommandGripperOpen(GripperAction=SOPEN_GRIPPER_FULL)
+    completion_event: Manus_ArmCommandFulfilled
+    on_completion:
+      - DisplayMessage(Message="The ?o is on the ?s", Type=$NORMAL)
+    failure_events: Manus_ArmCommandFailed
+    timeout: 20

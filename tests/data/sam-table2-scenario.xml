@@ -44,7 +44,7 @@
           <action>CommandBaseMoveTo(Target=pt2, Heading=abm)</action>
         </on_entry>
         <on_event name="Base_MoveFulfilled">
-          <transition note="Base_MoveFulfilled" next_state="arm-position-in-front-of-scene table ptrt rotrt ptr1 rotr1" />
+          <transition note="Base_MoveFulfilled" next_state="arm-position-in-front-of-scene table ptrt rotrt ptr1 rotr1 pt2 abm" />
         </on_event>
         <on_event name="Base_MoveFailed">
           <action>CommandBaseStop()</action>
@@ -56,7 +56,7 @@
           <transition note="time-out after 300 s" next_state="PlanFailed" />
         </on_condition>
       </state>
-      <state name="arm-position-in-front-of-scene table ptrt rotrt ptr1 rotr1" type="NORMAL_STATE" note="bring the gripper in front of the table">
+      <state name="arm-position-in-front-of-scene table ptrt rotrt ptr1 rotr1 pt2 abm" type="NORMAL_STATE" note="bring the gripper in front of the table">
         <on_entry>
           <action>CommandArmMoveCartesian(Position=ptr1, Rotation=rotr1)</action>
         </on_entry>
@@ -126,7 +126,7 @@
           <action>CommandArmMoveUntilBarrier(Object=migralgine, MaxDistance=$barrier_stroke)</action>
         </on_entry>
         <on_event name="Manus_OpticalBarrierCrossed">
-          <transition note="Manus_OpticalBarrierCrossed" next_state="close-clamp-on-object migralgine ptr2 rotr2 pt2 abm" />
+          <transition note="Manus_OpticalBarrierCrossed" next_state="close-clamp-on-object migralgine ptr2 rotr2 pt2 abm table" />
         </on_event>
         <on_event name="Manus_ArmCommandFailed">
           <action>CommandArmStop()</action>
@@ -138,7 +138,7 @@
           <transition note="time-out after 30 s" next_state="PlanFailed" />
         </on_condition>
       </state>
-      <state name="close-clamp-on-object migralgine ptr2 rotr2 pt2 abm" type="NORMAL_STATE" note="close the gripper on the migralgine">
+      <state name="close-clamp-on-object migralgine ptr2 rotr2 pt2 abm table" type="NORMAL_STATE" note="close the gripper on the migralgine">
         <on_entry>
           <action>CommandGripperClose(GripperAction=SCLOSE_GRIPPER_ON_OBJECT)</action>
         </on_entry>

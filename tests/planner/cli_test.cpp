@@ -39,7 +39,8 @@ const std::string kSam = "examples/sam/domain.pddl examples/sam/problem.pddl";
 std::string long_corridor_problem() {
   std::string init = "(mobile-base w0 abm) (arm-pose ptrt rotrt) (not-clamp-open) (arm-transport ptrt rotrt)"
                      " (arm-drop ptrd rotrd) (approach-x-y-z it pto) (approach-rx-ry-rz it roto)"
-                     " (approach-x-y-z sc pts) (approach-rx-ry-rz sc rots) (usr-selected-zone sc it) (position it w0)";
+                     " (approach-x-y-z sc pts) (approach-rx-ry-rz sc rots) (usr-selected-zone sc it) (position it w0)"
+                     " (scene-at sc w0) (in-scene it sc)";
   std::string points;
   for (int i = 0; i < 400; ++i) {
     points += " w" + std::to_string(i);
