@@ -5,8 +5,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "common/diagnostic.hpp"
@@ -16,12 +17,45 @@ namespace midas {
 std::string read_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(Diagnostic{{path, 0, 0}, "is a directory, not a file"});
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(Diagnostic{{path, 0, 0}, std::string("cannot read file: ") + std::strerror(errno)});
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw InputError(Diagnostic{{path, 0, 0}, "error while reading file"});
-  return std::move(buffer).str();
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(Diagnostic{{path, 0, 0}, std::string("cannot read file: ") + std::strerror(errno)});
+  // One read into a string sized from fstat (streams copy the file twice, and the size matters
+  // for 100,000-state scenarios); pipes and /proc files report no size and grow as they come.
+  struct stat st {};
+  std::string text;
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) text.reserve(static_cast<std::size_t>(st.st_size) + 1);
+  char chunk[65536];
+  for (;;) {
+    std::size_t room = text.capacity() - text.size();
+    if (room == 0) {
+      ssize_t n = ::read(fd, chunk, sizeof chunk);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) {
+        int err = errno;
+        ::close(fd);
+        throw InputError(Diagnostic{{path, 0, 0}, std::string("error while reading file: ") + std::strerror(err)});
+      }
+      if (n == 0) break;
+      text.append(chunk, static_cast<std::size_t>(n));
+      continue;
+    }
+    std::size_t old = text.size();
+    text.resize(old + room);
+    ssize_t n = ::read(fd, text.data() + old, room);
+    if (n < 0 && errno == EINTR) {
+      text.resize(old);
+      continue;
+    }
+    if (n < 0) {
+      int err = errno;
+      ::close(fd);
+      throw InputError(Diagnostic{{path, 0, 0}, std::string("error while reading file: ") + std::strerror(err)});
+    }
+    text.resize(old + static_cast<std::size_t>(n));
+    if (n == 0) break;
+  }
+  ::close(fd);
+  return text;
 }
 
 void write_file_atomically(const std::string& path, std::string_view contents) {
