@@ -1,0 +1,120 @@
+#pragma once
+// A mission: one goal of the person carried out by the robot, from the world model to the goal
+// checked in the (simulated) world. The steps are the data flow of ARCHITECTURE.md:
+//
+//   world model --extract--> PDDL problem --plan--> plan --translate--> scenario --execute--> world
+//
+// `midas run` and the web page (`midas serve`) are shells over this class.
+//
+//   midas::supervisor::Mission mission(robot_dir, options);   // loads domain, handlers, world
+//   ProgressPrinter printer(std::cout);                        // a MissionObserver
+//   MissionReport report = mission.run("bring migralgine to the person", printer);
+//   bool ok = report.outcome == MissionOutcome::GoalReached;
+//
+// Each run starts from the world as the world file describes it (issue 6's supervisor carries
+// the world over from one mission to the next). The run happens on the calling thread; emergency_stop() may be called from any thread (a web
+// request, a signal handler's flag). Observers are told everything on the mission's thread.
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "exec/handler.hpp"
+#include "plan/plan.hpp"
+#include "scenario/scenario.hpp"
+#include "world/world_model.hpp"
+
+namespace midas::robot {
+class SimWorld;
+}
+
+namespace midas::supervisor {
+
+using Duration = exec::Duration;
+
+struct MissionOptions {
+  std::string heuristic = "lmcut";
+  double planner_time_limit_s = 30;  // per planning
+  bool realtime = false;             // wall-clock speed instead of the simulated clock
+  Duration tick_period = std::chrono::milliseconds(10);
+  Duration max_duration = std::chrono::hours(1);  // simulated time after which the mission is abandoned
+  std::string trace_path;            // the executor's JSON Lines trace; empty: none
+  std::vector<std::string> faults;   // "NAME[=ARG][@SECONDS]", see docs/robot.md
+};
+
+enum class MissionOutcome {
+  GoalReached,     // the goal holds in the world at the end
+  GoalNotReached,  // the scenario ended (or failed) and the goal does not hold
+  Unsolvable,      // the planner proved that no plan reaches the goal
+  PlannerLimit,    // the planner hit its time or memory limit
+  Stopped,         // emergency stop
+};
+std::string_view outcome_name(MissionOutcome o);  // "goal reached", ...
+
+// What was planned for the goal: everything the engineer's view shows.
+struct MissionPlan {
+  std::string goal_request;   // as the person stated it
+  std::string goal_pddl;      // what it means: "(position migralgine pt5)"
+  std::string problem_pddl;   // the extracted problem
+  plan::Plan plan;
+  std::int64_t cost = 0;
+  double planning_seconds = 0;  // extraction + planning, wall clock
+  scenario::Scenario scenario;
+};
+
+struct MissionReport {
+  MissionOutcome outcome = MissionOutcome::GoalNotReached;
+  std::string goal_pddl;
+  std::size_t plan_length = 0;
+  std::int64_t plan_cost = 0;
+  double planning_seconds = 0;
+  double wall_seconds = 0;         // the whole mission, wall clock
+  Duration simulated{0};           // the execution's duration on the run's clock
+  double distance_driven_m = 0;
+  std::string final_state;         // where the scenario ended (PlanCompleted, PlanFailed, ...)
+  std::string failed_state;        // the plan's state in which things went wrong; empty if none
+  std::string cause;               // why, in words: "Base_MoveFailed: the kitchen-door is closed"
+  std::vector<std::string> messages;  // what the display showed the person, in order
+};
+
+class MissionObserver {
+ public:
+  virtual ~MissionObserver() = default;
+  virtual void planned(const MissionPlan& /*plan*/) {}
+  // A state of the scenario was entered; `note` is the translator's description of the action.
+  virtual void state_entered(std::string_view /*state*/, std::string_view /*note*/, Duration /*time*/) {}
+  // What the display shows the person, and the executor's log lines (kind "display" or "log").
+  virtual void message(std::string_view /*kind*/, std::string_view /*text*/, Duration /*time*/) {}
+  // Called every tick in which the world changed, with the world as it is now; copy what you need.
+  virtual void world_changed(const robot::SimWorld& /*world*/, Duration /*time*/) {}
+  virtual void finished(const MissionReport& /*report*/) {}
+};
+
+class Mission {
+ public:
+  // Loads `robot_dir`/domain.pddl, handlers.yaml and world.yaml. Throws InputError for a bad file.
+  Mission(const std::string& robot_dir, MissionOptions options);
+  ~Mission();
+  Mission(const Mission&) = delete;
+  Mission& operator=(const Mission&) = delete;
+
+  const world::World& world() const;
+
+  // Goals that make sense in this world, as requests the person could pick: bring each item to
+  // the person, hand it over, put it in each other scene.
+  std::vector<std::string> suggested_goals() const;
+
+  // Throws InputError (field "goal") when the goal does not parse or names unknown things.
+  MissionReport run(std::string_view goal, MissionObserver& observer);
+
+  // Thread-safe: stops the robot as the AllStates emergency block does (User_EmergencyStop).
+  void emergency_stop();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace midas::supervisor
