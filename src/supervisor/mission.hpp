@@ -38,6 +38,7 @@ struct MissionOptions {
   std::string heuristic = "lmcut";
   double planner_time_limit_s = 30;  // per planning
   bool realtime = false;             // wall-clock speed instead of the simulated clock
+  double time_scale = 1;             // with realtime: simulated seconds per wall-clock second (midas serve --speed)
   Duration tick_period = std::chrono::milliseconds(10);
   Duration max_duration = std::chrono::hours(1);  // simulated time after which the mission is abandoned
   std::string trace_path;            // the executor's JSON Lines trace; empty: none

@@ -1,0 +1,200 @@
+#include "server/live_mission.hpp"
+
+#include "server/views.hpp"
+
+namespace midas::server {
+
+using nlohmann::json;
+
+std::string_view phase_name(Phase p) {
+  switch (p) {
+    case Phase::Idle: return "idle";
+    case Phase::Planning: return "planning";
+    case Phase::Running: return "running";
+    case Phase::Finished: return "finished";
+  }
+  return "idle";
+}
+
+LiveMission::LiveMission(const world::World& world) : model_(world) {}
+
+int LiveMission::begin(const std::string& goal) {
+  std::lock_guard lock(mutex_);
+  ++mission_;
+  phase_ = Phase::Planning;
+  goal_ = goal;
+  plan_ = nullptr;
+  scenario_ = nullptr;
+  current_state_.clear();
+  doing_ = "Planning how to " + goal + ".";
+  time_s_ = 0;
+  states_entered_ = json::array();
+  messages_ = json::array();
+  trace_ = json::array();
+  report_ = nullptr;
+  error_ = nullptr;
+  events_.clear();  // a stream that lags behind gets the new mission from its start
+  push_event_locked("mission", {{"mission", mission_}, {"goal", goal}});
+  trace_line_locked(0, "mission", "goal: " + goal);
+  return mission_;
+}
+
+void LiveMission::fail(const std::string& reason, const json& diagnostics) {
+  std::lock_guard lock(mutex_);
+  phase_ = Phase::Finished;
+  error_ = {{"reason", reason}, {"diagnostics", diagnostics}};
+  doing_ = "Nothing: " + reason;
+  trace_line_locked(time_s_, "error", reason);
+  push_event_locked("error", error_);
+  changed_.notify_all();
+}
+
+void LiveMission::close() {
+  std::lock_guard lock(mutex_);
+  closed_ = true;
+  changed_.notify_all();
+}
+
+void LiveMission::planned(const supervisor::MissionPlan& plan) {
+  json p = plan_json(plan, model_);
+  json s = scenario_json(plan.scenario);
+  std::lock_guard lock(mutex_);
+  plan_ = std::move(p);
+  scenario_ = std::move(s);
+  phase_ = Phase::Running;
+  doing_ = "Starting.";
+  trace_line_locked(time_s_, "plan",
+                    std::to_string(plan.plan.steps.size()) + " steps, cost " + std::to_string(plan.cost) + " for " +
+                        plan.goal_pddl);
+  push_event_locked("plan", {{"plan", plan_}, {"scenario", scenario_}});
+  changed_.notify_all();
+}
+
+void LiveMission::state_entered(std::string_view state, std::string_view note, supervisor::Duration time) {
+  std::lock_guard lock(mutex_);
+  time_s_ = seconds(time);
+  current_state_ = state;
+  doing_ = note.empty() ? std::string(state) : std::string(note);
+  json e = {{"state", state}, {"note", note}, {"time_s", time_s_}};
+  states_entered_.push_back(e);
+  trace_line_locked(time_s_, "state", std::string(state));
+  push_event_locked("state", std::move(e));
+}
+
+void LiveMission::message(std::string_view kind, std::string_view text, supervisor::Duration time) {
+  std::lock_guard lock(mutex_);
+  time_s_ = seconds(time);
+  json e = {{"kind", kind}, {"text", text}, {"time_s", time_s_}};
+  if (kind == "display") messages_.push_back(e);
+  trace_line_locked(time_s_, std::string(kind), std::string(text));
+  push_event_locked("message", std::move(e));
+}
+
+void LiveMission::world_snapshot(const WorldSnapshot& world, supervisor::Duration time) {
+  json w = snapshot_json(world, seconds(time));
+  std::lock_guard lock(mutex_);
+  world_ = std::move(w);
+  ++world_version_;
+  changed_.notify_all();
+}
+
+void LiveMission::finished(const supervisor::MissionReport& report) {
+  json r = report_json(report);
+  std::lock_guard lock(mutex_);
+  phase_ = Phase::Finished;
+  report_ = r;
+  if (!report.final_state.empty()) current_state_ = report.final_state;
+  doing_ = r["outcome_text"].get<std::string>();
+  if (!report.cause.empty()) doing_ += " " + report.cause;
+  trace_line_locked(seconds(report.simulated), "finished", outcome_key(report.outcome) +
+                                                             (report.cause.empty() ? "" : ": " + report.cause));
+  push_event_locked("finished", {{"report", std::move(r)}});
+}
+
+Phase LiveMission::phase() const {
+  std::lock_guard lock(mutex_);
+  return phase_;
+}
+
+int LiveMission::mission_number() const {
+  std::lock_guard lock(mutex_);
+  return mission_;
+}
+
+Phase LiveMission::wait_while_planning(std::chrono::milliseconds timeout) const {
+  std::unique_lock lock(mutex_);
+  changed_.wait_for(lock, timeout, [&] { return phase_ != Phase::Planning || closed_; });
+  return phase_;
+}
+
+json LiveMission::status() const {
+  std::lock_guard lock(mutex_);
+  return {{"phase", phase_name(phase_)},
+          {"mission", mission_},
+          {"goal", goal_},
+          {"goal_pddl", plan_.is_null() ? json("") : plan_["goal_pddl"]},
+          {"state", current_state_},
+          {"doing", doing_},
+          {"time_s", time_s_},
+          {"states_entered", states_entered_},
+          {"messages", messages_},
+          {"report", report_},
+          {"error", error_},
+          {"event_id", next_event_id_ - 1}};
+}
+
+json LiveMission::plan() const {
+  std::lock_guard lock(mutex_);
+  return plan_;
+}
+
+json LiveMission::scenario() const {
+  std::lock_guard lock(mutex_);
+  return scenario_;
+}
+
+json LiveMission::trace() const {
+  std::lock_guard lock(mutex_);
+  return {{"mission", mission_}, {"lines", trace_}};
+}
+
+json LiveMission::live_world() const {
+  std::lock_guard lock(mutex_);
+  return world_;
+}
+
+std::uint64_t LiveMission::last_event_id() const {
+  std::lock_guard lock(mutex_);
+  return next_event_id_ - 1;
+}
+
+PendingUpdates LiveMission::updates_after(std::uint64_t after, std::uint64_t world_version,
+                                          std::chrono::milliseconds wait) const {
+  std::unique_lock lock(mutex_);
+  auto pending = [&] {
+    return closed_ || world_version_ > world_version || (!events_.empty() && events_.back().id > after);
+  };
+  changed_.wait_for(lock, wait, pending);
+  PendingUpdates out;
+  out.closed = closed_;
+  for (const auto& e : events_) {
+    if (e.id > after) out.events.push_back(e);
+  }
+  if (world_version_ > world_version) {
+    out.world_changed = true;
+    out.world = world_;
+  }
+  out.world_version = world_version_;
+  return out;
+}
+
+void LiveMission::push_event_locked(std::string type, json data) {
+  events_.push_back({next_event_id_++, std::move(type), std::move(data)});
+  changed_.notify_all();
+}
+
+void LiveMission::trace_line_locked(double time_s, std::string kind, std::string text) {
+  trace_.push_back({{"time_s", time_s}, {"kind", std::move(kind)}, {"text", std::move(text)}});
+}
+
+}  // namespace midas::server

@@ -1,0 +1,32 @@
+#pragma once
+// What the web server needs of a mission: the world it runs in, the goals worth offering, a
+// blocking run that reports through a MissionObserver, and a thread-safe emergency stop.
+// supervisor::Mission is the real one (make_mission_backend); tests give the server a double.
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "supervisor/mission.hpp"
+#include "world/world_model.hpp"
+
+namespace midas::server {
+
+class MissionBackend {
+ public:
+  virtual ~MissionBackend() = default;
+  virtual const world::World& world() const = 0;
+  virtual std::vector<std::string> suggested_goals() const = 0;
+  // Blocking, on the caller's thread. Throws InputError when the goal does not parse or names
+  // unknown things.
+  virtual supervisor::MissionReport run(std::string_view goal, supervisor::MissionObserver& observer) = 0;
+  // Any thread.
+  virtual void emergency_stop() = 0;
+};
+
+// The real mission over `robot_dir` (domain.pddl, handlers.yaml, world.yaml). Throws InputError
+// for a bad file. Defined only when the supervisor stage is built (MIDAS_HAVE_MISSION).
+std::unique_ptr<MissionBackend> make_mission_backend(const std::string& robot_dir,
+                                                     supervisor::MissionOptions options);
+
+}  // namespace midas::server

@@ -1,0 +1,77 @@
+#pragma once
+// `midas serve`: the page and its JSON API over HTTP (docs/web.md). One mission object, one run
+// at a time on a thread of its own; a second goal submitted while one runs is refused (409).
+//
+//   midas::server::Server server(backend, options);
+//   int port = server.bind();   // throws std::runtime_error when the address cannot be bound
+//   server.serve();             // blocks until stop() (any thread)
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+#include <thread>
+
+#include "server/live_mission.hpp"
+#include "server/mission_backend.hpp"
+
+namespace midas::server {
+
+struct SubmitAnswer;
+
+struct ServerOptions {
+  std::string host = "127.0.0.1";
+  int port = 8080;              // 0: any free port
+  // Required from every request when not empty. Bound to an address other than loopback, the
+  // server makes one up when none is given.
+  std::string token;
+  std::size_t max_body_bytes = 16 * 1024;
+  // How long a submit waits for the plan before answering 202 with phase "planning".
+  std::chrono::milliseconds plan_wait{std::chrono::seconds(10)};
+  int max_streams = 8;          // concurrent /api/events streams
+};
+
+// 127.0.0.0/8, ::1 and "localhost".
+bool is_loopback(std::string_view host);
+// 32 hex digits from the system's random device.
+std::string make_token();
+
+class Server {
+ public:
+  Server(MissionBackend& backend, ServerOptions options);
+  ~Server();
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  int bind();
+  void serve();
+  // bind() and serve() on a thread of the server's own (for tests); returns the port.
+  int start();
+  // Any thread: stops a running mission, ends the streams, stops listening.
+  void stop();
+
+  int port() const { return port_; }
+  const std::string& token() const { return options_.token; }
+  LiveMission& live() { return live_; }
+
+ private:
+  struct Http;
+  void routes();
+  void submit(const std::string& goal, SubmitAnswer& answer);
+
+  MissionBackend& backend_;
+  ServerOptions options_;
+  LiveMission live_;
+  std::unique_ptr<Http> http_;
+  int port_ = 0;
+  std::atomic<int> streams_{0};
+  std::atomic<bool> stopping_{false};
+  std::mutex runner_mutex_;
+  std::thread runner_;
+  std::atomic<bool> running_{false};
+  std::thread listener_;
+};
+
+}  // namespace midas::server

@@ -1,0 +1,312 @@
+// The API over real HTTP on an ephemeral loopback port, with the mission double behind it.
+#include <httplib.h>
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "mission_double.hpp"
+#include "server/server.hpp"
+
+namespace {
+
+using nlohmann::json;
+using midas::server::Server;
+using midas::server::ServerOptions;
+using midas::server::doubles::MissionDouble;
+
+struct Running {
+  explicit Running(double speed, ServerOptions options = {}) : mission(speed) {
+    options.host = "127.0.0.1";
+    options.port = 0;
+    server = std::make_unique<Server>(mission, options);
+    port = server->start();
+  }
+  httplib::Client client() const {
+    httplib::Client c("127.0.0.1", port);
+    c.set_read_timeout(30, 0);
+    return c;
+  }
+  MissionDouble mission;
+  std::unique_ptr<Server> server;
+  int port = 0;
+};
+
+json body_of(const httplib::Result& r) { return json::parse(r->body); }
+
+httplib::Result submit(httplib::Client& c, const std::string& goal) {
+  return c.Post("/api/missions", json{{"goal", goal}}.dump(), "application/json");
+}
+
+// Polls the status until the mission has finished; bounded, so that a hang fails the test.
+json wait_finished(httplib::Client& c) {
+  for (int i = 0; i < 6000; ++i) {
+    auto r = c.Get("/api/status");
+    if (r && r->status == 200) {
+      json s = body_of(r);
+      if (s["phase"] == "finished") return s;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ADD_FAILURE() << "the mission did not finish";
+  return {};
+}
+
+TEST(ServerApi, GoalsOfTheWorldWithItemsByNameAndIcon) {
+  Running s(1000);
+  auto c = s.client();
+  auto r = c.Get("/api/goals");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(r->get_header_value("Content-Type"), "application/json");
+  json g = body_of(r);
+  bool found = false;
+  for (const auto& goal : g["goals"]) {
+    if (goal["request"] == "bring migralgine to the person") {
+      found = true;
+      EXPECT_EQ(goal["item"], "migralgine");
+      EXPECT_EQ(goal["place_kind"], "person");
+      EXPECT_EQ(goal["label"], "Bring it to me");
+    }
+    if (goal["request"] == "put migralgine in shelf") {
+      EXPECT_EQ(goal["place_kind"], "scene");
+      EXPECT_EQ(goal["label"], "Put it in the shelf");
+    }
+  }
+  EXPECT_TRUE(found);
+  ASSERT_EQ(g["items"].size(), 2u);
+  EXPECT_EQ(g["items"][0]["label"], "migraine tablets");
+  EXPECT_FALSE(g["items"][0]["icon"].get<std::string>().empty());
+}
+
+TEST(ServerApi, AGoalNamingUnknownThingsIs422WithTheReason) {
+  Running s(1000);
+  auto c = s.client();
+  auto r = submit(c, "bring unicorn to the person");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 422);
+  json e = body_of(r);
+  EXPECT_NE(e["error"].get<std::string>().find("unicorn"), std::string::npos) << e.dump();
+  EXPECT_EQ(e["diagnostics"][0]["file"], "goal");
+  // The page shows it from the status too.
+  json st = body_of(c.Get("/api/status"));
+  EXPECT_EQ(st["phase"], "finished");
+  EXPECT_NE(st["error"]["reason"].get<std::string>().find("unicorn"), std::string::npos);
+}
+
+TEST(ServerApi, MalformedOrMisshapenBodiesAre4xx) {
+  Running s(1000);
+  auto c = s.client();
+  auto r = c.Post("/api/missions", "{\"goal\": ", "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 400);
+  EXPECT_NE(body_of(r)["error"].get<std::string>().find("not valid JSON"), std::string::npos);
+  r = c.Post("/api/missions", "[1, 2]", "application/json");
+  EXPECT_EQ(r->status, 400);
+  r = c.Post("/api/missions", R"({"goal": 3})", "application/json");
+  EXPECT_EQ(r->status, 400);
+  EXPECT_NE(body_of(r)["error"].get<std::string>().find("field goal"), std::string::npos);
+  r = c.Post("/api/missions", R"({"goal": "   "})", "application/json");
+  EXPECT_EQ(r->status, 422);
+  // A form post from another page cannot start the robot.
+  r = c.Post("/api/missions", "goal=bring+migralgine+to+the+person", "application/x-www-form-urlencoded");
+  EXPECT_EQ(r->status, 415);
+  EXPECT_EQ(s.mission.runs(), 0);
+}
+
+TEST(ServerApi, ABodyTooLargeIs413) {
+  ServerOptions o;
+  o.max_body_bytes = 1024;
+  Running s(1000, o);
+  auto c = s.client();
+  std::string big = json{{"goal", std::string(4096, 'x')}}.dump();
+  auto r = c.Post("/api/missions", big, "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 413);
+  EXPECT_EQ(s.mission.runs(), 0);
+}
+
+TEST(ServerApi, ATokenIsRequiredWhenSet) {
+  ServerOptions o;
+  o.token = "s3cret";
+  Running s(1000, o);
+  auto c = s.client();
+  auto r = c.Get("/api/status");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 401);
+  r = c.Get("/");
+  EXPECT_EQ(r->status, 401);
+  r = c.Get("/api/status", {{"Authorization", "Bearer wrong"}});
+  EXPECT_EQ(r->status, 401);
+  r = c.Get("/api/status", {{"Authorization", "Bearer s3cret"}});
+  EXPECT_EQ(r->status, 200);
+  // The page is opened with ?token=; its own requests then carry the cookie.
+  r = c.Get("/?token=s3cret");
+  EXPECT_EQ(r->status, 200);
+  EXPECT_NE(r->get_header_value("Set-Cookie").find("midas_token=s3cret"), std::string::npos);
+  EXPECT_NE(r->get_header_value("Set-Cookie").find("HttpOnly"), std::string::npos);
+  r = c.Get("/app.js", {{"Cookie", "a=b; midas_token=s3cret"}});
+  EXPECT_EQ(r->status, 200);
+  r = c.Post("/api/stop", "", "application/json");
+  EXPECT_EQ(r->status, 401);
+}
+
+TEST(ServerApi, OffLoopbackATokenIsMadeUp) {
+  MissionDouble mission(1000);
+  ServerOptions o;
+  o.host = "0.0.0.0";  // not bound: the token is decided at construction
+  Server server(mission, o);
+  EXPECT_EQ(server.token().size(), 32u);
+  Server other(mission, o);
+  EXPECT_NE(server.token(), other.token());
+  ServerOptions local;
+  Server loopback(mission, local);
+  EXPECT_TRUE(loopback.token().empty());
+  EXPECT_TRUE(midas::server::is_loopback("127.0.0.1"));
+  EXPECT_TRUE(midas::server::is_loopback("::1"));
+  EXPECT_FALSE(midas::server::is_loopback("192.168.1.2"));
+}
+
+TEST(ServerApi, WithoutTokenOnlyLoopbackHostNamesAreServed) {
+  Running s(1000);
+  auto c = s.client();
+  auto r = c.Get("/api/status", {{"Host", "evil.example:8080"}});
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 403);
+  r = c.Get("/api/status", {{"Host", "localhost:8080"}});
+  EXPECT_EQ(r->status, 200);
+}
+
+TEST(ServerApi, OnlyTheEmbeddedFilesAreServed) {
+  Running s(1000);
+  auto c = s.client();
+  auto r = c.Get("/");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(r->get_header_value("Content-Type"), "text/html; charset=utf-8");
+  EXPECT_NE(r->body.find("<html"), std::string::npos);
+  EXPECT_FALSE(r->get_header_value("Content-Security-Policy").empty());
+  r = c.Get("/app.js");
+  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(r->get_header_value("Content-Type"), "text/javascript; charset=utf-8");
+  r = c.Get("/style.css");
+  EXPECT_EQ(r->get_header_value("Content-Type"), "text/css; charset=utf-8");
+  for (const char* path : {"/../../../../etc/passwd", "/%2e%2e/%2e%2e/etc/passwd", "/..%2f..%2fCMakeLists.txt",
+                           "/web/index.html", "/CMakeLists.txt", "//etc/passwd", "/index.html/..", "/nothing.js"}) {
+    r = c.Get(path);
+    ASSERT_TRUE(r) << path;
+    EXPECT_EQ(r->status, 404) << path;
+    EXPECT_EQ(r->body.find("root:"), std::string::npos) << path;
+  }
+  r = c.Get("/api/nothing");
+  EXPECT_EQ(r->status, 404);
+  EXPECT_EQ(body_of(r)["error"], "no such API route");
+}
+
+TEST(ServerApi, NoPlanBeforeAMission) {
+  Running s(1000);
+  auto c = s.client();
+  EXPECT_EQ(c.Get("/api/plan")->status, 404);
+  EXPECT_EQ(c.Get("/api/scenario")->status, 404);
+  json st = body_of(c.Get("/api/status"));
+  EXPECT_EQ(st["phase"], "idle");
+  json stop = body_of(c.Post("/api/stop", "", "application/json"));
+  EXPECT_EQ(stop["stopped"], false);
+}
+
+TEST(ServerApi, AMissionRunsToTheGoalAndEveryViewFollows) {
+  Running s(2000);
+  auto c = s.client();
+  auto r = submit(c, "bring migralgine to the person");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 202) << r->body;
+  EXPECT_EQ(body_of(r)["goal_pddl"], "(position migralgine pt5)");
+  json st = wait_finished(c);
+  EXPECT_EQ(st["report"]["outcome"], "goal_reached");
+  EXPECT_EQ(st["state"], "PlanCompleted");
+
+  json plan = body_of(c.Get("/api/plan"));
+  ASSERT_EQ(plan["steps"].size(), 14u);
+  EXPECT_EQ(plan["steps"][1]["state"], "move-mobile-base pt1 pt2 ptrt rotrt abm");
+  // The route: from pt1 through pt2, pt3, pt4 to pt5.
+  ASSERT_EQ(plan["route"].size(), 5u);
+  EXPECT_EQ(plan["route"][4], json::array({8.5, 1.5}));
+
+  // Every state of the plan was entered, in order, then the final one.
+  ASSERT_EQ(st["states_entered"].size(), 15u);
+  for (std::size_t k = 0; k < 14; ++k) EXPECT_EQ(st["states_entered"][k]["state"], plan["steps"][k]["state"]);
+  EXPECT_EQ(st["states_entered"][14]["state"], "PlanCompleted");
+
+  json sc = body_of(c.Get("/api/scenario"));
+  const json& seq = sc["sequences"][0];
+  EXPECT_EQ(seq["states"][0]["kind"], "initial");
+  EXPECT_TRUE(seq["all_states"].is_object());
+  EXPECT_EQ(seq["all_states"]["transitions"][0]["event"], "User_EmergencyStop");
+  for (const auto& state : seq["states"]) EXPECT_NE(state["name"], "AllStates");
+
+  json w = body_of(c.Get("/api/world"));
+  EXPECT_EQ(w["live"]["robot"]["waypoint"], "pt5");
+  EXPECT_EQ(w["map"]["rows"].size(), 60u);
+  EXPECT_EQ(w["map"]["rows"][0].get<std::string>().size(), 100u);
+  bool dropped = false;
+  for (const auto& i : w["live"]["items"]) dropped |= i["name"] == "migralgine" && i["waypoint"] == "pt5";
+  EXPECT_TRUE(dropped) << w["live"].dump();
+
+  json trace = body_of(c.Get("/api/trace"));
+  ASSERT_GT(trace["lines"].size(), 15u);
+  EXPECT_EQ(trace["lines"].back()["kind"], "finished");
+}
+
+TEST(ServerApi, ASecondMissionWhileOneRunsIs409AndTheStopEndsTheFirst) {
+  Running s(5);  // slow enough to be still running
+  auto c = s.client();
+  ASSERT_EQ(submit(c, "bring migralgine to the person")->status, 202);
+  auto r = submit(c, "bring water to the person");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 409);
+  EXPECT_NE(body_of(r)["error"].get<std::string>().find("a mission is running"), std::string::npos);
+  json stop = body_of(c.Post("/api/stop", "", "application/json"));
+  EXPECT_EQ(stop["stopped"], true);
+  json st = wait_finished(c);
+  EXPECT_EQ(st["report"]["outcome"], "stopped");
+  EXPECT_EQ(st["state"], "PlanFailed");
+  EXPECT_EQ(s.mission.runs(), 1);
+  // Once it has ended, the next is taken.
+  s.mission.emergency_stop();
+  r = submit(c, "bring water to the person");
+  EXPECT_EQ(r->status, 202);
+  c.Post("/api/stop", "", "application/json");
+  wait_finished(c);
+  EXPECT_EQ(s.mission.runs(), 2);
+}
+
+TEST(ServerApi, TheEventStreamCarriesTheMissionAsItHappens) {
+  Running s(2000);
+  auto events = s.client();
+  std::string stream;
+  std::thread reader([&] {
+    events.Get("/api/events?after=0", [&](const char* data, std::size_t n) {
+      stream.append(data, n);
+      return stream.find("event: finished") == std::string::npos;
+    });
+  });
+  // The stream is open once the reader waits; submitting before it opens is fine too (after=0).
+  auto c = s.client();
+  ASSERT_EQ(submit(c, "bring migralgine to the person")->status, 202);
+  reader.join();
+  auto at = [&](const std::string& what) { return stream.find(what); };
+  ASSERT_NE(at("event: mission"), std::string::npos) << stream.substr(0, 500);
+  ASSERT_NE(at("event: plan"), std::string::npos);
+  ASSERT_NE(at("event: state"), std::string::npos);
+  ASSERT_NE(at("event: world"), std::string::npos);
+  EXPECT_LT(at("event: mission"), at("event: plan"));
+  EXPECT_LT(at("event: plan"), at("event: state"));
+  EXPECT_LT(at("event: state"), at("event: finished"));
+  EXPECT_NE(at("\"outcome\":\"goal_reached\""), std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,488 @@
+// The page of `midas serve`: the person's goal in three steps, what the robot is doing, the
+// emergency stop; and for the engineer the plan, the automaton, the map and the trace, live
+// over Server-Sent Events (/api/events). No framework; docs/web.md describes the API.
+"use strict";
+
+const SVG = "http://www.w3.org/2000/svg";
+const $ = (id) => document.getElementById(id);
+
+const view = {
+  goals: [],        // from /api/goals
+  items: [],
+  world: null,      // the static world, /api/world
+  live: null,       // the latest world snapshot
+  plan: null,
+  scenario: null,
+  state: "",        // the current state
+  entered: new Set(),
+  trail: [],        // where the robot has been, this mission
+  mission: 0,
+  phase: "idle",
+  choice: { item: null, goal: null },
+};
+
+// --- Talking to the server -------------------------------------------------------------------
+
+async function api(path, options = {}) {
+  const res = await fetch(path, { credentials: "same-origin", ...options });
+  let body = null;
+  try { body = await res.json(); } catch (_) { body = null; }
+  return { status: res.status, body };
+}
+
+function post(path, body) {
+  return api(path, { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
+}
+
+// --- The emergency stop ----------------------------------------------------------------------
+
+async function emergencyStop() {
+  $("doing").textContent = "Stopping the robot…";
+  const r = await post("/api/stop", {});
+  if (r.status !== 200) $("doing").textContent = "The stop did not reach the robot: " + (r.body && r.body.error);
+}
+
+// --- The person's three steps: what, where, confirm ---------------------------------------
+
+function el(tag, attrs = {}, text) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+function showStep(name) {
+  for (const s of ["what", "where", "confirm"]) {
+    $("step-" + s).hidden = s !== name;
+    const crumb = $("crumb-" + s);
+    if (s === name) crumb.setAttribute("aria-current", "step"); else crumb.removeAttribute("aria-current");
+  }
+  // The focus goes to the step's first choice, so that Tab and Enter carry on from there.
+  const first = $("step-" + name).querySelector("button");
+  if (first) first.focus();
+}
+
+function itemLabel(name) {
+  const i = view.items.find((x) => x.name === name) || (view.world && view.world.items.find((x) => x.name === name));
+  return i ? i.label : name;
+}
+
+function renderWhat() {
+  const box = $("what-choices");
+  box.replaceChildren();
+  if (view.items.length === 0) box.append(el("p", {}, "The robot knows of nothing it could fetch."));
+  for (const item of view.items) {
+    const b = el("button", { type: "button", class: "choice", "data-item": item.name });
+    if (item.icon) b.append(el("span", { class: "icon", "aria-hidden": "true" }, item.icon));
+    b.append(el("span", {}, item.label));
+    b.addEventListener("click", () => chooseItem(item.name));
+    box.append(b);
+  }
+}
+
+function chooseItem(name) {
+  view.choice.item = name;
+  $("goal-error").hidden = true;
+  const box = $("where-choices");
+  box.replaceChildren();
+  for (const g of view.goals.filter((x) => x.item === name)) {
+    const b = el("button", { type: "button", class: "choice", "data-request": g.request }, g.label);
+    b.addEventListener("click", () => chooseGoal(g));
+    box.append(b);
+  }
+  $("where-title").textContent = "Where should the " + itemLabel(name) + " go?";
+  showStep("where");
+}
+
+function chooseGoal(goal) {
+  view.choice.goal = goal;
+  $("confirm-text").textContent = goal.label.replace(/\bit\b/, "the " + itemLabel(goal.item)) + "?";
+  showStep("confirm");
+}
+
+async function submitGoal(request) {
+  const error = $("goal-error");
+  error.hidden = true;
+  const r = await post("/api/missions", { goal: request });
+  if (r.status === 202) return true;
+  error.textContent = (r.body && r.body.error) || "The robot did not take the goal (" + r.status + ").";
+  error.hidden = false;
+  return false;
+}
+
+// --- What the robot is doing -----------------------------------------------------------------
+
+function applyStatus(s) {
+  view.mission = s.mission;
+  view.phase = s.phase;
+  view.state = s.state;
+  view.entered = new Set(s.states_entered.map((e) => e.state));
+  $("doing").textContent = s.phase === "idle" ? "The robot is waiting for a task." : sentence(s.doing);
+  const last = s.messages.length ? s.messages[s.messages.length - 1].text : "";
+  $("says").textContent = last ? "The robot says: " + last : "";
+  if (s.error) {
+    $("goal-error").textContent = s.error.reason;
+    $("goal-error").hidden = false;
+  }
+  document.body.dataset.phase = s.phase;
+  document.body.dataset.outcome = s.report ? s.report.outcome : "";
+  drawAutomaton();
+  markPlan();
+}
+
+function sentence(text) {
+  if (!text) return "";
+  return text.charAt(0).toUpperCase() + text.slice(1);
+}
+
+// --- The engineer's view: plan ---------------------------------------------------------------
+
+function drawPlan() {
+  const body = $("plan").tBodies[0];
+  body.replaceChildren();
+  if (!view.plan) {
+    $("plan-summary").textContent = "No plan yet.";
+    return;
+  }
+  const p = view.plan;
+  $("plan-summary").textContent = `${p.steps.length} steps, cost ${p.cost}, for ${p.goal_pddl} ` +
+    `(planned in ${p.planning_seconds.toFixed(2)} s)`;
+  for (const s of p.steps) {
+    const tr = el("tr", { "data-state": s.state });
+    tr.append(el("td", {}, String(s.index)), el("td", {}, s.action), el("td", {}, s.args.join(" ")));
+    body.append(tr);
+  }
+  markPlan();
+}
+
+function markPlan() {
+  for (const tr of $("plan").tBodies[0].rows) {
+    tr.classList.toggle("current", tr.dataset.state === view.state);
+    tr.classList.toggle("done", view.entered.has(tr.dataset.state) && tr.dataset.state !== view.state);
+  }
+}
+
+// --- The automaton ---------------------------------------------------------------------------
+
+const BOX = { w: 210, h: 58, gapX: 40, gapY: 44, cols: 4 };
+
+function svg(tag, attrs = {}, text) {
+  const e = document.createElementNS(SVG, tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+// A state's name on two lines: the action, then its arguments.
+function stateText(g, name, x, y) {
+  const [head, ...rest] = name.split(" ");
+  const t = svg("text", { x, y, "text-anchor": "middle" });
+  t.append(svg("tspan", { x, dy: "-0.2em", class: "head" }, head));
+  if (rest.length) t.append(svg("tspan", { x, dy: "1.2em", class: "args" }, rest.join(" ")));
+  g.append(t);
+}
+
+function drawAutomaton() {
+  const root = $("automaton");
+  root.replaceChildren();
+  if (!view.scenario || !view.scenario.sequences.length) {
+    root.setAttribute("viewBox", "0 0 400 40");
+    root.append(svg("text", { x: 10, y: 25 }, "No scenario yet."));
+    return;
+  }
+  const seq = view.scenario.sequences[0];
+  const states = seq.states;
+  const pos = new Map();
+  // A snake: left to right, then right to left, so that each step is next to the one before.
+  states.forEach((s, i) => {
+    const row = Math.floor(i / BOX.cols);
+    let col = i % BOX.cols;
+    if (row % 2) col = BOX.cols - 1 - col;
+    pos.set(s.name, { x: 20 + col * (BOX.w + BOX.gapX), y: 20 + row * (BOX.h + BOX.gapY) });
+  });
+  const rows = Math.ceil(states.length / BOX.cols);
+  const width = 20 + BOX.cols * (BOX.w + BOX.gapX);
+  const allY = 20 + rows * (BOX.h + BOX.gapY);
+  const height = allY + (seq.all_states ? 40 + 26 * seq.all_states.transitions.length : 0);
+  root.setAttribute("viewBox", `0 0 ${width} ${height}`);
+  const defs = svg("defs");
+  const marker = svg("marker", { id: "arrow", viewBox: "0 0 10 10", refX: 9, refY: 5, markerWidth: 7, markerHeight: 7, orient: "auto-start-reverse" });
+  marker.append(svg("path", { d: "M0,0 L10,5 L0,10 z" }));
+  defs.append(marker);
+  root.append(defs);
+
+  const center = (p) => ({ x: p.x + BOX.w / 2, y: p.y + BOX.h / 2 });
+  const edges = svg("g", { class: "edges" });
+  for (const s of states) {
+    for (const t of s.transitions) {
+      if (!t.next || !pos.has(t.next)) continue;
+      const a = center(pos.get(s.name)), b = center(pos.get(t.next));
+      const failure = t.next === "PlanFailed";
+      const line = clipToBoxes(a, b);
+      const path = svg("line", { x1: line.a.x, y1: line.a.y, x2: line.b.x, y2: line.b.y,
+        class: failure ? "edge failure" : "edge", "marker-end": "url(#arrow)" });
+      path.append(svg("title", {}, `${s.name} --${t.event || t.condition}--> ${t.next}`));
+      edges.append(path);
+    }
+  }
+  root.append(edges);
+
+  for (const s of states) {
+    const p = pos.get(s.name);
+    const cls = ["state", s.kind];
+    if (s.name === view.state) cls.push("current");
+    else if (view.entered.has(s.name)) cls.push("done");
+    const g = svg("g", { class: cls.join(" "), "data-state": s.name });
+    if (s.name === view.state) g.setAttribute("aria-current", "step");
+    g.append(svg("title", {}, s.name + (s.note ? " — " + s.note : "")));
+    g.append(svg("rect", { x: p.x, y: p.y, width: BOX.w, height: BOX.h, rx: s.kind === "final" ? 24 : 6 }));
+    stateText(g, s.name, p.x + BOX.w / 2, p.y + BOX.h / 2);
+    root.append(g);
+  }
+
+  // AllStates apart: always active, its transitions may leave any state.
+  if (seq.all_states) {
+    const g = svg("g", { class: "state allstates", "data-state": "AllStates" });
+    const h = 30 + 26 * seq.all_states.transitions.length;
+    g.append(svg("rect", { x: 20, y: allY, width: width - 40, height: h, rx: 6 }));
+    g.append(svg("text", { x: 32, y: allY + 22, class: "head" }, "AllStates (active in every state)"));
+    seq.all_states.transitions.forEach((t, i) => {
+      g.append(svg("text", { x: 32, y: allY + 48 + 26 * i, class: "args" },
+        `on ${t.event ? "event " + t.event : "condition " + t.condition} → ${t.next || "(stay)"}` +
+        (t.note ? `  (${t.note})` : "")));
+    });
+    root.append(g);
+  }
+}
+
+// The segment between two box centres, cut at the boxes' borders.
+function clipToBoxes(a, b) {
+  const dx = b.x - a.x, dy = b.y - a.y;
+  const hw = BOX.w / 2, hh = BOX.h / 2;
+  const cut = Math.min(dx ? hw / Math.abs(dx) : Infinity, dy ? hh / Math.abs(dy) : Infinity);
+  const s = Math.min(cut, 0.49);
+  return { a: { x: a.x + dx * s, y: a.y + dy * s }, b: { x: b.x - dx * s, y: b.y - dy * s } };
+}
+
+// --- The map ---------------------------------------------------------------------------------
+
+function mapFrame() {
+  const m = view.world.map;
+  const W = m.width * m.resolution, H = m.height * m.resolution;
+  return { W, H, x: (x) => x - m.origin[0], y: (y) => H - (y - m.origin[1]) };
+}
+
+function wallsImage() {
+  const m = view.world.map;
+  if (!m.width || !m.height) return null;
+  const canvas = document.createElement("canvas");
+  canvas.width = m.width;
+  canvas.height = m.height;
+  const ctx = canvas.getContext("2d");
+  const img = ctx.createImageData(m.width, m.height);
+  for (let r = 0; r < m.height; ++r) {
+    const row = m.rows[r];
+    for (let c = 0; c < m.width; ++c) {
+      const k = 4 * (r * m.width + c);
+      const wall = row.charCodeAt(c) === 49;  // '1'
+      img.data[k] = img.data[k + 1] = img.data[k + 2] = wall ? 20 : 255;
+      img.data[k + 3] = wall ? 255 : 0;
+    }
+  }
+  ctx.putImageData(img, 0, 0);
+  return canvas.toDataURL("image/png");
+}
+
+let wallsUrl = null;
+
+function waypoint(name) {
+  return view.world.waypoints.find((w) => w.name === name);
+}
+
+function drawMap() {
+  const root = $("map");
+  root.replaceChildren();
+  if (!view.world) return;
+  const f = mapFrame();
+  root.setAttribute("viewBox", `0 0 ${f.W} ${f.H}`);
+  const px = f.W / 100;  // sizes in metres that read well at any map size
+  for (const r of view.world.rooms) {
+    root.append(svg("polygon", { class: "room", points: r.area.map((p) => `${f.x(p[0])},${f.y(p[1])}`).join(" ") }));
+  }
+  if (wallsUrl === null) wallsUrl = wallsImage() || "";
+  if (wallsUrl) {
+    root.append(svg("image", { href: wallsUrl, x: 0, y: 0, width: f.W, height: f.H, preserveAspectRatio: "none", class: "walls" }));
+  }
+  for (const r of view.world.rooms) {
+    const xs = r.area.map((p) => p[0]), ys = r.area.map((p) => p[1]);
+    const cx = (Math.min(...xs) + Math.max(...xs)) / 2, top = Math.max(...ys);
+    root.append(svg("text", { class: "room-label", x: f.x(cx), y: f.y(top) + 4 * px, "text-anchor": "middle", "font-size": 3 * px }, r.label));
+  }
+  const liveDoors = new Map(((view.live && view.live.doors) || []).map((d) => [d.name, d.open]));
+  for (const d of view.world.doors) {
+    const open = liveDoors.has(d.name) ? liveDoors.get(d.name) : d.open;
+    const poly = svg("polygon", { class: open ? "door open" : "door closed", "data-door": d.name,
+      points: d.area.map((p) => `${f.x(p[0])},${f.y(p[1])}`).join(" ") });
+    poly.append(svg("title", {}, `${d.name}: ${open ? "open" : "closed"}`));
+    root.append(poly);
+  }
+  if (view.plan && view.plan.route.length) {
+    root.append(svg("polyline", { class: "route", "stroke-width": px * 0.8,
+      points: view.plan.route.map((p) => `${f.x(p[0])},${f.y(p[1])}`).join(" ") }));
+  }
+  if (view.trail.length > 1) {
+    root.append(svg("polyline", { class: "trail", "stroke-width": px * 0.8,
+      points: view.trail.map((p) => `${f.x(p[0])},${f.y(p[1])}`).join(" ") }));
+  }
+  for (const w of view.world.waypoints) {
+    root.append(svg("circle", { class: "waypoint", cx: f.x(w.x), cy: f.y(w.y), r: px }));
+    root.append(svg("text", { class: "waypoint-label", x: f.x(w.x) + 1.5 * px, y: f.y(w.y) - 1.5 * px, "font-size": 2.5 * px }, w.name));
+  }
+  const person = waypoint(view.world.person.waypoint);
+  if (person) {
+    root.append(svg("text", { class: "person", x: f.x(person.x), y: f.y(person.y) + 6 * px, "text-anchor": "middle", "font-size": 5 * px }, "🧑"));
+  }
+  // Items where they are now (the snapshot), else where the world file puts them.
+  const liveItems = new Map(((view.live && view.live.items) || []).map((i) => [i.name, i]));
+  const r = view.live ? view.live.robot : null;
+  view.world.items.forEach((item, k) => {
+    const now = liveItems.get(item.name);
+    let at = null;
+    if (now && (now.place === "held") && r) at = { x: r.x, y: r.y };
+    else if (now && now.place === "person" && person) at = person;
+    else at = waypoint((now && now.waypoint) || item.waypoint);
+    if (!at) return;
+    const t = svg("text", { class: "item", "data-item": item.name, x: f.x(at.x) + (k % 3 - 1) * 3 * px, y: f.y(at.y) - 3 * px,
+      "text-anchor": "middle", "font-size": 4 * px }, item.icon || "◆");
+    t.append(svg("title", {}, `${item.label}: ${now ? now.place : "in " + item.scene}`));
+    root.append(t);
+  });
+  const start = waypoint(view.world.robot.start);
+  const robot = r || (start ? { x: start.x, y: start.y, theta: start.theta, waypoint: start.name } : null);
+  if (robot) {
+    const g = svg("g", { id: "map-robot", "data-waypoint": robot.waypoint || "" });
+    const rad = Math.max(view.world.robot.radius, 2 * px);
+    g.append(svg("circle", { cx: f.x(robot.x), cy: f.y(robot.y), r: rad, class: "robot" }));
+    g.append(svg("line", { x1: f.x(robot.x), y1: f.y(robot.y), class: "heading", "stroke-width": px * 0.8,
+      x2: f.x(robot.x + rad * Math.cos(robot.theta)), y2: f.y(robot.y + rad * Math.sin(robot.theta)) }));
+    root.append(g);
+    const wp = robot.waypoint ? waypoint(robot.waypoint) : null;
+    let where = robot.waypoint ? `at ${robot.waypoint}${wp && wp.room ? " (" + wp.room + ")" : ""}` : "driving";
+    if (robot.waypoint && robot.waypoint === view.world.person.waypoint) where += ", with the person";
+    $("map-caption").textContent = `Robot ${where}` +
+      (view.live ? `; ${view.live.distance_driven_m.toFixed(1)} m driven` : "") + ".";
+  }
+}
+
+// --- The trace -------------------------------------------------------------------------------
+
+function addTrace(line) {
+  const list = $("trace");
+  const li = el("li", { class: "trace-" + line.kind }, `${line.time_s.toFixed(1)} s  ${line.kind}  ${line.text}`);
+  list.append(li);
+  while (list.children.length > 500) list.firstElementChild.remove();
+  list.scrollTop = list.scrollHeight;
+}
+
+async function loadTrace() {
+  const r = await api("/api/trace");
+  $("trace").replaceChildren();
+  if (r.status === 200) r.body.lines.forEach(addTrace);
+}
+
+// --- Live updates ----------------------------------------------------------------------------
+
+async function refreshAll() {
+  const [status, plan, scenario] = await Promise.all([api("/api/status"), api("/api/plan"), api("/api/scenario")]);
+  view.plan = plan.status === 200 ? plan.body : null;
+  view.scenario = scenario.status === 200 ? scenario.body : null;
+  drawPlan();
+  if (status.status === 200) applyStatus(status.body);
+  await loadTrace();
+  drawMap();
+  return status.status === 200 ? status.body.event_id : 0;
+}
+
+function listen(after) {
+  const source = new EventSource("/api/events?after=" + after);
+  source.addEventListener("mission", () => {
+    view.trail = [];
+    view.plan = null;
+    view.scenario = null;
+    $("goal-error").hidden = true;
+    refreshAll();
+  });
+  source.addEventListener("plan", (e) => {
+    const d = JSON.parse(e.data);
+    view.plan = d.plan;
+    view.scenario = d.scenario;
+    drawPlan();
+    refreshStatus();
+    drawMap();
+  });
+  source.addEventListener("state", (e) => {
+    const d = JSON.parse(e.data);
+    view.state = d.state;
+    view.entered.add(d.state);
+    addTrace({ time_s: d.time_s, kind: "state", text: d.state });
+    $("doing").textContent = sentence(d.note || d.state);
+    drawAutomaton();
+    markPlan();
+  });
+  source.addEventListener("message", (e) => {
+    const d = JSON.parse(e.data);
+    addTrace({ time_s: d.time_s, kind: d.kind, text: d.text });
+    if (d.kind === "display") $("says").textContent = "The robot says: " + d.text;
+  });
+  source.addEventListener("world", (e) => {
+    view.live = JSON.parse(e.data);
+    const r = view.live.robot;
+    const last = view.trail[view.trail.length - 1];
+    if (!last || last[0] !== r.x || last[1] !== r.y) view.trail.push([r.x, r.y]);
+    drawMap();
+  });
+  source.addEventListener("finished", () => { refreshStatus(); loadTrace(); });
+  source.addEventListener("error", (e) => {
+    if (e.data) { refreshStatus(); loadTrace(); }
+  });
+}
+
+async function refreshStatus() {
+  const r = await api("/api/status");
+  if (r.status === 200) applyStatus(r.body);
+}
+
+// --- Start -----------------------------------------------------------------------------------
+
+async function start() {
+  $("stop").addEventListener("click", emergencyStop);
+  document.addEventListener("keydown", (e) => {
+    if (e.key === "Escape") { e.preventDefault(); emergencyStop(); }
+  });
+  $("where-back").addEventListener("click", () => showStep("what"));
+  $("confirm-back").addEventListener("click", () => showStep("where"));
+  $("confirm-yes").addEventListener("click", async () => {
+    if (view.choice.goal && await submitGoal(view.choice.goal.request)) showStep("what");
+  });
+  $("goal-form").addEventListener("submit", (e) => {
+    e.preventDefault();
+    submitGoal($("goal-input").value);
+  });
+
+  const [goals, world] = await Promise.all([api("/api/goals"), api("/api/world")]);
+  if (goals.status !== 200 || world.status !== 200) {
+    $("doing").textContent = "The page cannot reach the robot (" + goals.status + ").";
+    return;
+  }
+  view.goals = goals.body.goals;
+  view.items = goals.body.items;
+  view.world = world.body;
+  view.live = world.body.live;
+  renderWhat();
+  drawAutomaton();
+  const after = await refreshAll();
+  listen(after);
+  document.body.dataset.ready = "true";
+}
+
+start();
