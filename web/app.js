@@ -18,6 +18,7 @@ const view = {
   trail: [],        // where the robot has been, this mission
   mission: 0,
   phase: "idle",
+  lastEvent: 0,     // the id of the last event the stream delivered
   choice: { item: null, goal: null },
 };
 
@@ -113,6 +114,8 @@ async function submitGoal(request) {
 // --- What the robot is doing -----------------------------------------------------------------
 
 function applyStatus(s) {
+  // A status fetched before the latest event arrived would move the view back in time.
+  if (s.event_id < view.lastEvent) return;
   view.mission = s.mission;
   view.phase = s.phase;
   view.state = s.state;
@@ -164,7 +167,7 @@ function markPlan() {
 
 // --- The automaton ---------------------------------------------------------------------------
 
-const BOX = { w: 210, h: 58, gapX: 40, gapY: 44, cols: 4 };
+const BOX = { w: 250, h: 58, gapX: 40, gapY: 44, cols: 4 };
 
 function svg(tag, attrs = {}, text) {
   const e = document.createElementNS(SVG, tag);
@@ -393,7 +396,9 @@ async function loadTrace() {
 // --- Live updates ----------------------------------------------------------------------------
 
 async function refreshAll() {
-  const [status, plan, scenario] = await Promise.all([api("/api/status"), api("/api/plan"), api("/api/scenario")]);
+  const status = await api("/api/status");
+  const hasPlan = status.status === 200 && status.body.has_plan;
+  const [plan, scenario] = hasPlan ? await Promise.all([api("/api/plan"), api("/api/scenario")]) : [{}, {}];
   view.plan = plan.status === 200 ? plan.body : null;
   view.scenario = scenario.status === 200 ? scenario.body : null;
   drawPlan();
@@ -405,7 +410,10 @@ async function refreshAll() {
 
 function listen(after) {
   const source = new EventSource("/api/events?after=" + after);
-  source.addEventListener("mission", () => {
+  // Every listener first records the event's id (see applyStatus).
+  const seen = (e) => { if (e.lastEventId) view.lastEvent = Math.max(view.lastEvent, Number(e.lastEventId)); };
+  source.addEventListener("mission", (e) => {
+    seen(e);
     view.trail = [];
     view.plan = null;
     view.scenario = null;
@@ -413,6 +421,7 @@ function listen(after) {
     refreshAll();
   });
   source.addEventListener("plan", (e) => {
+    seen(e);
     const d = JSON.parse(e.data);
     view.plan = d.plan;
     view.scenario = d.scenario;
@@ -421,6 +430,7 @@ function listen(after) {
     drawMap();
   });
   source.addEventListener("state", (e) => {
+    seen(e);
     const d = JSON.parse(e.data);
     view.state = d.state;
     view.entered.add(d.state);
@@ -430,6 +440,7 @@ function listen(after) {
     markPlan();
   });
   source.addEventListener("message", (e) => {
+    seen(e);
     const d = JSON.parse(e.data);
     addTrace({ time_s: d.time_s, kind: d.kind, text: d.text });
     if (d.kind === "display") $("says").textContent = "The robot says: " + d.text;
@@ -441,9 +452,9 @@ function listen(after) {
     if (!last || last[0] !== r.x || last[1] !== r.y) view.trail.push([r.x, r.y]);
     drawMap();
   });
-  source.addEventListener("finished", () => { refreshStatus(); loadTrace(); });
+  source.addEventListener("finished", (e) => { seen(e); refreshStatus(); loadTrace(); });
   source.addEventListener("error", (e) => {
-    if (e.data) { refreshStatus(); loadTrace(); }
+    if (e.data) { seen(e); refreshStatus(); loadTrace(); }
   });
 }
 

@@ -133,6 +133,7 @@ json LiveMission::status() const {
           {"mission", mission_},
           {"goal", goal_},
           {"goal_pddl", plan_.is_null() ? json("") : plan_["goal_pddl"]},
+          {"has_plan", !plan_.is_null()},
           {"state", current_state_},
           {"doing", doing_},
           {"time_s", time_s_},

@@ -1,0 +1,99 @@
+// The page in a real browser: the person's goal by keyboard only, the run to its end, the
+// emergency stop, a bad goal.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { openPage, idle, tabTo } from "./browser.mjs";
+
+const GOAL = "bring migralgine to the person";
+
+test("bring migralgine to me, by keyboard only, and watch it done", async () => {
+  const b = await openPage();
+  const { page } = b;
+  try {
+    await idle(page);
+    await b.shot("01-start");
+    // The emergency stop comes first in the Tab order.
+    await page.keyboard.press("Tab");
+    assert.equal(await page.evaluate(() => document.activeElement.id), "stop");
+
+    await tabTo(page, 'button[data-item="migralgine"]');
+    await b.shot("02-what-focused");
+    await page.keyboard.press("Enter");
+    await page.waitForSelector("#step-where:not([hidden])");
+    await tabTo(page, `button[data-request="${GOAL}"]`);
+    assert.match(await page.evaluate(() => document.activeElement.textContent), /to me/);
+    await b.shot("03-where");
+    await page.keyboard.press("Enter");
+    await page.waitForSelector("#step-confirm:not([hidden])");
+    assert.match(await page.textContent("#confirm-text"), /migraine tablets/);
+    // The focus is on "Yes, do it".
+    assert.equal(await page.evaluate(() => document.activeElement.id), "confirm-yes");
+    await b.shot("04-confirm");
+    await page.keyboard.press("Enter");
+
+    // The states advance: a drive is current at some point, then the final state.
+    await page.waitForSelector('#automaton g.state.current[data-state^="move-mobile-base"]', { timeout: 60000 });
+    await b.shot("05-driving");
+    await page.waitForSelector('#automaton g.state.current[data-state="PlanCompleted"]', { timeout: 120000 });
+    await page.waitForFunction(() => document.body.dataset.outcome === "goal_reached");
+    // Every state of the plan was entered.
+    const notEntered = await page.$$eval("#automaton g.state.normal:not(.done):not(.current), #automaton g.state.initial:not(.done)",
+      (gs) => gs.map((g) => g.dataset.state));
+    assert.deepEqual(notEntered, []);
+    // The map shows the robot arrived with the person.
+    await page.waitForSelector('#map-robot[data-waypoint="pt5"]');
+    assert.match(await page.textContent("#map-caption"), /at pt5.*with the person/);
+    assert.match(await page.textContent("#doing"), /goal is reached/i);
+    assert.ok((await page.$$("#plan tbody tr")).length >= 10);
+    assert.ok((await page.$$("#trace li")).length > 15);
+    await b.shot("06-done");
+    assert.deepEqual(b.problems, []);
+  } finally {
+    await b.close();
+  }
+});
+
+test("the emergency stop, pressed during a run, stops the robot", async () => {
+  const b = await openPage();
+  const { page } = b;
+  try {
+    await idle(page);
+    await page.click('button[data-item="migralgine"]');
+    await page.click(`button[data-request="${GOAL}"]`);
+    await page.click("#confirm-yes");
+    await page.waitForSelector('#automaton g.state.current[data-state^="move-mobile-base"]', { timeout: 60000 });
+    await b.shot("07-before-stop");
+    await page.keyboard.press("Escape");  // one key, wherever the focus is
+    await page.waitForFunction(() => document.body.dataset.outcome === "stopped", null, { timeout: 30000 });
+    await page.waitForSelector('#automaton g.state.current[data-state="PlanFailed"]');
+    assert.match(await page.textContent("#doing"), /emergency stop/i);
+    // The robot stood still short of the person, and stays there.
+    const robot = async () => page.$eval("#map-robot", (g) => [g.dataset.waypoint, g.querySelector("circle").getAttribute("cx")]);
+    const [where, x] = await robot();
+    assert.notEqual(where, "pt5");
+    await page.waitForTimeout(1000);
+    assert.deepEqual(await robot(), [where, x]);
+    await b.shot("08-stopped");
+    assert.deepEqual(b.problems, []);
+  } finally {
+    await b.close();
+  }
+});
+
+test("a bad goal is refused with the reason on the page", async () => {
+  const b = await openPage();
+  const { page } = b;
+  try {
+    await idle(page);
+    await page.click("#free-goal summary");
+    await page.fill("#goal-input", "bring unicorn to the person");
+    await page.keyboard.press("Enter");
+    await page.waitForSelector("#goal-error:not([hidden])");
+    const text = await page.textContent("#goal-error");
+    assert.match(text, /unicorn/);
+    assert.equal(await page.getAttribute("#goal-error", "role"), "alert");
+    await b.shot("09-bad-goal");
+  } finally {
+    await b.close();
+  }
+});
