@@ -1,0 +1,22 @@
+#include "world/world_model.hpp"
+
+#include <algorithm>
+
+namespace midas::world {
+namespace {
+
+template <class T>
+const T* find_named(const std::vector<T>& items, std::string_view name) {
+  auto it = std::find_if(items.begin(), items.end(), [&](const T& x) { return x.name == name; });
+  return it == items.end() ? nullptr : &*it;
+}
+
+}  // namespace
+
+const Waypoint* World::waypoint(std::string_view name) const { return find_named(waypoints, name); }
+const Door* World::door(std::string_view name) const { return find_named(doors, name); }
+const Scene* World::scene(std::string_view name) const { return find_named(scenes, name); }
+const Item* World::item(std::string_view name) const { return find_named(items, name); }
+const Room* World::room(std::string_view name) const { return find_named(rooms, name); }
+
+}  // namespace midas::world

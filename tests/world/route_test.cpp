@@ -1,0 +1,177 @@
+// The base's route planner: shortest routes on the 8-connected grid around obstacles, inflated
+// by the robot's radius, kept out of forbidden zones and stopped by closed doors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "grids.hpp"
+#include "world/route.hpp"
+
+namespace midas::world {
+namespace {
+
+using testing::at;
+using testing::cells_box;
+using testing::world_from_art;
+
+// Every point along the polyline (sampled finely) lies on a free cell of `blocked`.
+void expect_clear(const World& w, const Route& r, const std::vector<std::uint8_t>& blocked) {
+  for (std::size_t i = 1; i < r.points.size(); ++i) {
+    Point2 a = r.points[i - 1], b = r.points[i];
+    for (int k = 0; k <= 50; ++k) {
+      Point2 p{a.x + (b.x - a.x) * k / 50.0, a.y + (b.y - a.y) * k / 50.0};
+      auto c = cell_at(w.map, p);
+      ASSERT_TRUE(c.has_value());
+      EXPECT_EQ(blocked[static_cast<std::size_t>(c->row) * w.map.width + c->col], 0)
+          << "route crosses cell " << c->col << "," << c->row;
+    }
+  }
+}
+
+TEST(Route, StraightAcrossAnEmptyRoom) {
+  World w = world_from_art({"..........", "..........", ".........."});
+  RoutePlanner planner(w);
+  auto r = planner.route(at(w, 0, 1), at(w, 9, 1), {});
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->points.size(), 2u);  // collinear cells dropped
+  EXPECT_EQ(r->points.front(), at(w, 0, 1));
+  EXPECT_EQ(r->points.back(), at(w, 9, 1));
+  EXPECT_NEAR(r->length_m, 0.9, 1e-9);
+}
+
+TEST(Route, OctileLengthOnTheDiagonal) {
+  World w = world_from_art({"......", "......", "......", "......"});
+  RoutePlanner planner(w);
+  auto r = planner.route(at(w, 0, 3), at(w, 5, 1), {});
+  ASSERT_TRUE(r);
+  // Two diagonal steps and three straight ones: the shortest 8-connected path.
+  EXPECT_NEAR(r->length_m, 0.1 * (3 + 2 * std::sqrt(2.0)), 1e-9);
+}
+
+TEST(Route, GoesAroundAWall) {
+  World w = world_from_art({
+      "..........",
+      "....#.....",
+      "....#.....",
+      "....#.....",
+      "....#.....",
+  });
+  RoutePlanner planner(w);
+  auto r = planner.route(at(w, 2, 4), at(w, 7, 4), {});
+  ASSERT_TRUE(r);
+  EXPECT_GT(r->length_m, 0.5 + 0.5);  // up over the wall's top and back down
+  expect_clear(w, *r, planner.blocked_grid({}));
+  // The route passes through the only gap, above the wall.
+  bool over = false;
+  for (Point2 p : r->points) over = over || p.y > 0.4;
+  EXPECT_TRUE(over);
+}
+
+TEST(Route, NeverCutsACorner) {
+  // Two obstacles touching at a corner leave a diagonal "gap" the base cannot squeeze through.
+  World w = world_from_art({
+      "...#",
+      "..#.",
+  });
+  RoutePlanner planner(w);
+  EXPECT_FALSE(planner.route(at(w, 3, 1), at(w, 0, 0), {}));
+}
+
+TEST(Route, InflationClosesANarrowGap) {
+  std::vector<std::string> art = {
+      "#########",
+      "....#....",
+      "....#....",
+      ".........",  // a gap one cell wide
+      "....#....",
+      "....#....",
+      "#########",
+  };
+  World point = world_from_art(art, 0.0);
+  EXPECT_TRUE(RoutePlanner(point).route(at(point, 1, 3), at(point, 7, 3), {}));
+  // With a radius of one cell the wall's cells beside the gap grow into it.
+  World fat = world_from_art(art, 0.1);
+  RoutePlanner planner(fat);
+  EXPECT_FALSE(planner.route(at(fat, 1, 3), at(fat, 7, 3), {}));
+  EXPECT_EQ(planner.why_blocked(at(fat, 4, 3), {}), "in an obstacle (inflated by the robot's radius)");
+  EXPECT_EQ(planner.why_blocked(at(fat, 1, 3), {}), "");
+}
+
+TEST(Route, ClosedDoorBlocksTheOnlyWay) {
+  World w = world_from_art({
+      "....#....",
+      "....#....",
+      ".........",
+      "....#....",
+  });
+  w.doors.push_back(Door{"hall-door", cells_box(w, 4, 2, 4, 2), false, {}, {}});
+  RoutePlanner planner(w);
+  EXPECT_EQ(planner.closed_doors(), std::set<std::string>{"hall-door"});
+  // route() takes the closed doors from its caller, not from the world file.
+  EXPECT_TRUE(planner.route(at(w, 0, 2), at(w, 8, 2), {}));
+  EXPECT_FALSE(planner.route(at(w, 0, 2), at(w, 8, 2), {"hall-door"}));
+  EXPECT_EQ(planner.why_blocked(at(w, 4, 2), {"hall-door"}), "in closed door 'hall-door'");
+  EXPECT_TRUE(planner.route(at(w, 0, 2), at(w, 8, 2), {"no-such-door"}));
+}
+
+TEST(Route, ClosedDoorLeavesALongerDetour) {
+  World w = world_from_art({
+      "....#....",
+      ".........",  // the far way round
+      "....#....",
+      "....#....",
+      ".........",  // the door
+      "....#....",
+  });
+  w.doors.push_back(Door{"near", cells_box(w, 4, 4, 4, 4), true, {}, {}});
+  RoutePlanner planner(w);
+  auto open = planner.route(at(w, 0, 4), at(w, 8, 4), {});
+  auto shut = planner.route(at(w, 0, 4), at(w, 8, 4), {"near"});
+  ASSERT_TRUE(open && shut);
+  EXPECT_NEAR(open->length_m, 0.8, 1e-9);
+  // Up to the gap at the top and down again: two legs of 3 diagonal and 1 straight step.
+  EXPECT_NEAR(shut->length_m, 0.2 * (4 + 3 * (std::sqrt(2.0) - 1)), 1e-9);
+  expect_clear(w, *shut, planner.blocked_grid({"near"}));
+}
+
+TEST(Route, KeepsOutOfForbiddenZones) {
+  World w = world_from_art({
+      "..........",
+      "..........",
+      "..........",
+  });
+  w.forbidden.push_back(ForbiddenZone{"rug", cells_box(w, 4, 1, 5, 2), {}});
+  RoutePlanner planner(w);
+  auto r = planner.route(at(w, 1, 2), at(w, 8, 2), {});
+  ASSERT_TRUE(r);
+  EXPECT_GT(r->length_m, 0.7 + 1e-6);
+  expect_clear(w, *r, planner.blocked_grid({}));
+  EXPECT_EQ(planner.why_blocked(at(w, 4, 2), {}), "in forbidden zone 'rug'");
+  // A zone across the whole room cuts it in two.
+  w.forbidden.push_back(ForbiddenZone{"stairs", cells_box(w, 6, 0, 6, 2), {}});
+  RoutePlanner cut(w);
+  EXPECT_FALSE(cut.route(at(w, 1, 2), at(w, 8, 2), {}));
+}
+
+TEST(Route, EndsOutsideTheMapOrOnBlockedCells) {
+  World w = world_from_art({"....", ".#..", "...."});
+  RoutePlanner planner(w);
+  EXPECT_FALSE(planner.route(Point2{-1, 0.1}, at(w, 3, 0), {}));
+  EXPECT_FALSE(planner.route(at(w, 0, 0), Point2{0.2, 5}, {}));
+  EXPECT_FALSE(planner.route(at(w, 1, 1), at(w, 3, 0), {}));
+  EXPECT_EQ(planner.why_blocked(Point2{9, 9}, {}), "outside the map");
+  auto same = planner.route(at(w, 0, 0), at(w, 0, 0), {});
+  ASSERT_TRUE(same);
+  EXPECT_EQ(same->length_m, 0);
+}
+
+TEST(Route, DistanceToPolyline) {
+  std::vector<Point2> line = {{0, 0}, {2, 0}, {2, 2}};
+  EXPECT_NEAR(distance_to_polyline({1, 1}, line), 1, 1e-12);
+  EXPECT_NEAR(distance_to_polyline({3, 1}, line), 1, 1e-12);
+  EXPECT_NEAR(distance_to_polyline({-1, 0}, line), 1, 1e-12);
+  EXPECT_NEAR(distance_to_polyline({2, 3}, line), 1, 1e-12);
+}
+
+}  // namespace
+}  // namespace midas::world
