@@ -130,8 +130,12 @@ struct OccupancyGrid {
 };
 
 struct World {
-  std::string file;   // the world file it was loaded from
+  std::string file;      // the world file it was loaded from
+  std::string map_file;  // the map_server YAML it names, as resolved (relative to the world file)
   OccupancyGrid map;
+  // A route between two waypoints that passes this close to a third goes through the third: the
+  // pair gets no path fact of its own (extract.hpp).
+  double via_radius_m = 0.4;
   Robot robot;
   Person person;
   std::vector<Waypoint> waypoints;

@@ -1,0 +1,171 @@
+// `midas world show|problem|check WORLD.yaml`: the world model as a picture, as a PDDL problem
+// for a request, or as a summary of its path graph. Input errors (the world file, its map, the
+// goal, an unknown door or waypoint) exit 2 with the diagnostic and write nothing.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli/command.hpp"
+#include "common/files.hpp"
+#include "world/extract.hpp"
+#include "world/render.hpp"
+#include "world/route.hpp"
+#include "world/world_file.hpp"
+
+namespace {
+
+namespace mw = midas::world;
+
+struct Options {
+  std::string world, output, goal, route;
+  std::vector<std::string> close, open;
+};
+
+std::string names(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& n : v) s += (s.empty() ? "" : ", ") + n;
+  return s.empty() ? "none" : s;
+}
+
+[[noreturn]] void option_error(const std::string& field, const std::string& message) {
+  throw midas::InputError(midas::Diagnostic{midas::SourceLocation{field, 0, 0}, message});
+}
+
+// The doors closed for this run: the world file's, then --close, then --open.
+std::set<std::string> closed_doors(const mw::World& w, const Options& o) {
+  std::vector<std::string> known;
+  for (const auto& d : w.doors) known.push_back(d.name);
+  std::set<std::string> closed;
+  for (const auto& d : w.doors)
+    if (!d.open) closed.insert(d.name);
+  for (const auto& n : o.close) {
+    if (!w.door(n)) option_error("--close", "unknown door '" + n + "' (known doors: " + names(known) + ")");
+    closed.insert(n);
+  }
+  for (const auto& n : o.open) {
+    if (!w.door(n)) option_error("--open", "unknown door '" + n + "' (known doors: " + names(known) + ")");
+    closed.erase(n);
+  }
+  return closed;
+}
+
+const mw::Waypoint& waypoint(const mw::World& w, const std::string& name) {
+  if (const mw::Waypoint* p = w.waypoint(name)) return *p;
+  std::vector<std::string> known;
+  for (const auto& p : w.waypoints) known.push_back(p.name);
+  option_error("--route", "unknown waypoint '" + name + "' (known waypoints: " + names(known) + ")");
+}
+
+// Each diagnostic with its source line: the goal's from the request, others from their file.
+void print_error(const midas::InputError& e, const std::string& request) {
+  for (const auto& d : e.diagnostics()) {
+    std::string source;
+    if (d.where.file == "goal") {
+      source = request;
+    } else if (d.where.line > 0) {
+      try {
+        source = midas::read_file(d.where.file);
+      } catch (const midas::InputError&) {
+      }
+    }
+    std::cerr << midas::format_diagnostic(d, source) << "\n";
+  }
+}
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+int show(const Options& o) {
+  mw::World w = mw::load_world(o.world);
+  mw::RenderOptions r;
+  r.closed_doors = closed_doors(w, o);
+  bool png = ends_with(o.output, ".png");
+  if (!png && !ends_with(o.output, ".svg"))
+    option_error("--output", "the picture's file name should end in .svg or .png, not '" + o.output + "'");
+  if (!o.route.empty()) {
+    std::size_t comma = o.route.find(',');
+    if (comma == std::string::npos) option_error("--route", "give the route as FROM,TO (two waypoint names)");
+    const mw::Waypoint& a = waypoint(w, o.route.substr(0, comma));
+    const mw::Waypoint& b = waypoint(w, o.route.substr(comma + 1));
+    mw::RoutePlanner planner(w);
+    r.route = planner.route(a.pose.at, b.pose.at, *r.closed_doors);
+    if (!r.route) {
+      std::cerr << "midas world show: no route from " << a.name << " to " << b.name << " with the doors closed ("
+                << names({r.closed_doors->begin(), r.closed_doors->end()}) << ")\n";
+      return midas::cli::kFailure;
+    }
+    std::fprintf(stderr, "midas world show: route %s -> %s: %.2f m, %d s at %.2f m/s\n", a.name.c_str(), b.name.c_str(),
+                 r.route->length_m, mw::drive_time(w, r.route->length_m), w.robot.speed_m_s);
+  }
+  midas::write_file_atomically(o.output, png ? mw::render_png(w, r) : mw::render_svg(w, r));
+  return midas::cli::kOk;
+}
+
+int problem(const Options& o) {
+  mw::World w = mw::load_world(o.world);
+  std::set<std::string> closed = closed_doors(w, o);
+  midas::cli::emit(o.output, mw::extract_problem(w, o.goal, closed));
+  return midas::cli::kOk;
+}
+
+int check(const Options& o) {
+  mw::World w = mw::load_world(o.world);
+  std::set<std::string> closed = closed_doors(w, o);
+  mw::RoutePlanner planner(w);
+  mw::Connectivity c = mw::connect_waypoints(w, planner, closed);
+  std::printf("%s: %zu waypoints, %zu rooms, %zu doors (closed: %s), %zu forbidden zones, %zu scenes, %zu items\n",
+              o.world.c_str(), w.waypoints.size(), w.rooms.size(), w.doors.size(),
+              names({closed.begin(), closed.end()}).c_str(), w.forbidden.size(), w.scenes.size(), w.items.size());
+  std::printf("map %s: %d x %d cells at %.3f m\n", w.map.image.c_str(), w.map.width, w.map.height, w.map.resolution_m);
+  std::printf("paths (%zu, both directions):\n", c.paths.size() / 2);
+  for (const auto& p : c.paths)
+    if (p.from < p.to) std::printf("  %s - %s: %.2f m, %d s\n", p.from.c_str(), p.to.c_str(), p.length_m, p.drive_time_s);
+  if (!c.via.empty()) {
+    std::printf("through a third waypoint (%zu):\n", c.via.size());
+    for (const auto& v : c.via) std::printf("  %s - %s passes %s\n", v[0].c_str(), v[1].c_str(), v[2].c_str());
+  }
+  std::printf("unreachable pairs (%zu)%s\n", c.unreachable.size(), c.unreachable.empty() ? "" : ":");
+  for (const auto& [a, b] : c.unreachable) std::printf("  %s - %s\n", a.c_str(), b.c_str());
+  return midas::cli::kOk;
+}
+
+void doors_options(CLI::App* app, Options& o) {
+  app->add_option("--close", o.close, "Close this door (repeatable), besides those the world file closes");
+  app->add_option("--open", o.open, "Open this door (repeatable), though the world file closes it");
+}
+
+const midas::cli::Registrar reg{
+    {"world", "Show the world model, write its PDDL problem for a request, or check it",
+     [](CLI::App& app) {
+       auto o = std::make_shared<Options>();
+       app.require_subcommand(1);
+       CLI::App* s = app.add_subcommand("show", "Draw the map with waypoints, paths, scenes, items and the robot");
+       s->add_option("WORLD", o->world, "World file (YAML)")->required();
+       s->add_option("-o,--output", o->output, "Picture to write: NAME.svg or NAME.png")->required();
+       s->add_option("--route", o->route, "Also draw the base's route FROM,TO (waypoint names)");
+       doors_options(s, *o);
+       CLI::App* p = app.add_subcommand("problem", "Write the PDDL problem for a request");
+       p->add_option("WORLD", o->world, "World file (YAML)")->required();
+       p->add_option("--goal", o->goal,
+                     "'bring ITEM to the person', 'hand ITEM to the person', 'put ITEM on SCENE' or a PDDL goal")
+           ->required();
+       p->add_option("-o,--output", o->output, "Write the problem here (default: stdout)");
+       doors_options(p, *o);
+       CLI::App* c = app.add_subcommand("check", "Load the world and report its waypoints, paths and unreachable pairs");
+       c->add_option("WORLD", o->world, "World file (YAML)")->required();
+       doors_options(c, *o);
+       return midas::cli::Runner([o, s, p] {
+         try {
+           if (s->parsed()) return show(*o);
+           if (p->parsed()) return problem(*o);
+           return check(*o);
+         } catch (const midas::InputError& e) {
+           print_error(e, o->goal);
+           return static_cast<int>(midas::cli::kInputError);
+         }
+       });
+     },
+     40}};
+
+}  // namespace

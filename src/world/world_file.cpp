@@ -1,0 +1,519 @@
+#include "world/world_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <initializer_list>
+#include <map>
+#include <optional>
+#include <set>
+#include <tuple>
+
+#include <yaml-cpp/yaml.h>
+
+#include "common/files.hpp"
+#include "world/occupancy_map.hpp"
+#include "world/route.hpp"
+
+namespace midas::world {
+namespace {
+
+std::string q(std::string_view s) { return "'" + std::string(s) + "'"; }
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? "none" : out;
+}
+
+// yaml-cpp recurses once per level of flow nesting; refuse absurd depths before it does.
+std::optional<std::size_t> too_deep(std::string_view text, int limit) {
+  int depth = 0;
+  char quote = 0;
+  bool comment = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    if (comment) {
+      comment = c != '\n';
+    } else if (quote) {
+      if (c == quote) quote = 0;
+    } else if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n')) {
+      comment = true;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '[' || c == '{') {
+      if (++depth > limit) return i;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
+
+SourceLocation location_at(std::string_view text, std::size_t offset, const std::string& file) {
+  int line = 1, col = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') ++line, col = 1;
+    else ++col;
+  }
+  return SourceLocation{file, line, col};
+}
+
+class WorldReader {
+ public:
+  WorldReader(std::string_view text, const std::string& file, const MapLoader& loader)
+      : text_(text), file_(file), loader_(loader) {}
+
+  World read() {
+    if (auto at = too_deep(text_, 32)) fail(location_at(text_, *at, file_), "brackets nested more than 32 deep");
+    YAML::Node loaded;
+    try {
+      loaded = YAML::Load(std::string(text_));
+    } catch (const YAML::Exception& e) {
+      fail(mark(e.mark), "YAML: " + e.msg);
+    }
+    const YAML::Node& root = loaded;
+    if (!root.IsMap())
+      fail(root.IsDefined() && root.Mark().line >= 0 ? at(root) : SourceLocation{file_, 1, 1},
+           "a world file is a YAML mapping with 'map', 'robot', 'person' and 'waypoints'");
+    keys(root, {"map", "via_radius", "robot", "person", "rooms", "doors", "forbidden", "waypoints", "scenes", "items"},
+         "the world file");
+    World w;
+    w.file = file_;
+    if (auto m = text(required(root, "map", "the world file"), "map")) {
+      std::filesystem::path p(*m);
+      if (p.is_relative()) p = std::filesystem::path(file_).parent_path() / p;
+      w.map_file = p.lexically_normal().string();
+    }
+    if (const YAML::Node n = root["via_radius"])
+      if (auto v = number(n, "via_radius"); v && check(n, *v >= 0, "'via_radius' should not be negative")) w.via_radius_m = *v;
+    rooms(list(root["rooms"], "rooms"), w);
+    doors(list(root["doors"], "doors"), w);
+    forbidden(list(root["forbidden"], "forbidden"), w);
+    const YAML::Node wps = required(root, "waypoints", "the world file");
+    waypoints(list(wps, "waypoints"), w);
+    if (wps.IsDefined() && wps.IsSequence() && wps.size() == 0) report(wps, "'waypoints' is empty: the base needs somewhere to go");
+    scenes(list(root["scenes"], "scenes"), w);
+    items(list(root["items"], "items"), w);
+    robot(required(root, "robot", "the world file"), w);
+    person(required(root, "person", "the world file"), w);
+    references(w);
+    if (!w.map_file.empty()) map_checks(w);
+    if (!problems_.empty()) {
+      std::stable_sort(problems_.begin(), problems_.end(), [](const Diagnostic& a, const Diagnostic& b) {
+        return std::tie(a.where.file, a.where.line, a.where.column) < std::tie(b.where.file, b.where.line, b.where.column);
+      });
+      throw InputError(std::move(problems_));
+    }
+    return w;
+  }
+
+ private:
+  // ---- reporting -------------------------------------------------------------------------
+  [[noreturn]] void fail(const SourceLocation& where, std::string message) {
+    report(where, std::move(message));
+    throw InputError(std::move(problems_));
+  }
+  void report(const SourceLocation& where, std::string message) { problems_.push_back({where, std::move(message)}); }
+  void report(const YAML::Node& n, std::string message) { report(at(n), std::move(message)); }
+  bool check(const YAML::Node& n, bool ok, std::string message) {
+    if (!ok) report(n, std::move(message));
+    return ok;
+  }
+  SourceLocation mark(const YAML::Mark& m) const {
+    if (m.line < 0) return SourceLocation{file_, 0, 0};
+    return SourceLocation{file_, m.line + 1, m.column + 1};
+  }
+  SourceLocation at(const YAML::Node& n) const { return mark(n.Mark()); }
+
+  // ---- fields ----------------------------------------------------------------------------
+  void keys(const YAML::Node& map, std::initializer_list<const char*> allowed, const std::string& where) {
+    std::set<std::string> seen;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      if (!it->first.IsScalar()) {
+        report(it->first, "a key of " + where + " is not a plain name");
+        continue;
+      }
+      const std::string& k = it->first.Scalar();
+      if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; }) == allowed.end()) {
+        std::vector<std::string> list(allowed.begin(), allowed.end());
+        report(it->first, "unknown key " + q(k) + " in " + where + " (expected " + join(list) + ")");
+      } else if (!seen.insert(k).second) {
+        report(it->first, "key " + q(k) + " is given twice in " + where);
+      }
+    }
+  }
+  // The node at `key`, or an undefined node after reporting that it is missing.
+  YAML::Node required(const YAML::Node& map, const char* key, const std::string& where) {
+    if (const YAML::Node n = map[key]) return n;
+    report(map, where + " has no " + q(key));
+    return YAML::Node(YAML::NodeType::Undefined);
+  }
+  std::optional<std::string> text(const YAML::Node& n, const std::string& field) {
+    if (!n.IsDefined()) return std::nullopt;
+    if (!n.IsScalar() || n.Scalar().empty()) {
+      report(n, q(field) + " should be a single value");
+      return std::nullopt;
+    }
+    return n.Scalar();
+  }
+  std::optional<std::string> name(const YAML::Node& n, const std::string& field) {
+    auto s = text(n, field);
+    if (s && !is_world_name(*s)) {
+      report(n, q(field) + " " + q(*s) +
+                    " is not a name (a lowercase letter, then lowercase letters, digits, '-' or '_')");
+      return std::nullopt;
+    }
+    return s;
+  }
+  std::optional<double> number(const YAML::Node& n, const std::string& field) {
+    if (!n.IsScalar()) {
+      report(n, q(field) + " should be a number");
+      return std::nullopt;
+    }
+    double v = 0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      report(n, q(field) + " should be a number, not " + q(n.Scalar()));
+      return std::nullopt;
+    }
+    if (!std::isfinite(v)) {
+      report(n, q(field) + " should be a finite number, not " + q(n.Scalar()));
+      return std::nullopt;
+    }
+    return v;
+  }
+  std::optional<bool> boolean(const YAML::Node& n, const std::string& field) {
+    if (n.IsScalar()) {
+      const std::string& s = n.Scalar();
+      if (s == "true" || s == "yes" || s == "on") return true;
+      if (s == "false" || s == "no" || s == "off") return false;
+    }
+    report(n, q(field) + " should be true or false");
+    return std::nullopt;
+  }
+  // A sequence of `count` numbers.
+  std::optional<std::vector<double>> numbers(const YAML::Node& n, const std::string& field, std::size_t count,
+                                             const char* shape) {
+    if (!n.IsSequence() || n.size() != count) {
+      report(n, q(field) + " should be " + shape);
+      return std::nullopt;
+    }
+    std::vector<double> out;
+    for (std::size_t i = 0; i < count; ++i) {
+      auto v = number(n[i], field);
+      if (!v) return std::nullopt;
+      out.push_back(*v);
+    }
+    return out;
+  }
+  std::optional<Polygon> polygon(const YAML::Node& n, const std::string& field) {
+    if (!n.IsSequence()) {
+      report(n, q(field) + " should be a list of [x, y] vertices");
+      return std::nullopt;
+    }
+    Polygon p;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      auto v = numbers(n[i], field, 2, "a list of [x, y] vertices");
+      if (!v) return std::nullopt;
+      p.vertices.push_back(Point2{(*v)[0], (*v)[1]});
+    }
+    if (p.vertices.size() < 3) {
+      report(n, q(field) + " has " + std::to_string(p.vertices.size()) + " vertices; a polygon needs at least 3");
+      return std::nullopt;
+    }
+    return p;
+  }
+  YAML::Node list(const YAML::Node& n, const std::string& field) {
+    if (!n.IsDefined()) return YAML::Node(YAML::NodeType::Sequence);
+    if (n.IsNull()) return YAML::Node(YAML::NodeType::Sequence);
+    if (!n.IsSequence()) {
+      report(n, q(field) + " should be a list");
+      return YAML::Node(YAML::NodeType::Sequence);
+    }
+    return n;
+  }
+  bool entry(const YAML::Node& n, const std::string& field) {
+    if (n.IsMap()) return true;
+    report(n, "each entry of " + q(field) + " should be a mapping with a 'name'");
+    return false;
+  }
+  ArmPose arm_pose(const YAML::Node& n, const std::string& field) {
+    ArmPose p;
+    if (!n.IsDefined()) return p;
+    if (!n.IsMap()) {
+      report(n, q(field) + " should be a mapping {position, rotation, xyz, rpy}");
+      return p;
+    }
+    keys(n, {"position", "rotation", "xyz", "rpy"}, q(field));
+    p.position = name(required(n, "position", q(field)), field + ".position").value_or("");
+    p.rotation = name(required(n, "rotation", q(field)), field + ".rotation").value_or("");
+    if (const YAML::Node v = n["xyz"])
+      if (auto xs = numbers(v, field + ".xyz", 3, "[x, y, z] in metres")) p.xyz = Point3{(*xs)[0], (*xs)[1], (*xs)[2]};
+    if (const YAML::Node v = n["rpy"])
+      if (auto xs = numbers(v, field + ".rpy", 3, "[roll, pitch, yaw] in radians")) p.rpy = Point3{(*xs)[0], (*xs)[1], (*xs)[2]};
+    arm_names(p, n);
+    return p;
+  }
+
+  // ---- PDDL names --------------------------------------------------------------------------
+  // Waypoints, scenes, items, arm positions and rotations and the heading are all objects of one
+  // PDDL problem: a name may stand for one thing only.
+  void claim(const std::string& name, const std::string& kind, const SourceLocation& where, const YAML::Node& n) {
+    if (name.empty()) return;
+    auto [it, fresh] = objects_.emplace(name, std::make_pair(kind, where));
+    if (!fresh)
+      report(n, kind + " " + q(name) + " has the name of the " + it->second.first + " at line " +
+                    std::to_string(it->second.second.line));
+  }
+  // An arm position (or rotation) may be named by several poses only if they agree on its value.
+  void arm_names(const ArmPose& p, const YAML::Node& n) {
+    auto same = [](const Point3& a, const Point3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
+    auto one = [&](const std::string& nm, const Point3& value, std::map<std::string, Point3>& seen, const char* kind) {
+      if (nm.empty()) return;
+      auto it = seen.find(nm);
+      if (it == seen.end()) {
+        seen.emplace(nm, value);
+        claim(nm, kind, at(n), n);
+      } else if (!same(it->second, value)) {
+        report(n, std::string(kind) + " " + q(nm) + " is given two different values");
+      }
+    };
+    one(p.position, p.xyz, positions_, "arm position");
+    one(p.rotation, p.rpy, rotations_, "arm rotation");
+  }
+
+  template <class T>
+  bool unique(const std::vector<T>& items, const std::string& nm, const char* kind, const YAML::Node& n) {
+    for (const T& x : items)
+      if (x.name == nm) {
+        report(n, std::string(kind) + " " + q(nm) + " is defined twice (first at line " +
+                      std::to_string(x.where.line) + ")");
+        return false;
+      }
+    return true;
+  }
+
+  // ---- sections ----------------------------------------------------------------------------
+  void rooms(const YAML::Node& list, World& w) {
+    for (const YAML::Node& n : list) {
+      if (!entry(n, "rooms")) continue;
+      keys(n, {"name", "area"}, "a room");
+      auto nm = name(required(n, "name", "a room"), "name");
+      auto area = polygon(required(n, "area", "a room"), "area");
+      if (!nm || !unique(w.rooms, *nm, "room", n)) continue;
+      w.rooms.push_back(Room{*nm, area.value_or(Polygon{}), at(n)});
+    }
+  }
+  void doors(const YAML::Node& list, World& w) {
+    for (const YAML::Node& n : list) {
+      if (!entry(n, "doors")) continue;
+      keys(n, {"name", "area", "open", "rooms"}, "a door");
+      auto nm = name(required(n, "name", "a door"), "name");
+      auto area = polygon(required(n, "area", "a door"), "area");
+      Door d;
+      if (const YAML::Node o = n["open"]) d.open = boolean(o, "open").value_or(true);
+      if (const YAML::Node r = n["rooms"]) {
+        if (!r.IsSequence()) report(r, "'rooms' should be a list of room names");
+        else
+          for (const YAML::Node& x : r)
+            if (auto rn = name(x, "rooms")) d.rooms.push_back(*rn), door_rooms_.push_back({*rn, x});
+      }
+      if (!nm || !unique(w.doors, *nm, "door", n)) continue;
+      d.name = *nm;
+      d.area = area.value_or(Polygon{});
+      d.where = at(n);
+      w.doors.push_back(std::move(d));
+    }
+  }
+  void forbidden(const YAML::Node& list, World& w) {
+    for (const YAML::Node& n : list) {
+      if (!entry(n, "forbidden")) continue;
+      keys(n, {"name", "area"}, "a forbidden zone");
+      auto nm = name(required(n, "name", "a forbidden zone"), "name");
+      auto area = polygon(required(n, "area", "a forbidden zone"), "area");
+      if (!nm || !unique(w.forbidden, *nm, "forbidden zone", n)) continue;
+      w.forbidden.push_back(ForbiddenZone{*nm, area.value_or(Polygon{}), at(n)});
+    }
+  }
+  void waypoints(const YAML::Node& list, World& w) {
+    for (const YAML::Node& n : list) {
+      if (!entry(n, "waypoints")) continue;
+      keys(n, {"name", "pose", "room"}, "a waypoint");
+      auto nm = name(required(n, "name", "a waypoint"), "name");
+      Waypoint p;
+      if (const YAML::Node pose = required(n, "pose", "a waypoint"))
+        if (auto v = numbers(pose, "pose", 3, "[x, y, theta]")) p.pose = Pose2{{(*v)[0], (*v)[1]}, (*v)[2]};
+      if (const YAML::Node r = n["room"])
+        if (auto rn = name(r, "room")) p.room = *rn, room_refs_.push_back({*rn, r});
+      if (!nm || !unique(w.waypoints, *nm, "waypoint", n)) continue;
+      p.name = *nm;
+      p.where = at(n);
+      claim(p.name, "waypoint", p.where, n);
+      w.waypoints.push_back(std::move(p));
+      waypoint_nodes_.push_back(n);
+    }
+  }
+  void scenes(const YAML::Node& list, World& w) {
+    for (const YAML::Node& n : list) {
+      if (!entry(n, "scenes")) continue;
+      keys(n, {"name", "waypoint", "approach", "room"}, "a scene");
+      auto nm = name(required(n, "name", "a scene"), "name");
+      Scene s;
+      if (auto wp = name(required(n, "waypoint", "a scene"), "waypoint")) s.waypoint = *wp, waypoint_refs_.push_back({*wp, n["waypoint"]});
+      s.approach = arm_pose(required(n, "approach", "a scene"), "approach");
+      if (const YAML::Node r = n["room"])
+        if (auto rn = name(r, "room")) s.room = *rn, room_refs_.push_back({*rn, r});
+      if (!nm || !unique(w.scenes, *nm, "scene", n)) continue;
+      s.name = *nm;
+      s.where = at(n);
+      claim(s.name, "scene", s.where, n);
+      w.scenes.push_back(std::move(s));
+    }
+  }
+  void items(const YAML::Node& list, World& w) {
+    for (const YAML::Node& n : list) {
+      if (!entry(n, "items")) continue;
+      keys(n, {"name", "label", "icon", "scene", "waypoint", "approach"}, "an item");
+      auto nm = name(required(n, "name", "an item"), "name");
+      Item it;
+      if (const YAML::Node l = n["label"]) it.label = text(l, "label").value_or("");
+      if (const YAML::Node i = n["icon"]) it.icon = text(i, "icon").value_or("");
+      if (const YAML::Node s = n["scene"])
+        if (auto sn = name(s, "scene")) it.scene = *sn;
+      if (const YAML::Node p = n["waypoint"])
+        if (auto wn = name(p, "waypoint")) it.waypoint = *wn, waypoint_refs_.push_back({*wn, p});
+      if (!n["scene"] && !n["waypoint"]) report(n, "an item needs a 'scene' (where it lies) or a 'waypoint'");
+      it.approach = arm_pose(required(n, "approach", "an item"), "approach");
+      if (!nm || !unique(w.items, *nm, "item", n)) continue;
+      it.name = *nm;
+      if (it.label.empty()) it.label = it.name;
+      it.where = at(n);
+      claim(it.name, "item", it.where, n);
+      w.items.push_back(std::move(it));
+      item_nodes_.push_back(n);
+    }
+  }
+  void robot(const YAML::Node& n, World& w) {
+    if (!n.IsDefined()) return;
+    if (!n.IsMap()) return report(n, "'robot' should be a mapping {start, radius, speed, arm, ...}");
+    keys(n, {"start", "heading", "radius", "speed", "arm_speed", "arm"}, "'robot'");
+    if (auto s = name(required(n, "start", "'robot'"), "start")) w.robot.start = *s, waypoint_refs_.push_back({*s, n["start"]});
+    if (const YAML::Node h = n["heading"])
+      if (auto s = name(h, "heading")) w.robot.heading = *s;
+    claim(w.robot.heading, "angle", n["heading"] ? at(n["heading"]) : at(n), n["heading"] ? n["heading"] : n);
+    auto positive = [&](const char* key, double& out) {
+      if (const YAML::Node v = n[key])
+        if (auto x = number(v, key); x && check(v, *x > 0, q(key) + " should be positive")) out = *x;
+    };
+    if (const YAML::Node v = n["radius"])
+      if (auto x = number(v, "radius"); x && check(v, *x >= 0, "'radius' should not be negative")) w.robot.radius_m = *x;
+    positive("speed", w.robot.speed_m_s);
+    positive("arm_speed", w.robot.arm_speed_m_s);
+    const YAML::Node arm = required(n, "arm", "'robot'");
+    if (!arm.IsDefined()) return;
+    if (!arm.IsMap()) return report(arm, "'arm' should map rest, transport, drop and hand_over to poses");
+    keys(arm, {"rest", "transport", "drop", "hand_over"}, "'arm'");
+    w.robot.arm.rest = arm_pose(required(arm, "rest", "'arm'"), "rest");
+    w.robot.arm.transport = arm_pose(required(arm, "transport", "'arm'"), "transport");
+    w.robot.arm.drop = arm_pose(required(arm, "drop", "'arm'"), "drop");
+    w.robot.arm.hand_over = arm_pose(required(arm, "hand_over", "'arm'"), "hand_over");
+  }
+  void person(const YAML::Node& n, World& w) {
+    if (!n.IsDefined()) return;
+    if (!n.IsMap()) return report(n, "'person' should be a mapping {name, waypoint}");
+    keys(n, {"name", "waypoint"}, "'person'");
+    w.person.name = text(n["name"], "name").value_or("the person");
+    if (auto s = name(required(n, "waypoint", "'person'"), "waypoint"))
+      w.person.waypoint = *s, waypoint_refs_.push_back({*s, n["waypoint"]});
+  }
+
+  // ---- references between sections ----------------------------------------------------------
+  void references(World& w) {
+    std::vector<std::string> wps, rms, scs;
+    for (const auto& p : w.waypoints) wps.push_back(p.name);
+    for (const auto& r : w.rooms) rms.push_back(r.name);
+    for (const auto& s : w.scenes) scs.push_back(s.name);
+    for (const auto& [nm, n] : waypoint_refs_)
+      if (!w.waypoint(nm)) report(n, "unknown waypoint " + q(nm) + " (known: " + join(wps) + ")");
+    for (const auto& [nm, n] : room_refs_)
+      if (!w.room(nm)) report(n, "unknown room " + q(nm) + " (known: " + join(rms) + ")");
+    for (const auto& [nm, n] : door_rooms_)
+      if (!w.room(nm)) report(n, "unknown room " + q(nm) + " (known: " + join(rms) + ")");
+    for (std::size_t i = 0; i < w.items.size(); ++i) {
+      Item& it = w.items[i];
+      if (it.scene.empty()) continue;
+      const YAML::Node n = item_nodes_[i];
+      const Scene* s = w.scene(it.scene);
+      if (!s) {
+        report(n["scene"], "unknown scene " + q(it.scene) + " (known: " + join(scs) + ")");
+        continue;
+      }
+      if (!it.waypoint.empty() && it.waypoint != s->waypoint)
+        report(n["waypoint"], "item " + q(it.name) + " lies in scene " + q(s->name) + ", which is worked from " +
+                                  q(s->waypoint) + ", not " + q(it.waypoint));
+      it.waypoint = s->waypoint;  // objects lying in a scene are grasped from the scene's waypoint
+    }
+    // A waypoint without a room lies in the room whose area holds it; a scene, in its waypoint's.
+    for (auto& p : w.waypoints)
+      if (p.room.empty())
+        for (const auto& r : w.rooms)
+          if (r.area.vertices.size() >= 3 && inside(r.area, p.pose.at)) {
+            p.room = r.name;
+            break;
+          }
+    for (auto& s : w.scenes)
+      if (s.room.empty())
+        if (const Waypoint* p = w.waypoint(s.waypoint)) s.room = p->room;
+  }
+
+  // ---- against the map ---------------------------------------------------------------------
+  void map_checks(World& w) {
+    try {
+      w.map = loader_(w.map_file);
+    } catch (const InputError& e) {
+      for (const Diagnostic& d : e.diagnostics()) problems_.push_back(d);
+      return;
+    }
+    RoutePlanner planner(w);
+    std::set<std::string> closed = planner.closed_doors();
+    for (std::size_t i = 0; i < w.waypoints.size(); ++i) {
+      const Waypoint& p = w.waypoints[i];
+      std::string why = planner.why_blocked(p.pose.at, closed);
+      if (!why.empty()) report(waypoint_nodes_[i]["pose"], "waypoint " + q(p.name) + " is " + why);
+    }
+    for (const Door& d : w.doors)
+      if (d.area.vertices.size() >= 3 && cells_inside(w.map, d.area).empty())
+        report(d.where, "door " + q(d.name) + " covers no cell of the map (is it outside the map, or thinner than a cell?)");
+  }
+
+  std::string_view text_;
+  const std::string& file_;
+  const MapLoader& loader_;
+  std::vector<Diagnostic> problems_;
+  std::map<std::string, std::pair<std::string, SourceLocation>> objects_;
+  std::map<std::string, Point3> positions_, rotations_;
+  std::vector<std::pair<std::string, YAML::Node>> waypoint_refs_, room_refs_, door_rooms_;
+  std::vector<YAML::Node> waypoint_nodes_, item_nodes_;
+};
+
+}  // namespace
+
+bool is_world_name(std::string_view s) {
+  if (s.empty() || s.size() > 200 || !(s[0] >= 'a' && s[0] <= 'z')) return false;
+  for (char c : s)
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_')) return false;
+  return true;
+}
+
+World read_world(std::string_view text, const std::string& file, const MapLoader& map_loader) {
+  return WorldReader(text, file, map_loader).read();
+}
+
+World load_world(const std::string& path) {
+  std::string text = read_file(path);
+  return read_world(text, path, [](const std::string& map_path) { return load_occupancy_map(map_path); });
+}
+
+}  // namespace midas::world
