@@ -225,8 +225,9 @@ PgmImage read_pgm(std::string_view b, const std::string& file) {
       if (pos >= b.size())
         pgm_error(file, "truncated data at byte " + std::to_string(pos) + ": found " + std::to_string(i) + " of " +
                             std::to_string(n) + " pixels");
+      std::size_t start = pos;
       long long v = h.number("pixel value");
-      if (v > maxval) pgm_error(file, "pixel " + std::to_string(i) + " (byte " + std::to_string(pos) + ") is above the maximum grey value");
+      if (v > maxval) pgm_error(file, "pixel " + std::to_string(i) + " (byte " + std::to_string(start) + ") is above the maximum grey value");
       img.pixels[i] = static_cast<int>(v);
     }
   }

@@ -343,8 +343,9 @@ class WorldReader {
       keys(n, {"name", "pose", "room"}, "a waypoint");
       auto nm = name(required(n, "name", "a waypoint"), "name");
       Waypoint p;
+      bool placed = false;
       if (const YAML::Node pose = required(n, "pose", "a waypoint"))
-        if (auto v = numbers(pose, "pose", 3, "[x, y, theta]")) p.pose = Pose2{{(*v)[0], (*v)[1]}, (*v)[2]};
+        if (auto v = numbers(pose, "pose", 3, "[x, y, theta]")) p.pose = Pose2{{(*v)[0], (*v)[1]}, (*v)[2]}, placed = true;
       if (const YAML::Node r = n["room"])
         if (auto rn = name(r, "room")) p.room = *rn, room_refs_.push_back({*rn, r});
       if (!nm || !unique(w.waypoints, *nm, "waypoint", n)) continue;
@@ -352,7 +353,7 @@ class WorldReader {
       p.where = at(n);
       claim(p.name, "waypoint", p.where, n);
       w.waypoints.push_back(std::move(p));
-      waypoint_nodes_.push_back(n);
+      waypoint_nodes_.push_back(placed ? n : YAML::Node());
     }
   }
   void scenes(const YAML::Node& list, World& w) {
@@ -480,6 +481,7 @@ class WorldReader {
     std::set<std::string> closed = planner.closed_doors();
     for (std::size_t i = 0; i < w.waypoints.size(); ++i) {
       const Waypoint& p = w.waypoints[i];
+      if (waypoint_nodes_[i].IsNull()) continue;  // its pose is already refused
       std::string why = planner.why_blocked(p.pose.at, closed);
       if (!why.empty()) report(waypoint_nodes_[i]["pose"], "waypoint " + q(p.name) + " is " + why);
     }

@@ -1,0 +1,184 @@
+// The world file: the example loads whole; each kind of mistake is refused with file:line:col
+// and the field it concerns, several at once.
+#include <gtest/gtest.h>
+
+#include "grids.hpp"
+#include "world/world_file.hpp"
+
+namespace midas::world {
+namespace {
+
+// A 2 m x 1 m room at 0.1 m per cell with one occupied cell at (1.05, 0.55).
+OccupancyGrid room_map(const std::string&) {
+  World w = testing::world_from_art({
+      "....................",
+      "....................",
+      "....................",
+      "....................",
+      "..........#.........",
+      "....................",
+      "....................",
+      "....................",
+      "....................",
+      "....................",
+  });
+  return w.map;
+}
+
+const std::string kValid = R"(map: room.yaml
+robot:
+  start: p1
+  radius: 0.1
+  arm:
+    rest:      {position: pr, rotation: rr}
+    transport: {position: pt, rotation: rt}
+    drop:      {position: pd, rotation: rd}
+    hand_over: {position: ph, rotation: rh}
+person: {waypoint: p2}
+rooms:
+  - {name: den, area: [[0, 0], [2, 0], [2, 1], [0, 1]]}
+waypoints:
+  - {name: p1, pose: [0.3, 0.5, 0]}
+  - {name: p2, pose: [1.7, 0.5, 3.14]}
+scenes:
+  - {name: desk, waypoint: p2, approach: {position: pa, rotation: ra, xyz: [0.4, 0, 0.7], rpy: [0, 1.2, 0]}}
+items:
+  - {name: pen, label: blue pen, icon: "P", scene: desk, approach: {position: pb, rotation: rb}}
+)";
+
+World read(const std::string& text) { return read_world(text, "w.yaml", room_map); }
+
+std::string errors(const std::string& text) {
+  try {
+    read(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+TEST(WorldFile, ReadsEverySection) {
+  World w = read(kValid);
+  EXPECT_EQ(w.map_file, "room.yaml");
+  EXPECT_EQ(w.robot.start, "p1");
+  EXPECT_EQ(w.robot.heading, "abm");
+  EXPECT_DOUBLE_EQ(w.robot.radius_m, 0.1);
+  EXPECT_DOUBLE_EQ(w.robot.speed_m_s, 0.2);
+  EXPECT_EQ(w.robot.arm.hand_over.position, "ph");
+  EXPECT_EQ(w.person.name, "the person");
+  ASSERT_EQ(w.waypoints.size(), 2u);
+  EXPECT_EQ(w.waypoints[1].room, "den");  // found from the room's area
+  EXPECT_EQ(w.waypoints[1].where.line, 15);
+  ASSERT_NE(w.scene("desk"), nullptr);
+  EXPECT_DOUBLE_EQ(w.scene("desk")->approach.xyz.z, 0.7);
+  EXPECT_EQ(w.scene("desk")->room, "den");
+  ASSERT_NE(w.item("pen"), nullptr);
+  EXPECT_EQ(w.item("pen")->waypoint, "p2");  // from its scene
+  EXPECT_EQ(w.item("pen")->label, "blue pen");
+  EXPECT_EQ(w.item("pen")->where.line, 19);
+  EXPECT_EQ(w.map.width, 20);
+  EXPECT_DOUBLE_EQ(w.via_radius_m, 0.4);
+}
+
+TEST(WorldFile, LoadsTheExampleApartment) {
+  World w = load_world(std::string(MIDAS_SOURCE_DIR) + "/examples/sam/world.yaml");
+  EXPECT_EQ(w.waypoints.size(), 9u);
+  EXPECT_EQ(w.doors.size(), 6u);
+  EXPECT_EQ(w.person.waypoint, "pt5");
+  EXPECT_EQ(w.item("migralgine")->waypoint, "pt2");
+  EXPECT_EQ(w.waypoint("pt5")->room, "living-room");
+  EXPECT_EQ(w.map.width, 260);
+}
+
+TEST(WorldFile, RefusesUnknownKeys) {
+  EXPECT_EQ(errors(replaced(kValid, "  radius: 0.1", "  raduis: 0.1")),
+            "w.yaml:4:3: error: unknown key 'raduis' in 'robot' (expected start, heading, radius, speed, arm_speed, arm)");
+  EXPECT_EQ(errors(replaced(kValid, "{name: p1, pose", "{name: p1, room: den, pos")),
+            "w.yaml:14:5: error: a waypoint has no 'pose'\n"
+            "w.yaml:14:27: error: unknown key 'pos' in a waypoint (expected name, pose, room)");
+}
+
+TEST(WorldFile, RefusesMissingFields) {
+  EXPECT_EQ(errors(replaced(kValid, "  start: p1\n", "")), "w.yaml:3:3: error: 'robot' has no 'start'");
+  EXPECT_EQ(errors(replaced(kValid, ", approach: {position: pb, rotation: rb}", "")),
+            "w.yaml:19:5: error: an item has no 'approach'");
+  EXPECT_EQ(errors(replaced(kValid, "    drop:      {position: pd, rotation: rd}\n", "")),
+            "w.yaml:6:5: error: 'arm' has no 'drop'");
+}
+
+TEST(WorldFile, RefusesDuplicateNames) {
+  EXPECT_EQ(errors(replaced(kValid, "{name: p2, pose", "{name: p1, pose")),
+            "w.yaml:10:20: error: unknown waypoint 'p2' (known: p1)\n"
+            "w.yaml:15:5: error: waypoint 'p1' is defined twice (first at line 14)\n"
+            "w.yaml:17:28: error: unknown waypoint 'p2' (known: p1)");
+  // Waypoints, scenes, items and arm poses are all PDDL objects of one problem.
+  EXPECT_EQ(errors(replaced(kValid, "{name: pen,", "{name: p2,")),
+            "w.yaml:19:5: error: item 'p2' has the name of the waypoint at line 15");
+  EXPECT_EQ(errors(replaced(kValid, "{position: pb, rotation: rb}", "{position: pa, rotation: rb, xyz: [1, 2, 3]}")),
+            "w.yaml:19:68: error: arm position 'pa' is given two different values");
+}
+
+TEST(WorldFile, RefusesUnknownReferences) {
+  EXPECT_EQ(errors(replaced(kValid, "person: {waypoint: p2}", "person: {waypoint: p9}")),
+            "w.yaml:10:20: error: unknown waypoint 'p9' (known: p1, p2)");
+  EXPECT_EQ(errors(replaced(kValid, "scene: desk", "scene: shelf")),
+            "w.yaml:19:52: error: unknown scene 'shelf' (known: desk)");
+  EXPECT_EQ(errors(replaced(kValid, "{name: p1, pose: [0.3, 0.5, 0]}", "{name: p1, room: attic, pose: [0.3, 0.5, 0]}")),
+            "w.yaml:14:22: error: unknown room 'attic' (known: den)");
+}
+
+TEST(WorldFile, RefusesBadPolygonsAndNumbers) {
+  EXPECT_EQ(errors(replaced(kValid, "area: [[0, 0], [2, 0], [2, 1], [0, 1]]", "area: [[0, 0], [2, 0]]")),
+            "w.yaml:12:23: error: 'area' has 2 vertices; a polygon needs at least 3");
+  EXPECT_EQ(errors(replaced(kValid, "pose: [0.3, 0.5, 0]", "pose: [0.3, half, 0]")),
+            "w.yaml:14:28: error: 'pose' should be a number, not 'half'");
+  EXPECT_EQ(errors(replaced(kValid, "pose: [0.3, 0.5, 0]", "pose: [0.3, 0.5]")),
+            "w.yaml:14:22: error: 'pose' should be [x, y, theta]");
+  EXPECT_EQ(errors(replaced(kValid, "radius: 0.1", "radius: .nan")),
+            "w.yaml:4:11: error: 'radius' should be a finite number, not '.nan'");
+}
+
+TEST(WorldFile, RefusesWaypointsTheBaseCannotStandOn) {
+  // (1.05, 0.55) is the occupied cell; with the 0.1 m radius its neighbours are blocked too.
+  EXPECT_EQ(errors(replaced(kValid, "pose: [0.3, 0.5, 0]", "pose: [1.15, 0.55, 0]")),
+            "w.yaml:14:22: error: waypoint 'p1' is in an obstacle (inflated by the robot's radius)");
+  std::string zoned = replaced(kValid, "waypoints:", "forbidden:\n  - {name: rug, area: [[0, 0], [0.6, 0], [0.6, 1], [0, 1]]}\nwaypoints:");
+  EXPECT_EQ(errors(zoned), "w.yaml:16:22: error: waypoint 'p1' is in forbidden zone 'rug'");
+  EXPECT_EQ(errors(replaced(kValid, "pose: [0.3, 0.5, 0]", "pose: [-3, 0.5, 0]")),
+            "w.yaml:14:22: error: waypoint 'p1' is outside the map");
+}
+
+TEST(WorldFile, ReportsSeveralProblemsAtOnce) {
+  std::string bad = replaced(replaced(replaced(kValid, "  radius: 0.1", "  radius: wide"), "scene: desk", "scene: bench"),
+                             "{name: den,", "{name: Den,");
+  std::string e = errors(bad);
+  EXPECT_NE(e.find("w.yaml:4:11: error: 'radius' should be a number, not 'wide'"), std::string::npos) << e;
+  EXPECT_NE(e.find("w.yaml:12:12: error: 'name' 'Den' is not a name"), std::string::npos) << e;
+  EXPECT_NE(e.find("w.yaml:19:52: error: unknown scene 'bench' (known: desk)"), std::string::npos) << e;
+}
+
+TEST(WorldFile, RefusesMalformedYaml) {
+  EXPECT_EQ(errors("map: [x\n"), "w.yaml:2:1: error: YAML: end of sequence flow not found");
+  EXPECT_EQ(errors("- just\n- a list\n"),
+            "w.yaml:1:1: error: a world file is a YAML mapping with 'map', 'robot', 'person' and 'waypoints'");
+  EXPECT_EQ(errors(""), "w.yaml:1:1: error: a world file is a YAML mapping with 'map', 'robot', 'person' and 'waypoints'");
+  EXPECT_EQ(errors(std::string(40, '[')), "w.yaml:1:33: error: brackets nested more than 32 deep");
+}
+
+TEST(WorldFile, MapErrorsComeThrough) {
+  try {
+    load_world(std::string(MIDAS_SOURCE_DIR) + "/tests/data/world/bad-map/world.yaml");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("map.pgm: error: PGM: truncated data"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace midas::world
