@@ -1,0 +1,148 @@
+// `midas world show|problem|check` as a user runs them: pictures that are valid SVG and PNG, the
+// problem on stdout or in a file, exit 2 with a located diagnostic for bad input.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "common/files.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status;
+  std::string out, err;
+};
+
+class WorldCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("midas-world-cli-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Result midas(const std::string& args) {
+    std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
+    std::string cmd = std::string("cd ") + MIDAS_SOURCE_DIR + " && " + MIDAS_BINARY + " " + args + " >" + out + " 2>" + err;
+    int raw = std::system(cmd.c_str());
+    return Result{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, midas::read_file(out), midas::read_file(err)};
+  }
+  std::string path(const std::string& name) { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+const std::string kWorld = "examples/sam/world.yaml";
+
+std::uint32_t big_endian(const std::string& s, std::size_t at) {
+  std::uint32_t v = 0;
+  for (std::size_t i = 0; i < 4; ++i) v = v << 8 | static_cast<unsigned char>(s.at(at + i));
+  return v;
+}
+
+TEST_F(WorldCli, ShowWritesAnSvg) {
+  Result r = midas("world show " + kWorld + " -o " + path("map.svg") + " --route pt1,pt5");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("route pt1 -> pt5"), std::string::npos) << r.err;
+  std::string svg = midas::read_file(path("map.svg"));
+  EXPECT_EQ(svg.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"780\" height=\"540\"", 0), 0u);
+  EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
+  for (const char* text : {">pt1</text>", ">pt5</text>", ">kitchen</text>", ">table</text>", "migralgine</text>"})
+    EXPECT_NE(svg.find(text), std::string::npos) << text;
+  EXPECT_NE(svg.find("stroke=\"#ff7800\""), std::string::npos);  // the route
+  EXPECT_NE(svg.find("fill=\"#28aa3c\""), std::string::npos);    // open doors
+  EXPECT_EQ(svg.find("fill=\"#8c501e\""), std::string::npos);    // and no closed one
+  // Closing a door turns it brown. xmllint, if installed, would be the judge; count tags here.
+  ASSERT_EQ(midas("world show " + kWorld + " -o " + path("shut.svg") + " --close living-door").status, 0);
+  std::string shut = midas::read_file(path("shut.svg"));
+  EXPECT_NE(shut.find("fill=\"#8c501e\""), std::string::npos);
+  std::size_t opened = 0, closed = 0;
+  for (std::size_t at = 0; (at = shut.find('<', at)) != std::string::npos; ++at)
+    if (shut.compare(at, 2, "</") == 0) ++closed;
+    else if (shut.compare(at, 2, "<?") != 0 && shut.find("/>", at) > shut.find('>', at)) ++opened;
+  EXPECT_EQ(opened, closed);
+}
+
+TEST_F(WorldCli, ShowWritesAPng) {
+  Result r = midas("world show " + kWorld + " -o " + path("map.png"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::string png = midas::read_file(path("map.png"));
+  ASSERT_GT(png.size(), 33u);
+  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_EQ(big_endian(png, 8), 13u);  // the IHDR chunk comes first
+  EXPECT_EQ(png.substr(12, 4), "IHDR");
+  EXPECT_EQ(big_endian(png, 16), 260u * 3);  // 3 pixels per cell
+  EXPECT_EQ(big_endian(png, 20), 180u * 3);
+  EXPECT_EQ(png.substr(png.size() - 8, 4), "IEND");
+}
+
+TEST_F(WorldCli, ShowRefusesBadOptions) {
+  Result r = midas("world show " + kWorld + " -o " + path("map.gif"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--output: error: the picture's file name should end in .svg or .png"), std::string::npos) << r.err;
+  r = midas("world show " + kWorld + " -o " + path("map.svg") + " --route pt1,pt42");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--route: error: unknown waypoint 'pt42' (known waypoints: pt1, pt2"), std::string::npos) << r.err;
+  r = midas("world show " + kWorld + " -o " + path("map.svg") + " --route pt1,pt8 --close bathroom-door");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("no route from pt1 to pt8"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("map.svg")));
+}
+
+TEST_F(WorldCli, ProblemPrintsOrWritesAProblemThatPlans) {
+  Result r = midas("world problem " + kWorld + " --goal 'bring migralgine to the person'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("(define (problem bring-migralgine-to-the-person)"), std::string::npos);
+  EXPECT_NE(r.out.find("(:goal (position migralgine pt5))"), std::string::npos);
+  ASSERT_EQ(midas("world problem " + kWorld + " --goal 'bring migralgine to the person' -o " + path("p.pddl")).status, 0);
+  EXPECT_EQ(midas::read_file(path("p.pddl")), r.out);
+  Result plan = midas("plan examples/sam/domain.pddl " + path("p.pddl"));
+  EXPECT_EQ(plan.status, 0) << plan.err;
+  EXPECT_NE(plan.out.find("(move-mobile-base pt3 pt4 ptrt rotrt abm)"), std::string::npos) << plan.out;
+  EXPECT_NE(plan.err.find("14 actions"), std::string::npos) << plan.err;
+}
+
+TEST_F(WorldCli, ProblemRefusesABadGoalWithExit2) {
+  Result r = midas("world problem " + kWorld + " --goal 'bring aspirin to me' -o " + path("p.pddl"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "goal:1:7: error: unknown item 'aspirin' (known items: migralgine, glass, book)\n"
+                   "  bring aspirin to me\n        ^\n");
+  EXPECT_FALSE(fs::exists(path("p.pddl")));
+  r = midas("world problem " + kWorld + " --goal 'bring migralgine to me' --close front-door");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--close: error: unknown door 'front-door' (known doors: kitchen-door"), std::string::npos) << r.err;
+}
+
+TEST_F(WorldCli, WorldFileErrorsShowTheLine) {
+  std::string bad = path("world.yaml");
+  std::string text = midas::read_file(std::string(MIDAS_SOURCE_DIR) + "/" + kWorld);
+  text.replace(text.find("  start: pt1"), 12, "  start: pt0");
+  text.replace(text.find("map: map.yaml"), 13, "map: " + std::string(MIDAS_SOURCE_DIR) + "/examples/sam/map.yaml");
+  midas::write_file_atomically(bad, text);
+  Result r = midas("world check " + bad);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(bad + ":8:10: error: unknown waypoint 'pt0' (known: pt1, pt2"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("\n    start: pt0\n           ^"), std::string::npos) << r.err;
+}
+
+TEST_F(WorldCli, CheckReportsPathsAndUnreachablePairs) {
+  Result r = midas("world check " + kWorld);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("9 waypoints, 6 rooms, 6 doors (closed: none)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  pt3 - pt4: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  pt2 - pt4 passes pt3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("unreachable pairs (0)"), std::string::npos) << r.out;
+  r = midas("world check " + kWorld + " --close bathroom-door");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("closed: bathroom-door"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("unreachable pairs (8):\n  pt1 - pt8\n"), std::string::npos) << r.out;
+}
+
+}  // namespace
