@@ -1,0 +1,134 @@
+#include "robot/faults.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+
+namespace midas::robot {
+namespace {
+
+struct KindInfo {
+  Fault::Kind kind;
+  const char* name;
+  const char* arg;  // nullptr: takes none
+};
+
+constexpr KindInfo kKinds[] = {
+    {Fault::Kind::DoorClosed, "door-closed", "DOOR"},      {Fault::Kind::ArmFails, "arm-fails", nullptr},
+    {Fault::Kind::ObjectMissing, "object-missing", "ITEM"}, {Fault::Kind::Silent, "silent", "COMPONENT"},
+    {Fault::Kind::Bumper, "bumper", nullptr},              {Fault::Kind::EmergencyStop, "emergency-stop", nullptr},
+};
+
+[[noreturn]] void fail(const SourceLocation& where, std::string_view text, const std::string& what) {
+  throw InputError(Diagnostic{where, "fault '" + std::string(text) + "': " + what});
+}
+
+template <class T>
+std::string names_of(const std::vector<T>& v) {
+  if (v.empty()) return "none";
+  std::string out;
+  for (const T& x : v) out += (out.empty() ? "" : ", ") + x.name;
+  return out;
+}
+
+}  // namespace
+
+std::string_view fault_name(Fault::Kind k) {
+  for (const KindInfo& i : kKinds)
+    if (i.kind == k) return i.name;
+  return "?";
+}
+
+std::string fault_usage() {
+  std::string out;
+  for (const KindInfo& i : kKinds) {
+    out += out.empty() ? "" : ", ";
+    out += i.name;
+    if (i.arg) out += std::string("=") + i.arg;
+  }
+  return out;
+}
+
+const std::vector<std::string>& component_names() {
+  static const std::vector<std::string> names = {"base", "arm", "gripper", "camera", "display"};
+  return names;
+}
+
+Fault parse_fault(std::string_view text, const SourceLocation& where) {
+  Fault f;
+  f.text = std::string(text);
+  std::string_view rest = text;
+  if (auto at = rest.rfind('@'); at != std::string_view::npos) {
+    std::string time(rest.substr(at + 1));
+    rest = rest.substr(0, at);
+    char* end = nullptr;
+    double s = time.empty() ? -1 : std::strtod(time.c_str(), &end);
+    if (time.empty() || end != time.c_str() + time.size() || !std::isfinite(s) || s < 0 || s > 1e9)
+      fail(where, text, "'" + time + "' after @ is not a time in seconds (a number, 0 or more)");
+    f.at = std::chrono::duration_cast<Duration>(std::chrono::duration<double>(s));
+  }
+  std::string_view name = rest;
+  bool has_arg = false;
+  if (auto eq = rest.find('='); eq != std::string_view::npos) {
+    name = rest.substr(0, eq);
+    f.arg = std::string(rest.substr(eq + 1));
+    has_arg = true;
+  }
+  const KindInfo* info = nullptr;
+  for (const KindInfo& i : kKinds)
+    if (name == i.name) info = &i;
+  if (!info)
+    fail(where, text, name.empty() ? "no fault name (known: " + fault_usage() + ")"
+                                   : "unknown fault '" + std::string(name) + "' (known: " + fault_usage() + ")");
+  f.kind = info->kind;
+  if (info->arg && (!has_arg || f.arg.empty()))
+    fail(where, text, std::string(info->name) + " needs an argument: " + info->name + "=" + info->arg);
+  if (!info->arg && has_arg) fail(where, text, std::string(info->name) + " takes no argument");
+  return f;
+}
+
+void check_fault(const Fault& f, const world::World& w, const SourceLocation& where) {
+  auto known = [](const auto& v, const std::string& name) {
+    for (const auto& x : v)
+      if (x.name == name) return true;
+    return false;
+  };
+  switch (f.kind) {
+    case Fault::Kind::DoorClosed:
+      if (!known(w.doors, f.arg)) fail(where, f.text, "unknown door '" + f.arg + "' (known: " + names_of(w.doors) + ")");
+      break;
+    case Fault::Kind::ObjectMissing:
+      if (!known(w.items, f.arg)) fail(where, f.text, "unknown item '" + f.arg + "' (known: " + names_of(w.items) + ")");
+      break;
+    case Fault::Kind::Silent: {
+      bool ok = false;
+      std::string all;
+      for (const std::string& c : component_names()) {
+        ok = ok || c == f.arg;
+        all += (all.empty() ? "" : ", ") + c;
+      }
+      if (!ok) fail(where, f.text, "unknown component '" + f.arg + "' (known: " + all + ")");
+      break;
+    }
+    default: break;
+  }
+}
+
+std::vector<Fault> parse_faults(const std::vector<std::string>& texts, const world::World& world,
+                                const SourceLocation& where) {
+  std::vector<Fault> out;
+  std::vector<Diagnostic> problems;
+  for (const std::string& t : texts) {
+    try {
+      Fault f = parse_fault(t, where);
+      check_fault(f, world, where);
+      out.push_back(std::move(f));
+    } catch (const InputError& e) {
+      problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
+    }
+  }
+  if (!problems.empty()) throw InputError(std::move(problems));
+  return out;
+}
+
+}  // namespace midas::robot

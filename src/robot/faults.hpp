@@ -1,0 +1,49 @@
+#pragma once
+// Fault injection for the simulated robot: `--fault NAME[=ARG][@SECONDS]` (repeatable) or the
+// world file's faults. docs/robot.md describes each fault's effect.
+//
+//   door-closed=DOOR      the door closes (a base on a route through it stops before it)
+//   arm-fails             the next arm command (move or barrier move, not the gripper) fails
+//   object-missing=ITEM   the item is not where the world says (camera and barrier miss it)
+//   silent=COMPONENT      base|arm|gripper|camera|display accepts commands and never answers
+//   bumper                the base's bumper is pressed
+//   emergency-stop        the person presses the emergency stop (User_EmergencyStop)
+//
+// @SECONDS is the simulated time at which the fault happens (default 0: from the start).
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/diagnostic.hpp"
+#include "robot/component.hpp"
+#include "world/world_model.hpp"
+
+namespace midas::robot {
+
+struct Fault {
+  enum class Kind { DoorClosed, ArmFails, ObjectMissing, Silent, Bumper, EmergencyStop };
+  Kind kind = Kind::ArmFails;
+  std::string arg;   // the door, item or component
+  Duration at{0};    // simulated time since the start
+  std::string text;  // as given, for reports: "door-closed=kitchen@12"
+};
+
+std::string_view fault_name(Fault::Kind k);  // "door-closed", ...
+// "door-closed=DOOR, arm-fails, object-missing=ITEM, silent=COMPONENT, bumper, emergency-stop"
+std::string fault_usage();
+// The components a fault can silence, in the robot's order.
+const std::vector<std::string>& component_names();
+
+// Parses one fault's syntax. Throws InputError at `where` (e.g. {"--fault", 0, 0}) naming the text
+// and what is wrong: unknown fault (listing the known ones), missing or unexpected argument, bad time.
+Fault parse_fault(std::string_view text, const SourceLocation& where);
+
+// Checks that the fault's argument names a door, item or component of this world; throws
+// InputError at `where` listing the known ones otherwise.
+void check_fault(const Fault& fault, const world::World& world, const SourceLocation& where);
+
+// Parses and checks every text; one InputError with every problem.
+std::vector<Fault> parse_faults(const std::vector<std::string>& texts, const world::World& world,
+                                const SourceLocation& where);
+
+}  // namespace midas::robot

@@ -1,0 +1,251 @@
+// The simulated MANUS arm and its gripper.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "robot/sim_components.hpp"
+
+namespace midas::robot {
+namespace {
+
+Duration from_seconds(double s) {
+  return std::chrono::duration_cast<Duration>(std::chrono::duration<double>(s));
+}
+
+double distance(const world::Point3& a, const world::Point3& b) {
+  return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+}
+
+std::string busy_reason(std::string_view component, std::uint64_t request) {
+  return std::string(component) + " busy with command #" + std::to_string(request);
+}
+
+std::string base_at(const SimWorld& w) {
+  return w.robot_waypoint.empty() ? std::string("between waypoints") : "at " + w.robot_waypoint;
+}
+
+}  // namespace
+
+// --- Arm
+
+SimArm::SimArm(SimWorld& world, const SimTimings& timings, EventSink sink)
+    : Component("arm", std::move(sink)), world_(world), timings_(timings) {}
+
+void SimArm::on_command(const Command& c) {
+  if (c.verb == "stop") {
+    // Stops where the last tick left it: a move cut short leaves the arm between poses.
+    if (motion_ && motion_->started && !motion_->barrier && !motion_->fail) {
+      world_.arm_position.clear();
+      world_.arm_rotation.clear();
+    }
+    motion_.reset();
+    return;
+  }
+  Motion m;
+  m.request = c.request_id;
+  if (c.verb == "move") {
+    m.position = string_arg(c, "position");
+    m.rotation = string_arg(c, "rotation");
+  } else if (c.verb == "move_until_barrier") {
+    m.barrier = true;
+    m.object = string_arg(c, "object");
+    std::int64_t mm = integer_arg(c, "max_distance_mm");
+    if (mm <= 0) throw CommandError("arm.move_until_barrier: max_distance_mm must be positive (" + std::to_string(mm) + ")");
+    m.max_distance_m = static_cast<double>(mm) / 1000.0;
+  } else {
+    throw CommandError("arm: unknown verb '" + c.verb + "' (known: move, move_until_barrier, stop)");
+  }
+  if (motion_)  // one command at a time: the running one goes on
+    answer_later({"Manus_ArmCommandFailed", {{"reason", busy_reason("arm", motion_->request)}}, m.request});
+  else
+    motion_ = std::move(m);
+}
+
+std::optional<std::string> SimArm::unreachable(const std::string& position, const std::string& rotation) const {
+  std::vector<const KnownArmPose*> poses = world_.arm_poses(position, rotation);
+  if (poses.empty()) return "unknown pose " + position + " " + rotation;
+  std::string why;
+  for (const KnownArmPose* p : poses) {
+    using K = KnownArmPose::Kind;
+    if (p->kind == K::SceneApproach) {
+      const world::Scene* s = world_.scene(p->owner);
+      if (s && s->waypoint == world_.robot_waypoint) return std::nullopt;
+      why = "the " + p->owner + " is not in front of the robot (its place is " + (s ? s->waypoint : "?") +
+            ", the base is " + base_at(world_) + ")";
+    } else if (p->kind == K::ItemApproach) {
+      const ItemState* i = world_.item(p->owner);
+      if (i && !i->waypoint.empty() && i->waypoint == world_.robot_waypoint) return std::nullopt;
+      why = "the " + p->owner + " is not in front of the robot (it is " + world_.where(p->owner) + ", the base is " +
+            base_at(world_) + ")";
+    } else {
+      return std::nullopt;  // the robot's own poses are reachable anywhere
+    }
+  }
+  return why;
+}
+
+std::optional<std::string> SimArm::barrier_miss(const std::string& object) const {
+  const ItemState* i = world_.item(object);
+  if (!i) return "unknown item " + object;
+  const world::Item* model = nullptr;
+  for (const world::Item& it : world_.world().items)
+    if (it.name == object) model = &it;
+  if (!model) return "unknown item " + object;
+  if (!world_.gripper_open) return "the gripper is closed";
+  if (!world_.arm_at(model->approach))
+    return "the arm is not at the " + object + "'s approach pose " + model->approach.position + " " +
+           model->approach.rotation;
+  if (i->place == ItemPlace::Held || i->place == ItemPlace::Person) return "the " + object + " is " + world_.where(object);
+  if (i->waypoint != world_.robot_waypoint)
+    return "the " + object + " is " + world_.where(object) + ", the base is " + base_at(world_);
+  if (i->missing) return "the " + object + " is not there";
+  return std::nullopt;
+}
+
+void SimArm::begin(Motion& m, Duration now) {
+  m.started = true;
+  m.start = now;
+  m.from = world_.arm_xyz;
+  m.to = world_.arm_xyz;
+  double speed = world_.world().robot.arm_speed_m_s;
+  if (fail_next_) {
+    m.fail = *fail_next_;
+    fail_next_.reset();
+    return;
+  }
+  if (!m.barrier) {
+    m.fail = unreachable(m.position, m.rotation);
+    if (m.fail) return;
+    m.to = world_.arm_poses(m.position, m.rotation).front()->pose.xyz;
+    double s = std::max(timings_.min_arm_move_s, distance(m.from, m.to) / speed);
+    m.duration = from_seconds(s);
+    world_.between_jaws.clear();
+    return;
+  }
+  std::optional<std::string> miss = barrier_miss(m.object);
+  if (!miss && timings_.barrier_object_distance_m > m.max_distance_m) miss = "the " + m.object + " is beyond reach";
+  double travel = miss ? m.max_distance_m : timings_.barrier_object_distance_m;
+  m.duration = from_seconds(travel / speed);
+  if (miss) {
+    // Learnt only at the end of the blind stroke.
+    m.fail = "MaxDistance " + std::to_string(static_cast<long long>(std::lround(m.max_distance_m * 1000))) +
+             " mm covered without the optical barrier crossing the " + m.object + ": " + *miss;
+  }
+}
+
+void SimArm::on_advance(Duration now) {
+  if (!motion_) return;
+  Motion& m = *motion_;
+  if (!m.started) {
+    begin(m, now);
+    // A failure known before moving (unknown pose, out of reach, fault) is answered at once; a
+    // blind move learns of its failure at the end of its stroke.
+    if (m.fail && m.duration == Duration{0}) {
+      Event e{"Manus_ArmCommandFailed", {{"reason", *m.fail}}, m.request};
+      motion_.reset();
+      emit(std::move(e));
+      return;
+    }
+  }
+  double t = m.duration.count() > 0 ? std::min(1.0, static_cast<double>((now - m.start).count()) /
+                                                        static_cast<double>(m.duration.count()))
+                                    : 1.0;
+  if (!m.barrier) {
+    if (t > 0) {
+      world_.arm_position.clear();
+      world_.arm_rotation.clear();
+    }
+    world_.arm_xyz = {m.from.x + t * (m.to.x - m.from.x), m.from.y + t * (m.to.y - m.from.y),
+                      m.from.z + t * (m.to.z - m.from.z)};
+  }
+  if (t < 1.0) return;
+  Event e;
+  if (m.fail) {
+    e = {"Manus_ArmCommandFailed", {{"reason", *m.fail}}, m.request};
+  } else if (m.barrier) {
+    world_.between_jaws = m.object;
+    e = {"Manus_OpticalBarrierCrossed", {{"object", m.object}}, m.request};
+  } else {
+    world_.arm_position = m.position;
+    world_.arm_rotation = m.rotation;
+    world_.arm_xyz = m.to;
+    e = {"Manus_ArmCommandFulfilled", {{"position", m.position}, {"rotation", m.rotation}}, m.request};
+  }
+  motion_.reset();
+  emit(std::move(e));
+}
+
+// --- Gripper
+
+SimGripper::SimGripper(SimWorld& world, const SimTimings& timings, EventSink sink)
+    : Component("gripper", std::move(sink)), world_(world), timings_(timings) {}
+
+void SimGripper::on_command(const Command& c) {
+  Action a;
+  a.request = c.request_id;
+  const std::string& action = string_arg(c, "action");
+  if (c.verb == "open") {
+    if (action != "SOPEN_GRIPPER_FULL")
+      throw CommandError("gripper.open: unknown action '" + action + "' (known: SOPEN_GRIPPER_FULL)");
+    a.open = true;
+  } else if (c.verb == "close") {
+    if (action != "SCLOSE_GRIPPER_FULL" && action != "SCLOSE_GRIPPER_ON_OBJECT")
+      throw CommandError("gripper.close: unknown action '" + action +
+                         "' (known: SCLOSE_GRIPPER_FULL, SCLOSE_GRIPPER_ON_OBJECT)");
+    a.on_object = action == "SCLOSE_GRIPPER_ON_OBJECT";
+  } else {
+    throw CommandError("gripper: unknown verb '" + c.verb + "' (known: open, close)");
+  }
+  if (action_)
+    answer_later({"Manus_ArmCommandFailed", {{"reason", busy_reason("gripper", action_->request)}}, a.request});
+  else
+    action_ = std::move(a);
+}
+
+void SimGripper::finish(Action& a) {
+  if (!a.open) {
+    world_.gripper_open = false;
+    if (!world_.between_jaws.empty() && world_.held.empty()) {
+      world_.grip(world_.between_jaws);
+    } else if (a.on_object && world_.held.empty()) {
+      a.fail = "nothing between the jaws: the gripper closed on air";
+    }
+    return;
+  }
+  world_.gripper_open = true;
+  if (world_.held.empty()) return;
+  std::string item = world_.held;
+  const world::Robot& robot = world_.world().robot;
+  const std::string& at = world_.robot_waypoint;
+  if (world_.arm_at(robot.arm.hand_over) && !at.empty() && at == world_.world().person.waypoint) {
+    world_.give_to_person(item);
+    emit({"User_ObjectTaken", {{"object", item}}, 0});
+    return;
+  }
+  for (const world::Scene& s : world_.world().scenes) {
+    if (world_.arm_at(s.approach) && s.waypoint == at) {
+      world_.put_in_scene(item, s.name);
+      return;
+    }
+  }
+  // The drop pose puts it down at the waypoint; anywhere else it falls there.
+  world_.put_at_waypoint(item, world_.nearest_waypoint());
+}
+
+void SimGripper::on_advance(Duration now) {
+  if (!action_) return;
+  Action& a = *action_;
+  if (!a.started) {
+    a.started = true;
+    a.start = now;
+  }
+  if (now - a.start < from_seconds(timings_.gripper_s)) return;
+  finish(a);
+  Event e = a.fail ? Event{"Manus_ArmCommandFailed", {{"reason", *a.fail}}, a.request}
+                   : Event{"Manus_ArmCommandFulfilled", {{"gripper", std::string(world_.gripper_open ? "open" : "closed")}},
+                           a.request};
+  action_.reset();
+  emit(std::move(e));
+}
+
+}  // namespace midas::robot

@@ -1,0 +1,149 @@
+#pragma once
+// The simulated SAM robot: the ground truth, the five simulated components, the faults, and the
+// wiring to the executor. `midas run` uses it like this:
+//
+//   midas::world::RoutePlanner planner(world);
+//   midas::robot::SimRobot robot(world, planner);
+//   robot.add_faults(midas::robot::parse_faults(fault_texts, world, {"--fault", 0, 0}));
+//   auto handlers = midas::exec::HandlerRegistry::with_builtins();
+//   midas::robot::register_sam_handlers(handlers, robot);           // sam_handlers.hpp
+//   auto compiled = midas::exec::compile(scenario, handlers);
+//   midas::robot::RunObserver observer(robot, &progress);           // display + report
+//   midas::exec::Executor executor(compiled, {.listener = &observer, ...});
+//   robot.connect(executor);                                         // events -> post_event
+//   while (executor.step()) robot.advance(executor.now());
+//   robot.world().where("migralgine"); robot.world().holds("(position migralgine pt5)");
+//   observer.failure_report();                                       // when it failed
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "exec/executor.hpp"
+#include "robot/component.hpp"
+#include "robot/faults.hpp"
+#include "robot/sim_components.hpp"
+#include "robot/sim_world.hpp"
+#include "world/route.hpp"
+
+namespace midas::robot {
+
+struct LoggedCommand {
+  Duration at{0};
+  Command command;
+};
+struct LoggedEvent {
+  Duration at{0};
+  Event event;
+};
+struct AppliedFault {
+  Duration at{0};  // when it took effect
+  Fault fault;
+};
+
+class SimRobot {
+ public:
+  // `world` (and `routes`' planner) must outlive the robot.
+  SimRobot(const world::World& world, RouteFn routes, SimTimings timings = {});
+  SimRobot(const world::World& world, const world::RoutePlanner& planner, SimTimings timings = {})
+      : SimRobot(world, [&planner](world::Point2 a, world::Point2 b, const std::set<std::string>& closed) {
+          return planner.route(a, b, closed);
+        }, timings) {}
+  SimRobot(const SimRobot&) = delete;
+  SimRobot& operator=(const SimRobot&) = delete;
+
+  // Every event from now on is also posted to the executor (by name; the fields stay in events()).
+  void connect(exec::Executor& executor);
+  // Or to any sink (an MQTT bridge, a test).
+  void connect(EventSink sink) { forward_ = std::move(sink); }
+
+  // Sends a command to its component; returns its request id (1, 2, ...). Throws CommandError for
+  // an unknown component or a malformed command.
+  std::uint64_t send(Command c);
+  std::uint64_t send(std::string component, std::string verb, Fields args = {});
+
+  // Once per tick, after the executor's step, with its time: applies the faults that are due, then
+  // advances every component (base, arm, gripper, camera, display).
+  void advance(Duration now);
+  // The time of the last advance, or, once connected to an executor, the executor's time (so that
+  // commands sent during a tick are stamped with it).
+  Duration now() const;
+
+  // Faults take effect at the first advance at or after their time.
+  void add_fault(Fault f);
+  void add_faults(const std::vector<Fault>& faults);
+  const std::vector<AppliedFault>& applied_faults() const { return applied_; }
+
+  SimWorld& world() { return world_; }
+  const SimWorld& world() const { return world_; }
+  const SimTimings& timings() const { return timings_; }
+  Component* component(std::string_view name);
+  SimBase& base() { return *base_; }
+  SimArm& arm() { return *arm_; }
+  SimGripper& gripper() { return *gripper_; }
+  SimCamera& camera() { return *camera_; }
+  SimDisplay& display() { return *display_; }
+
+  // The bumper as last reported by the base's events (what Base_IsBumperPressed() returns).
+  bool bumper_pressed() const { return bumper_pressed_; }
+
+  const std::vector<LoggedCommand>& commands() const { return commands_; }
+  const std::vector<LoggedEvent>& events() const { return events_; }
+  // The commands no event has answered yet (in the order sent); stop commands need no answer.
+  std::vector<LoggedCommand> unanswered() const;
+
+ private:
+  void on_event(const Event& e);
+  void apply(const Fault& f);
+
+  SimTimings timings_;
+  SimWorld world_;
+  std::unique_ptr<SimBase> base_;
+  std::unique_ptr<SimArm> arm_;
+  std::unique_ptr<SimGripper> gripper_;
+  std::unique_ptr<SimCamera> camera_;
+  std::unique_ptr<SimDisplay> display_;
+  EventSink forward_;
+  const exec::Executor* clock_ = nullptr;
+  Duration now_{0};
+  std::uint64_t next_request_ = 1;
+  bool bumper_pressed_ = false;
+  std::vector<Fault> pending_faults_;  // sorted by time
+  std::vector<AppliedFault> applied_;
+  std::vector<LoggedCommand> commands_;
+  std::vector<LoggedEvent> events_;
+};
+
+// An execution listener for a run with the simulated robot: shows the executor's messages
+// (DisplayMessage, DisplayAgentStatus) on the robot's display, records the states each agent went
+// through, and passes everything on to `next` (the progress output), if any.
+class RunObserver : public exec::ExecutionListener {
+ public:
+  struct StateVisit {
+    std::string agent, state;
+    Duration at{0};
+  };
+  // `failed_state`: the final state a failure leads to (the translator's PlanFailed).
+  explicit RunObserver(SimRobot& robot, exec::ExecutionListener* next = nullptr, std::string failed_state = "PlanFailed")
+      : robot_(robot), next_(next), failed_state_(std::move(failed_state)) {}
+
+  void state_entered(std::string_view agent, std::string_view state, std::uint64_t tick, Duration time) override;
+  void agent_ended(const exec::AgentOutcome& outcome, Duration time) override;
+  void message(std::string_view agent, std::string_view kind, std::string_view type, std::string_view text) override;
+
+  const std::vector<StateVisit>& visits() const { return visits_; }
+  // Why the run failed, in a few lines: the state the agent failed in and the cause (the failure
+  // event and its reason, or a time-out with the commands left unanswered, or an agent error),
+  // the faults that took effect, and where the robot is. Empty when every agent ended final in a
+  // state other than PlanFailed.
+  std::string failure_report() const;
+
+ private:
+  SimRobot& robot_;
+  exec::ExecutionListener* next_;
+  std::string failed_state_;
+  std::vector<StateVisit> visits_;
+  std::vector<exec::AgentOutcome> ended_;
+};
+
+}  // namespace midas::robot

@@ -1,0 +1,214 @@
+#include "robot/sim_world.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+
+namespace midas::robot {
+namespace {
+
+template <class T>
+const T* find_named(const std::vector<T>& v, std::string_view name) {
+  for (const T& x : v)
+    if (x.name == name) return &x;
+  return nullptr;
+}
+
+// "(position  migralgine pt5)" -> "position migralgine pt5", lower case: PDDL names ignore case.
+std::string normal_fact(std::string_view text) {
+  std::string out;
+  bool space = false;
+  for (char ch : text) {
+    if (ch == '(' || ch == ')' || std::isspace(static_cast<unsigned char>(ch))) {
+      space = !out.empty();
+      continue;
+    }
+    if (space) out += ' ';
+    space = false;
+    out += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string_view place_name(ItemPlace p) {
+  switch (p) {
+    case ItemPlace::Scene: return "scene";
+    case ItemPlace::Waypoint: return "waypoint";
+    case ItemPlace::Held: return "held";
+    case ItemPlace::Person: return "person";
+  }
+  return "?";
+}
+
+SimWorld::SimWorld(const world::World& w) : world_(&w) {
+  if (const world::Waypoint* start = waypoint(w.robot.start)) {
+    robot_pose = start->pose;
+    robot_waypoint = start->name;
+  }
+  using K = KnownArmPose::Kind;
+  poses_.push_back({K::Rest, "", w.robot.arm.rest});
+  poses_.push_back({K::Transport, "", w.robot.arm.transport});
+  poses_.push_back({K::Drop, "", w.robot.arm.drop});
+  poses_.push_back({K::HandOver, "", w.robot.arm.hand_over});
+  for (const world::Scene& s : w.scenes) poses_.push_back({K::SceneApproach, s.name, s.approach});
+  for (const world::Item& i : w.items) poses_.push_back({K::ItemApproach, i.name, i.approach});
+  arm_position = w.robot.arm.rest.position;
+  arm_rotation = w.robot.arm.rest.rotation;
+  arm_xyz = w.robot.arm.rest.xyz;
+
+  for (const world::Item& i : w.items) {
+    ItemState s;
+    s.name = i.name;
+    if (!i.scene.empty()) {
+      s.place = ItemPlace::Scene;
+      s.scene = i.scene;
+      const world::Scene* sc = scene(i.scene);
+      s.waypoint = sc ? sc->waypoint : i.waypoint;
+    } else {
+      s.place = ItemPlace::Waypoint;
+      s.waypoint = i.waypoint;
+    }
+    items_.emplace(i.name, std::move(s));
+  }
+  for (const world::Door& d : w.doors) doors_[d.name] = d.open;
+}
+
+const world::Waypoint* SimWorld::waypoint(std::string_view name) const { return find_named(world_->waypoints, name); }
+const world::Scene* SimWorld::scene(std::string_view name) const { return find_named(world_->scenes, name); }
+const world::Door* SimWorld::door(std::string_view name) const { return find_named(world_->doors, name); }
+
+std::vector<const KnownArmPose*> SimWorld::arm_poses(std::string_view position, std::string_view rotation) const {
+  std::vector<const KnownArmPose*> out;
+  for (const KnownArmPose& p : poses_)
+    if (p.pose.position == position && p.pose.rotation == rotation) out.push_back(&p);
+  return out;
+}
+
+std::string SimWorld::nearest_waypoint() const {
+  if (!robot_waypoint.empty()) return robot_waypoint;
+  std::string best;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const world::Waypoint& w : world_->waypoints) {
+    double d = std::hypot(w.pose.at.x - robot_pose.at.x, w.pose.at.y - robot_pose.at.y);
+    if (d < best_d) {
+      best_d = d;
+      best = w.name;
+    }
+  }
+  return best;
+}
+
+const ItemState* SimWorld::item(std::string_view name) const {
+  auto it = items_.find(name);
+  return it == items_.end() ? nullptr : &it->second;
+}
+ItemState* SimWorld::item(std::string_view name) {
+  auto it = items_.find(name);
+  return it == items_.end() ? nullptr : &it->second;
+}
+
+std::string SimWorld::where(std::string_view name) const {
+  const ItemState* s = item(name);
+  if (!s) return "unknown item";
+  std::string text;
+  switch (s->place) {
+    case ItemPlace::Scene: text = "in the " + s->scene + " (at " + s->waypoint + ")"; break;
+    case ItemPlace::Waypoint: text = "at " + s->waypoint; break;
+    case ItemPlace::Held: text = "in the gripper"; break;
+    case ItemPlace::Person: text = "with the person"; break;
+  }
+  if (s->missing) text += " (missing)";
+  return text;
+}
+
+void SimWorld::put_in_scene(std::string_view name, std::string_view scene_name) {
+  ItemState* s = item(name);
+  const world::Scene* sc = scene(scene_name);
+  if (!s || !sc) return;
+  s->place = ItemPlace::Scene;
+  s->scene = sc->name;
+  s->waypoint = sc->waypoint;
+  if (held == name) held.clear();
+}
+
+void SimWorld::put_at_waypoint(std::string_view name, std::string_view waypoint_name) {
+  ItemState* s = item(name);
+  if (!s) return;
+  s->place = ItemPlace::Waypoint;
+  s->scene.clear();
+  s->waypoint = std::string(waypoint_name);
+  if (held == name) held.clear();
+}
+
+void SimWorld::give_to_person(std::string_view name) {
+  ItemState* s = item(name);
+  if (!s) return;
+  s->place = ItemPlace::Person;
+  s->scene.clear();
+  s->waypoint.clear();
+  if (held == name) held.clear();
+}
+
+void SimWorld::grip(std::string_view name) {
+  ItemState* s = item(name);
+  if (!s) return;
+  s->place = ItemPlace::Held;
+  s->scene.clear();
+  s->waypoint.clear();
+  held = std::string(name);
+  if (between_jaws == name) between_jaws.clear();
+}
+
+bool SimWorld::door_open(std::string_view name) const {
+  auto it = doors_.find(name);
+  return it == doors_.end() || it->second;
+}
+
+void SimWorld::set_door(std::string_view name, bool open) {
+  auto it = doors_.find(name);
+  if (it == doors_.end() || it->second == open) return;
+  it->second = open;
+  ++doors_version_;
+}
+
+std::set<std::string> SimWorld::closed_doors() const {
+  std::set<std::string> out;
+  for (const auto& [name, open] : doors_)
+    if (!open) out.insert(name);
+  return out;
+}
+
+std::vector<std::string> SimWorld::init_facts() const {
+  std::vector<std::string> facts;
+  std::string at = nearest_waypoint();
+  if (!at.empty()) facts.push_back("(mobile-base " + at + " " + world_->robot.heading + ")");
+  if (!arm_position.empty()) facts.push_back("(arm-pose " + arm_position + " " + arm_rotation + ")");
+  facts.push_back(gripper_open ? "(clamp-open)" : "(not-clamp-open)");
+  if (!held.empty()) facts.push_back("(clamp-holds " + held + ")");
+  for (const auto& [name, s] : items_) {
+    if (s.missing) continue;
+    switch (s.place) {
+      case ItemPlace::Scene:
+        facts.push_back("(in-scene " + name + " " + s.scene + ")");
+        facts.push_back("(position " + name + " " + s.waypoint + ")");
+        break;
+      case ItemPlace::Waypoint: facts.push_back("(position " + name + " " + s.waypoint + ")"); break;
+      case ItemPlace::Held: break;  // clamp-holds, above
+      case ItemPlace::Person: facts.push_back("(person-holds " + name + ")"); break;
+    }
+  }
+  std::sort(facts.begin(), facts.end());
+  return facts;
+}
+
+bool SimWorld::holds(std::string_view fact) const {
+  std::string want = normal_fact(fact);
+  for (const std::string& f : init_facts())
+    if (normal_fact(f) == want) return true;
+  return false;
+}
+
+}  // namespace midas::robot

@@ -1,0 +1,112 @@
+#pragma once
+// The simulated robot's ground truth: where the robot, its arm, the items and the doors really
+// are. It stands for physics: the simulated components read and change it, nothing else does.
+// `midas run` checks the task's goal here (not in the plan), and replanning (issue 6) rebuilds
+// the PDDL state from it (init_facts()).
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "world/world_model.hpp"
+
+namespace midas::robot {
+
+// Where an item is.
+enum class ItemPlace {
+  Scene,     // lies in a scene (and so at the scene's waypoint)
+  Waypoint,  // lies at a waypoint, in no scene (put down with the drop pose)
+  Held,      // in the gripper
+  Person,    // the person took it from the gripper
+};
+std::string_view place_name(ItemPlace p);  // "scene", "waypoint", "held", "person"
+
+struct ItemState {
+  std::string name;
+  ItemPlace place = ItemPlace::Waypoint;
+  std::string scene;     // ItemPlace::Scene
+  std::string waypoint;  // Scene (the scene's) and Waypoint; empty otherwise
+  // Fault object-missing: the item is not where everyone believes (scene and waypoint above):
+  // the camera does not see it and the optical barrier does not cross it.
+  bool missing = false;
+};
+
+// A named arm pose of the world: one of the robot's four or the approach pose of a scene or item.
+struct KnownArmPose {
+  enum class Kind { Rest, Transport, Drop, HandOver, SceneApproach, ItemApproach };
+  Kind kind = Kind::Rest;
+  std::string owner;  // the scene or item of an approach pose
+  world::ArmPose pose;
+};
+
+class SimWorld {
+ public:
+  // The world as the world file describes it: the robot at its start waypoint with the arm at rest
+  // and the gripper closed, items where they lie, doors as given. `world` must outlive this.
+  explicit SimWorld(const world::World& world);
+
+  const world::World& world() const { return *world_; }
+
+  // --- Lookups in the world model (nullptr when there is none).
+  const world::Waypoint* waypoint(std::string_view name) const;
+  const world::Scene* scene(std::string_view name) const;
+  const world::Door* door(std::string_view name) const;
+  // Every known pose with this position and rotation symbol (a pose may serve twice, e.g. as the
+  // approach of a scene and of an item).
+  std::vector<const KnownArmPose*> arm_poses(std::string_view position, std::string_view rotation) const;
+  const std::vector<KnownArmPose>& arm_poses() const { return poses_; }
+
+  // --- The robot's base.
+  world::Pose2 robot_pose;
+  std::string robot_waypoint;  // the waypoint it stands at; empty while between waypoints
+  double distance_driven_m = 0;
+  // The waypoint it stands at or, between waypoints, the nearest one (for the PDDL state).
+  std::string nearest_waypoint() const;
+
+  // --- The arm and gripper.
+  std::string arm_position;  // the point3D symbol of the arm's pose; empty between poses
+  std::string arm_rotation;  // its rotation3D symbol
+  world::Point3 arm_xyz;     // the gripper base in the robot frame (between poses too)
+  bool gripper_open = false;
+  std::string held;          // the item in the gripper; empty when none
+  std::string between_jaws;  // the item the optical barrier sees; empty when none
+  bool arm_at(const world::ArmPose& p) const { return arm_position == p.position && arm_rotation == p.rotation; }
+
+  // --- Items.
+  const ItemState* item(std::string_view name) const;
+  ItemState* item(std::string_view name);
+  const std::map<std::string, ItemState, std::less<>>& items() const { return items_; }
+  // "at pt5", "in the table (at pt2)", "in the gripper", "with the person"; "(missing)" appended.
+  std::string where(std::string_view item) const;
+  // Puts an item down: in a scene, at a waypoint, with the person; held by the gripper.
+  void put_in_scene(std::string_view item, std::string_view scene);
+  void put_at_waypoint(std::string_view item, std::string_view waypoint);
+  void give_to_person(std::string_view item);
+  void grip(std::string_view item);
+
+  // --- Doors. Every change bumps doors_version(), so that a moving base re-checks its route.
+  bool door_open(std::string_view door) const;
+  void set_door(std::string_view door, bool open);
+  std::set<std::string> closed_doors() const;
+  std::uint64_t doors_version() const { return doors_version_; }
+
+  // --- The PDDL view (examples/sam/domain.pddl): the dynamic facts that hold now, sorted:
+  // (mobile-base ?pt ?a), (arm-pose ?pt ?r), (clamp-open) or (not-clamp-open), (clamp-holds ?o),
+  // (position ?o ?pt), (in-scene ?o ?s), (person-holds ?o). A missing item has no position (nobody
+  // knows where it is); between poses the arm has no arm-pose.
+  std::vector<std::string> init_facts() const;
+  // Whether a ground fact holds, written as in PDDL: "(position migralgine pt5)".
+  bool holds(std::string_view fact) const;
+
+ private:
+  const world::World* world_;
+  std::vector<KnownArmPose> poses_;
+  std::map<std::string, ItemState, std::less<>> items_;
+  std::map<std::string, bool, std::less<>> doors_;
+  std::uint64_t doors_version_ = 0;
+};
+
+}  // namespace midas::robot
