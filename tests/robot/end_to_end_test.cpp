@@ -1,0 +1,151 @@
+// Plan, translate, execute with the simulated robot, and check the final world; then the same
+// run with each fault: it must end in PlanFailed with a report naming the state and the cause,
+// and the robot stopped.
+#include <gtest/gtest.h>
+
+#include "pddl/parser.hpp"
+#include "planner/planner.hpp"
+#include "scenario_run.hpp"
+
+namespace midas::robot {
+namespace {
+
+using testing::ScenarioRun;
+using testing::table2_plan;
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+std::string final_state(const exec::RunResult& r) { return r.agents.empty() ? "" : r.agents.front().state; }
+
+void expect_stopped(ScenarioRun& run) {
+  EXPECT_FALSE(run.robot.base().busy());
+  EXPECT_FALSE(run.robot.arm().busy());
+}
+
+TEST(EndToEnd, TheTable2PlanBringsTheMigralgineToPt5) {
+  ScenarioRun run(table2_plan());
+  exec::RunResult r = run.run();
+  ASSERT_TRUE(r.all_final()) << run.observer.failure_report();
+  EXPECT_EQ(final_state(r), "PlanCompleted");
+  EXPECT_TRUE(run.robot.world().holds("(position migralgine pt5)")) << run.robot.world().where("migralgine");
+  EXPECT_EQ(run.robot.world().where("migralgine"), "at pt5");
+  EXPECT_EQ(run.robot.world().robot_waypoint, "pt5");
+  EXPECT_NEAR(run.robot.world().distance_driven_m, 8.0, 1e-6);
+  EXPECT_EQ(run.observer.failure_report(), "");
+  // Every step's state was entered, in plan order.
+  EXPECT_EQ(run.observer.visits().size(), 14u + 1u);
+  // The person's screen got the library's messages, in order, ending with "Task done".
+  const auto& lines = run.robot.display().lines();
+  ASSERT_GE(lines.size(), 3u);
+  bool looking = false, dropped = false;
+  for (const auto& l : lines) {
+    looking = looking || l.text == "Looking for the migralgine on the table";
+    dropped = dropped || contains(l.text, "Object migralgine dropped");
+  }
+  EXPECT_TRUE(looking);
+  EXPECT_TRUE(dropped);
+  EXPECT_TRUE(lines[lines.size() - 2].text == "Task done") << lines[lines.size() - 2].text;
+  // Driving 8 m at 0.2 m/s is 40 s of the run.
+  EXPECT_GT(std::chrono::duration<double>(r.time).count(), 40.0);
+}
+
+TEST(EndToEnd, PlanTheProblemThenCarryItOut) {
+  std::string domain_file = testing::example("domain.pddl"), problem_file = testing::example("problem.pddl");
+  pddl::Domain domain = pddl::parse_domain(read_file(domain_file), domain_file);
+  pddl::Problem problem = pddl::parse_problem(domain, read_file(problem_file), problem_file);
+  planner::PlannerResult planned = planner::solve(domain, problem, {});
+  ASSERT_EQ(planned.outcome, planner::SearchOutcome::PlanFound);
+  ScenarioRun run(planned.plan);
+  exec::RunResult r = run.run();
+  ASSERT_TRUE(r.all_final()) << run.observer.failure_report();
+  EXPECT_EQ(final_state(r), "PlanCompleted");
+  EXPECT_TRUE(run.robot.world().holds("(position migralgine pt5)")) << run.robot.world().where("migralgine");
+}
+
+TEST(EndToEnd, ADoorClosedOnTheWayStopsTheBaseAndFailsTheMove) {
+  ScenarioRun run(table2_plan(), {"door-closed=hall@50.5"});
+  exec::RunResult r = run.run();
+  EXPECT_EQ(final_state(r), "PlanFailed");
+  std::string report = run.observer.failure_report();
+  EXPECT_TRUE(contains(report, "failed in state 'move-mobile-base pt3 pt4 ptrt rotrt abm'")) << report;
+  EXPECT_TRUE(contains(report, "Base_MoveFailed: \"the door hall is closed on the route to pt4")) << report;
+  EXPECT_TRUE(contains(report, "fault door-closed=hall@50.5 took effect at 50.500 s")) << report;
+  EXPECT_LT(run.robot.world().robot_pose.at.x, 5.6);
+  EXPECT_EQ(run.robot.world().where("migralgine"), "in the gripper");
+  expect_stopped(run);
+}
+
+TEST(EndToEnd, ADoorClosedBeforeTheMoveLeavesNoRoute) {
+  ScenarioRun run(table2_plan(), {"door-closed=hall"});
+  exec::RunResult r = run.run();
+  EXPECT_EQ(final_state(r), "PlanFailed");
+  std::string report = run.observer.failure_report();
+  EXPECT_TRUE(contains(report, "'move-mobile-base pt3 pt4 ptrt rotrt abm'")) << report;
+  EXPECT_TRUE(contains(report, "no route")) << report;
+  EXPECT_EQ(run.robot.world().robot_waypoint, "pt3");
+}
+
+TEST(EndToEnd, TheArmFails) {
+  ScenarioRun run(table2_plan(), {"arm-fails"});
+  exec::RunResult r = run.run();
+  EXPECT_EQ(final_state(r), "PlanFailed");
+  std::string report = run.observer.failure_report();
+  EXPECT_TRUE(contains(report, "failed in state 'arm-position-for-transportation ptr3 rotr3 ptrt rotrt'")) << report;
+  EXPECT_TRUE(contains(report, "Manus_ArmCommandFailed: \"fault arm-fails: the arm failed\"")) << report;
+  expect_stopped(run);
+}
+
+TEST(EndToEnd, TheObjectIsMissing) {
+  ScenarioRun run(table2_plan(), {"object-missing=migralgine"});
+  exec::RunResult r = run.run();
+  EXPECT_EQ(final_state(r), "PlanFailed");
+  std::string report = run.observer.failure_report();
+  EXPECT_TRUE(contains(report, "failed in state 'choose-object-in-scene table migralgine ptr1 rotr1'")) << report;
+  EXPECT_TRUE(contains(report, "Camera_ObjectNotFound: \"the migralgine is not in the table\"")) << report;
+  expect_stopped(run);
+}
+
+TEST(EndToEnd, ASilentCameraEndsInTheStatesTimeOut) {
+  ScenarioRun run(table2_plan(), {"silent=camera"});
+  exec::RunResult r = run.run();
+  EXPECT_EQ(final_state(r), "PlanFailed");
+  std::string report = run.observer.failure_report();
+  EXPECT_TRUE(contains(report, "failed in state 'choose-object-in-scene table migralgine ptr1 rotr1'")) << report;
+  EXPECT_TRUE(contains(report, "time-out in the state: no answer to camera.recognize(object=migralgine, scene=table)"))
+      << report;
+  // The library's time-out for choose-object-in-scene is 60 s.
+  const auto& v = run.observer.visits();
+  ASSERT_GE(v.size(), 2u);
+  EXPECT_NEAR(std::chrono::duration<double>(v.back().at - v[v.size() - 2].at).count(), 60.0, 0.02);
+}
+
+TEST(EndToEnd, TheEmergencyStopStopsTheBaseWithinATick) {
+  ScenarioRun run(table2_plan(), {"emergency-stop@6"});
+  double x_at_press = -1;
+  run.after_tick = [&] {
+    if (x_at_press < 0 && !run.robot.events().empty() && run.robot.events().back().event.name == "User_EmergencyStop")
+      x_at_press = run.robot.world().robot_pose.at.x;
+  };
+  exec::RunResult r = run.run();
+  EXPECT_EQ(final_state(r), "PlanFailed");
+  std::string report = run.observer.failure_report();
+  EXPECT_TRUE(contains(report, "failed in state 'move-mobile-base pt1 pt2 ptrt rotrt abm'")) << report;
+  EXPECT_TRUE(contains(report, "User_EmergencyStop")) << report;
+  ASSERT_GT(x_at_press, 1.0);  // it was driving
+  // The event reaches the scenario at the next tick, whose AllStates block stops the base before
+  // the robot advances again.
+  EXPECT_EQ(run.robot.world().robot_pose.at.x, x_at_press);
+  expect_stopped(run);
+}
+
+TEST(EndToEnd, TheBumperStopsTheRun) {
+  ScenarioRun run(table2_plan(), {"bumper@6"});
+  exec::RunResult r = run.run();
+  EXPECT_EQ(final_state(r), "PlanFailed");
+  std::string report = run.observer.failure_report();
+  EXPECT_TRUE(contains(report, "Base_BumperPressed")) << report;
+  expect_stopped(run);
+}
+
+}  // namespace
+}  // namespace midas::robot

@@ -1,0 +1,63 @@
+#pragma once
+// A plan carried out by the executor with the simulated robot in the corridor world, as
+// `midas run` does: translate with examples/sam/handlers.yaml, bind the SAM handlers, compile,
+// then step the executor and advance the robot tick by tick on the simulated clock.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/files.hpp"
+#include "corridor.hpp"
+#include "exec/compiled.hpp"
+#include "exec/executor.hpp"
+#include "plan/plan_io.hpp"
+#include "robot/faults.hpp"
+#include "robot/sam_handlers.hpp"
+#include "translate/handler_library.hpp"
+#include "translate/translator.hpp"
+
+namespace midas::robot::testing {
+
+inline std::string example(const std::string& name) { return std::string(MIDAS_SOURCE_DIR) + "/examples/sam/" + name; }
+
+inline plan::Plan table2_plan() {
+  std::string file = example("plan-table2.txt");
+  return plan::read_plan(read_file(file), file);
+}
+
+struct ScenarioRun {
+  explicit ScenarioRun(const plan::Plan& plan, const std::vector<std::string>& faults = {})
+      : world(corridor()), planner(world), robot(world, planner), observer(robot) {
+    robot.add_faults(parse_faults(faults, world, {"--fault", 0, 0}));
+    register_sam_handlers(handlers, robot);
+    std::string lib_file = example("handlers.yaml");
+    library = translate::read_handler_library(read_file(lib_file), lib_file);
+    scenario = translate::translate(plan, library, "plan");
+    compiled = exec::compile(scenario, handlers);
+    exec::ExecOptions options;
+    options.max_ticks = 200000;  // 2000 s simulated
+    options.listener = &observer;
+    executor = std::make_unique<exec::Executor>(compiled, options);
+    robot.connect(*executor);
+  }
+  exec::RunResult run() {
+    while (executor->step()) {
+      robot.advance(executor->now());
+      after_tick();
+    }
+    return executor->result();
+  }
+  std::function<void()> after_tick = [] {};
+
+  world::World world;
+  world::RoutePlanner planner;
+  SimRobot robot;
+  RunObserver observer;
+  exec::HandlerRegistry handlers = exec::HandlerRegistry::with_builtins();
+  translate::HandlerLibrary library;
+  scenario::Scenario scenario;
+  exec::CompiledScenario compiled;
+  std::unique_ptr<exec::Executor> executor;
+};
+
+}  // namespace midas::robot::testing
