@@ -62,6 +62,42 @@ TEST(EndToEnd, PlanTheProblemThenCarryItOut) {
   EXPECT_TRUE(run.robot.world().holds("(position migralgine pt5)")) << run.robot.world().where("migralgine");
 }
 
+// The extended domain's hand-over: the planner chooses it for the goal (person-holds migralgine).
+TEST(EndToEnd, HandTheMigralgineToThePerson) {
+  std::string domain_file = testing::example("domain.pddl"), problem_file = testing::example("problem.pddl");
+  std::string text = read_file(problem_file);
+  std::string goal = "(:goal (position migralgine pt5))";
+  ASSERT_NE(text.find(goal), std::string::npos);
+  text.replace(text.find(goal), goal.size(), "(:goal (person-holds migralgine))");
+  pddl::Domain domain = pddl::parse_domain(read_file(domain_file), domain_file);
+  pddl::Problem problem = pddl::parse_problem(domain, text, "hand-over.pddl");
+  planner::PlannerResult planned = planner::solve(domain, problem, {});
+  ASSERT_EQ(planned.outcome, planner::SearchOutcome::PlanFound);
+  ScenarioRun run(planned.plan);
+  exec::RunResult r = run.run();
+  ASSERT_TRUE(r.all_final()) << run.observer.failure_report();
+  EXPECT_EQ(final_state(r), "PlanCompleted");
+  EXPECT_TRUE(run.robot.world().holds("(person-holds migralgine)")) << run.robot.world().where("migralgine");
+  EXPECT_EQ(run.robot.world().where("migralgine"), "with the person");
+}
+
+// Grasp the migralgine (the first eight steps of Table 2), then put it back on the table.
+TEST(EndToEnd, PutTheMigralgineBackOnTheTable) {
+  plan::Plan plan = table2_plan();
+  plan.steps.resize(8);
+  std::string more =
+      "0: (arm-position-in-front-of-scene table ptr2 rotr2 ptr1 rotr1 pt2 abm) [1]\n"
+      "1: (place-object-in-scene migralgine table pt2 abm ptr1 rotr1) [1]\n";
+  for (plan::PlanStep step : plan::read_plan(more, "more.plan").steps) plan.steps.push_back(step);
+  ScenarioRun run(plan);
+  exec::RunResult r = run.run();
+  ASSERT_TRUE(r.all_final()) << run.observer.failure_report();
+  EXPECT_EQ(final_state(r), "PlanCompleted");
+  EXPECT_TRUE(run.robot.world().holds("(in-scene migralgine table)"));
+  EXPECT_TRUE(run.robot.world().holds("(clamp-open)"));
+  EXPECT_EQ(run.robot.display().lines()[run.robot.display().lines().size() - 3].text, "The migralgine is on the table");
+}
+
 TEST(EndToEnd, ADoorClosedOnTheWayStopsTheBaseAndFailsTheMove) {
   ScenarioRun run(table2_plan(), {"door-closed=hall@50.5"});
   exec::RunResult r = run.run();
@@ -135,6 +171,22 @@ TEST(EndToEnd, TheEmergencyStopStopsTheBaseWithinATick) {
   // The event reaches the scenario at the next tick, whose AllStates block stops the base before
   // the robot advances again.
   EXPECT_EQ(run.robot.world().robot_pose.at.x, x_at_press);
+  expect_stopped(run);
+}
+
+TEST(EndToEnd, TheEmergencyStopStopsTheArmWithinATick) {
+  ScenarioRun run(table2_plan(), {"emergency-stop@1"});
+  world::Point3 at_press{-1, -1, -1};
+  run.after_tick = [&] {
+    if (at_press.x < 0 && !run.robot.events().empty() && run.robot.events().back().event.name == "User_EmergencyStop")
+      at_press = run.robot.world().arm_xyz;
+  };
+  exec::RunResult r = run.run();
+  EXPECT_EQ(final_state(r), "PlanFailed");
+  EXPECT_TRUE(contains(run.observer.failure_report(), "failed in state 'arm-position-for-transportation")) << run.observer.failure_report();
+  EXPECT_GT(at_press.z, run.world.robot.arm.rest.xyz.z);  // it was moving up to the transport pose
+  EXPECT_EQ(run.robot.world().arm_xyz.z, at_press.z);
+  EXPECT_EQ(run.robot.world().arm_position, "");  // between poses
   expect_stopped(run);
 }
 
