@@ -111,8 +111,9 @@ void SimBase::begin(Move& m, Duration now) {
   check_doors(m);
 }
 
-// Where the remaining route first comes within the robot's radius of a closed door; the base
-// will stop one check step before it.
+// Whether the rest of the route goes through a closed door, by the route planner's rule (the
+// robot's centre enters the door's polygon); if so the base will stop at the last checked point
+// where it does not yet touch the door (its radius away from it).
 void SimBase::check_doors(Move& m) {
   m.doors_seen = world_.doors_version();
   double length = m.along.back();
@@ -122,17 +123,23 @@ void SimBase::check_doors(Move& m) {
   if (closed.empty()) return;
   double radius = world_.world().robot.radius_m;
   double step = timings_.door_check_step_m > 0 ? timings_.door_check_step_m : 0.05;
+  std::vector<const world::Door*> doors;
+  for (const std::string& name : closed)
+    if (const world::Door* d = world_.door(name)) doors.push_back(d);
+  double clear = m.travelled;  // the last point that keeps the robot off every closed door
   for (double d = m.travelled;; d += step) {
     double at = std::min(d, length);
     Point2 p = point_at(m, at, nullptr);
-    for (const std::string& name : closed) {
-      const world::Door* door = world_.door(name);
-      if (door && touches(door->area, p, radius)) {
-        m.limit = std::max(m.travelled, at - step);
-        m.blocked_by = name;
+    bool touching = false;
+    for (const world::Door* door : doors) {
+      if (inside(door->area, p)) {
+        m.limit = clear;
+        m.blocked_by = door->name;
         return;
       }
+      touching = touching || touches(door->area, p, radius);
     }
+    if (!touching) clear = at;
     if (at >= length) return;
   }
 }

@@ -126,6 +126,19 @@ TEST(SimBase, ADoorClosingBehindItDoesNotStopIt) {
   EXPECT_EQ(b.robot.world().robot_waypoint, "pt5");
 }
 
+// A closed door the route passes within the robot's radius, but not through, does not stop it:
+// the base follows the route planner's rule (the centre must not enter a closed door).
+TEST(SimBase, ADoorBesideTheRouteDoesNotStopIt) {
+  world::World w = testing::corridor();
+  w.doors.push_back({"closet", {{{2.9, 1.25}, {3.1, 1.25}, {3.1, 1.9}, {2.9, 1.9}}}, true, {}, {}});
+  Bench b(w);
+  b.robot.send("base", "move_to", {{"target", std::string("pt3")}, {"heading", std::string("abm")}});
+  b.run_for(seconds(2));
+  b.robot.world().set_door("closet", false);
+  ASSERT_TRUE(b.run_until("Base_MoveFulfilled"));
+  EXPECT_EQ(b.robot.world().robot_waypoint, "pt3");
+}
+
 TEST(SimBase, ADoorThatReopensInTimeLetsItThrough) {
   Bench b;
   b.robot.send("base", "move_to", {{"target", std::string("pt5")}, {"heading", std::string("abm")}});
