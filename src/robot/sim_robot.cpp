@@ -134,11 +134,20 @@ void RunObserver::message(std::string_view agent, std::string_view kind, std::st
   if (next_) next_->message(agent, kind, type, text);
 }
 
-std::string RunObserver::failure_report() const {
+std::string RunObserver::failure_report() const { return report(ended_); }
+
+std::string RunObserver::failure_report(const exec::RunResult& result) const { return report(result.agents); }
+
+std::string RunObserver::report(const std::vector<exec::AgentOutcome>& agents) const {
   std::string out;
-  for (const exec::AgentOutcome& o : ended_) {
+  for (const exec::AgentOutcome& o : agents) {
     bool failed = o.status != exec::AgentStatus::Final || o.state == failed_state_;
     if (!failed) continue;
+    if (o.status == exec::AgentStatus::Running) {
+      out += "agent " + o.name + " was still in state '" + o.state + "' when the run ended at " +
+             time_text(robot_.now()) + "\n";
+      continue;
+    }
     // The state the agent was in when things went wrong: the one before the failed state.
     const StateVisit* in = nullptr;
     const StateVisit* failed_at = nullptr;

@@ -137,8 +137,13 @@ class RunObserver : public exec::ExecutionListener {
   // the faults that took effect, and where the robot is. Empty when every agent ended final in a
   // state other than PlanFailed.
   std::string failure_report() const;
+  // The same for the agents of a run's result, which also lists those still running when the run
+  // ended (tick limit, stop request).
+  std::string failure_report(const exec::RunResult& result) const;
 
  private:
+  std::string report(const std::vector<exec::AgentOutcome>& agents) const;
+
   SimRobot& robot_;
   exec::ExecutionListener* next_;
   std::string failed_state_;

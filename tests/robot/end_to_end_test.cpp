@@ -190,6 +190,21 @@ TEST(EndToEnd, TheEmergencyStopStopsTheArmWithinATick) {
   expect_stopped(run);
 }
 
+TEST(EndToEnd, ARunCutShortSaysWhereTheAgentWas) {
+  ScenarioRun run(table2_plan());
+  run.executor = nullptr;
+  exec::ExecOptions options;
+  options.max_ticks = 500;  // 5 s: driving to the table
+  options.listener = &run.observer;
+  run.executor = std::make_unique<exec::Executor>(run.compiled, options);
+  run.robot.connect(*run.executor);
+  exec::RunResult r = run.run();
+  EXPECT_EQ(r.reason, exec::EndReason::TickLimit);
+  std::string report = run.observer.failure_report(r);
+  EXPECT_TRUE(contains(report, "was still in state 'move-mobile-base pt1 pt2 ptrt rotrt abm' when the run ended at 5.000 s"))
+      << report;
+}
+
 TEST(EndToEnd, TheBumperStopsTheRun) {
   ScenarioRun run(table2_plan(), {"bumper@6"});
   exec::RunResult r = run.run();
