@@ -77,6 +77,9 @@ struct MissionReport {
   std::string failed_state;        // the plan's state in which things went wrong; empty if none
   std::string cause;               // why, in words: "Base_MoveFailed: the kitchen-door is closed"
   std::vector<std::string> messages;  // what the display showed the person, in order
+  // The world at the end, as the domain's dynamic facts: "(mobile-base pt5 abm)", "(position
+  // migralgine pt5)", ... (robot::SimWorld::init_facts()); empty when nothing was executed.
+  std::vector<std::string> final_facts;
 };
 
 class MissionObserver {
@@ -87,7 +90,8 @@ class MissionObserver {
   virtual void state_entered(std::string_view /*state*/, std::string_view /*note*/, Duration /*time*/) {}
   // What the display shows the person, and the executor's log lines (kind "display" or "log").
   virtual void message(std::string_view /*kind*/, std::string_view /*text*/, Duration /*time*/) {}
-  // Called every tick in which the world changed, with the world as it is now; copy what you need.
+  // Called after every tick with the world as it is now (100 times per simulated second with the
+  // default tick): copy what you need, and throttle what you send on.
   virtual void world_changed(const robot::SimWorld& /*world*/, Duration /*time*/) {}
   virtual void finished(const MissionReport& /*report*/) {}
 };
@@ -109,7 +113,8 @@ class Mission {
   // Throws InputError (field "goal") when the goal does not parse or names unknown things.
   MissionReport run(std::string_view goal, MissionObserver& observer);
 
-  // Thread-safe: stops the robot as the AllStates emergency block does (User_EmergencyStop).
+  // Thread-safe and async-signal-safe (it only sets a flag): at the next tick the running mission
+  // receives User_EmergencyStop, and the scenario's AllStates block stops the arm and the base.
   void emergency_stop();
 
  private:

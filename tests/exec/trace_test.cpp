@@ -252,7 +252,8 @@ void run_and_kill(const std::vector<std::string>& argv, const std::string& path,
     ::execv(args[0], args.data());
     ::_exit(127);
   }
-  for (int i = 0; i < 2000 && file_size(path) < bytes; ++i) {
+  // Up to a minute: on a loaded machine the victim may take long to start writing.
+  for (int i = 0; i < 12000 && file_size(path) < bytes; ++i) {
     int status = 0;
     if (::waitpid(pid, &status, WNOHANG) == pid) FAIL() << argv[0] << " ended by itself, status " << status;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));

@@ -1,0 +1,155 @@
+// `midas run ROBOT_DIR --goal "bring migralgine to the person"`: the whole job. Extracts the
+// initial state from the world model, plans, translates, executes on the simulated robot, prints
+// one line per state with the simulated time, checks the goal in the world and prints a summary.
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/command.hpp"
+#include "common/diagnostic.hpp"
+#include "plan/plan_io.hpp"
+#include "scenario/isen_xml.hpp"
+#include "supervisor/mission.hpp"
+
+namespace {
+
+using namespace midas;
+
+supervisor::Mission* g_mission = nullptr;
+extern "C" void on_mission_stop_signal(int) {
+  if (g_mission) g_mission->emergency_stop();  // sets a flag: safe in a signal handler
+}
+
+double seconds(supervisor::Duration d) { return std::chrono::duration<double>(d).count(); }
+
+std::string stamp(supervisor::Duration t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "[%8.1f s] ", seconds(t));
+  return buf;
+}
+
+struct Options {
+  std::string dir = "examples/sam";
+  std::string goal;
+  std::vector<std::string> faults;
+  std::string trace;
+  std::string save;
+  bool realtime = false;
+  double tick_ms = 10;
+  double time_limit = 30;
+  double max_minutes = 60;
+  std::string heuristic = "lmcut";
+  bool quiet = false;
+};
+
+// The progress lines: the plan, then one line per state and what the display shows the person.
+class ProgressPrinter : public supervisor::MissionObserver {
+ public:
+  ProgressPrinter(const Options& o) : o_(o) {}
+
+  void planned(const supervisor::MissionPlan& p) override {
+    if (!o_.save.empty()) save(p);
+    if (o_.quiet) return;
+    std::printf("goal: %s\n", p.goal_pddl.c_str());
+    std::printf("plan: %zu actions, cost %lld, found in %.1f ms\n", p.plan.steps.size(),
+                static_cast<long long>(p.cost), p.planning_seconds * 1e3);
+    flush();
+  }
+  void state_entered(std::string_view state, std::string_view note, supervisor::Duration time) override {
+    if (o_.quiet) return;
+    std::string line = stamp(time) + std::string(state);
+    if (!note.empty()) line += "  (" + std::string(note) + ")";
+    std::puts(line.c_str());
+    flush();
+  }
+  void message(std::string_view kind, std::string_view text, supervisor::Duration time) override {
+    if (o_.quiet || kind != "display") return;
+    std::printf("%s  display: %.*s\n", stamp(time).c_str(), static_cast<int>(text.size()), text.data());
+    flush();
+  }
+
+ private:
+  void flush() {
+    if (o_.realtime) std::fflush(stdout);
+  }
+  void save(const supervisor::MissionPlan& p) {
+    cli::emit(o_.save + "/problem.pddl", p.problem_pddl);
+    cli::emit(o_.save + "/plan.txt", plan::write_plan(p.plan, plan::PlanFormat::Table));
+    cli::emit(o_.save + "/scenario.xml", scenario::write_isen_xml(p.scenario));
+  }
+  const Options& o_;
+};
+
+int status_of(supervisor::MissionOutcome o) {
+  switch (o) {
+    case supervisor::MissionOutcome::GoalReached: return cli::kOk;
+    case supervisor::MissionOutcome::Unsolvable: return cli::kUnsolvable;
+    case supervisor::MissionOutcome::PlannerLimit: return cli::kLimitReached;
+    case supervisor::MissionOutcome::GoalNotReached:
+    case supervisor::MissionOutcome::Stopped: return cli::kFailure;
+  }
+  return cli::kFailure;
+}
+
+int run(const Options& o) {
+  if (!(o.tick_ms > 0) || o.tick_ms > 60e3)
+    throw InputError(Diagnostic{{"--tick-ms", 0, 0}, "must be a positive number of milliseconds, at most 60000"});
+  if (!(o.max_minutes > 0)) throw InputError(Diagnostic{{"--max-minutes", 0, 0}, "must be a positive number"});
+  supervisor::MissionOptions mo;
+  mo.heuristic = o.heuristic;
+  mo.planner_time_limit_s = o.time_limit;
+  mo.realtime = o.realtime;
+  mo.tick_period = std::chrono::duration_cast<supervisor::Duration>(std::chrono::duration<double, std::milli>(o.tick_ms));
+  mo.max_duration = std::chrono::duration_cast<supervisor::Duration>(std::chrono::duration<double>(o.max_minutes * 60));
+  mo.trace_path = o.trace;
+  mo.faults = o.faults;
+  supervisor::Mission mission(o.dir, mo);
+
+  ProgressPrinter printer(o);
+  g_mission = &mission;
+  auto old_int = std::signal(SIGINT, on_mission_stop_signal);
+  auto old_term = std::signal(SIGTERM, on_mission_stop_signal);
+  supervisor::MissionReport r = mission.run(o.goal, printer);
+  std::signal(SIGINT, old_int);
+  std::signal(SIGTERM, old_term);
+  g_mission = nullptr;
+
+  std::printf("%s: %s\n", std::string(supervisor::outcome_name(r.outcome)).c_str(), r.goal_pddl.c_str());
+  if (!r.cause.empty()) {
+    if (!r.failed_state.empty()) std::printf("failed in state: %s\n", r.failed_state.c_str());
+    std::printf("cause: %s\n", r.cause.c_str());
+  }
+  std::printf("summary: plan %zu actions (cost %lld), planning %.1f ms, simulated %.1f s, driven %.2f m, wall %.3f s\n",
+              r.plan_length, static_cast<long long>(r.plan_cost), r.planning_seconds * 1e3, seconds(r.simulated),
+              r.distance_driven_m, r.wall_seconds);
+  return status_of(r.outcome);
+}
+
+const cli::Registrar reg{
+    {"run", "Carry out a goal on the simulated robot: extract, plan, translate, execute, check",
+     [](CLI::App& app) {
+       auto o = std::make_shared<Options>();
+       app.add_option("robot", o->dir, "The robot's directory: domain.pddl, handlers.yaml, world.yaml (default examples/sam)");
+       app.add_option("--goal", o->goal,
+                      "What to do: \"bring ITEM to the person\", \"hand ITEM to the person\", \"put ITEM on SCENE\", "
+                      "or a PDDL goal such as \"(position migralgine pt5)\"")
+           ->required();
+       app.add_option("--fault", o->faults, "Inject a fault: NAME[=ARG][@SECONDS] (see docs/robot.md); repeatable");
+       app.add_option("--trace", o->trace, "Keep the executor's JSON Lines trace in FILE");
+       app.add_option("--save", o->save, "Write problem.pddl, plan.txt and scenario.xml into the existing directory DIR");
+       app.add_flag("--realtime", o->realtime, "Run at wall-clock speed instead of the simulated clock");
+       app.add_option("--tick-ms", o->tick_ms, "Executor tick in milliseconds (default 10)");
+       app.add_option("--heuristic", o->heuristic, "Planner heuristic: lmcut, hmax or blind (default lmcut)")
+           ->check(CLI::IsMember({"lmcut", "hmax", "blind"}));
+       app.add_option("--time-limit", o->time_limit, "Planner time limit in seconds (default 30)")
+           ->check(CLI::PositiveNumber);
+       app.add_option("--max-minutes", o->max_minutes, "Abandon the mission after this much run time (default 60)");
+       app.add_flag("-q,--quiet", o->quiet, "Print only the outcome and the summary");
+       return cli::Runner([o] { return run(*o); });
+     },
+     15}};
+
+}  // namespace

@@ -1,0 +1,3 @@
+midas_add_test(supervisor_test
+  SOURCES mission_test.cpp
+  DEPS midas::supervisor)

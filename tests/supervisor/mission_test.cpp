@@ -1,0 +1,201 @@
+// The whole job on the SAM apartment (examples/sam): each of the example's scenarios reaches its
+// goal in the simulated world, and each fault ends in a failure report that names the state and
+// the cause, with the robot stopped. Every check reads the final world, not only the outcome.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <unistd.h>
+#include <string>
+#include <vector>
+
+#include "common/diagnostic.hpp"
+#include "common/files.hpp"
+#include "robot/sim_world.hpp"
+#include "supervisor/mission.hpp"
+
+namespace {
+
+using namespace midas;
+using supervisor::Mission;
+using supervisor::MissionOptions;
+using supervisor::MissionOutcome;
+using supervisor::MissionReport;
+
+const std::string kSam = std::string(MIDAS_SOURCE_DIR) + "/examples/sam";
+
+// Records what the mission tells its observer.
+struct Recorder : supervisor::MissionObserver {
+  std::vector<std::string> states;
+  std::string plan_goal;
+  std::size_t plan_steps = 0;
+  bool base_moving_at_end = false;
+  double last_x = 0, last_y = 0;
+  int finished_calls = 0;
+
+  void planned(const supervisor::MissionPlan& p) override {
+    plan_goal = p.goal_pddl;
+    plan_steps = p.plan.steps.size();
+  }
+  void state_entered(std::string_view state, std::string_view, supervisor::Duration) override {
+    states.emplace_back(state);
+  }
+  void world_changed(const robot::SimWorld& w, supervisor::Duration) override {
+    last_x = w.robot_pose.at.x;
+    last_y = w.robot_pose.at.y;
+  }
+  void finished(const MissionReport&) override { ++finished_calls; }
+};
+
+bool has(const std::vector<std::string>& facts, const std::string& f) {
+  return std::find(facts.begin(), facts.end(), f) != facts.end();
+}
+
+MissionReport run(const std::string& goal, std::vector<std::string> faults = {}, Recorder* rec = nullptr) {
+  MissionOptions o;
+  o.faults = std::move(faults);
+  Mission mission(kSam, o);
+  Recorder local;
+  return mission.run(goal, rec ? *rec : local);
+}
+
+TEST(Mission, TheSeedsScenarioBringsTheMigralgineFromTheTableToPt5) {
+  Recorder rec;
+  MissionReport r = run("bring migralgine to the person", {}, &rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  EXPECT_EQ(r.goal_pddl, "(position migralgine pt5)");
+  EXPECT_TRUE(has(r.final_facts, "(position migralgine pt5)"));
+  EXPECT_TRUE(has(r.final_facts, "(mobile-base pt5 abm)"));
+  EXPECT_FALSE(has(r.final_facts, "(in-scene migralgine table)"));
+  // The seed's plan shape: to the table, grasp, along the corridor pt3, pt4, to the person.
+  EXPECT_EQ(r.plan_length, 14u);
+  ASSERT_FALSE(rec.states.empty());
+  EXPECT_EQ(rec.states.front(), "arm-position-for-transportation ptr3 rotr3 ptrt rotrt");
+  EXPECT_EQ(rec.states.back(), "PlanCompleted");
+  EXPECT_NE(std::find(rec.states.begin(), rec.states.end(), "move-mobile-base pt3 pt4 ptrt rotrt abm"), rec.states.end());
+  EXPECT_EQ(rec.states.size(), r.plan_length + 1);
+  EXPECT_EQ(r.final_state, "PlanCompleted");
+  EXPECT_GT(r.distance_driven_m, 5.0);
+  EXPECT_GT(r.simulated, std::chrono::seconds(30));  // 0.2 m/s over several metres
+  EXPECT_EQ(rec.finished_calls, 1);
+}
+
+TEST(Mission, TheSamePddlGoalGivesTheSameRun) {
+  MissionReport a = run("bring migralgine to the person");
+  MissionReport b = run("(position migralgine pt5)");
+  EXPECT_EQ(b.outcome, MissionOutcome::GoalReached) << b.cause;
+  EXPECT_EQ(a.plan_cost, b.plan_cost);
+  EXPECT_EQ(a.simulated, b.simulated);
+  EXPECT_EQ(a.final_facts, b.final_facts);
+}
+
+TEST(Mission, HandsAnItemToThePersonsMouth) {
+  MissionReport r = run("hand migralgine to the person");
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  EXPECT_TRUE(has(r.final_facts, "(person-holds migralgine)"));
+  EXPECT_TRUE(has(r.final_facts, "(mobile-base pt5 abm)"));
+  EXPECT_FALSE(has(r.final_facts, "(clamp-holds migralgine)"));
+}
+
+TEST(Mission, MovesAnItemBetweenScenesInOtherRooms) {
+  MissionReport r = run("put glass on shelf");  // kitchen counter -> bedroom shelf
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  EXPECT_TRUE(has(r.final_facts, "(in-scene glass shelf)"));
+  EXPECT_TRUE(has(r.final_facts, "(position glass pt6)"));
+  EXPECT_FALSE(has(r.final_facts, "(in-scene glass counter)"));
+  EXPECT_TRUE(has(r.final_facts, "(in-scene migralgine table)"));  // nothing else moved
+}
+
+TEST(Mission, AnUnknownItemIsAnInputErrorNamingTheKnownOnes) {
+  try {
+    run("bring unicorn to the person");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    std::string text = e.format();
+    EXPECT_NE(text.find("unicorn"), std::string::npos) << text;
+    EXPECT_NE(text.find("migralgine"), std::string::npos) << text;
+  }
+}
+
+// examples/sam copied to a fresh directory, with the bedroom door (the only way to the shelf)
+// closed in the world file.
+std::string sam_with_bedroom_closed() {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / ("midas-mission-test-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const char* f : {"domain.pddl", "handlers.yaml", "map.yaml", "map.pgm"})
+    fs::copy_file(kSam + "/" + f, dir / f, fs::copy_options::overwrite_existing);
+  std::string world = read_file(kSam + "/world.yaml");
+  std::size_t door = world.find("{name: bedroom-door,");
+  std::size_t open = world.find("open: true", door);
+  EXPECT_NE(open, std::string::npos);
+  world.replace(open, 10, "open: false");
+  write_file_atomically((dir / "world.yaml").string(), world);
+  return dir.string();
+}
+
+TEST(Mission, AGoalBehindAClosedDoorIsProvedUnreachable) {
+  std::string dir = sam_with_bedroom_closed();
+  Mission mission(dir, {});
+  Recorder rec;
+  MissionReport r = mission.run("put glass on shelf", rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::Unsolvable);
+  EXPECT_TRUE(r.final_facts.empty());  // nothing was executed
+  EXPECT_TRUE(rec.states.empty());
+  EXPECT_NE(r.cause.find("no plan"), std::string::npos) << r.cause;
+  // The other rooms are still served.
+  EXPECT_EQ(mission.run("bring migralgine to the person", rec).outcome, MissionOutcome::GoalReached);
+  std::filesystem::remove_all(dir);
+}
+
+// --- Faults: each ends in PlanFailed with the state and the cause named, the robot stopped.
+
+void expect_failed(const MissionReport& r, const std::string& state_prefix, const std::string& cause_part) {
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalNotReached);
+  EXPECT_EQ(r.final_state, "PlanFailed");
+  EXPECT_EQ(r.failed_state.rfind(state_prefix, 0), 0u) << r.failed_state;
+  EXPECT_NE(r.cause.find(cause_part), std::string::npos) << r.cause;
+  EXPECT_FALSE(has(r.final_facts, "(position migralgine pt5)"));
+}
+
+TEST(MissionFaults, AClosedDoorWithNoWayRoundStopsTheBaseInFrontOfIt) {
+  MissionReport r = run("bring migralgine to the person", {"door-closed=kitchen-door"});
+  expect_failed(r, "move-mobile-base pt2 pt3", "Base_MoveFailed");
+  EXPECT_NE(r.cause.find("kitchen-door"), std::string::npos) << r.cause;
+  EXPECT_TRUE(has(r.final_facts, "(clamp-holds migralgine)"));  // it had grasped it, still holds it
+}
+
+TEST(MissionFaults, TheArmFailingEndsTheMissionInTheArmsState) {
+  MissionReport r = run("bring migralgine to the person", {"arm-fails"});
+  expect_failed(r, "arm-position-for-transportation", "Manus_ArmCommandFailed");
+  EXPECT_TRUE(has(r.final_facts, "(mobile-base pt1 abm)"));  // never left the dock
+}
+
+TEST(MissionFaults, AMissingObjectIsNotFoundByTheCamera) {
+  MissionReport r = run("bring migralgine to the person", {"object-missing=migralgine"});
+  expect_failed(r, "choose-object-in-scene table migralgine", "Camera_ObjectNotFound");
+  EXPECT_TRUE(has(r.final_facts, "(mobile-base pt2 abm)"));
+}
+
+TEST(MissionFaults, ASilentBaseEndsByTheStatesTimeOut) {
+  MissionReport r = run("bring migralgine to the person", {"silent=base"});
+  expect_failed(r, "move-mobile-base pt1 pt2", "time-out");
+  EXPECT_GE(r.simulated, std::chrono::seconds(300));  // the move's time-out
+  EXPECT_TRUE(has(r.final_facts, "(mobile-base pt1 abm)"));
+}
+
+TEST(MissionFaults, TheEmergencyStopStopsTheRobotWhereItIs) {
+  Recorder rec;
+  MissionReport r = run("bring migralgine to the person", {"emergency-stop@40"}, &rec);
+  expect_failed(r, "move-mobile-base", "User_EmergencyStop");
+  // At 40 s the base drives from pt3 to pt4 (9.0, 4.0): it stops at once, short of pt4.
+  EXPECT_GT(std::hypot(rec.last_x - 9.0, rec.last_y - 4.0), 0.5);
+  EXPECT_LT(r.simulated, std::chrono::milliseconds(40100));
+}
+
+TEST(MissionFaults, AFaultNamingAnUnknownDoorIsAnInputError) {
+  EXPECT_THROW(run("bring migralgine to the person", {"door-closed=garage-door"}), InputError);
+}
+
+}  // namespace
