@@ -302,6 +302,19 @@ function waypoint(name) {
   return view.world.waypoints.find((w) => w.name === name);
 }
 
+// The room a point lies in (even-odd rule over the room's polygon), or "".
+function roomOf(x, y) {
+  for (const r of view.world.rooms) {
+    let inside = false;
+    const a = r.area;
+    for (let i = 0, j = a.length - 1; i < a.length; j = i++) {
+      if ((a[i][1] > y) !== (a[j][1] > y) && x < (a[j][0] - a[i][0]) * (y - a[i][1]) / (a[j][1] - a[i][1]) + a[i][0]) inside = !inside;
+    }
+    if (inside) return r.label;
+  }
+  return "";
+}
+
 function drawMap() {
   const root = $("map");
   root.replaceChildren();
@@ -369,8 +382,9 @@ function drawMap() {
     g.append(svg("line", { x1: f.x(robot.x), y1: f.y(robot.y), class: "heading", "stroke-width": px * 0.8,
       x2: f.x(robot.x + rad * Math.cos(robot.theta)), y2: f.y(robot.y + rad * Math.sin(robot.theta)) }));
     root.append(g);
-    const wp = robot.waypoint ? waypoint(robot.waypoint) : null;
-    let where = robot.waypoint ? `at ${robot.waypoint}${wp && wp.room ? " (" + wp.room + ")" : ""}` : "driving";
+    const room = roomOf(robot.x, robot.y);
+    let where = robot.waypoint ? `at ${robot.waypoint}` : "driving";
+    if (room) where += ` in the ${room}`;
     if (robot.waypoint && robot.waypoint === view.world.person.waypoint) where += ", with the person";
     $("map-caption").textContent = `Robot ${where}` +
       (view.live ? `; ${view.live.distance_driven_m.toFixed(1)} m driven` : "") + ".";

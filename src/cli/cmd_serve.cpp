@@ -21,7 +21,6 @@ struct ServeArgs {
 
 // SIGINT and SIGTERM are taken by a thread of their own (sigwait), which stops the server.
 int serve(const ServeArgs& args) {
-#ifdef MIDAS_HAVE_MISSION
   midas::supervisor::MissionOptions options;
   options.realtime = true;  // the person watches the robot at its own speed
   options.time_scale = args.speed;
@@ -61,11 +60,6 @@ int serve(const ServeArgs& args) {
   pthread_kill(waiter.native_handle(), SIGTERM);  // wakes the waiter if serve() ended otherwise
   waiter.join();
   return midas::cli::kOk;
-#else
-  (void)args;
-  std::cerr << "midas serve: this build has no supervisor stage\n";
-  return midas::cli::kFailure;
-#endif
 }
 
 const midas::cli::Registrar reg{{"serve", "Serve the web page: goals for the person, the live view for the engineer",

@@ -12,25 +12,12 @@ add_custom_command(OUTPUT ${web_assets_cpp}
   DEPENDS ${web_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
   COMMENT "Embedding web/ into the midas binary")
 
-set(server_sources server.cpp live_mission.cpp views.cpp ${web_assets_cpp})
-set(server_deps midas::scenario midas::plan midas::common nlohmann_json::nlohmann_json)
-# The real mission and the simulated world, when their stages are built.
-if(TARGET midas_supervisor)
-  list(APPEND server_sources mission_backend.cpp)
-  list(APPEND server_deps midas::supervisor)
-endif()
-if(TARGET midas_robot)
-  list(APPEND server_sources sim_snapshot.cpp)
-  list(APPEND server_deps midas::robot)
-else()
-  list(APPEND server_sources no_sim_world.cpp)
-endif()
+set(server_sources server.cpp live_mission.cpp views.cpp mission_backend.cpp sim_snapshot.cpp ${web_assets_cpp})
+set(server_deps midas::supervisor midas::robot midas::world midas::scenario midas::plan midas::common
+                nlohmann_json::nlohmann_json)
 
 midas_add_library(server SOURCES ${server_sources} DEPS ${server_deps} PRIVATE_DEPS ${HTTPLIB_LINK_LIBRARIES})
 target_compile_options(midas_server PRIVATE ${HTTPLIB_CFLAGS_OTHER})
 target_include_directories(midas_server PRIVATE ${HTTPLIB_INCLUDE_DIRS})
-if(TARGET midas_supervisor)
-  target_compile_definitions(midas_server PUBLIC MIDAS_HAVE_MISSION=1)
-endif()
 find_package(Threads REQUIRED)
 target_link_libraries(midas_server PUBLIC Threads::Threads)

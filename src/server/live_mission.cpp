@@ -16,7 +16,8 @@ std::string_view phase_name(Phase p) {
   return "idle";
 }
 
-LiveMission::LiveMission(const world::World& world) : model_(world) {}
+LiveMission::LiveMission(const world::World& world)
+    : model_(world), routes_(std::make_unique<world::RoutePlanner>(world)) {}
 
 int LiveMission::begin(const std::string& goal) {
   std::lock_guard lock(mutex_);
@@ -56,7 +57,7 @@ void LiveMission::close() {
 }
 
 void LiveMission::planned(const supervisor::MissionPlan& plan) {
-  json p = plan_json(plan, model_);
+  json p = plan_json(plan, model_, routes_.get());
   json s = scenario_json(plan.scenario);
   std::lock_guard lock(mutex_);
   plan_ = std::move(p);

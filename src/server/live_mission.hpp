@@ -7,6 +7,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 
 #include "server/world_snapshot.hpp"
 #include "supervisor/mission.hpp"
+#include "world/route.hpp"
 #include "world/world_model.hpp"
 
 namespace midas::server {
@@ -80,6 +82,7 @@ class LiveMission : public supervisor::MissionObserver {
   void trace_line_locked(double time_s, std::string kind, std::string text);
 
   const world::World& model_;  // names and places, for the plan's route
+  std::unique_ptr<world::RoutePlanner> routes_;
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
   bool closed_ = false;

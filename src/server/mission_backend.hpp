@@ -25,7 +25,7 @@ class MissionBackend {
 };
 
 // The real mission over `robot_dir` (domain.pddl, handlers.yaml, world.yaml). Throws InputError
-// for a bad file. Defined only when the supervisor stage is built (MIDAS_HAVE_MISSION).
+// for a bad file.
 std::unique_ptr<MissionBackend> make_mission_backend(const std::string& robot_dir,
                                                      supervisor::MissionOptions options);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <set>
 #include <sstream>
 
 #include "scenario/handler_call.hpp"
@@ -109,9 +110,10 @@ std::string outcome_text(supervisor::MissionOutcome o) {
   return "";
 }
 
-json plan_json(const supervisor::MissionPlan& plan, const world::World& world) {
+json plan_json(const supervisor::MissionPlan& plan, const world::World& world, const world::RoutePlanner* routes) {
   json steps = json::array();
   json route = json::array();
+  const std::set<std::string> closed = routes ? routes->closed_doors() : std::set<std::string>{};
   for (std::size_t i = 0; i < plan.plan.steps.size(); ++i) {
     const auto& s = plan.plan.steps[i];
     steps.push_back({{"index", i},
@@ -129,6 +131,11 @@ json plan_json(const supervisor::MissionPlan& plan, const world::World& world) {
     }
     if (wps.size() < 2) continue;
     if (route.empty()) route.push_back(point(wps.front()->pose.at));
+    if (routes) {
+      if (auto r = routes->route(wps.front()->pose.at, wps.back()->pose.at, closed); r && r->points.size() > 2) {
+        for (std::size_t k = 1; k + 1 < r->points.size(); ++k) route.push_back(point(r->points[k]));
+      }
+    }
     route.push_back(point(wps.back()->pose.at));
   }
   return {{"goal_request", plan.goal_request},

@@ -8,6 +8,7 @@
 
 #include "server/world_snapshot.hpp"
 #include "supervisor/mission.hpp"
+#include "world/route.hpp"
 #include "world/world_model.hpp"
 
 namespace midas::server {
@@ -19,9 +20,11 @@ std::string outcome_key(supervisor::MissionOutcome o);
 // "goal reached", ...: in words.
 std::string outcome_text(supervisor::MissionOutcome o);
 
-// Steps with their state names; `route` is the waypoints the base drives through, in order,
-// starting where the first drive starts, as [[x, y], ...].
-nlohmann::json plan_json(const supervisor::MissionPlan& plan, const world::World& world);
+// Steps with their state names; `route` is the line the base will drive, [[x, y], ...]: each
+// drive's route on the map when `routes` is given and finds one (doors as the world file says),
+// else straight from waypoint to waypoint.
+nlohmann::json plan_json(const supervisor::MissionPlan& plan, const world::World& world,
+                         const world::RoutePlanner* routes = nullptr);
 // Sequences with their states and transitions, AllStates apart.
 nlohmann::json scenario_json(const scenario::Scenario& scenario);
 nlohmann::json report_json(const supervisor::MissionReport& report);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <thread>
 
 #include "common/files.hpp"
 #include "exec/compiled.hpp"
@@ -164,14 +165,21 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
   ObserverBridge bridge(observer, planned.scenario, report.messages);
   robot::RunObserver run_observer(robot, &bridge);
   exec::ExecOptions eopts;
-  eopts.clock = m.options.realtime ? exec::ClockKind::RealTime : exec::ClockKind::Simulated;
+  // Real time at another speed (midas serve --speed): the simulated clock, paced by this loop.
+  const bool paced = m.options.realtime && m.options.time_scale != 1 && m.options.time_scale > 0;
+  eopts.clock = m.options.realtime && !paced ? exec::ClockKind::RealTime : exec::ClockKind::Simulated;
   eopts.tick_period = m.options.tick_period;
   eopts.trace_path = m.options.trace_path;
   eopts.listener = &run_observer;
   exec::Executor executor(compiled, eopts);
   robot.connect(executor);
   bool stop_posted = false;
+  const auto paced_from = std::chrono::steady_clock::now();
   while (executor.step()) {
+    if (paced) {
+      std::this_thread::sleep_until(paced_from + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                     executor.now() / m.options.time_scale));
+    }
     robot.advance(executor.now());
     observer.world_changed(robot.world(), executor.now());
     if (m.stop_requested && !stop_posted) {

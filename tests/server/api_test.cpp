@@ -2,6 +2,7 @@
 #include <httplib.h>
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <thread>
@@ -232,9 +233,18 @@ TEST(ServerApi, AMissionRunsToTheGoalAndEveryViewFollows) {
   json plan = body_of(c.Get("/api/plan"));
   ASSERT_EQ(plan["steps"].size(), 14u);
   EXPECT_EQ(plan["steps"][1]["state"], "move-mobile-base pt1 pt2 ptrt rotrt abm");
-  // The route: from pt1 through pt2, pt3, pt4 to pt5.
-  ASSERT_EQ(plan["route"].size(), 5u);
-  EXPECT_EQ(plan["route"][4], json::array({8.5, 1.5}));
+  // The route on the map: from pt1 to pt5, through the doorway in the wall at x = 5 m.
+  const json& route = plan["route"];
+  ASSERT_GE(route.size(), 5u);
+  EXPECT_EQ(route.front(), json::array({1.0, 1.0}));
+  EXPECT_EQ(route.back(), json::array({8.5, 1.5}));
+  bool through_door = false;
+  for (const auto& p : route) {
+    const double x = p[0], y = p[1];
+    if (std::abs(x - 5) < 0.2) through_door |= y > 2.5 && y < 3.5;
+    EXPECT_FALSE(std::abs(x - 5) < 0.06 && (y < 2.5 || y > 3.5)) << "through the wall at " << p.dump();
+  }
+  EXPECT_TRUE(through_door) << route.dump();
 
   // Every state of the plan was entered, in order, then the final one.
   ASSERT_EQ(st["states_entered"].size(), 15u);
