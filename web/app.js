@@ -121,7 +121,8 @@ function applyStatus(s) {
   view.state = s.state;
   view.entered = new Set(s.states_entered.map((e) => e.state));
   $("doing").textContent = s.phase === "idle" ? "The robot is waiting for a task." : sentence(s.doing);
-  const last = s.messages.length ? s.messages[s.messages.length - 1].text : "";
+  const said = s.messages.filter((m) => forThePerson(m.text));
+  const last = said.length ? said[said.length - 1].text : "";
   $("says").textContent = last ? "The robot says: " + last : "";
   if (s.error) {
     $("goal-error").textContent = s.error.reason;
@@ -131,6 +132,12 @@ function applyStatus(s) {
   document.body.dataset.outcome = s.report ? s.report.outcome : "";
   drawAutomaton();
   markPlan();
+}
+
+// DisplayAgentStatus lines ("agent Automate1 in state ...") are for the engineer: the trace
+// has them; the person reads the robot's messages.
+function forThePerson(text) {
+  return !/^agent \S+ in state /.test(text);
 }
 
 function sentence(text) {
@@ -457,7 +464,7 @@ function listen(after) {
     seen(e);
     const d = JSON.parse(e.data);
     addTrace({ time_s: d.time_s, kind: d.kind, text: d.text });
-    if (d.kind === "display") $("says").textContent = "The robot says: " + d.text;
+    if (d.kind === "display" && forThePerson(d.text)) $("says").textContent = "The robot says: " + d.text;
   });
   source.addEventListener("world", (e) => {
     view.live = JSON.parse(e.data);

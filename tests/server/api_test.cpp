@@ -238,13 +238,15 @@ TEST(ServerApi, AMissionRunsToTheGoalAndEveryViewFollows) {
   ASSERT_GE(route.size(), 5u);
   EXPECT_EQ(route.front(), json::array({1.0, 1.0}));
   EXPECT_EQ(route.back(), json::array({8.5, 1.5}));
-  bool through_door = false;
-  for (const auto& p : route) {
-    const double x = p[0], y = p[1];
-    if (std::abs(x - 5) < 0.2) through_door |= y > 2.5 && y < 3.5;
-    EXPECT_FALSE(std::abs(x - 5) < 0.06 && (y < 2.5 || y > 3.5)) << "through the wall at " << p.dump();
+  int crossings = 0;
+  for (std::size_t k = 1; k < route.size(); ++k) {
+    const double ax = route[k - 1][0], ay = route[k - 1][1], bx = route[k][0], by = route[k][1];
+    if ((ax - 5) * (bx - 5) >= 0) continue;
+    const double y = ay + (by - ay) * (5 - ax) / (bx - ax);
+    ++crossings;
+    EXPECT_TRUE(y > 2.5 && y < 3.5) << "crosses the wall at y = " << y << " in " << route.dump();
   }
-  EXPECT_TRUE(through_door) << route.dump();
+  EXPECT_EQ(crossings, 1) << route.dump();
 
   // Every state of the plan was entered, in order, then the final one.
   ASSERT_EQ(st["states_entered"].size(), 15u);
@@ -317,6 +319,44 @@ TEST(ServerApi, TheEventStreamCarriesTheMissionAsItHappens) {
   EXPECT_LT(at("event: plan"), at("event: state"));
   EXPECT_LT(at("event: state"), at("event: finished"));
   EXPECT_NE(at("\"outcome\":\"goal_reached\""), std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+// The real mission on examples/sam behind the same server, fast.
+TEST(ServerWithRealMission, BringsMigralgineToThePerson) {
+  midas::supervisor::MissionOptions options;
+  options.realtime = true;
+  options.time_scale = 1000;
+  auto mission = midas::server::make_mission_backend(MIDAS_SOURCE_DIR "/examples/sam", options);
+  ServerOptions o;
+  o.port = 0;
+  Server server(*mission, o);
+  const int port = server.start();
+  httplib::Client c("127.0.0.1", port);
+  c.set_read_timeout(60, 0);
+  json goals = body_of(c.Get("/api/goals"));
+  bool offered = false;
+  for (const auto& g : goals["goals"]) offered |= g["request"] == "bring migralgine to the person" && g["label"] == "Bring it to me";
+  EXPECT_TRUE(offered) << goals.dump();
+
+  auto bad = submit(c, "bring unicorn to the person");
+  ASSERT_TRUE(bad);
+  EXPECT_EQ(bad->status, 422);
+  EXPECT_NE(body_of(bad)["error"].get<std::string>().find("unicorn"), std::string::npos);
+
+  auto r = submit(c, "bring migralgine to the person");
+  ASSERT_EQ(r->status, 202) << r->body;
+  json st = wait_finished(c);
+  EXPECT_EQ(st["report"]["outcome"], "goal_reached") << st.dump();
+  EXPECT_EQ(st["state"], "PlanCompleted");
+  json w = body_of(c.Get("/api/world"));
+  EXPECT_EQ(w["live"]["robot"]["waypoint"], "pt5");
+  json plan = body_of(c.Get("/api/plan"));
+  EXPECT_EQ(plan["goal_pddl"], "(position migralgine pt5)");
+  EXPECT_GT(plan["route"].size(), 4u);
 }
 
 }  // namespace
