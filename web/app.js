@@ -196,7 +196,7 @@ function drawAutomaton() {
   const root = $("automaton");
   root.replaceChildren();
   if (!view.scenario || !view.scenario.sequences.length) {
-    root.setAttribute("viewBox", "0 0 400 40");
+    root.setAttribute("viewBox", "0 0 1000 40");
     root.append(svg("text", { x: 10, y: 25 }, "No scenario yet."));
     return;
   }

@@ -105,8 +105,8 @@ void LiveMission::finished(const supervisor::MissionReport& report) {
   phase_ = Phase::Finished;
   report_ = r;
   if (!report.final_state.empty()) current_state_ = report.final_state;
+  // The person reads the outcome; the cause, in the engineer's words, is in the report and trace.
   doing_ = r["outcome_text"].get<std::string>();
-  if (!report.cause.empty()) doing_ += " " + report.cause;
   trace_line_locked(seconds(report.simulated), "finished", outcome_key(report.outcome) +
                                                              (report.cause.empty() ? "" : ": " + report.cause));
   push_event_locked("finished", {{"report", std::move(r)}});
