@@ -16,8 +16,23 @@ struct RoutePlanner::Impl {
   const World* world = nullptr;
   int width = 0, height = 0;
   std::vector<std::uint8_t> base;       // kFree, kObstacle (after inflation) or kForbidden
+  std::vector<std::uint8_t> blocked;    // base as 0 (free) / 1 (blocked), copied by each route()
   std::vector<int> forbidden_zone;      // per cell: index of the zone that blocks it, or -1
-  std::vector<std::vector<std::size_t>> door_cells;  // per door of world->doors
+  std::vector<std::vector<std::size_t>> door_cells;  // per door of world->doors, sorted
+
+  // A coarse graph to answer "no route" without searching the whole grid: regions are the
+  // connected parts of the free cells outside every door; doors join the regions beside them
+  // and the doors they touch. Its joins are generous (any 8-neighbour counts, overlapping doors
+  // join), so when it says two cells are apart they are apart on the grid; otherwise A* decides.
+  std::vector<int> region;                       // per cell, -1 when blocked or in a door
+  std::vector<std::vector<int>> region_doors;    // per region: the doors beside it
+  std::vector<std::vector<int>> door_regions;    // per door: the regions beside its free cells
+  std::vector<std::vector<int>> door_doors;      // per door: the doors it touches or overlaps
+
+  void build_regions();
+  // The doors whose area holds cell i.
+  std::vector<int> doors_at(std::size_t i) const;
+  bool may_connect(std::size_t s, std::size_t g, const std::set<std::string>& closed) const;
 };
 
 namespace {
@@ -72,7 +87,110 @@ RoutePlanner::RoutePlanner(const World& world) {
       if (impl->forbidden_zone[i] < 0) impl->forbidden_zone[i] = static_cast<int>(z);
     }
   for (const Door& d : world.doors) impl->door_cells.push_back(cells_inside(map, d.area));
+  impl->blocked.resize(n);
+  for (std::size_t i = 0; i < n; ++i) impl->blocked[i] = impl->base[i] != kFree;
+  impl->build_regions();
   impl_ = std::move(impl);
+}
+
+void RoutePlanner::Impl::build_regions() {
+  const int w = width, h = height;
+  const std::size_t n = base.size();
+  std::vector<std::uint8_t> in_door(n, 0);
+  for (const auto& cells : door_cells)
+    for (std::size_t i : cells) in_door[i] = 1;
+  auto free_cell = [&](int c, int r) { return base[static_cast<std::size_t>(r) * w + c] == kFree; };
+  region.assign(n, -1);
+  int regions = 0;
+  std::vector<std::size_t> stack;
+  for (std::size_t seed = 0; seed < n; ++seed) {
+    if (base[seed] != kFree || in_door[seed] || region[seed] >= 0) continue;
+    region[seed] = regions;
+    stack.push_back(seed);
+    while (!stack.empty()) {
+      std::size_t cur = stack.back();
+      stack.pop_back();
+      int c = static_cast<int>(cur % w), r = static_cast<int>(cur / w);
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          int nc = c + dc, nr = r + dr;
+          if ((!dc && !dr) || nc < 0 || nr < 0 || nc >= w || nr >= h || !free_cell(nc, nr)) continue;
+          std::size_t ni = static_cast<std::size_t>(nr) * w + nc;
+          if (in_door[ni] || region[ni] >= 0) continue;
+          // As A*: no corner cutting, but a door's cell beside the step may be open, so it counts as free.
+          if (dc && dr && (!free_cell(nc, r) || !free_cell(c, nr))) continue;
+          region[ni] = regions;
+          stack.push_back(ni);
+        }
+    }
+    ++regions;
+  }
+  region_doors.assign(regions, {});
+  door_regions.assign(door_cells.size(), {});
+  door_doors.assign(door_cells.size(), {});
+  auto add = [](std::vector<int>& v, int x) {
+    if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+  };
+  for (std::size_t d = 0; d < door_cells.size(); ++d)
+    for (std::size_t i : door_cells[d]) {
+      if (base[i] != kFree) continue;
+      int c = static_cast<int>(i % w), r = static_cast<int>(i / w);
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          int nc = c + dc, nr = r + dr;
+          if (nc < 0 || nr < 0 || nc >= w || nr >= h) continue;
+          std::size_t ni = static_cast<std::size_t>(nr) * w + nc;
+          if (region[ni] >= 0) {
+            add(door_regions[d], region[ni]);
+            add(region_doors[region[ni]], static_cast<int>(d));
+          } else if (in_door[ni]) {
+            for (int e : doors_at(ni))
+              if (e != static_cast<int>(d)) add(door_doors[d], e), add(door_doors[e], static_cast<int>(d));
+          }
+        }
+    }
+}
+
+std::vector<int> RoutePlanner::Impl::doors_at(std::size_t i) const {
+  std::vector<int> out;
+  for (std::size_t d = 0; d < door_cells.size(); ++d)
+    if (std::binary_search(door_cells[d].begin(), door_cells[d].end(), i)) out.push_back(static_cast<int>(d));
+  return out;
+}
+
+bool RoutePlanner::Impl::may_connect(std::size_t s, std::size_t g, const std::set<std::string>& closed) const {
+  // Nodes: regions 0..R-1, then doors R..R+D-1. Closed doors are left out.
+  const int regions = static_cast<int>(region_doors.size());
+  std::vector<char> open_door(door_cells.size());
+  for (std::size_t d = 0; d < door_cells.size(); ++d) open_door[d] = !closed.count(world->doors[d].name);
+  auto nodes_of = [&](std::size_t i) {
+    std::vector<int> out;
+    if (region[i] >= 0) out.push_back(region[i]);
+    for (int d : doors_at(i))
+      if (open_door[d]) out.push_back(regions + d);
+    return out;
+  };
+  std::vector<char> seen(static_cast<std::size_t>(regions) + door_cells.size(), 0);
+  std::vector<int> todo = nodes_of(s);
+  for (int x : todo) seen[x] = 1;
+  std::vector<int> goal = nodes_of(g);
+  while (!todo.empty()) {
+    int x = todo.back();
+    todo.pop_back();
+    if (std::find(goal.begin(), goal.end(), x) != goal.end()) return true;
+    auto visit = [&](int y) {
+      if (!seen[y]) seen[y] = 1, todo.push_back(y);
+    };
+    if (x < regions) {
+      for (int d : region_doors[x])
+        if (open_door[d]) visit(regions + d);
+    } else {
+      for (int r : door_regions[x - regions]) visit(r);
+      for (int e : door_doors[x - regions])
+        if (open_door[e]) visit(regions + e);
+    }
+  }
+  return false;
 }
 
 std::set<std::string> RoutePlanner::closed_doors() const {
@@ -83,8 +201,7 @@ std::set<std::string> RoutePlanner::closed_doors() const {
 }
 
 std::vector<std::uint8_t> RoutePlanner::blocked_grid(const std::set<std::string>& closed) const {
-  std::vector<std::uint8_t> g(impl_->base.size());
-  for (std::size_t i = 0; i < g.size(); ++i) g[i] = impl_->base[i] != kFree;
+  std::vector<std::uint8_t> g = impl_->blocked;
   const auto& doors = impl_->world->doors;
   for (std::size_t d = 0; d < doors.size(); ++d)
     if (closed.count(doors[d].name))
@@ -117,6 +234,7 @@ std::optional<Route> RoutePlanner::route(Point2 from, Point2 to, const std::set<
   auto index = [w](int c, int r) { return static_cast<std::size_t>(r) * w + c; };
   std::size_t s = index(start->col, start->row), g = index(goal->col, goal->row);
   if (blocked[s] || blocked[g]) return std::nullopt;
+  if (!impl_->may_connect(s, g, closed)) return std::nullopt;  // apart: no need to search every cell
 
   // A* in cell units: straight steps cost 1, diagonal ones sqrt(2); the octile distance is
   // admissible and consistent, so a cell is final when it is first popped.

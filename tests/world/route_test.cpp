@@ -165,6 +165,69 @@ TEST(Route, EndsOutsideTheMapOrOnBlockedCells) {
   EXPECT_EQ(same->length_m, 0);
 }
 
+// Reachability by plain flood fill over blocked_grid with A*'s moves (8 neighbours, no corner
+// cutting): what route() must agree with, whatever shortcuts it takes.
+bool flood_reaches(const World& w, const std::vector<std::uint8_t>& blocked, Cell from, Cell to) {
+  int width = w.map.width, height = w.map.height;
+  auto idx = [&](int c, int r) { return static_cast<std::size_t>(r) * width + c; };
+  std::vector<char> seen(blocked.size(), 0);
+  std::vector<Cell> todo{from};
+  seen[idx(from.col, from.row)] = 1;
+  while (!todo.empty()) {
+    Cell c = todo.back();
+    todo.pop_back();
+    if (c == to) return true;
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        int nc = c.col + dc, nr = c.row + dr;
+        if (nc < 0 || nr < 0 || nc >= width || nr >= height || blocked[idx(nc, nr)] || seen[idx(nc, nr)]) continue;
+        if (dc && dr && (blocked[idx(nc, c.row)] || blocked[idx(c.col, nr)])) continue;
+        seen[idx(nc, nr)] = 1;
+        todo.push_back(Cell{nc, nr});
+      }
+  }
+  return false;
+}
+
+TEST(Route, AgreesWithAFloodFillOnRandomGridsWithDoors) {
+  // Random walls, with doors (some overlapping, some over walls) opened and closed at random:
+  // the planner's quick "apart" answer must never hide a route.
+  std::uint32_t seed = 12345;
+  auto next = [&seed](std::uint32_t n) {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) % n;
+  };
+  int routes = 0, none = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<std::string> art(12, std::string(16, '.'));
+    for (auto& row : art)
+      for (char& c : row)
+        if (next(100) < 35) c = '#';
+    World w = world_from_art(art);
+    for (int d = 0; d < 5; ++d) {
+      int c = static_cast<int>(next(14)), r = static_cast<int>(next(10));
+      w.doors.push_back(Door{"d" + std::to_string(d), cells_box(w, c, r, c + static_cast<int>(next(3)), r + static_cast<int>(next(3))),
+                             true, {}, {}});
+    }
+    RoutePlanner planner(w);
+    for (int q = 0; q < 30; ++q) {
+      std::set<std::string> closed;
+      for (int d = 0; d < 5; ++d)
+        if (next(2)) closed.insert("d" + std::to_string(d));
+      Cell a{static_cast<int>(next(16)), static_cast<int>(next(12))}, b{static_cast<int>(next(16)), static_cast<int>(next(12))};
+      std::vector<std::uint8_t> blocked = planner.blocked_grid(closed);
+      bool ends_free = !blocked[static_cast<std::size_t>(a.row) * 16 + a.col] && !blocked[static_cast<std::size_t>(b.row) * 16 + b.col];
+      bool expected = ends_free && flood_reaches(w, blocked, a, b);
+      auto r = planner.route(at(w, a.col, a.row), at(w, b.col, b.row), closed);
+      EXPECT_EQ(r.has_value(), expected) << "trial " << trial << " query " << q;
+      if (r) expect_clear(w, *r, blocked);
+      (expected ? routes : none)++;
+    }
+  }
+  EXPECT_GT(routes, 100);  // both answers are well represented
+  EXPECT_GT(none, 100);
+}
+
 TEST(Route, DistanceToPolyline) {
   std::vector<Point2> line = {{0, 0}, {2, 0}, {2, 2}};
   EXPECT_NEAR(distance_to_polyline({1, 1}, line), 1, 1e-12);
