@@ -200,7 +200,6 @@ PgmImage read_pgm(std::string_view b, const std::string& file) {
   img.height = static_cast<int>(hh);
   img.maxval = static_cast<int>(maxval);
   std::size_t n = static_cast<std::size_t>(w * hh);
-  img.pixels.resize(n);
   std::size_t& pos = h.pos();
   if (binary) {
     if (pos >= b.size() || !is_space(static_cast<unsigned char>(b[pos])))
@@ -212,6 +211,7 @@ PgmImage read_pgm(std::string_view b, const std::string& file) {
       pgm_error(file, "truncated data at byte " + std::to_string(b.size()) + ": " + std::to_string(w) + " x " +
                           std::to_string(hh) + " pixels need " + std::to_string(need) + " bytes after the header, found " +
                           std::to_string(b.size() - pos));
+    img.pixels.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       int v = static_cast<unsigned char>(b[pos + i * bytes_per]);
       if (bytes_per == 2) v = v * 256 + static_cast<unsigned char>(b[pos + i * 2 + 1]);
@@ -220,6 +220,19 @@ PgmImage read_pgm(std::string_view b, const std::string& file) {
       img.pixels[i] = v;
     }
   } else {
+    // Each ASCII pixel takes a digit and a separator: a short file is refused before allocating.
+    if ((b.size() - pos) / 2 + 1 < n) {
+      std::size_t found = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        h.skip();
+        if (pos >= b.size()) break;
+        h.number("pixel value");
+        ++found;
+      }
+      pgm_error(file, "truncated data at byte " + std::to_string(pos) + ": found " + std::to_string(found) + " of " +
+                          std::to_string(n) + " pixels");
+    }
+    img.pixels.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       h.skip();
       if (pos >= b.size())

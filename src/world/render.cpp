@@ -124,8 +124,8 @@ class PngCanvas : public Canvas {
     double x0 = pts[0].x, x1 = x0, y0 = pts[0].y, y1 = y0;
     for (Point2 p : pts) x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
     Polygon poly{pts};
-    for (int y = std::max(0, static_cast<int>(y0)); y <= std::min(h_ - 1, static_cast<int>(y1)); ++y)
-      for (int x = std::max(0, static_cast<int>(x0)); x <= std::min(w_ - 1, static_cast<int>(x1)); ++x)
+    for (int y = clamp_y(y0); y <= clamp_y(y1); ++y)
+      for (int x = clamp_x(x0); x <= clamp_x(x1); ++x)
         if (inside(poly, Point2{x + 0.5, y + 0.5})) put(x, y, fill, alpha);
     polyline(with_first(pts), fill, 1);
   }
@@ -133,6 +133,7 @@ class PngCanvas : public Canvas {
     for (std::size_t i = 1; i < pts.size(); ++i) {
       Point2 a = pts[i - 1], b = pts[i];
       double len = std::hypot(b.x - a.x, b.y - a.y);
+      if (!(len < 4.0 * (w_ + h_))) continue;  // a segment far off the picture is not drawn
       int steps = std::max(1, static_cast<int>(std::ceil(len * 2)));
       for (int k = 0; k <= steps; ++k)
         disc(Point2{a.x + (b.x - a.x) * k / steps, a.y + (b.y - a.y) * k / steps}, width / 2, colour);
@@ -150,12 +151,15 @@ class PngCanvas : public Canvas {
   }
   void disc(Point2 c, double r, Rgb colour) {
     r = std::max(r, 0.5);
-    for (int y = static_cast<int>(std::floor(c.y - r)); y <= static_cast<int>(std::ceil(c.y + r)); ++y)
-      for (int x = static_cast<int>(std::floor(c.x - r)); x <= static_cast<int>(std::ceil(c.x + r)); ++x) {
+    for (int y = clamp_y(std::floor(c.y - r)); y <= clamp_y(std::ceil(c.y + r)); ++y)
+      for (int x = clamp_x(std::floor(c.x - r)); x <= clamp_x(std::ceil(c.x + r)); ++x) {
         double dx = x + 0.5 - c.x, dy = y + 0.5 - c.y;
         if (dx * dx + dy * dy <= r * r) put(x, y, colour, 1);
       }
   }
+  // Pixel bounds of a coordinate however far off the picture it lies (world files may say anything).
+  int clamp_x(double x) const { return static_cast<int>(std::clamp(x, 0.0, static_cast<double>(w_ - 1))); }
+  int clamp_y(double y) const { return static_cast<int>(std::clamp(y, 0.0, static_cast<double>(h_ - 1))); }
   void put(int x, int y, Rgb c, double alpha) {
     if (x < 0 || y < 0 || x >= w_ || y >= h_) return;
     std::uint8_t* p = &rgb_[(static_cast<std::size_t>(y) * w_ + x) * 3];

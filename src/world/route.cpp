@@ -37,30 +37,61 @@ struct RoutePlanner::Impl {
 
 namespace {
 
-// Marks every cell within `radius` cells (centre to centre) of an occupied cell. Only occupied
-// cells with a free 4-neighbour can reach a free cell first, so the others are skipped.
-std::vector<std::uint8_t> inflate(const OccupancyGrid& map, double radius_cells) {
-  int w = map.width, h = map.height;
-  std::vector<std::uint8_t> out(map.occupied.begin(), map.occupied.end());
-  int r = static_cast<int>(std::floor(radius_cells));
-  double r2 = radius_cells * radius_cells;
-  std::vector<std::pair<int, int>> disc;
-  for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx)
-      if (dx * dx + dy * dy <= r2 && (dx || dy)) disc.emplace_back(dx, dy);
-  if (disc.empty()) return out;
-  auto occ = [&](int c, int row) { return map.occupied[static_cast<std::size_t>(row) * w + c] != 0; };
-  for (int row = 0; row < h; ++row)
-    for (int c = 0; c < w; ++c) {
-      if (!occ(c, row)) continue;
-      bool edge = (c > 0 && !occ(c - 1, row)) || (c + 1 < w && !occ(c + 1, row)) || (row > 0 && !occ(c, row - 1)) ||
-                  (row + 1 < h && !occ(c, row + 1));
-      if (!edge) continue;
-      for (auto [dx, dy] : disc) {
-        int x = c + dx, y = row + dy;
-        if (x >= 0 && y >= 0 && x < w && y < h) out[static_cast<std::size_t>(y) * w + x] = 1;
-      }
+// The squared distance transform of one line (Felzenszwalb and Huttenlocher's lower envelope of
+// parabolas): d[q] = min over p of (q - p)^2 + f[p].
+void distance_1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v, std::vector<double>& z) {
+  const int n = static_cast<int>(f.size());
+  int k = 0;
+  v[0] = 0;
+  z[0] = -std::numeric_limits<double>::infinity();
+  z[1] = std::numeric_limits<double>::infinity();
+  for (int q = 1; q < n; ++q) {
+    // z[0] is -infinity, so the search for the parabola that q's one cuts stops at k = 0.
+    double s = 0;
+    for (;; --k) {
+      int p = v[k];
+      s = ((f[q] + double(q) * q) - (f[p] + double(p) * p)) / (2.0 * q - 2.0 * p);
+      if (s > z[k]) break;
     }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = std::numeric_limits<double>::infinity();
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < q) ++k;
+    d[q] = double(q - v[k]) * (q - v[k]) + f[v[k]];
+  }
+}
+
+// Marks every cell whose centre lies within `radius` cells of an occupied cell's centre, from the
+// exact Euclidean distance transform: linear in the grid whatever the radius.
+std::vector<std::uint8_t> inflate(const OccupancyGrid& map, double radius_cells) {
+  const int w = map.width, h = map.height;
+  std::vector<std::uint8_t> out(map.occupied.begin(), map.occupied.end());
+  if (radius_cells < 1) return out;  // no other cell centre is that close
+  // Far stands for "no occupied cell on this line"; kept finite so that the arithmetic stays exact.
+  const double far = 4.0 * (double(w) * w + double(h) * h) + 1;
+  std::vector<double> grid(out.size());
+  for (std::size_t i = 0; i < out.size(); ++i) grid[i] = out[i] ? 0 : far;
+  int longest = std::max(w, h);
+  std::vector<double> f(longest), d(longest), z(longest + 1);
+  std::vector<int> v(longest);
+  f.resize(h), d.resize(h);
+  for (int c = 0; c < w; ++c) {
+    for (int r = 0; r < h; ++r) f[r] = grid[static_cast<std::size_t>(r) * w + c];
+    distance_1d(f, d, v, z);
+    for (int r = 0; r < h; ++r) grid[static_cast<std::size_t>(r) * w + c] = d[r];
+  }
+  f.resize(w), d.resize(w);
+  const double r2 = radius_cells * radius_cells;
+  for (int r = 0; r < h; ++r) {
+    std::copy_n(grid.begin() + static_cast<std::ptrdiff_t>(r) * w, w, f.begin());
+    distance_1d(f, d, v, z);
+    for (int c = 0; c < w; ++c)
+      if (d[c] < far && d[c] <= r2) out[static_cast<std::size_t>(r) * w + c] = 1;
+  }
   return out;
 }
 

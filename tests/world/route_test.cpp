@@ -228,6 +228,37 @@ TEST(Route, AgreesWithAFloodFillOnRandomGridsWithDoors) {
   EXPECT_GT(none, 100);
 }
 
+TEST(Route, InflationMatchesTheDefinitionOnRandomGrids) {
+  // A cell is blocked when an occupied cell's centre lies within the radius of its centre.
+  std::uint32_t seed = 99;
+  auto next = [&seed](std::uint32_t n) {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) % n;
+  };
+  for (double radius : {0.0, 0.05, 0.1, 0.15, 0.25, 0.33, 0.7, 5.0}) {
+    for (int trial = 0; trial < 10; ++trial) {
+      std::vector<std::string> art(9 + next(6), std::string(7 + next(9), '.'));
+      int density = static_cast<int>(next(12));
+      for (auto& row : art)
+        for (char& c : row)
+          if (static_cast<int>(next(100)) < density) c = '#';
+      World w = world_from_art(art, radius);
+      std::vector<std::uint8_t> got = RoutePlanner(w).blocked_grid({});
+      double rc = radius / w.map.resolution_m;
+      int width = w.map.width, height = w.map.height;
+      for (int r = 0; r < height; ++r)
+        for (int c = 0; c < width; ++c) {
+          bool near = false;
+          for (int r2 = 0; r2 < height && !near; ++r2)
+            for (int c2 = 0; c2 < width && !near; ++c2)
+              near = art[r2][c2] == '#' && double(r - r2) * (r - r2) + double(c - c2) * (c - c2) <= rc * rc;
+          EXPECT_EQ(got[static_cast<std::size_t>(r) * width + c], near ? 1 : 0)
+              << "radius " << radius << " trial " << trial << " cell " << c << "," << r;
+        }
+    }
+  }
+}
+
 TEST(Route, DistanceToPolyline) {
   std::vector<Point2> line = {{0, 0}, {2, 0}, {2, 2}};
   EXPECT_NEAR(distance_to_polyline({1, 1}, line), 1, 1e-12);
