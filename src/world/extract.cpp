@@ -242,7 +242,8 @@ std::string write_problem(const World& world, const Connectivity& c, const Goal&
   const ArmPoses& arm = world.robot.arm;
   fact("(mobile-base " + world.robot.start + " " + world.robot.heading + ")");
   fact("(arm-pose " + arm.rest.position + " " + arm.rest.rotation + ")");
-  fact("(not-clamp-open)");
+  fact("(not-clamp-open)");  // closed: empty, or on the item it holds
+  if (!world.robot.holding.empty()) fact("(clamp-holds " + world.robot.holding + ")");
   fact("(arm-transport " + arm.transport.position + " " + arm.transport.rotation + ")");
   fact("(arm-drop " + arm.drop.position + " " + arm.drop.rotation + ")");
   fact("(arm-hand-over " + arm.hand_over.position + " " + arm.hand_over.rotation + ")");
@@ -254,6 +255,7 @@ std::string write_problem(const World& world, const Connectivity& c, const Goal&
   for (const Item& it : world.items) {
     fact("(approach-x-y-z " + it.name + " " + it.approach.position + ") (approach-rx-ry-rz " + it.name + " " +
          it.approach.rotation + ")");
+    if (it.waypoint.empty()) continue;  // in the clamp
     std::string f = "(position " + it.name + " " + it.waypoint + ")";
     // The person's choice is scripted in simulation: every item in a scene is selectable there.
     if (!it.scene.empty()) f += " (in-scene " + it.name + " " + it.scene + ") (usr-selected-zone " + it.scene + " " + it.name + ")";

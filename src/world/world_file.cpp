@@ -385,7 +385,6 @@ class WorldReader {
         if (auto sn = name(s, "scene")) it.scene = *sn;
       if (const YAML::Node p = n["waypoint"])
         if (auto wn = name(p, "waypoint")) it.waypoint = *wn, waypoint_refs_.push_back({*wn, p});
-      if (!n["scene"] && !n["waypoint"]) report(n, "an item needs a 'scene' (where it lies) or a 'waypoint'");
       it.approach = arm_pose(required(n, "approach", "an item"), "approach");
       if (!nm || !unique(w.items, *nm, "item", n)) continue;
       it.name = *nm;
@@ -399,7 +398,9 @@ class WorldReader {
   void robot(const YAML::Node& n, World& w) {
     if (!n.IsDefined()) return;
     if (!n.IsMap()) return report(n, "'robot' should be a mapping {start, radius, speed, arm, ...}");
-    keys(n, {"start", "heading", "radius", "speed", "arm_speed", "arm"}, "'robot'");
+    keys(n, {"start", "heading", "radius", "speed", "arm_speed", "arm", "holds"}, "'robot'");
+    if (const YAML::Node h = n["holds"])
+      if (auto s = name(h, "holds")) w.robot.holding = *s, holds_ = h;
     if (auto s = name(required(n, "start", "'robot'"), "start")) w.robot.start = *s, waypoint_refs_.push_back({*s, n["start"]});
     if (const YAML::Node h = n["heading"])
       if (auto s = name(h, "heading")) w.robot.heading = *s;
@@ -442,10 +443,20 @@ class WorldReader {
       if (!w.room(nm)) report(n, "unknown room " + q(nm) + " (known: " + join(rms) + ")");
     for (const auto& [nm, n] : door_rooms_)
       if (!w.room(nm)) report(n, "unknown room " + q(nm) + " (known: " + join(rms) + ")");
+    if (!w.robot.holding.empty() && !w.item(w.robot.holding)) {
+      std::vector<std::string> its;
+      for (const auto& it : w.items) its.push_back(it.name);
+      report(holds_, "unknown item " + q(w.robot.holding) + " (known: " + join(its) + ")");
+    }
     for (std::size_t i = 0; i < w.items.size(); ++i) {
       Item& it = w.items[i];
-      if (it.scene.empty()) continue;
       const YAML::Node n = item_nodes_[i];
+      bool held = it.name == w.robot.holding;
+      if (held && (n["scene"] || n["waypoint"]))
+        report(n, "item " + q(it.name) + " is in the robot's clamp ('holds' of 'robot'): give it no 'scene' or 'waypoint'");
+      if (!held && !n["scene"] && !n["waypoint"])
+        report(n, "an item needs a 'scene' (where it lies) or a 'waypoint', unless the robot 'holds' it");
+      if (it.scene.empty()) continue;
       const Scene* s = w.scene(it.scene);
       if (!s) {
         report(n["scene"], "unknown scene " + q(it.scene) + " (known: " + join(scs) + ")");
@@ -498,6 +509,7 @@ class WorldReader {
   std::map<std::string, Point3> positions_, rotations_;
   std::vector<std::pair<std::string, YAML::Node>> waypoint_refs_, room_refs_, door_rooms_;
   std::vector<YAML::Node> waypoint_nodes_, item_nodes_;
+  YAML::Node holds_;
 };
 
 }  // namespace

@@ -99,7 +99,8 @@ struct Item {
   std::string label;     // what the person reads ("migraine tablets"); defaults to the name
   std::string icon;      // a short pictogram for the web page (an emoji), may be empty
   std::string scene;     // where it lies now; empty when it lies at `waypoint` with no scene
-  std::string waypoint;  // the waypoint it can be grasped from (the scene's, when in a scene)
+  std::string waypoint;  // the waypoint it can be grasped from (the scene's, when in a scene);
+                         // both empty when the robot holds it (Robot::holding)
   ArmPose approach;      // the arm's pose for grasping it from there
   SourceLocation where;
 };
@@ -116,6 +117,7 @@ struct Robot {
   double speed_m_s = 0.2;         // the seed's speed
   double arm_speed_m_s = 0.05;    // gripper speed for arm moves
   ArmPoses arm;
+  std::string holding;            // the item in its clamp at the start; empty when the clamp is empty
 };
 
 // The map_server map: an occupancy grid (row 0 is the top of the image, as in the PGM).

@@ -93,6 +93,21 @@ TEST(Extract, SmallWorldMatchesTheHandWrittenProblem) {
   EXPECT_EQ(text, extract_problem(small(), "bring migralgine to the person"));
 }
 
+TEST(Extract, AnItemInTheClampAtTheStart) {
+  World w = small();
+  w.robot.holding = "cup";
+  w.items[1].waypoint.clear();
+  std::string text = extract_problem(w, "bring the cup to me");
+  Facts f = facts_of(text, "extracted.pddl");
+  EXPECT_TRUE(f.init.count("(clamp-holds cup)"));
+  EXPECT_TRUE(f.init.count("(not-clamp-open)"));
+  EXPECT_FALSE(f.init.count("(position cup d)"));
+  planner::PlannerResult r = plan(text);
+  ASSERT_EQ(r.outcome, planner::SearchOutcome::PlanFound);
+  EXPECT_EQ(moves(r), (std::vector<std::string>{"a>b", "b>c"}));
+  EXPECT_EQ(r.plan.steps.back().action, "drop-object");
+}
+
 TEST(Extract, OpeningTheStoreDoorConnectsTheStore) {
   RoutePlanner planner(small());
   Connectivity shut = connect_waypoints(small(), planner);

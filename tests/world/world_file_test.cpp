@@ -98,7 +98,7 @@ TEST(WorldFile, LoadsTheExampleApartment) {
 
 TEST(WorldFile, RefusesUnknownKeys) {
   EXPECT_EQ(errors(replaced(kValid, "  radius: 0.1", "  raduis: 0.1")),
-            "w.yaml:4:3: error: unknown key 'raduis' in 'robot' (expected start, heading, radius, speed, arm_speed, arm)");
+            "w.yaml:4:3: error: unknown key 'raduis' in 'robot' (expected start, heading, radius, speed, arm_speed, arm, holds)");
   EXPECT_EQ(errors(replaced(kValid, "{name: p1, pose", "{name: p1, room: den, pos")),
             "w.yaml:14:5: error: a waypoint has no 'pose'\n"
             "w.yaml:14:27: error: unknown key 'pos' in a waypoint (expected name, pose, room)");
@@ -161,6 +161,18 @@ TEST(WorldFile, ReportsSeveralProblemsAtOnce) {
   EXPECT_NE(e.find("w.yaml:4:11: error: 'radius' should be a number, not 'wide'"), std::string::npos) << e;
   EXPECT_NE(e.find("w.yaml:12:12: error: 'name' 'Den' is not a name"), std::string::npos) << e;
   EXPECT_NE(e.find("w.yaml:19:52: error: unknown scene 'bench' (known: desk)"), std::string::npos) << e;
+}
+
+TEST(WorldFile, TheRobotMayStartHoldingAnItem) {
+  std::string held = replaced(replaced(kValid, "  radius: 0.1\n", "  radius: 0.1\n  holds: pen\n"), " scene: desk,", "");
+  World w = read(held);
+  EXPECT_EQ(w.robot.holding, "pen");
+  EXPECT_EQ(w.item("pen")->waypoint, "");
+  EXPECT_EQ(errors(replaced(kValid, "  radius: 0.1\n", "  radius: 0.1\n  holds: pen\n")),
+            "w.yaml:20:5: error: item 'pen' is in the robot's clamp ('holds' of 'robot'): give it no 'scene' or 'waypoint'");
+  EXPECT_EQ(errors(replaced(held, "holds: pen", "holds: ink")),
+            "w.yaml:5:10: error: unknown item 'ink' (known: pen)\n"
+            "w.yaml:20:5: error: an item needs a 'scene' (where it lies) or a 'waypoint', unless the robot 'holds' it");
 }
 
 TEST(WorldFile, RefusesMalformedYaml) {
