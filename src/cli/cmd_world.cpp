@@ -1,7 +1,9 @@
 // `midas world show|problem|check WORLD.yaml`: the world model as a picture, as a PDDL problem
 // for a request, or as a summary of its path graph. Input errors (the world file, its map, the
 // goal, an unknown door or waypoint) exit 2 with the diagnostic and write nothing.
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 
@@ -17,7 +19,7 @@ namespace {
 namespace mw = midas::world;
 
 struct Options {
-  std::string world, output, goal, route;
+  std::string world, output, goal, route, robot;
   std::vector<std::string> close, open;
 };
 
@@ -83,6 +85,21 @@ int show(const Options& o) {
   bool png = ends_with(o.output, ".png");
   if (!png && !ends_with(o.output, ".svg"))
     option_error("--output", "the picture's file name should end in .svg or .png, not '" + o.output + "'");
+  if (!o.robot.empty()) {
+    // X,Y,THETA in the map frame: where to draw the robot instead of its start.
+    double v[3];
+    std::size_t at = 0;
+    for (int i = 0; i < 3; ++i) {
+      std::size_t end = o.robot.find(',', at);
+      std::string part = o.robot.substr(at, end == std::string::npos ? std::string::npos : end - at);
+      char* stop = nullptr;
+      v[i] = std::strtod(part.c_str(), &stop);
+      if (part.empty() || *stop || !std::isfinite(v[i]) || (i < 2) != (end != std::string::npos))
+        option_error("--robot", "give the robot's pose as X,Y,THETA (metres, metres, radians), not '" + o.robot + "'");
+      at = end + 1;
+    }
+    r.robot = mw::Pose2{{v[0], v[1]}, v[2]};
+  }
   if (!o.route.empty()) {
     std::size_t comma = o.route.find(',');
     if (comma == std::string::npos) option_error("--route", "give the route as FROM,TO (two waypoint names)");
@@ -144,6 +161,7 @@ const midas::cli::Registrar reg{
        s->add_option("WORLD", o->world, "World file (YAML)")->required();
        s->add_option("-o,--output", o->output, "Picture to write: NAME.svg or NAME.png")->required();
        s->add_option("--route", o->route, "Also draw the base's route FROM,TO (waypoint names)");
+       s->add_option("--robot", o->robot, "Draw the robot at X,Y,THETA (map frame) instead of its start");
        doors_options(s, *o);
        CLI::App* p = app.add_subcommand("problem", "Write the PDDL problem for a request");
        p->add_option("WORLD", o->world, "World file (YAML)")->required();

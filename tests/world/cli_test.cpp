@@ -59,6 +59,10 @@ TEST_F(WorldCli, ShowWritesAnSvg) {
   EXPECT_NE(svg.find("stroke=\"#ff7800\""), std::string::npos);  // the route
   EXPECT_NE(svg.find("fill=\"#28aa3c\""), std::string::npos);    // open doors
   EXPECT_EQ(svg.find("fill=\"#8c501e\""), std::string::npos);    // and no closed one
+  // The robot drawn where it is told (a circle of its radius, 0.35 m = 21 px, at (5, 4)).
+  ASSERT_EQ(midas("world show " + kWorld + " -o " + path("moved.svg") + " --robot 5,4,0").status, 0);
+  EXPECT_NE(midas::read_file(path("moved.svg")).find("<circle cx=\"330.0\" cy=\"270.0\" r=\"21.0\" fill=\"#008c8c\"/>"),
+            std::string::npos);
   // Closing a door turns it brown. xmllint, if installed, would be the judge; count tags here.
   ASSERT_EQ(midas("world show " + kWorld + " -o " + path("shut.svg") + " --close living-door").status, 0);
   std::string shut = midas::read_file(path("shut.svg"));
@@ -90,6 +94,9 @@ TEST_F(WorldCli, ShowRefusesBadOptions) {
   r = midas("world show " + kWorld + " -o " + path("map.svg") + " --route pt1,pt42");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--route: error: unknown waypoint 'pt42' (known waypoints: pt1, pt2"), std::string::npos) << r.err;
+  r = midas("world show " + kWorld + " -o " + path("map.svg") + " --robot 1,2");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--robot: error: give the robot's pose as X,Y,THETA"), std::string::npos) << r.err;
   r = midas("world show " + kWorld + " -o " + path("map.svg") + " --route pt1,pt8 --close bathroom-door");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("no route from pt1 to pt8"), std::string::npos) << r.err;
