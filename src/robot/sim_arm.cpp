@@ -37,6 +37,7 @@ void SimArm::on_command(const Command& c) {
     if (motion_ && motion_->started && !motion_->barrier && !motion_->fail) {
       world_.arm_position.clear();
       world_.arm_rotation.clear();
+      world_.touch();
     }
     motion_.reset();
     return;
@@ -119,6 +120,7 @@ void SimArm::begin(Motion& m, Duration now) {
     m.to = world_.arm_poses(m.position, m.rotation).front()->pose.xyz;
     double s = std::max(timings_.min_arm_move_s, distance(m.from, m.to) / speed);
     m.duration = from_seconds(s);
+    if (!world_.between_jaws.empty()) world_.touch();
     world_.between_jaws.clear();
     return;
   }
@@ -157,6 +159,7 @@ void SimArm::on_advance(Duration now) {
     }
     world_.arm_xyz = {m.from.x + t * (m.to.x - m.from.x), m.from.y + t * (m.to.y - m.from.y),
                       m.from.z + t * (m.to.z - m.from.z)};
+    world_.touch();
   }
   if (t < 1.0) return;
   Event e;
@@ -164,11 +167,13 @@ void SimArm::on_advance(Duration now) {
     e = {"Manus_ArmCommandFailed", {{"reason", *m.fail}}, m.request};
   } else if (m.barrier) {
     world_.between_jaws = m.object;
+    world_.touch();
     e = {"Manus_OpticalBarrierCrossed", {{"object", m.object}}, m.request};
   } else {
     world_.arm_position = m.position;
     world_.arm_rotation = m.rotation;
     world_.arm_xyz = m.to;
+    world_.touch();
     e = {"Manus_ArmCommandFulfilled", {{"position", m.position}, {"rotation", m.rotation}}, m.request};
   }
   motion_.reset();
@@ -205,6 +210,7 @@ void SimGripper::on_command(const Command& c) {
 void SimGripper::finish(Action& a) {
   if (!a.open) {
     world_.gripper_open = false;
+    world_.touch();
     if (!world_.between_jaws.empty() && world_.held.empty()) {
       world_.grip(world_.between_jaws);
     } else if (a.on_object && world_.held.empty()) {
@@ -213,6 +219,7 @@ void SimGripper::finish(Action& a) {
     return;
   }
   world_.gripper_open = true;
+  world_.touch();
   if (world_.held.empty()) return;
   std::string item = world_.held;
   const world::Robot& robot = world_.world().robot;

@@ -185,6 +185,7 @@ void SimBase::on_advance(Duration now) {
     world_.robot_pose.at = point_at(m, m.travelled, &heading);
     world_.robot_pose.theta = heading;
     world_.robot_waypoint.clear();
+    world_.touch();
   }
   if (m.travelled < m.limit) return;
   if (!m.blocked_by.empty()) {
@@ -201,6 +202,7 @@ void SimBase::on_advance(Duration now) {
   const world::Waypoint* goal = world_.waypoint(m.target);
   world_.robot_pose = goal->pose;
   world_.robot_waypoint = goal->name;
+  world_.touch();
   Event e{"Base_MoveFulfilled", {{"target", m.target}, {"distance_m", m.along.back()}}, m.request};
   move_.reset();
   emit(std::move(e));

@@ -74,7 +74,10 @@ void SimRobot::apply(const Fault& f) {
     case Fault::Kind::DoorClosed: world_.set_door(f.arg, false); break;
     case Fault::Kind::ArmFails: arm_->fail_next("fault " + f.text + ": the arm failed"); break;
     case Fault::Kind::ObjectMissing:
-      if (ItemState* i = world_.item(f.arg)) i->missing = true;
+      if (ItemState* i = world_.item(f.arg)) {
+        i->missing = true;
+        world_.touch();
+      }
       break;
     case Fault::Kind::Silent:
       if (Component* c = component(f.arg)) c->set_silent(true);
@@ -84,8 +87,9 @@ void SimRobot::apply(const Fault& f) {
   }
 }
 
-void SimRobot::advance(Duration now) {
+bool SimRobot::advance(Duration now) {
   now_ = std::max(now_, now);
+  if (emergency_pressed_.exchange(false)) on_event({"User_EmergencyStop", {{"source", std::string("button")}}, 0});
   std::size_t due = 0;
   while (due < pending_faults_.size() && pending_faults_[due].at <= now_) apply(pending_faults_[due++]);
   pending_faults_.erase(pending_faults_.begin(), pending_faults_.begin() + static_cast<std::ptrdiff_t>(due));
@@ -94,6 +98,9 @@ void SimRobot::advance(Duration now) {
   gripper_->advance(now_);
   camera_->advance(now_);
   display_->advance(now_);
+  bool changed = world_.revision() != seen_revision_;
+  seen_revision_ = world_.revision();
+  return changed;
 }
 
 void SimRobot::on_event(const Event& e) {
@@ -134,18 +141,28 @@ void RunObserver::message(std::string_view agent, std::string_view kind, std::st
   if (next_) next_->message(agent, kind, type, text);
 }
 
-std::string RunObserver::failure_report() const { return report(ended_); }
+std::string RunObserver::failure_report() const { return report(failures()); }
 
-std::string RunObserver::failure_report(const exec::RunResult& result) const { return report(result.agents); }
+std::string RunObserver::failure_report(const exec::RunResult& result) const { return report(failures(result)); }
 
-std::string RunObserver::report(const std::vector<exec::AgentOutcome>& agents) const {
-  std::string out;
+std::vector<RunObserver::Failure> RunObserver::failures() const { return find_failures(ended_); }
+
+std::vector<RunObserver::Failure> RunObserver::failures(const exec::RunResult& result) const {
+  return find_failures(result.agents);
+}
+
+std::vector<RunObserver::Failure> RunObserver::find_failures(const std::vector<exec::AgentOutcome>& agents) const {
+  std::vector<Failure> out;
   for (const exec::AgentOutcome& o : agents) {
     bool failed = o.status != exec::AgentStatus::Final || o.state == failed_state_;
     if (!failed) continue;
+    Failure f;
+    f.agent = o.name;
     if (o.status == exec::AgentStatus::Running) {
-      out += "agent " + o.name + " was still in state '" + o.state + "' when the run ended at " +
-             time_text(robot_.now()) + "\n";
+      f.state = o.state;
+      f.at = robot_.now();
+      f.cause = "still running when the run ended";
+      out.push_back(std::move(f));
       continue;
     }
     // The state the agent was in when things went wrong: the one before the failed state.
@@ -161,30 +178,43 @@ std::string RunObserver::report(const std::vector<exec::AgentOutcome>& agents) c
     }
     Duration t0 = in ? in->at : Duration{0};
     Duration t1 = failed_at ? failed_at->at : robot_.now();
-    out += "agent " + o.name + " failed in state '" + (in ? in->state : o.state) + "' at " + time_text(t1) + ": ";
+    f.state = in ? in->state : o.state;
+    f.at = t1;
     if (!o.error.empty()) {
-      out += o.error + "\n";
+      f.cause = o.error;
     } else {
       const LoggedEvent* cause = nullptr;
       for (const LoggedEvent& e : robot_.events())
         if (e.at >= t0 && e.at <= t1 && is_failure(e.event.name)) cause = &e;
       if (cause) {
-        out += cause->event.name;
+        f.cause = cause->event.name;
         auto reason = cause->event.fields.find("reason");
-        if (reason != cause->event.fields.end()) out += ": " + field_text(reason->second);
-        out += " (at " + time_text(cause->at) + ")\n";
+        if (reason != cause->event.fields.end()) f.cause += ": " + field_text(reason->second);
+        f.cause += " (at " + time_text(cause->at) + ")";
       } else if (o.status == exec::AgentStatus::Stopped) {
-        out += "the run was stopped\n";
+        f.cause = "the run was stopped";
       } else {
-        out += "time-out in the state";
+        f.cause = "time-out in the state";
         std::string waiting;
         for (const LoggedCommand& c : robot_.unanswered())
           if (c.at >= t0 && c.at <= t1) waiting += (waiting.empty() ? "" : ", ") + command_text(c.command);
-        out += waiting.empty() ? "\n" : ": no answer to " + waiting + "\n";
+        if (!waiting.empty()) f.cause += ": no answer to " + waiting;
       }
     }
+    out.push_back(std::move(f));
   }
-  if (out.empty()) return out;
+  return out;
+}
+
+std::string RunObserver::report(const std::vector<Failure>& failures) const {
+  if (failures.empty()) return "";
+  std::string out;
+  for (const Failure& f : failures) {
+    if (f.cause == "still running when the run ended")
+      out += "agent " + f.agent + " was still in state '" + f.state + "' when the run ended at " + time_text(f.at) + "\n";
+    else
+      out += "agent " + f.agent + " failed in state '" + f.state + "' at " + time_text(f.at) + ": " + f.cause + "\n";
+  }
   for (const AppliedFault& f : robot_.applied_faults())
     out += "  fault " + f.fault.text + " took effect at " + time_text(f.at) + "\n";
   const SimWorld& w = robot_.world();
@@ -192,7 +222,7 @@ std::string RunObserver::report(const std::vector<exec::AgentOutcome>& agents) c
   std::snprintf(pose, sizeof pose, "(%.2f, %.2f)", w.robot_pose.at.x, w.robot_pose.at.y);
   out += "  the base is " + (w.robot_waypoint.empty() ? std::string("between waypoints at ") + pose
                                                        : "at " + w.robot_waypoint) +
-         (robot_.world().arm_position.empty() ? ", the arm between poses" : ", the arm at " + w.arm_position + " " + w.arm_rotation) +
+         (w.arm_position.empty() ? ", the arm between poses" : ", the arm at " + w.arm_position + " " + w.arm_rotation) +
          (w.held.empty() ? ", the gripper holds nothing" : ", the gripper holds the " + w.held) + "\n";
   return out;
 }

@@ -14,7 +14,9 @@
 //   while (executor.step()) robot.advance(executor.now());
 //   robot.world().where("migralgine"); robot.world().holds("(position migralgine pt5)");
 //   observer.failure_report();                                       // when it failed
+#include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -63,8 +65,13 @@ class SimRobot {
   std::uint64_t send(std::string component, std::string verb, Fields args = {});
 
   // Once per tick, after the executor's step, with its time: applies the faults that are due, then
-  // advances every component (base, arm, gripper, camera, display).
-  void advance(Duration now);
+  // advances every component (base, arm, gripper, camera, display). True when the ground truth
+  // changed since the previous advance (for a viewer: redraw).
+  bool advance(Duration now);
+
+  // Thread-safe (a web request, a signal handler's flag): the person presses the emergency stop.
+  // User_EmergencyStop is sent at the next advance, as from the robot's stop button.
+  void press_emergency_stop() { emergency_pressed_.store(true); }
   // The time of the last advance, or, once connected to an executor, the executor's time (so that
   // commands sent during a tick are stamped with it).
   Duration now() const;
@@ -108,6 +115,8 @@ class SimRobot {
   Duration now_{0};
   std::uint64_t next_request_ = 1;
   bool bumper_pressed_ = false;
+  std::atomic<bool> emergency_pressed_{false};
+  std::uint64_t seen_revision_ = 0;
   std::vector<Fault> pending_faults_;  // sorted by time
   std::vector<AppliedFault> applied_;
   std::vector<LoggedCommand> commands_;
@@ -132,6 +141,20 @@ class RunObserver : public exec::ExecutionListener {
   void message(std::string_view agent, std::string_view kind, std::string_view type, std::string_view text) override;
 
   const std::vector<StateVisit>& visits() const { return visits_; }
+
+  // Why an agent failed: the plan's state it was in, when, and the cause in words
+  // ("Base_MoveFailed: the door hall is closed on the route to pt4; ...", "time-out in the state:
+  // no answer to camera.recognize(...) #6", "User_EmergencyStop", or the handler's error).
+  struct Failure {
+    std::string agent;
+    std::string state;  // the state before the failed state (or the one it was in)
+    Duration at{0};     // when it entered the failed state (or the run ended)
+    std::string cause;
+  };
+  // One per agent that did not end well: ended in the failed state, failed, was stopped, or was
+  // still running (give the run's result to see those).
+  std::vector<Failure> failures() const;
+  std::vector<Failure> failures(const exec::RunResult& result) const;
   // Why the run failed, in a few lines: the state the agent failed in and the cause (the failure
   // event and its reason, or a time-out with the commands left unanswered, or an agent error),
   // the faults that took effect, and where the robot is. Empty when every agent ended final in a
@@ -142,7 +165,8 @@ class RunObserver : public exec::ExecutionListener {
   std::string failure_report(const exec::RunResult& result) const;
 
  private:
-  std::string report(const std::vector<exec::AgentOutcome>& agents) const;
+  std::vector<Failure> find_failures(const std::vector<exec::AgentOutcome>& agents) const;
+  std::string report(const std::vector<Failure>& failures) const;
 
   SimRobot& robot_;
   exec::ExecutionListener* next_;

@@ -132,6 +132,7 @@ void SimWorld::put_in_scene(std::string_view name, std::string_view scene_name) 
   s->scene = sc->name;
   s->waypoint = sc->waypoint;
   if (held == name) held.clear();
+  touch();
 }
 
 void SimWorld::put_at_waypoint(std::string_view name, std::string_view waypoint_name) {
@@ -141,6 +142,7 @@ void SimWorld::put_at_waypoint(std::string_view name, std::string_view waypoint_
   s->scene.clear();
   s->waypoint = std::string(waypoint_name);
   if (held == name) held.clear();
+  touch();
 }
 
 void SimWorld::give_to_person(std::string_view name) {
@@ -150,6 +152,7 @@ void SimWorld::give_to_person(std::string_view name) {
   s->scene.clear();
   s->waypoint.clear();
   if (held == name) held.clear();
+  touch();
 }
 
 void SimWorld::grip(std::string_view name) {
@@ -160,6 +163,7 @@ void SimWorld::grip(std::string_view name) {
   s->waypoint.clear();
   held = std::string(name);
   if (between_jaws == name) between_jaws.clear();
+  touch();
 }
 
 bool SimWorld::door_open(std::string_view name) const {
@@ -172,6 +176,7 @@ void SimWorld::set_door(std::string_view name, bool open) {
   if (it == doors_.end() || it->second == open) return;
   it->second = open;
   ++doors_version_;
+  touch();
 }
 
 std::set<std::string> SimWorld::closed_doors() const {

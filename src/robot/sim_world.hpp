@@ -93,6 +93,11 @@ class SimWorld {
   std::set<std::string> closed_doors() const;
   std::uint64_t doors_version() const { return doors_version_; }
 
+  // --- Changes. Whoever changes a field above calls touch() (the methods here do it themselves),
+  // so that a viewer redraws only when something moved.
+  void touch() { ++revision_; }
+  std::uint64_t revision() const { return revision_; }
+
   // --- The PDDL view (examples/sam/domain.pddl): the dynamic facts that hold now, sorted:
   // (mobile-base ?pt ?a), (arm-pose ?pt ?r), (clamp-open) or (not-clamp-open), (clamp-holds ?o),
   // (position ?o ?pt), (in-scene ?o ?s), (person-holds ?o). A missing item has no position (nobody
@@ -107,6 +112,7 @@ class SimWorld {
   std::map<std::string, ItemState, std::less<>> items_;
   std::map<std::string, bool, std::less<>> doors_;
   std::uint64_t doors_version_ = 0;
+  std::uint64_t revision_ = 0;
 };
 
 }  // namespace midas::robot

@@ -3,6 +3,8 @@
 // and the robot stopped.
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include "pddl/parser.hpp"
 #include "planner/planner.hpp"
 #include "scenario_run.hpp"
@@ -106,6 +108,10 @@ TEST(EndToEnd, ADoorClosedOnTheWayStopsTheBaseAndFailsTheMove) {
   EXPECT_TRUE(contains(report, "failed in state 'move-mobile-base pt3 pt4 ptrt rotrt abm'")) << report;
   EXPECT_TRUE(contains(report, "Base_MoveFailed: \"the door hall is closed on the route to pt4")) << report;
   EXPECT_TRUE(contains(report, "fault door-closed=hall@50.5 took effect at 50.500 s")) << report;
+  auto failures = run.observer.failures();
+  ASSERT_EQ(failures.size(), 1u);
+  EXPECT_EQ(failures[0].state, "move-mobile-base pt3 pt4 ptrt rotrt abm");
+  EXPECT_TRUE(failures[0].cause.rfind("Base_MoveFailed: ", 0) == 0) << failures[0].cause;
   EXPECT_LT(run.robot.world().robot_pose.at.x, 5.6);
   EXPECT_EQ(run.robot.world().where("migralgine"), "in the gripper");
   expect_stopped(run);
@@ -203,6 +209,29 @@ TEST(EndToEnd, ARunCutShortSaysWhereTheAgentWas) {
   std::string report = run.observer.failure_report(r);
   EXPECT_TRUE(contains(report, "was still in state 'move-mobile-base pt1 pt2 ptrt rotrt abm' when the run ended at 5.000 s"))
       << report;
+}
+
+// The person's stop button, pressed from another thread.
+TEST(EndToEnd, TheStopButtonEndsTheRun) {
+  ScenarioRun run(table2_plan());
+  run.after_tick = [&] {
+    if (run.executor->tick() == 300) std::thread([&] { run.robot.press_emergency_stop(); }).join();
+  };
+  exec::RunResult r = run.run();
+  EXPECT_EQ(final_state(r), "PlanFailed");
+  EXPECT_TRUE(contains(run.observer.failure_report(), "User_EmergencyStop")) << run.observer.failure_report();
+  expect_stopped(run);
+}
+
+TEST(EndToEnd, AdvanceSaysWhenTheWorldChanged) {
+  ScenarioRun run(table2_plan());
+  std::size_t changed = 0, ticks = 0;
+  while (run.executor->step()) {
+    changed += run.robot.advance(run.executor->now());
+    ++ticks;
+  }
+  EXPECT_GT(changed, 7000u);  // the robot moves most of the time
+  EXPECT_LT(changed, ticks);  // but not while the camera looks or the scenario waits a tick
 }
 
 TEST(EndToEnd, TheBumperStopsTheRun) {
