@@ -26,8 +26,9 @@ inline plan::Plan table2_plan() {
 }
 
 struct ScenarioRun {
-  explicit ScenarioRun(const plan::Plan& plan, const std::vector<std::string>& faults = {})
-      : world(corridor()), planner(world), robot(world, planner), observer(robot) {
+  explicit ScenarioRun(const plan::Plan& plan, const std::vector<std::string>& faults = {},
+                       world::World in = corridor())
+      : world(std::move(in)), planner(world), robot(world, planner), observer(robot) {
     robot.add_faults(parse_faults(faults, world, {"--fault", 0, 0}));
     register_sam_handlers(handlers, robot);
     std::string lib_file = example("handlers.yaml");

@@ -1,0 +1,78 @@
+// End to end in the example flat (examples/sam/world.yaml): the world engineer's extraction makes
+// the problem from a request, the planner plans it, and the executor carries the plan out with
+// the simulated robot; the goal is checked in the simulated world.
+#include <gtest/gtest.h>
+
+#include "pddl/parser.hpp"
+#include "planner/planner.hpp"
+#include "scenario_run.hpp"
+#include "world/extract.hpp"
+#include "world/world_file.hpp"
+
+namespace midas::robot {
+namespace {
+
+using testing::ScenarioRun;
+
+world::World flat() { return world::load_world(testing::example("world.yaml")); }
+
+plan::Plan plan_for(const world::World& w, const std::string& request) {
+  std::string domain_file = testing::example("domain.pddl");
+  pddl::Domain domain = pddl::parse_domain(read_file(domain_file), domain_file);
+  pddl::Problem problem = pddl::parse_problem(domain, world::extract_problem(w, request), "request.pddl");
+  planner::PlannerResult r = planner::solve(domain, problem, {});
+  EXPECT_EQ(r.outcome, planner::SearchOutcome::PlanFound) << request;
+  return r.plan;
+}
+
+std::string final_state(const exec::RunResult& r) { return r.agents.empty() ? "" : r.agents.front().state; }
+
+struct Request {
+  const char* text;
+  const char* goal;
+};
+
+class Flat : public ::testing::TestWithParam<Request> {};
+
+TEST_P(Flat, CarriesOutTheRequest) {
+  world::World w = flat();
+  plan::Plan plan = plan_for(w, GetParam().text);
+  ScenarioRun run(plan, {}, w);
+  exec::RunResult r = run.run();
+  ASSERT_TRUE(r.all_final()) << run.observer.failure_report(r);
+  EXPECT_EQ(final_state(r), "PlanCompleted");
+  EXPECT_TRUE(run.robot.world().holds(GetParam().goal)) << GetParam().goal;
+}
+
+INSTANTIATE_TEST_SUITE_P(Requests, Flat,
+                         ::testing::Values(Request{"bring migralgine to the person", "(position migralgine pt5)"},
+                                           Request{"hand the migralgine to the person", "(person-holds migralgine)"},
+                                           Request{"put the book on the table", "(in-scene book table)"}));
+
+// The plan was made with the living-room door open; closed, the base drives round by the hall.
+TEST(FlatFaults, AClosedDoorOnTheWayIsDrivenRound) {
+  world::World w = flat();
+  plan::Plan plan = plan_for(w, "bring migralgine to the person");
+  ScenarioRun open_run(plan, {}, w);
+  open_run.run();
+  ScenarioRun run(plan, {"door-closed=living-door"}, w);
+  exec::RunResult r = run.run();
+  ASSERT_TRUE(r.all_final()) << run.observer.failure_report(r);
+  EXPECT_TRUE(run.robot.world().holds("(position migralgine pt5)"));
+  EXPECT_GT(run.robot.world().distance_driven_m, open_run.robot.world().distance_driven_m + 1.0);
+}
+
+TEST(FlatFaults, NoWayIntoTheLivingRoom) {
+  world::World w = flat();
+  plan::Plan plan = plan_for(w, "bring migralgine to the person");
+  ScenarioRun run(plan, {"door-closed=living-door", "door-closed=hall-living-door"}, w);
+  exec::RunResult r = run.run();
+  EXPECT_EQ(final_state(r), "PlanFailed");
+  std::string report = run.observer.failure_report(r);
+  EXPECT_NE(report.find("Base_MoveFailed: \"no route from"), std::string::npos) << report;
+  EXPECT_NE(report.find("to pt5"), std::string::npos) << report;
+  EXPECT_EQ(run.robot.world().where("migralgine"), "in the gripper");
+}
+
+}  // namespace
+}  // namespace midas::robot
