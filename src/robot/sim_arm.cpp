@@ -8,7 +8,12 @@
 namespace midas::robot {
 namespace {
 
+// Durations from the world's figures; a speed of zero (or a huge stroke) gives a motion that
+// never ends rather than an overflow: the scenario's time-out handles it.
 Duration from_seconds(double s) {
+  constexpr double kForever = 1e9;  // about 32 years
+  if (!(s < kForever)) s = kForever;
+  if (!(s > 0)) s = 0;
   return std::chrono::duration_cast<Duration>(std::chrono::duration<double>(s));
 }
 

@@ -218,6 +218,16 @@ TEST(SimArm, FacesASceneOnlyFromItsWaypoint) {
   arm_to(b, b.world.scenes[0].approach);
 }
 
+TEST(SimArm, AnArmThatCannotMoveNeverArrives) {
+  world::World w = testing::corridor();
+  w.robot.arm_speed_m_s = 0;
+  Bench b(w);
+  b.robot.send("arm", "move", {{"position", std::string("ptrt")}, {"rotation", std::string("rotrt")}});
+  b.run_for(seconds(60));
+  EXPECT_TRUE(b.received.empty());
+  EXPECT_TRUE(b.robot.arm().busy());  // the scenario's time-out ends the state
+}
+
 TEST(SimArm, OneCommandAtATime) {
   Bench b;
   std::uint64_t first = b.robot.send("arm", "move", {{"position", std::string("ptrt")}, {"rotation", std::string("rotrt")}});
