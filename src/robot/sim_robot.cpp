@@ -28,6 +28,22 @@ SimRobot::SimRobot(const world::World& world, RouteFn routes, SimTimings timings
   gripper_ = std::make_unique<SimGripper>(world_, timings_, sink);
   camera_ = std::make_unique<SimCamera>(world_, timings_, sink);
   display_ = std::make_unique<SimDisplay>(sink);
+  routes_ = {base_.get(), arm_.get(), gripper_.get(), camera_.get(), display_.get()};
+}
+
+EventSink SimRobot::sink() {
+  return [this](const Event& e) { on_event(e); };
+}
+
+void SimRobot::replace(std::unique_ptr<Component> c) {
+  for (Component*& route : routes_) {
+    if (route->name() == c->name()) {
+      route = c.get();
+      replacements_.push_back(std::move(c));
+      return;
+    }
+  }
+  throw CommandError("no component '" + c->name() + "' to replace (known: base, arm, gripper, camera, display)");
 }
 
 void SimRobot::connect(exec::Executor& executor) {
@@ -38,9 +54,7 @@ void SimRobot::connect(exec::Executor& executor) {
 Duration SimRobot::now() const { return clock_ ? std::max(now_, clock_->now()) : now_; }
 
 Component* SimRobot::component(std::string_view name) {
-  for (Component* c : {static_cast<Component*>(base_.get()), static_cast<Component*>(arm_.get()),
-                       static_cast<Component*>(gripper_.get()), static_cast<Component*>(camera_.get()),
-                       static_cast<Component*>(display_.get())})
+  for (Component* c : routes_)
     if (c->name() == name) return c;
   return nullptr;
 }
@@ -93,11 +107,7 @@ bool SimRobot::advance(Duration now) {
   std::size_t due = 0;
   while (due < pending_faults_.size() && pending_faults_[due].at <= now_) apply(pending_faults_[due++]);
   pending_faults_.erase(pending_faults_.begin(), pending_faults_.begin() + static_cast<std::ptrdiff_t>(due));
-  base_->advance(now_);
-  arm_->advance(now_);
-  gripper_->advance(now_);
-  camera_->advance(now_);
-  display_->advance(now_);
+  for (Component* c : routes_) c->advance(now_);
   bool changed = world_.revision() != seen_revision_;
   seen_revision_ = world_.revision();
   return changed;

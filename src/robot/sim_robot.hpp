@@ -72,6 +72,9 @@ class SimRobot {
   // Thread-safe (a web request, a signal handler's flag): the person presses the emergency stop.
   // User_EmergencyStop is sent at the next advance, as from the robot's stop button.
   void press_emergency_stop() { emergency_pressed_.store(true); }
+  // The component that receives the commands for `name` (nullptr for none).
+  Component* component(std::string_view name);
+
   // The time of the last advance, or, once connected to an executor, the executor's time (so that
   // commands sent during a tick are stamped with it).
   Duration now() const;
@@ -81,10 +84,16 @@ class SimRobot {
   void add_faults(const std::vector<Fault>& faults);
   const std::vector<AppliedFault>& applied_faults() const { return applied_; }
 
+  // Puts another component (a driver for the real one, a bridge to a remote process, a test
+  // double) in place of the simulated one of the same name: commands go to it, it is advanced
+  // each tick, faults apply to it; give it sink() as its event sink. base(), arm(), ... still
+  // return the simulated ones. Throws CommandError for a name that is none of the five.
+  void replace(std::unique_ptr<Component> component);
+  EventSink sink();
+
   SimWorld& world() { return world_; }
   const SimWorld& world() const { return world_; }
   const SimTimings& timings() const { return timings_; }
-  Component* component(std::string_view name);
   SimBase& base() { return *base_; }
   SimArm& arm() { return *arm_; }
   SimGripper& gripper() { return *gripper_; }
@@ -110,6 +119,8 @@ class SimRobot {
   std::unique_ptr<SimGripper> gripper_;
   std::unique_ptr<SimCamera> camera_;
   std::unique_ptr<SimDisplay> display_;
+  std::vector<Component*> routes_;  // who gets each component's commands, in advance order
+  std::vector<std::unique_ptr<Component>> replacements_;
   EventSink forward_;
   const exec::Executor* clock_ = nullptr;
   Duration now_{0};

@@ -100,6 +100,41 @@ TEST(EndToEnd, PutTheMigralgineBackOnTheTable) {
   EXPECT_EQ(run.robot.display().lines()[run.robot.display().lines().size() - 3].text, "The migralgine is on the table");
 }
 
+// A camera of one's own in place of the simulated one: it always sees the object, at once. With
+// object-missing the simulated camera would fail; this one lets the run go on to the barrier.
+class TrustingCamera : public Component {
+ public:
+  explicit TrustingCamera(EventSink sink, std::string name = "camera") : Component(std::move(name), std::move(sink)) {}
+  bool busy() const override { return pending_ != 0; }
+  int commands = 0;
+
+ protected:
+  void on_command(const Command& c) override {
+    ++commands;
+    pending_ = c.request_id;
+  }
+  void on_advance(Duration) override {
+    if (pending_) emit({"Camera_ObjectRecognized", {}, std::exchange(pending_, 0)});
+  }
+
+ private:
+  std::uint64_t pending_ = 0;
+};
+
+TEST(EndToEnd, AComponentCanBeReplaced) {
+  ScenarioRun run(table2_plan(), {"object-missing=migralgine"});
+  auto camera = std::make_unique<TrustingCamera>(run.robot.sink());
+  TrustingCamera* mine = camera.get();
+  run.robot.replace(std::move(camera));
+  exec::RunResult r = run.run();
+  EXPECT_EQ(mine->commands, 1);
+  EXPECT_EQ(final_state(r), "PlanFailed");
+  std::string report = run.observer.failure_report();
+  EXPECT_TRUE(contains(report, "failed in state 'blindly-move-gripper-towards-object")) << report;
+  EXPECT_TRUE(contains(report, "the migralgine is not there")) << report;
+  EXPECT_THROW(run.robot.replace(std::make_unique<TrustingCamera>(run.robot.sink(), "wheels")), CommandError);
+}
+
 TEST(EndToEnd, ADoorClosedOnTheWayStopsTheBaseAndFailsTheMove) {
   ScenarioRun run(table2_plan(), {"door-closed=hall@50.5"});
   exec::RunResult r = run.run();
