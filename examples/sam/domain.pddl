@@ -20,13 +20,21 @@
 ;  - Added for the apartment's other scenarios: handing an item to the person (the arm's
 ;    hand-over pose in front of the person's mouth, at the person's waypoint) and putting an item
 ;    on a scene; (in-scene ?o ?s) says which scene an item lies in, and a grasp takes it off.
+;  - Doors, for replanning when one is found closed: a drive whose route crosses a door is a
+;    (path-through ?from ?to ?door) and needs the door open; the arm can push a door open from a
+;    waypoint next to its handle (door-handle), which costs the door's opening time. So the
+;    planner chooses between opening a door and driving round by the time each takes.
 ; The seed's "strict STRIPS" encoding (not-clamp-open instead of a negated clamp-open) is kept.
 (define (domain sam)
   (:requirements :strips :typing :action-costs)
-  (:types point2D point3D rotation3D angle scene item - object)
+  (:types point2D point3D rotation3D angle scene item door - object)
   (:predicates
     (mobile-base ?pt - point2D ?a - angle)          ; the base stands at ?pt, heading ?a
     (path ?from ?to - point2D)                      ; the base can drive from ?from to ?to
+    (path-through ?from ?to - point2D ?d - door)    ; ... and its route crosses door ?d
+    (door-open ?d - door)
+    (door-closed ?d - door)
+    (door-handle ?d - door ?pt - point2D)           ; from ?pt the arm reaches ?d's handle
     (arm-pose ?pt - point3D ?r - rotation3D)        ; the gripper's current pose
     (arm-transport ?pt - point3D ?r - rotation3D)   ; the pose for driving around
     (arm-drop ?pt - point3D ?r - rotation3D)        ; the pose for putting an item down
@@ -46,6 +54,7 @@
     (evt-optical-barrier-crossed))                  ; an item is between the jaws
   (:functions
     (drive-time ?from ?to - point2D) - number
+    (door-opening-time ?d - door) - number
     (total-cost) - number)
 
   (:action move-mobile-base
@@ -54,6 +63,20 @@
                        (arm-transport ?pt ?r) (arm-pose ?pt ?r) (not-clamp-open))
     :effect (and (mobile-base ?pt2 ?a) (not (mobile-base ?pt1 ?a))
                  (increase (total-cost) (drive-time ?pt1 ?pt2))))
+
+  (:action move-through-door
+    :parameters (?pt1 - point2D ?pt2 - point2D ?d - door ?pt - point3D ?r - rotation3D ?a - angle)
+    :precondition (and (mobile-base ?pt1 ?a) (path-through ?pt1 ?pt2 ?d) (door-open ?d)
+                       (arm-transport ?pt ?r) (arm-pose ?pt ?r) (not-clamp-open))
+    :effect (and (mobile-base ?pt2 ?a) (not (mobile-base ?pt1 ?a))
+                 (increase (total-cost) (drive-time ?pt1 ?pt2))))
+
+  (:action open-door
+    :parameters (?d - door ?p - point2D ?a - angle ?pt - point3D ?r - rotation3D)
+    :precondition (and (door-closed ?d) (door-handle ?d ?p) (mobile-base ?p ?a)
+                       (arm-transport ?pt ?r) (arm-pose ?pt ?r) (not-clamp-open))
+    :effect (and (door-open ?d) (not (door-closed ?d))
+                 (increase (total-cost) (door-opening-time ?d))))
 
   (:action arm-position-for-drop
     :parameters (?pt - point3D ?rot - rotation3D ?pt2 - point3D ?rot2 - rotation3D)

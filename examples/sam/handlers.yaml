@@ -1,5 +1,5 @@
 # Handler library of the SAM robot (examples/sam/domain.pddl): how `midas translate` turns each
-# of the fourteen operators into a state of the ISEN scenario. Format: docs/scenarios.md.
+# of the sixteen operators into a state of the ISEN scenario. Format: docs/scenarios.md.
 # Handlers and events, with their arguments and what they do: docs/handlers.md. In short:
 #
 #   command handlers (start an action; its end comes back as an event)
@@ -9,6 +9,7 @@
 #                                                       -> Manus_ArmCommandFulfilled | Manus_ArmCommandFailed
 #     CommandArmMoveUntilBarrier(Object=WORD, MaxDistance=INTEGER)
 #                                                       -> Manus_OpticalBarrierCrossed | Manus_ArmCommandFailed
+#     CommandArmOpenDoor(Door=WORD)                     -> Manus_ArmCommandFulfilled | Manus_ArmCommandFailed
 #     CommandArmStop()
 #     CommandGripperOpen(GripperAction=SOPEN_GRIPPER_FULL)
 #     CommandGripperClose(GripperAction=SCLOSE_GRIPPER_FULL | SCLOSE_GRIPPER_ON_OBJECT)
@@ -83,6 +84,30 @@ operators:
     on_failure:
       - CommandBaseStop()
     timeout: 300          # 20 cm/s across the apartment
+
+  move-through-door:
+    parameters: ?pt1 ?pt2 ?d ?pt ?r ?a
+    note: drive from ?pt1 to ?pt2 through the ?d
+    on_entry:
+      - DisplayAgentStatus(Brief=true)
+      - CommandBaseMoveTo(Target=?pt2, Heading=?a)
+    completion_event: Base_MoveFulfilled
+    failure_events: Base_MoveFailed
+    on_failure:
+      - CommandBaseStop()
+    timeout: 300
+
+  open-door:
+    parameters: ?d ?p ?a ?pt ?r
+    note: push the ?d open
+    on_entry:
+      - DisplayMessage(Message="Opening the ?d", Type=$NORMAL)
+      - CommandArmOpenDoor(Door=?d)
+    completion_event: Manus_ArmCommandFulfilled
+    failure_events: Manus_ArmCommandFailed
+    on_failure:
+      - CommandArmStop()
+    timeout: 60
 
   arm-position-for-drop:
     parameters: ?pt ?rot ?pt2 ?rot2

@@ -30,7 +30,7 @@ std::map<std::string, std::vector<std::string>> domain_parameters(const std::str
 TEST(SamLibrary, DescribesEveryOperatorOfTheDomainWithItsParameters) {
   HandlerLibrary lib = read_handler_library(read_file(kSam + "handlers.yaml"), "handlers.yaml");
   auto domain = domain_parameters(read_file(kSam + "domain.pddl"));
-  ASSERT_EQ(domain.size(), 14u);
+  ASSERT_EQ(domain.size(), 16u);
   EXPECT_EQ(lib.operators.size(), domain.size());
   for (const auto& [name, params] : domain) {
     const OperatorHandlers* op = lib.find(name);

@@ -168,7 +168,7 @@ TEST(Translator, SamLibraryMissingAnOperator) {
   std::size_t end = yaml.find("\n\n", at);
   yaml.erase(at, end - at + 1);
   HandlerLibrary lib = read_handler_library(yaml, "handlers.yaml");
-  EXPECT_EQ(lib.operators.size(), 13u);
+  EXPECT_EQ(lib.operators.size(), 15u);
   try {
     translate(table2(), lib, "plan-table2.txt");
     FAIL();
