@@ -24,7 +24,7 @@ find_package(pugixml REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 # Stages in dependency order: each may use only those listed before it.
-set(MIDAS_STAGES common plan pddl planner scenario translate exec world robot supervisor server)
+set(MIDAS_STAGES common plan pddl planner scenario translate exec world robot mqtt supervisor server)
 add_subdirectory(src)
 
 if(MIDAS_BUILD_TESTS)

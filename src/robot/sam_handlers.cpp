@@ -19,7 +19,7 @@ std::vector<std::string> sorted(std::set<std::string> s) { return {s.begin(), s.
 
 }  // namespace
 
-void register_sam_handlers(exec::HandlerRegistry& r, SimRobot& robot) {
+void register_sam_handlers(exec::HandlerRegistry& r, CommandPort& robot) {
   const world::World& w = robot.world().world();
   std::set<std::string> waypoints, items, scenes, positions, rotations;
   for (const auto& p : w.waypoints) waypoints.insert(p.name);

@@ -103,7 +103,9 @@ void SimRobot::on_event(const Event& e) {
   if (forward_) forward_(e);
 }
 
-std::vector<LoggedCommand> SimRobot::unanswered() const {
+std::vector<LoggedCommand> CommandPort::unanswered() const {
+  const std::vector<LoggedCommand>& commands_ = commands();
+  const std::vector<LoggedEvent>& events_ = events();
   std::vector<LoggedCommand> out;
   for (const LoggedCommand& c : commands_) {
     if (c.command.verb == "stop" || c.command.component == "display") continue;

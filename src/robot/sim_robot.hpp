@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "exec/executor.hpp"
+#include "robot/command_port.hpp"
 #include "robot/component.hpp"
 #include "robot/faults.hpp"
 #include "robot/sim_components.hpp"
@@ -28,20 +29,7 @@
 
 namespace midas::robot {
 
-struct LoggedCommand {
-  Duration at{0};
-  Command command;
-};
-struct LoggedEvent {
-  Duration at{0};
-  Event event;
-};
-struct AppliedFault {
-  Duration at{0};  // when it took effect
-  Fault fault;
-};
-
-class SimRobot {
+class SimRobot : public CommandPort {
  public:
   // `world` (and `routes`' planner) must outlive the robot.
   SimRobot(const world::World& world, RouteFn routes, SimTimings timings = {});
@@ -59,7 +47,7 @@ class SimRobot {
 
   // Sends a command to its component; returns its request id (1, 2, ...). Throws CommandError for
   // an unknown component or a malformed command.
-  std::uint64_t send(Command c);
+  std::uint64_t send(Command c) override;
   std::uint64_t send(std::string component, std::string verb, Fields args = {});
 
   // Once per tick, after the executor's step, with its time: applies the faults that are due, then
@@ -67,15 +55,15 @@ class SimRobot {
   void advance(Duration now);
   // The time of the last advance, or, once connected to an executor, the executor's time (so that
   // commands sent during a tick are stamped with it).
-  Duration now() const;
+  Duration now() const override;
 
   // Faults take effect at the first advance at or after their time.
   void add_fault(Fault f);
   void add_faults(const std::vector<Fault>& faults);
-  const std::vector<AppliedFault>& applied_faults() const { return applied_; }
+  const std::vector<AppliedFault>& applied_faults() const override { return applied_; }
 
   SimWorld& world() { return world_; }
-  const SimWorld& world() const { return world_; }
+  const SimWorld& world() const override { return world_; }
   const SimTimings& timings() const { return timings_; }
   Component* component(std::string_view name);
   SimBase& base() { return *base_; }
@@ -85,12 +73,10 @@ class SimRobot {
   SimDisplay& display() { return *display_; }
 
   // The bumper as last reported by the base's events (what Base_IsBumperPressed() returns).
-  bool bumper_pressed() const { return bumper_pressed_; }
+  bool bumper_pressed() const override { return bumper_pressed_; }
 
-  const std::vector<LoggedCommand>& commands() const { return commands_; }
-  const std::vector<LoggedEvent>& events() const { return events_; }
-  // The commands no event has answered yet (in the order sent); stop commands need no answer.
-  std::vector<LoggedCommand> unanswered() const;
+  const std::vector<LoggedCommand>& commands() const override { return commands_; }
+  const std::vector<LoggedEvent>& events() const override { return events_; }
 
  private:
   void on_event(const Event& e);
@@ -124,7 +110,7 @@ class RunObserver : public exec::ExecutionListener {
     Duration at{0};
   };
   // `failed_state`: the final state a failure leads to (the translator's PlanFailed).
-  explicit RunObserver(SimRobot& robot, exec::ExecutionListener* next = nullptr, std::string failed_state = "PlanFailed")
+  explicit RunObserver(CommandPort& robot, exec::ExecutionListener* next = nullptr, std::string failed_state = "PlanFailed")
       : robot_(robot), next_(next), failed_state_(std::move(failed_state)) {}
 
   void state_entered(std::string_view agent, std::string_view state, std::uint64_t tick, Duration time) override;
@@ -139,7 +125,7 @@ class RunObserver : public exec::ExecutionListener {
   std::string failure_report() const;
 
  private:
-  SimRobot& robot_;
+  CommandPort& robot_;
   exec::ExecutionListener* next_;
   std::string failed_state_;
   std::vector<StateVisit> visits_;

@@ -1,0 +1,276 @@
+#include "mqtt/protocol.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+#include <nlohmann/json.hpp>
+
+namespace midas::mqtt {
+namespace {
+
+using json = nlohmann::json;
+
+std::string text_of(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
+
+json parse(std::string_view payload, std::string_view what) {
+  json j = json::parse(payload.begin(), payload.end(), nullptr, false);
+  if (j.is_discarded()) throw ProtocolError(std::string(what) + ": not JSON");
+  if (!j.is_object()) throw ProtocolError(std::string(what) + ": not a JSON object");
+  return j;
+}
+
+template <class T>
+T field(const json& j, const char* name, std::string_view what) {
+  auto it = j.find(name);
+  if (it == j.end()) throw ProtocolError(std::string(what) + ": no field '" + name + "'");
+  try {
+    return it->get<T>();
+  } catch (const json::exception&) {
+    throw ProtocolError(std::string(what) + ": field '" + name + "' has the wrong type");
+  }
+}
+
+json value_json(const robot::FieldValue& v) {
+  return std::visit([](const auto& x) { return json(x); }, v);
+}
+
+robot::Fields fields_of(const json& j, std::string_view what) {
+  if (!j.is_object()) throw ProtocolError(std::string(what) + ": arguments or fields must be an object");
+  robot::Fields out;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const json& v = it.value();
+    if (v.is_string()) out[it.key()] = v.get<std::string>();
+    else if (v.is_boolean()) out[it.key()] = v.get<bool>();
+    else if (v.is_number_integer()) out[it.key()] = v.get<std::int64_t>();
+    else if (v.is_number_float()) out[it.key()] = v.get<double>();
+    else throw ProtocolError(std::string(what) + ": field '" + it.key() + "' is not a string, number or boolean");
+  }
+  return out;
+}
+
+json fields_json(const robot::Fields& f) {
+  json out = json::object();
+  for (const auto& [k, v] : f) out[k] = value_json(v);
+  return out;
+}
+
+json world_json(const WorldState& w) {
+  json out = json::object();
+  for (const auto& [k, v] : w) out[k] = json::parse(v);
+  return out;
+}
+
+WorldState world_of(const json& j, std::string_view what) {
+  if (!j.is_object()) throw ProtocolError(std::string(what) + ": 'world' must be an object");
+  WorldState out;
+  for (auto it = j.begin(); it != j.end(); ++it) out[it.key()] = text_of(it.value());
+  return out;
+}
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+}  // namespace
+
+std::string Topics::component_of(std::string_view topic, std::string_view leaf) const {
+  if (!topic.starts_with(prefix) || topic.size() <= prefix.size() || topic[prefix.size()] != '/') return {};
+  std::string_view rest = topic.substr(prefix.size() + 1);
+  auto slash = rest.find('/');
+  if (slash == std::string_view::npos || rest.substr(slash + 1) != leaf) return {};
+  return std::string(rest.substr(0, slash));
+}
+
+std::string Topics::door_of(std::string_view topic) const {
+  std::string stem = prefix + "/home/door/";
+  if (!topic.starts_with(stem)) return {};
+  std::string_view rest = topic.substr(stem.size());
+  if (rest.empty() || rest.find('/') != std::string_view::npos) return {};
+  return std::string(rest);
+}
+
+// --- World state
+
+WorldState world_state(const robot::SimWorld& w) {
+  WorldState s;
+  s["base.pose"] = json::array({w.robot_pose.at.x, w.robot_pose.at.y, w.robot_pose.theta}).dump(-1, ' ', false, json::error_handler_t::replace);
+  s["base.waypoint"] = json(w.robot_waypoint).dump(-1, ' ', false, json::error_handler_t::replace);
+  s["base.distance_m"] = json(w.distance_driven_m).dump(-1, ' ', false, json::error_handler_t::replace);
+  s["arm.position"] = json(w.arm_position).dump(-1, ' ', false, json::error_handler_t::replace);
+  s["arm.rotation"] = json(w.arm_rotation).dump(-1, ' ', false, json::error_handler_t::replace);
+  s["arm.xyz"] = json::array({w.arm_xyz.x, w.arm_xyz.y, w.arm_xyz.z}).dump(-1, ' ', false, json::error_handler_t::replace);
+  s["arm.between_jaws"] = json(w.between_jaws).dump(-1, ' ', false, json::error_handler_t::replace);
+  s["gripper.open"] = json(w.gripper_open).dump(-1, ' ', false, json::error_handler_t::replace);
+  s["gripper.held"] = json(w.held).dump(-1, ' ', false, json::error_handler_t::replace);
+  for (const auto& [name, item] : w.items())
+    s["item." + name] = json{{"place", std::string(robot::place_name(item.place))},
+                             {"scene", item.scene},
+                             {"waypoint", item.waypoint},
+                             {"missing", item.missing}}
+                            .dump(-1, ' ', false, json::error_handler_t::replace);
+  for (const world::Door& d : w.world().doors) s["door." + d.name] = json(w.door_open(d.name)).dump(-1, ' ', false, json::error_handler_t::replace);
+  return s;
+}
+
+WorldState world_changes(const WorldState& before, const WorldState& after) {
+  WorldState out;
+  for (const auto& [k, v] : after) {
+    auto it = before.find(k);
+    if (it == before.end() || it->second != v) out[k] = v;
+  }
+  return out;
+}
+
+void apply_world(robot::SimWorld& w, const WorldState& changes) {
+  for (const auto& [key, text] : changes) {
+    json v = json::parse(text, nullptr, false);
+    if (v.is_discarded()) throw ProtocolError("world: key '" + key + "' is not JSON");
+    try {
+      if (key == "base.pose") {
+        w.robot_pose = {{v.at(0).get<double>(), v.at(1).get<double>()}, v.at(2).get<double>()};
+      } else if (key == "base.waypoint") {
+        w.robot_waypoint = v.get<std::string>();
+      } else if (key == "base.distance_m") {
+        w.distance_driven_m = v.get<double>();
+      } else if (key == "arm.position") {
+        w.arm_position = v.get<std::string>();
+      } else if (key == "arm.rotation") {
+        w.arm_rotation = v.get<std::string>();
+      } else if (key == "arm.xyz") {
+        w.arm_xyz = {v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()};
+      } else if (key == "arm.between_jaws") {
+        w.between_jaws = v.get<std::string>();
+      } else if (key == "gripper.open") {
+        w.gripper_open = v.get<bool>();
+      } else if (key == "gripper.held") {
+        w.held = v.get<std::string>();
+      } else if (key.starts_with("item.")) {
+        robot::ItemState* item = w.item(std::string_view(key).substr(5));
+        if (!item) continue;
+        std::string place = v.at("place").get<std::string>();
+        if (place == "scene") item->place = robot::ItemPlace::Scene;
+        else if (place == "waypoint") item->place = robot::ItemPlace::Waypoint;
+        else if (place == "held") item->place = robot::ItemPlace::Held;
+        else if (place == "person") item->place = robot::ItemPlace::Person;
+        else throw ProtocolError("world: item '" + key.substr(5) + "' has an unknown place '" + place + "'");
+        item->scene = v.at("scene").get<std::string>();
+        item->waypoint = v.at("waypoint").get<std::string>();
+        item->missing = v.at("missing").get<bool>();
+      } else if (key.starts_with("door.")) {
+        std::string_view door = std::string_view(key).substr(5);
+        if (!w.door(door)) continue;
+        bool open = v.get<bool>();
+        if (w.door_open(door) != open) w.set_door(door, open);
+      }
+    } catch (const json::exception&) {
+      throw ProtocolError("world: key '" + key + "' has a malformed value " + text);
+    }
+  }
+}
+
+std::string encode_world(const WorldState& w) { return world_json(w).dump(-1, ' ', false, json::error_handler_t::replace); }
+
+// --- Messages
+
+std::string encode(const CommandMessage& m) {
+  return json{{"run", m.run}, {"id", m.command.request_id}, {"verb", m.command.verb}, {"args", fields_json(m.command.args)}}
+      .dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+CommandMessage decode_command(std::string_view payload, std::string_view component) {
+  const char* what = "command";
+  json j = parse(payload, what);
+  CommandMessage m;
+  m.run = field<std::uint64_t>(j, "run", what);
+  m.command.component = std::string(component);
+  m.command.request_id = field<std::uint64_t>(j, "id", what);
+  m.command.verb = field<std::string>(j, "verb", what);
+  if (j.contains("args")) m.command.args = fields_of(j["args"], what);
+  return m;
+}
+
+std::string encode(const ReplyMessage& m) {
+  json j{{"run", m.run}, {"id", m.id}, {"ok", m.ok}};
+  if (!m.ok) j["error"] = m.error;
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+ReplyMessage decode_reply(std::string_view payload) {
+  const char* what = "reply";
+  json j = parse(payload, what);
+  ReplyMessage m;
+  m.run = field<std::uint64_t>(j, "run", what);
+  m.id = field<std::uint64_t>(j, "id", what);
+  m.ok = field<bool>(j, "ok", what);
+  if (!m.ok) m.error = j.contains("error") ? field<std::string>(j, "error", what) : "refused";
+  return m;
+}
+
+std::string encode(const ClockMessage& m) {
+  json j{{"run", m.run}, {"tick", m.tick}, {"t_ns", m.t.count()}, {"world", world_json(m.world)}};
+  if (m.full) j["full"] = true;
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+ClockMessage decode_clock(std::string_view payload) {
+  const char* what = "clock";
+  json j = parse(payload, what);
+  ClockMessage m;
+  m.run = field<std::uint64_t>(j, "run", what);
+  m.tick = field<std::uint64_t>(j, "tick", what);
+  m.t = robot::Duration(field<std::int64_t>(j, "t_ns", what));
+  if (m.t.count() < 0) throw ProtocolError("clock: negative time");
+  m.full = j.contains("full") && field<bool>(j, "full", what);
+  if (j.contains("world")) m.world = world_of(j["world"], what);
+  return m;
+}
+
+std::string encode(const TickMessage& m) {
+  json events = json::array();
+  for (const robot::Event& e : m.events) {
+    json je{{"name", e.name}, {"fields", fields_json(e.fields)}};
+    if (e.request_id) je["id"] = e.request_id;
+    events.push_back(std::move(je));
+  }
+  return json{{"run", m.run}, {"tick", m.tick}, {"events", std::move(events)}, {"world", world_json(m.world)}}.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+TickMessage decode_tick(std::string_view payload) {
+  const char* what = "tick";
+  json j = parse(payload, what);
+  TickMessage m;
+  m.run = field<std::uint64_t>(j, "run", what);
+  m.tick = field<std::uint64_t>(j, "tick", what);
+  if (j.contains("events")) {
+    const json& events = j["events"];
+    if (!events.is_array()) throw ProtocolError("tick: 'events' must be an array");
+    for (const json& je : events) {
+      if (!je.is_object()) throw ProtocolError("tick: an event must be an object");
+      robot::Event e;
+      e.name = field<std::string>(je, "name", "tick event");
+      if (e.name.empty()) throw ProtocolError("tick: an event has an empty name");
+      if (je.contains("fields")) e.fields = fields_of(je["fields"], "tick event");
+      if (je.contains("id")) e.request_id = field<std::uint64_t>(je, "id", "tick event");
+      m.events.push_back(std::move(e));
+    }
+  }
+  if (j.contains("world")) m.world = world_of(j["world"], what);
+  return m;
+}
+
+std::optional<bool> decode_door(std::string_view payload) {
+  std::string text = lower(payload);
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+  if (!text.empty() && text.front() == '{') {
+    json j = json::parse(text, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("state") || !j["state"].is_string()) return std::nullopt;
+    text = j["state"].get<std::string>();
+  }
+  if (text == "open") return true;
+  if (text == "closed") return false;
+  return std::nullopt;
+}
+
+}  // namespace midas::mqtt

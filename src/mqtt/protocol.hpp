@@ -1,0 +1,91 @@
+#pragma once
+// The messages between the executor's side (RemoteRobot) and the component processes
+// (ComponentNode), as JSON text; docs/mqtt.md is their reference. Every decoder throws
+// ProtocolError for a malformed payload, which the receiver logs and drops.
+//
+//   <prefix>/<component>/command       executor -> component   {"run","id","verb","args"}
+//   <prefix>/<component>/reply         component -> executor   {"run","id","ok"[,"error"]}
+//   <prefix>/clock                     executor -> components  {"run","tick","t_ns","world"[,"full"]}
+//   <prefix>/<component>/tick          component -> executor   {"run","tick","events","world"}
+//   <prefix>/<component>/availability  retained "online" | "offline" (the last will)
+//   <prefix>/world                     retained: the world's state at the end of a run
+//   <prefix>/home/door/<door>          a door sensor: "open" | "closed" (or {"state": ...})
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "robot/component.hpp"
+#include "robot/sim_world.hpp"
+
+namespace midas::mqtt {
+
+class ProtocolError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Topics {
+  std::string prefix = "midas";
+  std::string command(std::string_view c) const { return prefix + "/" + std::string(c) + "/command"; }
+  std::string reply(std::string_view c) const { return prefix + "/" + std::string(c) + "/reply"; }
+  std::string tick(std::string_view c) const { return prefix + "/" + std::string(c) + "/tick"; }
+  std::string availability(std::string_view c) const { return prefix + "/" + std::string(c) + "/availability"; }
+  std::string clock() const { return prefix + "/clock"; }
+  std::string world() const { return prefix + "/world"; }
+  std::string door(std::string_view d) const { return prefix + "/home/door/" + std::string(d); }
+  // "midas/base/reply" -> "base" when the topic is <prefix>/<component>/<leaf>; empty otherwise.
+  std::string component_of(std::string_view topic, std::string_view leaf) const;
+  // "midas/home/door/hall" -> "hall"; empty when not a door topic.
+  std::string door_of(std::string_view topic) const;
+};
+
+// The world's changing state as flat keys ("base.waypoint", "item.migralgine", "door.hall", ...)
+// with JSON-text values, so that a change is the set of keys whose value changed.
+using WorldState = std::map<std::string, std::string, std::less<>>;
+WorldState world_state(const robot::SimWorld& w);
+WorldState world_changes(const WorldState& before, const WorldState& after);
+// Sets the keys given; unknown items or doors are ignored (ProtocolError for a malformed value).
+void apply_world(robot::SimWorld& w, const WorldState& changes);
+
+struct CommandMessage {
+  std::uint64_t run = 0;
+  robot::Command command;  // its component comes from the topic
+};
+struct ReplyMessage {
+  std::uint64_t run = 0;
+  std::uint64_t id = 0;
+  bool ok = true;
+  std::string error;
+};
+struct ClockMessage {
+  std::uint64_t run = 0;
+  std::uint64_t tick = 0;
+  robot::Duration t{0};
+  bool full = false;  // `world` is the whole state, not only what changed
+  WorldState world;
+};
+struct TickMessage {
+  std::uint64_t run = 0;
+  std::uint64_t tick = 0;
+  std::vector<robot::Event> events;  // in the order emitted
+  WorldState world;                  // what the component changed in this tick
+};
+
+std::string encode(const CommandMessage& m);
+std::string encode(const ReplyMessage& m);
+std::string encode(const ClockMessage& m);
+std::string encode(const TickMessage& m);
+CommandMessage decode_command(std::string_view payload, std::string_view component);
+ReplyMessage decode_reply(std::string_view payload);
+ClockMessage decode_clock(std::string_view payload);
+TickMessage decode_tick(std::string_view payload);
+std::string encode_world(const WorldState& w);
+
+// A door sensor's payload: true for open, false for closed, nullopt for anything else.
+std::optional<bool> decode_door(std::string_view payload);
+
+}  // namespace midas::mqtt

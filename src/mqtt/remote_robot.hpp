@@ -1,0 +1,173 @@
+#pragma once
+// The executor's side of components served over MQTT: a CommandPort whose commands go through
+// the broker to `midas component` processes, and whose advance() is one step of the shared
+// simulated clock (docs/mqtt.md). Used as SimRobot is:
+//
+//   midas::mqtt::RemoteRobot robot(world, {.broker = parse_broker_url("mqtt://127.0.0.1:1883")});
+//   robot.start();                                        // waits for every component to be online
+//   midas::robot::register_sam_handlers(handlers, robot);
+//   midas::robot::RunObserver observer(robot, &progress);
+//   midas::exec::Executor executor(compiled, {.listener = &observer});
+//   robot.connect(executor);
+//   while (executor.step()) robot.advance(executor.now());
+//   robot.world().holds("(position migralgine pt5)");    // the components' world, as they published it
+//
+// Determinism: each advance publishes a clock tick and waits until every live component has
+// answered it with the events and world changes of that tick; the events are then posted in the
+// robot's component order (base, arm, gripper, camera, display), as SimRobot::advance does, so
+// the executor sees the same events at the same ticks as in process.
+//
+// Failures: a component that goes offline (its last will) or does not answer a command or a tick
+// within answer_timeout_s is dead for the rest of the run; the command it was carrying out (or the
+// next one sent to it) ends with the component's failure event (Base_MoveFailed,
+// Manus_ArmCommandFailed, Camera_ObjectNotFound) and a reason. A broker that goes away is waited
+// for: commands and ticks are sent again once it is back (the components answer repeats from
+// memory); after reconnect_timeout_s without it the run is stopped (Executor::request_stop) and
+// nothing more is sent.
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "exec/executor.hpp"
+#include "mqtt/broker.hpp"
+#include "mqtt/protocol.hpp"
+#include "robot/command_port.hpp"
+#include "robot/sim_world.hpp"
+
+namespace midas::mqtt {
+
+class Client;
+
+struct RemoteOptions {
+  BrokerOptions broker;
+  std::string prefix = "midas";
+  std::vector<std::string> components = {"base", "arm", "gripper", "camera", "display"};
+  double answer_timeout_s = 5;      // wall clock, while the broker is reachable
+  double reconnect_timeout_s = 30;  // wall clock without the broker before the run stops
+  double start_timeout_s = 10;      // for start(): the broker and every component online
+  double resend_s = 0.5;            // an unanswered command or tick is sent again this often
+};
+
+// A change of the home reported by a device (a door sensor), as the supervisor sees it.
+struct HomeChange {
+  robot::Duration at{0};
+  std::string door;
+  bool open = true;
+};
+
+struct RemoteStats {
+  std::uint64_t ticks = 0;
+  std::uint64_t commands = 0;
+  std::uint64_t resent = 0;        // commands and ticks sent again (after a reconnect or a lost message)
+  std::uint64_t reconnections = 0;  // connections to the broker after the first
+  std::uint64_t dropped = 0;       // malformed or stale messages
+};
+
+class RemoteRobot : public robot::CommandPort {
+ public:
+  // `world` must outlive the robot; the components must have loaded the same world.
+  RemoteRobot(const world::World& world, RemoteOptions options);
+  ~RemoteRobot() override;
+  RemoteRobot(const RemoteRobot&) = delete;
+  RemoteRobot& operator=(const RemoteRobot&) = delete;
+
+  // Connects and waits until every component is online. Throws std::runtime_error naming what is
+  // missing: the broker (and why it refused), or the components not online.
+  void start();
+
+  // Every event from now on is also posted to the executor (by name); its stop is requested when
+  // the broker is lost for good.
+  void connect(exec::Executor& executor);
+  void connect(robot::EventSink sink) { forward_ = std::move(sink); }
+
+  std::uint64_t send(robot::Command c) override;
+  using CommandPort::send;
+  // One tick of the shared clock, after the executor's step, with its time.
+  void advance(robot::Duration now);
+
+  // Publishes the world's state, retained, on <prefix>/world (at the end of a run).
+  void publish_world();
+
+  bool bumper_pressed() const override { return bumper_pressed_; }
+  const robot::SimWorld& world() const override { return world_; }
+  robot::Duration now() const override;
+  const std::vector<robot::LoggedCommand>& commands() const override { return commands_; }
+  const std::vector<robot::LoggedEvent>& events() const override { return events_; }
+  const std::vector<robot::AppliedFault>& applied_faults() const override { return no_faults_; }
+
+  // The broker could not be reached within reconnect_timeout_s: the run was asked to stop.
+  bool link_lost() const { return lost_; }
+  const std::string& link_error() const { return link_error_; }
+  // Components dead in this run, with why: "base: went offline (its last will)".
+  std::vector<std::string> dead_components() const;
+  const std::vector<HomeChange>& home_changes() const { return home_changes_; }
+  RemoteStats stats() const { return stats_; }
+  std::uint64_t run_id() const { return run_; }
+
+ private:
+  struct Peer {
+    std::string name;
+    bool dead = false;
+    std::string why;
+    std::uint64_t outstanding = 0;  // the command it is carrying out (0: none)
+  };
+  enum class Wait { Done, Timeout, LinkLost };
+  template <class Done, class Resend>
+  Wait wait(Done done, Resend resend);
+  void on_message(const std::string& topic, const std::string& payload);
+  Peer* peer(const std::string& name);
+  bool offline(const std::string& component) const;  // under the lock
+  void kill(Peer& p, const std::string& why);
+  void fail(const Peer& p, std::uint64_t request, const std::string& reason);
+  void deliver(const robot::Event& e);
+  void lose_link();
+
+  const world::World& model_;
+  RemoteOptions options_;
+  Topics topics_;
+  robot::SimWorld world_;
+  std::unique_ptr<Client> client_;
+  std::uint64_t run_ = 0;
+
+  // Filled by the network thread, under mutex_.
+  mutable std::mutex mutex_;
+  std::condition_variable arrived_;
+  std::map<std::uint64_t, ReplyMessage> replies_;
+  std::map<std::string, TickMessage, std::less<>> ticks_;
+  std::map<std::string, std::string, std::less<>> availability_;
+  std::vector<std::pair<std::string, bool>> doors_;
+  std::uint64_t dropped_ = 0;
+
+  // The executor's thread only.
+  std::vector<Peer> peers_;
+  exec::Executor* executor_ = nullptr;
+  robot::EventSink forward_;
+  robot::Duration now_{0};
+  std::uint64_t tick_ = 0;
+  std::uint64_t next_request_ = 1;
+  WorldState changes_;  // to send with the next tick
+  std::vector<robot::Event> failures_;  // made up for dead components, delivered at the next advance
+  bool bumper_pressed_ = false;
+  bool lost_ = false;
+  std::string link_error_;
+  std::optional<std::chrono::steady_clock::time_point> down_since_;
+  unsigned connections_seen_ = 0;
+  std::vector<robot::LoggedCommand> commands_;
+  std::vector<robot::LoggedEvent> events_;
+  std::vector<robot::AppliedFault> no_faults_;
+  std::vector<HomeChange> home_changes_;
+  RemoteStats stats_;
+};
+
+// The event that ends a component's command when the component is gone: Base_MoveFailed for the
+// base, Manus_ArmCommandFailed for the arm and the gripper, Camera_ObjectNotFound for the camera;
+// empty for the display (its commands expect no answer).
+std::string failure_event(std::string_view component);
+
+}  // namespace midas::mqtt

@@ -1,0 +1,56 @@
+#pragma once
+// What the SAM handlers and a run's observer need of a robot, wherever its components run: in
+// this process (SimRobot) or in other processes behind an MQTT broker (mqtt::RemoteRobot). The
+// handlers send commands through it; the observer reads the logs and the world for its reports.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "robot/component.hpp"
+#include "robot/faults.hpp"
+
+namespace midas::robot {
+
+class SimWorld;
+
+struct LoggedCommand {
+  Duration at{0};
+  Command command;
+};
+struct LoggedEvent {
+  Duration at{0};
+  Event event;
+};
+struct AppliedFault {
+  Duration at{0};  // when it took effect
+  Fault fault;
+};
+
+class CommandPort {
+ public:
+  virtual ~CommandPort() = default;
+
+  // Sends a command to its component; returns its request id (1, 2, ...). Throws CommandError for
+  // an unknown component or a malformed command. Never waits for the action to end: its result
+  // comes back as an event.
+  virtual std::uint64_t send(Command c) = 0;
+  std::uint64_t send(std::string component, std::string verb, Fields args = {}) {
+    return send(Command{std::move(component), std::move(verb), std::move(args), 0});
+  }
+
+  // The bumper as last reported by the base's events (what Base_IsBumperPressed() returns).
+  virtual bool bumper_pressed() const = 0;
+  // The ground truth as this side knows it: the world itself in process, the components' last
+  // published state for remote ones.
+  virtual const SimWorld& world() const = 0;
+  // The run's time: of the last advance, or the executor's.
+  virtual Duration now() const = 0;
+
+  virtual const std::vector<LoggedCommand>& commands() const = 0;
+  virtual const std::vector<LoggedEvent>& events() const = 0;
+  virtual const std::vector<AppliedFault>& applied_faults() const = 0;
+  // The commands no event has answered yet (in the order sent); stop commands need no answer.
+  std::vector<LoggedCommand> unanswered() const;
+};
+
+}  // namespace midas::robot
