@@ -1,0 +1,161 @@
+#pragma once
+// Processes for the MQTT tests: a Mosquitto broker of their own on a free loopback port, and the
+// component processes. Every child gets SIGTERM when the test process dies (PR_SET_PDEATHSIG),
+// and the destructors stop what is left, so no broker outlives a failed test.
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace midas::mqtt::testing {
+
+inline const char* kMosquitto = "/usr/sbin/mosquitto";
+inline bool have_mosquitto() { return ::access(kMosquitto, X_OK) == 0; }
+
+// A port nobody listens on right now.
+inline int free_port() {
+  int s = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = 0;
+  ::bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t len = sizeof a;
+  ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &len);
+  ::close(s);
+  return ntohs(a.sin_port);
+}
+
+inline bool port_open(int port) {
+  int s = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  bool ok = ::connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+  ::close(s);
+  return ok;
+}
+
+class ChildProcess {
+ public:
+  ChildProcess() = default;
+  ChildProcess(const std::vector<std::string>& argv, const std::string& output) { start(argv, output); }
+  ChildProcess(ChildProcess&& o) noexcept : pid_(o.pid_) { o.pid_ = -1; }
+  ChildProcess& operator=(ChildProcess&& o) noexcept {
+    std::swap(pid_, o.pid_);
+    return *this;
+  }
+  ~ChildProcess() { stop(); }
+
+  void start(const std::vector<std::string>& argv, const std::string& output) {
+    pid_t parent = ::getpid();
+    pid_ = ::fork();
+    if (pid_ < 0) throw std::runtime_error("fork failed");
+    if (pid_ == 0) {
+      ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+      if (::getppid() != parent) ::_exit(1);
+      int fd = ::open(output.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+      if (fd >= 0) {
+        ::dup2(fd, 1);
+        ::dup2(fd, 2);
+      }
+      std::vector<char*> args;
+      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+      args.push_back(nullptr);
+      ::execv(args[0], args.data());
+      ::_exit(127);
+    }
+  }
+  // Sends `sig` and waits for the end.
+  void stop(int sig = SIGTERM) {
+    if (pid_ <= 0) return;
+    ::kill(pid_, sig);
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    pid_ = -1;
+  }
+  bool running() const { return pid_ > 0; }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+// A temporary directory, removed with everything in it.
+class TempDir {
+ public:
+  TempDir() {
+    std::string tmpl = (std::filesystem::temp_directory_path() / "midas-mqtt-XXXXXX").string();
+    if (!::mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
+    path_ = tmpl;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+class TestBroker {
+ public:
+  struct User {
+    std::string name, password;
+  };
+  explicit TestBroker(std::vector<User> users = {}) : port_(free_port()) {
+    std::ofstream conf(dir_.file("mosquitto.conf"));
+    conf << "listener " << port_ << " 127.0.0.1\npersistence false\n";
+    if (users.empty()) {
+      conf << "allow_anonymous true\n";
+    } else {
+      std::string passwd = dir_.file("passwd");
+      for (const User& u : users) {
+        std::string cmd = "/usr/bin/mosquitto_passwd -b " + std::string(std::filesystem::exists(passwd) ? "" : "-c ") +
+                          passwd + " " + u.name + " " + u.password + " >/dev/null 2>&1";
+        if (std::system(cmd.c_str()) != 0) throw std::runtime_error("mosquitto_passwd failed");
+      }
+      conf << "allow_anonymous false\npassword_file " << passwd << "\n";
+    }
+    conf.close();
+    start();
+  }
+  int port() const { return port_; }
+  std::string url() const { return "mqtt://127.0.0.1:" + std::to_string(port_); }
+  std::string log() const { return dir_.file("broker.log"); }
+  const TempDir& dir() const { return dir_; }
+
+  void start() {
+    process_.start({kMosquitto, "-c", dir_.file("mosquitto.conf")}, log());
+    auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (!port_open(port_)) {
+      if (std::chrono::steady_clock::now() > deadline) throw std::runtime_error("mosquitto did not start; see " + log());
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  void stop() { process_.stop(SIGKILL); }
+  void restart() {
+    stop();
+    start();
+  }
+
+ private:
+  TempDir dir_;
+  int port_;
+  ChildProcess process_;
+};
+
+}  // namespace midas::mqtt::testing

@@ -1,0 +1,117 @@
+// The MQTT messages and the broker URL, without a broker.
+#include <gtest/gtest.h>
+
+#include "common/diagnostic.hpp"
+#include "hallway.hpp"
+#include "mqtt/broker.hpp"
+#include "mqtt/protocol.hpp"
+
+namespace midas::mqtt {
+namespace {
+
+TEST(BrokerUrl, HostAndPort) {
+  BrokerOptions b = parse_broker_url("mqtt://localhost:1884");
+  EXPECT_EQ(b.host, "localhost");
+  EXPECT_EQ(b.port, 1884);
+  EXPECT_FALSE(b.tls);
+  EXPECT_EQ(parse_broker_url("mqtt://10.0.0.7").port, 1883);
+  BrokerOptions s = parse_broker_url("mqtts://broker.home/");
+  EXPECT_TRUE(s.tls);
+  EXPECT_EQ(s.port, 8883);
+  EXPECT_EQ(parse_broker_url("mqtt://[::1]:1999").host, "::1");
+  EXPECT_EQ(broker_text(parse_broker_url("mqtt://[::1]:1999")), "mqtt://[::1]:1999");
+}
+
+TEST(BrokerUrl, ErrorsNameTheFieldAndTheProblem) {
+  for (const char* bad : {"http://host", "mqtt://", "mqtt://:1883", "mqtt://host:0", "mqtt://host:99999",
+                          "mqtt://host:12a", "mqtt://user@host", "mqtt://host/path", "host:1883"}) {
+    try {
+      parse_broker_url(bad);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.diagnostics().front().where.file, "--broker") << bad;
+      EXPECT_NE(e.diagnostics().front().message.find(bad), std::string::npos) << e.diagnostics().front().message;
+    }
+  }
+}
+
+TEST(Messages, RoundTrip) {
+  robot::Command c{"base", "move_to", {{"target", std::string("pt2")}, {"n", std::int64_t{-3}}, {"on", true}}, 42};
+  CommandMessage back = decode_command(encode(CommandMessage{7, c}), "base");
+  EXPECT_EQ(back.run, 7u);
+  EXPECT_EQ(robot::command_text(back.command), robot::command_text(c));
+
+  TickMessage t{7, 12, {{"Base_MoveFailed", {{"reason", std::string("door \"hall\" closed")}, {"x", 1.25}}, 42}}, {}};
+  t.world["base.waypoint"] = "\"pt2\"";
+  TickMessage tb = decode_tick(encode(t));
+  ASSERT_EQ(tb.events.size(), 1u);
+  EXPECT_EQ(robot::event_text(tb.events[0]), robot::event_text(t.events[0]));
+  EXPECT_EQ(std::get<double>(tb.events[0].fields.at("x")), 1.25);
+  EXPECT_EQ(tb.world, t.world);
+
+  ReplyMessage r = decode_reply(encode(ReplyMessage{7, 42, false, "arm.move: argument 'position' is missing"}));
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.error, "arm.move: argument 'position' is missing");
+
+  ClockMessage k{7, 3, std::chrono::milliseconds(30), true, {{"door.hall", "false"}}};
+  ClockMessage kb = decode_clock(encode(k));
+  EXPECT_EQ(kb.t, k.t);
+  EXPECT_TRUE(kb.full);
+  EXPECT_EQ(kb.world, k.world);
+}
+
+TEST(Messages, MalformedPayloadsAreProtocolErrors) {
+  EXPECT_THROW(decode_command("not json", "base"), ProtocolError);
+  EXPECT_THROW(decode_command("[1,2]", "base"), ProtocolError);
+  EXPECT_THROW(decode_command(R"({"run":1,"verb":"stop"})", "base"), ProtocolError);  // no id
+  EXPECT_THROW(decode_command(R"({"run":1,"id":"x","verb":"stop"})", "base"), ProtocolError);
+  EXPECT_THROW(decode_command(R"({"run":1,"id":2,"verb":"stop","args":{"a":[1]}})", "base"), ProtocolError);
+  EXPECT_THROW(decode_tick(R"({"run":1,"tick":2,"events":{}})"), ProtocolError);
+  EXPECT_THROW(decode_tick(R"({"run":1,"tick":2,"events":[{"fields":{}}]})"), ProtocolError);
+  EXPECT_THROW(decode_clock(R"({"run":1,"tick":2,"t_ns":-5})"), ProtocolError);
+  EXPECT_THROW(decode_reply(R"({"run":1,"id":2})"), ProtocolError);
+  // Every prefix of a valid message is refused, never a crash.
+  std::string good = encode(TickMessage{1, 2, {{"E", {{"a", std::string("b")}}, 3}}, {{"gripper.open", "true"}}});
+  for (std::size_t n = 0; n < good.size(); ++n) EXPECT_THROW(decode_tick(good.substr(0, n)), ProtocolError) << n;
+}
+
+TEST(WorldState, ChangesCarryOneCopyToAnother) {
+  world::World w = testing::hallway();
+  robot::SimWorld a(w), b(w);
+  b.robot_waypoint = "";
+  b.robot_pose = {{1.2345678901234, 0.8}, 0.1};
+  b.distance_driven_m = 0.4321;
+  b.set_door("hall", false);
+  b.gripper_open = true;
+  b.grip("migralgine");
+  WorldState changes = world_changes(world_state(a), world_state(b));
+  EXPECT_TRUE(changes.count("door.hall"));
+  EXPECT_TRUE(changes.count("item.migralgine"));
+  EXPECT_FALSE(changes.count("arm.position"));
+  apply_world(a, changes);
+  EXPECT_EQ(world_state(a), world_state(b));
+  EXPECT_EQ(a.init_facts(), b.init_facts());
+  EXPECT_FALSE(a.door_open("hall"));
+  EXPECT_EQ(a.robot_pose.at.x, 1.2345678901234);  // doubles travel exactly
+
+  EXPECT_THROW(apply_world(a, {{"base.pose", "[1]"}}), ProtocolError);
+  EXPECT_THROW(apply_world(a, {{"item.migralgine", R"({"place":"moon","scene":"","waypoint":"","missing":false})"}}),
+               ProtocolError);
+  apply_world(a, {{"item.unknown", "{}"}, {"door.unknown", "true"}});  // not in this world: ignored
+}
+
+TEST(DoorSensor, Payloads) {
+  EXPECT_EQ(decode_door("closed"), false);
+  EXPECT_EQ(decode_door("OPEN\n"), true);
+  EXPECT_EQ(decode_door(R"({"state": "closed"})"), false);
+  EXPECT_EQ(decode_door("ajar"), std::nullopt);
+  EXPECT_EQ(decode_door("{broken"), std::nullopt);
+  Topics t{"home1"};
+  EXPECT_EQ(t.door_of("home1/home/door/hall"), "hall");
+  EXPECT_EQ(t.door_of("home1/home/door/hall/battery"), "");
+  EXPECT_EQ(t.component_of("home1/base/tick", "tick"), "base");
+  EXPECT_EQ(t.component_of("home2/base/tick", "tick"), "");
+}
+
+}  // namespace
+}  // namespace midas::mqtt

@@ -1,0 +1,304 @@
+// The components as services through a real Mosquitto broker on loopback: the seed's scenario
+// with each component in its own process gives what it gives in process; a killed component, a
+// restarted broker, a broker gone for good, a door sensor, a broker that wants a password.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <thread>
+
+#include "broker.hpp"
+#include "hallway.hpp"
+#include "mission.hpp"
+#include "mqtt/client.hpp"
+#include "mqtt/component_node.hpp"
+#include "mqtt/remote_robot.hpp"
+#include "robot/sim_robot.hpp"
+#include "world/route.hpp"
+
+namespace midas::mqtt {
+namespace {
+
+using testing::ChildProcess;
+using testing::Outcome;
+using testing::TestBroker;
+
+#define REQUIRE_MOSQUITTO() \
+  if (!testing::have_mosquitto()) GTEST_SKIP() << "no " << testing::kMosquitto << " (scripts/setup installs mosquitto)"
+
+class Remote : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    REQUIRE_MOSQUITTO();
+    broker_ = std::make_unique<TestBroker>();
+  }
+  // One process per component ("base", ...) or one for several ("base,arm").
+  void start_components(const std::vector<std::string>& groups) {
+    for (const std::string& g : groups)
+      components_.emplace_back(std::vector<std::string>{MIDAS_TEST_COMPONENT, std::to_string(broker_->port()), prefix_, g,
+                                                        log_file()},
+                               broker_->dir().file("components.out"));
+  }
+  RemoteOptions options() const {
+    RemoteOptions o;
+    o.broker = parse_broker_url(broker_->url());
+    o.prefix = prefix_;
+    o.answer_timeout_s = 10;
+    return o;
+  }
+  std::string log_file() const { return broker_->dir().file("components.log"); }
+  // The request ids the component processes executed, from their logs ("base: base.move_to(...) #3").
+  std::vector<std::uint64_t> executed_ids() const {
+    std::ifstream in(log_file());
+    std::vector<std::uint64_t> ids;
+    std::regex line(R"(^\w+: \w+\.\w+\(.*\) #(\d+)$)");
+    std::smatch m;
+    for (std::string s; std::getline(in, s);)
+      if (std::regex_match(s, m, line)) ids.push_back(std::stoull(m[1]));
+    return ids;
+  }
+  static Outcome in_process() {
+    world::World w = testing::hallway();
+    world::RoutePlanner planner(w);
+    robot::SimRobot robot(w, planner);
+    return testing::run_scenario(testing::table2_scenario(), robot);
+  }
+
+  std::string prefix_ = "midas-test";
+  world::World world_ = testing::hallway();
+  std::unique_ptr<TestBroker> broker_;
+  std::vector<ChildProcess> components_;
+};
+
+TEST_F(Remote, SeedScenarioWithEachComponentInItsOwnProcessIsAsInProcess) {
+  Outcome local = in_process();
+  ASSERT_EQ(local.final_state(), "PlanCompleted") << local.failure;
+
+  start_components({"base", "arm", "gripper", "camera", "display"});
+  RemoteRobot robot(world_, options());
+  robot.start();
+  Outcome remote = testing::run_scenario(testing::table2_scenario(), robot);
+  EXPECT_EQ(remote.final_state(), "PlanCompleted") << remote.failure;
+  EXPECT_EQ(remote.states, local.states);
+  EXPECT_EQ(remote.events, local.events);
+  EXPECT_EQ(remote.facts, local.facts);
+  EXPECT_TRUE(robot.world().holds("(position migralgine pt5)"));
+  EXPECT_TRUE(robot.dead_components().empty());
+
+  // Every command reached its component exactly once.
+  std::vector<std::uint64_t> ids = executed_ids();
+  std::set<std::uint64_t> unique(ids.begin(), ids.end());
+  EXPECT_EQ(unique.size(), ids.size());
+  EXPECT_EQ(ids.size(), robot.commands().size());
+}
+
+TEST_F(Remote, AllComponentsInOneProcessIsAsInProcess) {
+  Outcome local = in_process();
+  start_components({"base,arm,gripper,camera,display"});
+  RemoteRobot robot(world_, options());
+  robot.start();
+  Outcome remote = testing::run_scenario(testing::table2_scenario(), robot);
+  EXPECT_EQ(remote.states, local.states);
+  EXPECT_EQ(remote.facts, local.facts);
+
+  // A second mission on the same components starts again from the world file's world.
+  RemoteRobot again(world_, options());
+  again.start();
+  Outcome second = testing::run_scenario(testing::table2_scenario(), again);
+  EXPECT_EQ(second.states, local.states);
+  EXPECT_EQ(second.facts, local.facts);
+}
+
+TEST_F(Remote, KilledComponentMidActionEndsItsCommandWithTheFailureEvent) {
+  start_components({"base", "arm", "gripper", "camera", "display"});
+  RemoteRobot robot(world_, options());
+  robot.start();
+  bool killed = false;
+  Outcome out = testing::run_scenario(testing::table2_scenario(), robot, [&](exec::Executor&) {
+    // The base is on its way from pt1 to pt2.
+    if (!killed && robot.world().robot_waypoint.empty()) {
+      components_[0].stop(SIGKILL);
+      killed = true;
+    }
+  });
+  ASSERT_TRUE(killed);
+  EXPECT_EQ(out.final_state(), "PlanFailed");
+  EXPECT_NE(out.failure.find("Base_MoveFailed"), std::string::npos) << out.failure;
+  EXPECT_NE(out.failure.find("went offline"), std::string::npos) << out.failure;
+  ASSERT_EQ(robot.dead_components().size(), 1u);
+  EXPECT_EQ(robot.dead_components()[0].substr(0, 5), "base:");
+  // PlanFailed's stops went to the arm, which is alive, and to the dead base without waiting.
+  EXPECT_EQ(std::count(out.events.begin(), out.events.end(), "Base_MoveFailed"), 1);
+}
+
+TEST_F(Remote, BrokerRestartMidMissionLosesAndDoublesNoCommand) {
+  Outcome local = in_process();
+  start_components({"base,arm,gripper", "camera,display"});
+  RemoteRobot robot(world_, options());
+  robot.start();
+  int restarts = 0;
+  Outcome out = testing::run_scenario(testing::table2_scenario(), robot, [&](exec::Executor&) {
+    // Twice: while the base drives to pt2, and while the arm moves in front of the table.
+    bool moving = robot.world().robot_waypoint.empty() && restarts == 0;
+    bool arm_moving = robot.world().arm_position.empty() && restarts == 1 && robot.world().robot_waypoint == "pt2";
+    if (moving || arm_moving) {
+      broker_->restart();
+      ++restarts;
+    }
+  });
+  EXPECT_EQ(restarts, 2);
+  EXPECT_EQ(out.final_state(), "PlanCompleted") << out.failure;
+  EXPECT_EQ(out.states, local.states);
+  EXPECT_EQ(out.events, local.events);
+  EXPECT_EQ(out.facts, local.facts);
+  EXPECT_GE(robot.stats().reconnections, 2u);
+  std::vector<std::uint64_t> ids = executed_ids();
+  std::set<std::uint64_t> unique(ids.begin(), ids.end());
+  EXPECT_EQ(unique.size(), ids.size()) << "a command was executed twice";
+  EXPECT_EQ(ids.size(), robot.commands().size()) << "a command was lost";
+}
+
+TEST_F(Remote, BrokerGoneForGoodStopsTheRunSafely) {
+  start_components({"base,arm,gripper,camera,display"});
+  RemoteOptions o = options();
+  o.reconnect_timeout_s = 1.5;
+  RemoteRobot robot(world_, o);
+  robot.start();
+  bool stopped = false;
+  Outcome out = testing::run_scenario(testing::table2_scenario(), robot, [&](exec::Executor&) {
+    if (!stopped && robot.world().robot_waypoint.empty()) {
+      broker_->stop();
+      stopped = true;
+    }
+  });
+  EXPECT_TRUE(robot.link_lost());
+  EXPECT_NE(robot.link_error().find("could not be reached"), std::string::npos);
+  EXPECT_EQ(out.result.reason, exec::EndReason::StopRequested);
+  ASSERT_FALSE(out.result.agents.empty());
+  EXPECT_EQ(out.result.agents.front().status, exec::AgentStatus::Stopped);
+  EXPECT_FALSE(robot.world().holds("(position migralgine pt5)"));
+}
+
+TEST_F(Remote, DoorSensorReportingClosedIsAWorldChange) {
+  start_components({"base,arm,gripper,camera,display"});
+  RemoteRobot robot(world_, options());
+  robot.start();
+  Client sensor(parse_broker_url(broker_->url()), unique_client_id("door-sensor"));
+  sensor.start();
+  bool published = false;
+  Outcome out = testing::run_scenario(testing::table2_scenario(), robot, [&](exec::Executor&) {
+    // The base has left pt3 for pt4, through the hall door.
+    const auto& cmds = robot.commands();
+    bool to_pt4 = !cmds.empty() && cmds.back().command.verb == "move_to" &&
+                  std::get<std::string>(cmds.back().command.args.at("target")) == "pt4";
+    if (!published && to_pt4 && robot.world().robot_waypoint.empty() && sensor.connected()) {
+      sensor.publish(prefix_ + "/home/door/hall", "closed");
+      published = true;
+    }
+  });
+  ASSERT_TRUE(published);
+  ASSERT_EQ(robot.home_changes().size(), 1u);
+  EXPECT_EQ(robot.home_changes()[0].door, "hall");
+  EXPECT_FALSE(robot.home_changes()[0].open);
+  EXPECT_FALSE(robot.world().door_open("hall"));
+  EXPECT_EQ(out.final_state(), "PlanFailed");
+  EXPECT_NE(out.failure.find("Base_MoveFailed"), std::string::npos) << out.failure;
+}
+
+TEST_F(Remote, RepeatedCommandIsAnsweredAgainNotExecutedTwice) {
+  NodeOptions no;
+  no.broker = parse_broker_url(broker_->url());
+  no.prefix = prefix_;
+  no.components = {"arm"};
+  ComponentNode node(world_, no);
+  node.start();
+  Client probe(no.broker, unique_client_id("probe"));
+  std::mutex m;
+  std::vector<std::string> replies;
+  probe.subscribe(prefix_ + "/arm/reply");
+  probe.on_message([&](const std::string&, const std::string& p) {
+    std::lock_guard lock(m);
+    replies.push_back(p);
+  });
+  probe.start();
+  auto until = [](auto pred) {
+    for (int i = 0; i < 500 && !pred(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return pred();
+  };
+  ASSERT_TRUE(until([&] { return probe.connected() && node.connected(); }));
+  robot::Command c{"arm", "move", {{"position", std::string("ptrt")}, {"rotation", std::string("rotrt")}}, 5};
+  std::string payload = encode(CommandMessage{99, c});
+  probe.publish(prefix_ + "/arm/command", payload);
+  probe.publish(prefix_ + "/arm/command", payload);
+  probe.publish(prefix_ + "/arm/command", "{garbage");
+  ASSERT_TRUE(until([&] {
+    std::lock_guard lock(m);
+    return replies.size() == 2;
+  }));
+  ASSERT_TRUE(until([&] { return node.stats().malformed == 1; }));
+  EXPECT_EQ(node.stats().commands_executed, 1u);
+  EXPECT_EQ(node.stats().commands_repeated, 1u);
+  EXPECT_EQ(node.executed(), std::vector<std::uint64_t>{5});
+  std::lock_guard lock(m);
+  EXPECT_EQ(replies[0], replies[1]);
+  EXPECT_TRUE(decode_reply(replies[0]).ok);
+}
+
+TEST(RemoteAuth, UsernameAndPassword) {
+  REQUIRE_MOSQUITTO();
+  TestBroker broker(std::vector<TestBroker::User>{{"robot", "s3cret"}});
+  NodeOptions no;
+  no.broker = parse_broker_url(broker.url());
+  no.broker.username = "robot";
+  no.broker.password = "s3cret";
+  ComponentNode node(testing::hallway(), no);
+  node.start();
+
+  world::World w = testing::hallway();
+  RemoteOptions bad;
+  bad.broker = parse_broker_url(broker.url());
+  bad.broker.username = "robot";
+  bad.broker.password = "wrong";
+  bad.start_timeout_s = 2;
+  RemoteRobot intruder(w, bad);
+  try {
+    intruder.start();
+    ADD_FAILURE() << "a wrong password was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no connection to the MQTT broker"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not authori"), std::string::npos) << e.what();
+  }
+
+  RemoteOptions good = bad;
+  good.broker.password = "s3cret";
+  good.start_timeout_s = 10;
+  RemoteRobot robot(w, good);
+  EXPECT_NO_THROW(robot.start());
+}
+
+TEST(RemoteStart, MissingComponentsAreNamed) {
+  REQUIRE_MOSQUITTO();
+  TestBroker broker;
+  world::World w = testing::hallway();
+  NodeOptions no;
+  no.broker = parse_broker_url(broker.url());
+  no.components = {"base", "arm", "gripper"};
+  ComponentNode node(w, no);
+  node.start();
+  RemoteOptions o;
+  o.broker = parse_broker_url(broker.url());
+  o.start_timeout_s = 2;
+  RemoteRobot robot(w, o);
+  try {
+    robot.start();
+    ADD_FAILURE() << "started without camera and display";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("components not online"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("camera, display"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace midas::mqtt
