@@ -58,6 +58,8 @@ void Client::start() {
   if (started_) return;
   mosquitto* m = native_->mosq;
   mosquitto_int_option(m, MOSQ_OPT_PROTOCOL_VERSION, MQTT_PROTOCOL_V311);
+  // Small messages in lock step: Nagle's algorithm would hold each one back for the last ACK.
+  mosquitto_int_option(m, MOSQ_OPT_TCP_NODELAY, 1);
   mosquitto_connect_callback_set(m, [](mosquitto*, void* self, int rc) { handle_connect(*static_cast<Client*>(self), rc); });
   mosquitto_disconnect_callback_set(m, [](mosquitto*, void* self, int rc) {
     handle_disconnect(*static_cast<Client*>(self), rc);

@@ -168,6 +168,7 @@ void apply_world(robot::SimWorld& w, const WorldState& changes) {
       throw ProtocolError("world: key '" + key + "' has a malformed value " + text);
     }
   }
+  if (!changes.empty()) w.touch();
 }
 
 std::string encode_world(const WorldState& w) { return world_json(w).dump(-1, ' ', false, json::error_handler_t::replace); }

@@ -254,9 +254,10 @@ void RemoteRobot::deliver(const robot::Event& e) {
   if (forward_) forward_(e);
 }
 
-void RemoteRobot::advance(robot::Duration now) {
+bool RemoteRobot::advance(robot::Duration now) {
   now_ = std::max(now_, now);
-  if (lost_) return;  // the simulated components do not move without the clock
+  if (lost_) return false;  // the simulated components do not move without the clock
+  const std::uint64_t revision = world_.revision();
   ++tick_;
   ++stats_.ticks;
 
@@ -290,7 +291,7 @@ void RemoteRobot::advance(robot::Duration now) {
       [&] { client_->publish(topics_.clock(), payload); });
   if (w == Wait::LinkLost) {
     lose_link();
-    return;
+    return world_.revision() != revision;
   }
   struct Answer {
     std::optional<TickMessage> tick;
@@ -335,6 +336,7 @@ void RemoteRobot::advance(robot::Duration now) {
   std::vector<robot::Event> failures;
   failures.swap(failures_);
   for (const robot::Event& e : failures) deliver(e);
+  return world_.revision() != revision;
 }
 
 void RemoteRobot::publish_world() { client_->publish(topics_.world(), encode_world(world_state(world_)), true); }

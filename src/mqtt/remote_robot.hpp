@@ -88,8 +88,9 @@ class RemoteRobot : public robot::CommandPort {
 
   std::uint64_t send(robot::Command c) override;
   using CommandPort::send;
-  // One tick of the shared clock, after the executor's step, with its time.
-  void advance(robot::Duration now);
+  // One tick of the shared clock, after the executor's step, with its time. True when the world
+  // changed in this tick (for a viewer: redraw).
+  bool advance(robot::Duration now);
 
   // Publishes the world's state, retained, on <prefix>/world (at the end of a run).
   void publish_world();

@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -117,8 +118,10 @@ class TestBroker {
     std::string name, password;
   };
   explicit TestBroker(std::vector<User> users = {}) : port_(free_port()) {
+    // Started as root, mosquitto drops to its own user, which must read the password file.
+    std::filesystem::permissions(dir_.file(""), std::filesystem::perms(0755));
     std::ofstream conf(dir_.file("mosquitto.conf"));
-    conf << "listener " << port_ << " 127.0.0.1\npersistence false\n";
+    conf << "listener " << port_ << " 127.0.0.1\npersistence false\nset_tcp_nodelay true\n";
     if (users.empty()) {
       conf << "allow_anonymous true\n";
     } else {
@@ -142,7 +145,11 @@ class TestBroker {
     process_.start({kMosquitto, "-c", dir_.file("mosquitto.conf")}, log());
     auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     while (!port_open(port_)) {
-      if (std::chrono::steady_clock::now() > deadline) throw std::runtime_error("mosquitto did not start; see " + log());
+      if (std::chrono::steady_clock::now() > deadline) {
+        std::ifstream in(log());
+        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        throw std::runtime_error("mosquitto did not start:\n" + text);
+      }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
