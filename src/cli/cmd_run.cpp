@@ -43,6 +43,7 @@ struct Options {
   double max_minutes = 60;
   std::string heuristic = "lmcut";
   bool quiet = false;
+  std::string broker, username, password, cafile, prefix = "midas";
 };
 
 // The progress lines: the plan, then one line per state and what the display shows the person.
@@ -106,6 +107,11 @@ int run(const Options& o) {
   mo.max_duration = std::chrono::duration_cast<supervisor::Duration>(std::chrono::duration<double>(o.max_minutes * 60));
   mo.trace_path = o.trace;
   mo.faults = o.faults;
+  mo.broker = o.broker;
+  mo.broker_username = o.username;
+  mo.broker_password = o.password;
+  mo.broker_cafile = o.cafile;
+  mo.broker_prefix = o.prefix;
   supervisor::Mission mission(o.dir, mo);
 
   ProgressPrinter printer(o);
@@ -148,6 +154,14 @@ const cli::Registrar reg{
            ->check(CLI::PositiveNumber);
        app.add_option("--max-minutes", o->max_minutes, "Abandon the mission after this much run time (default 60)");
        app.add_flag("-q,--quiet", o->quiet, "Print only the outcome and the summary");
+       // Issue 8: the components as services over MQTT (docs/mqtt.md).
+       app.add_option("--broker", o->broker,
+                      "Talk to the components through this MQTT broker (mqtt://HOST:PORT or mqtts://...), "
+                      "served by `midas component NAME --broker URL`");
+       app.add_option("--username", o->username, "User name for the broker");
+       app.add_option("--password", o->password, "Password for the broker");
+       app.add_option("--cafile", o->cafile, "TLS: the CA certificate that signed the broker's");
+       app.add_option("--topic-prefix", o->prefix, "Root of the MQTT topics (default midas)");
        return cli::Runner([o] { return run(*o); });
      },
      15}};

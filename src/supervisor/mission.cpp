@@ -7,6 +7,8 @@
 #include "exec/compiled.hpp"
 #include "exec/executor.hpp"
 #include "exec/registry.hpp"
+#include "mqtt/broker.hpp"
+#include "mqtt/remote_robot.hpp"
 #include "pddl/parser.hpp"
 #include "planner/planner.hpp"
 #include "robot/faults.hpp"
@@ -68,6 +70,17 @@ class ObserverBridge : public exec::ExecutionListener {
   Duration now_{0};
 };
 
+// The remote robot's options from the mission's (issue 8).
+mqtt::RemoteOptions remote_options(const MissionOptions& o) {
+  mqtt::RemoteOptions r;
+  r.broker = mqtt::parse_broker_url(o.broker);
+  r.broker.username = o.broker_username;
+  r.broker.password = o.broker_password;
+  r.broker.cafile = o.broker_cafile;
+  r.prefix = o.broker_prefix;
+  return r;
+}
+
 }  // namespace
 
 struct Mission::Impl {
@@ -95,6 +108,12 @@ Mission::Mission(const std::string& robot_dir, MissionOptions options) : impl_(s
   m.library = translate::read_handler_library(read_file(handlers_file), handlers_file);
   m.world = world::load_world(robot_dir + "/world.yaml");
   m.faults = robot::parse_faults(m.options.faults, m.world, {"--fault", 0, 0});
+  if (!m.options.broker.empty()) {
+    mqtt::parse_broker_url(m.options.broker);  // InputError now rather than at the run
+    if (!m.options.faults.empty())
+      throw InputError(Diagnostic{{"--fault", 0, 0}, "faults are injected into the in-process robot; with --broker, "
+                                                     "stop a component or publish a door sensor's state instead (docs/mqtt.md)"});
+  }
 }
 
 Mission::~Mission() = default;
@@ -154,9 +173,17 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
   planned.scenario = translate::translate(planned.plan, m.library, "plan of " + g.pddl);
   observer.planned(planned);
 
-  // Execute on the simulated robot.
-  robot::SimRobot robot(m.world, routes);
-  robot.add_faults(m.faults);
+  // Execute on the simulated robot: in process, or (issue 8) its components behind the broker.
+  std::unique_ptr<robot::SimRobot> sim;
+  std::unique_ptr<mqtt::RemoteRobot> remote;
+  if (m.options.broker.empty()) {
+    sim = std::make_unique<robot::SimRobot>(m.world, routes);
+    sim->add_faults(m.faults);
+  } else {
+    remote = std::make_unique<mqtt::RemoteRobot>(m.world, remote_options(m.options));
+    remote->start();  // std::runtime_error naming the broker or the components missing
+  }
+  robot::CommandPort& robot = sim ? static_cast<robot::CommandPort&>(*sim) : *remote;
   exec::HandlerRegistry handlers = exec::HandlerRegistry::with_builtins();
   robot::register_sam_handlers(handlers, robot);
   exec::CompiledScenario compiled = exec::compile(planned.scenario, handlers);
@@ -169,10 +196,12 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
   eopts.trace_path = m.options.trace_path;
   eopts.listener = &run_observer;
   exec::Executor executor(compiled, eopts);
-  robot.connect(executor);
+  if (sim) sim->connect(executor);
+  else remote->connect(executor);
   bool stop_posted = false;
   while (executor.step()) {
-    robot.advance(executor.now());
+    if (sim) sim->advance(executor.now());
+    else remote->advance(executor.now());
     observer.world_changed(robot.world(), executor.now());
     if (m.stop_requested && !stop_posted) {
       executor.post_event("User_EmergencyStop");
@@ -180,6 +209,7 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
     }
     if (executor.now() >= m.options.max_duration) executor.request_stop();
   }
+  if (remote) remote->publish_world();
 
   // The goal is checked in the world, not in the plan.
   exec::RunResult result = executor.result();
@@ -201,6 +231,7 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
         report.failed_state = it->state;
         break;
       }
+    if (remote && remote->link_lost()) report.cause = remote->link_error() + (report.cause.empty() ? "" : "\n" + report.cause);
     if (report.cause.empty() && result.reason == exec::EndReason::StopRequested)
       report.cause = "the mission took longer than its limit of " +
                      std::to_string(std::chrono::duration_cast<std::chrono::seconds>(m.options.max_duration).count()) +

@@ -42,6 +42,13 @@ struct MissionOptions {
   Duration max_duration = std::chrono::hours(1);  // simulated time after which the mission is abandoned
   std::string trace_path;            // the executor's JSON Lines trace; empty: none
   std::vector<std::string> faults;   // "NAME[=ARG][@SECONDS]", see docs/robot.md
+  // Issue 8: the components run as services behind this MQTT broker ("mqtt://host:port", started
+  // with `midas component NAME --broker URL`) instead of in process; docs/mqtt.md. Empty: the
+  // in-process simulated robot. Faults are the in-process robot's only.
+  std::string broker;
+  std::string broker_username, broker_password;
+  std::string broker_cafile;              // TLS: the CA of the broker's certificate
+  std::string broker_prefix = "midas";    // the topics' root
 };
 
 enum class MissionOutcome {
