@@ -1,0 +1,71 @@
+// `midas component` and `midas run --broker` on the SAM apartment (examples/sam), as a user runs them.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <sstream>
+
+#include "broker.hpp"
+
+namespace midas::mqtt {
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out;
+};
+
+CliRun midas(const std::string& args) {
+  CliRun r;
+  FILE* p = ::popen((std::string(MIDAS_BINARY) + " " + args + " 2>&1").c_str(), "r");
+  std::array<char, 4096> buf;
+  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;) r.out.append(buf.data(), n);
+  int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+// The progress lines without the ones that hold wall-clock figures.
+std::string progress(const std::string& out) {
+  std::istringstream in(out);
+  std::string kept;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("plan:", 0) != 0 && line.rfind("summary:", 0) != 0) kept += line + "\n";
+  return kept;
+}
+
+TEST(ComponentCli, RunThroughTheBrokerPrintsWhatTheInProcessRunPrints) {
+  if (!testing::have_mosquitto()) GTEST_SKIP() << "no " << testing::kMosquitto << " (scripts/setup installs mosquitto)";
+  testing::TestBroker broker;
+  testing::ChildProcess components({MIDAS_BINARY, "component", "all", "--broker", broker.url(), "--topic-prefix", "cli"},
+                                   broker.dir().file("component.out"));
+  CliRun local = midas("run --goal 'bring migralgine to the person'");
+  ASSERT_EQ(local.status, 0) << local.out;
+  CliRun remote = midas("run --goal 'bring migralgine to the person' --topic-prefix cli --broker " + broker.url());
+  ASSERT_EQ(remote.status, 0) << remote.out;
+  EXPECT_EQ(progress(remote.out), progress(local.out));
+  EXPECT_NE(remote.out.find("goal reached: (position migralgine pt5)"), std::string::npos);
+}
+
+TEST(ComponentCli, ErrorsNameTheOption) {
+  CliRun bad = midas("component base --broker http://127.0.0.1:1");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("--broker"), std::string::npos) << bad.out;
+  CliRun unknown = midas("component wheel --broker mqtt://127.0.0.1:1");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.out.find("unknown component 'wheel'"), std::string::npos) << unknown.out;
+  CliRun faults = midas("run --goal 'bring migralgine to the person' --broker mqtt://127.0.0.1:1 --fault arm-fails");
+  EXPECT_EQ(faults.status, 2);
+  EXPECT_NE(faults.out.find("--fault"), std::string::npos) << faults.out;
+}
+
+TEST(ComponentCli, NoBrokerIsAFailureThatSaysSo) {
+  int port = testing::free_port();
+  CliRun r = midas("run --goal 'bring migralgine to the person' --broker mqtt://127.0.0.1:" + std::to_string(port));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("no connection to the MQTT broker at mqtt://127.0.0.1:" + std::to_string(port)), std::string::npos)
+      << r.out;
+}
+
+}  // namespace
+}  // namespace midas::mqtt
