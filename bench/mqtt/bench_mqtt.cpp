@@ -1,0 +1,170 @@
+// Round trips through a real MQTT broker on loopback: a command and its reply (RemoteRobot::send
+// up to the component's acceptance), and one tick of the shared clock answered by 1 and by 5
+// components. Starts its own Mosquitto on a free port (or uses --broker URL) and serves the
+// components from this process, each on its own connection as `midas component` does.
+//
+//   build/bench/mqtt/bench_mqtt [--count N] [--broker mqtt://HOST:PORT]
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "mqtt/component_node.hpp"
+#include "mqtt/remote_robot.hpp"
+
+namespace {
+
+using namespace midas;
+using Clock = std::chrono::steady_clock;
+
+world::World small_world() {
+  world::World w;
+  w.file = "bench";
+  w.map.resolution_m = 0.1;
+  w.map.width = 40;
+  w.map.height = 10;
+  w.map.occupied.assign(400, 0);
+  w.robot.start = "pt1";
+  w.waypoints.push_back({"pt1", {{1.0, 0.5}, 0.0}, "", {}});
+  w.waypoints.push_back({"pt2", {{3.0, 0.5}, 0.0}, "", {}});
+  w.robot.arm.rest = {"ptr3", "rotr3", {0.2, 0, 0.4}, {}};
+  w.robot.arm.transport = {"ptrt", "rotrt", {0.25, 0, 0.5}, {}};
+  w.robot.arm.drop = {"ptrd", "rotrd", {0.55, 0, 0.3}, {}};
+  w.robot.arm.hand_over = {"ptrh", "rotrh", {0.5, 0.1, 0.9}, {}};
+  return w;
+}
+
+int free_port() {
+  int s = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ::bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t len = sizeof a;
+  ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &len);
+  ::close(s);
+  return ntohs(a.sin_port);
+}
+
+struct Row {
+  std::string what;
+  std::vector<double> us;
+};
+
+void print(const std::vector<Row>& rows) {
+  std::printf("%-44s %8s %10s %10s %10s\n", "round trip through the broker (loopback)", "count", "median us", "p99 us",
+              "max us");
+  for (Row r : rows) {
+    std::sort(r.us.begin(), r.us.end());
+    auto at = [&](double q) { return r.us[std::min(r.us.size() - 1, static_cast<std::size_t>(q * r.us.size()))]; };
+    std::printf("%-44s %8zu %10.1f %10.1f %10.1f\n", r.what.c_str(), r.us.size(), at(0.5), at(0.99), r.us.back());
+  }
+}
+
+double micros(Clock::duration d) { return std::chrono::duration<double, std::micro>(d).count(); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int count = 2000;
+  std::string url;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    std::string a = argv[i];
+    if (a == "--count") count = std::max(10, std::atoi(argv[i + 1]));
+    else if (a == "--broker") url = argv[i + 1];
+  }
+  pid_t broker = -1;
+  std::filesystem::path dir;
+  if (url.empty()) {
+    if (::access("/usr/sbin/mosquitto", X_OK) != 0) {
+      std::fprintf(stderr, "bench_mqtt: no /usr/sbin/mosquitto (scripts/setup installs it), and no --broker given\n");
+      return 1;
+    }
+    int port = free_port();
+    dir = std::filesystem::temp_directory_path() / ("midas-bench-mqtt-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "mosquitto.conf") << "listener " << port
+                                          << " 127.0.0.1\npersistence false\nset_tcp_nodelay true\nallow_anonymous true\n";
+    broker = ::fork();
+    if (broker == 0) {
+      ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+      std::freopen("/dev/null", "w", stderr);
+      std::string conf = (dir / "mosquitto.conf").string();
+      ::execl("/usr/sbin/mosquitto", "mosquitto", "-c", conf.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    url = "mqtt://127.0.0.1:" + std::to_string(port);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  }
+
+  world::World w = small_world();
+  std::vector<Row> rows;
+  {
+    mqtt::NodeOptions no;
+    no.broker = mqtt::parse_broker_url(url);
+    no.prefix = "bench1";
+    no.components = {"display"};
+    mqtt::ComponentNode node(w, no);
+    node.start();
+    mqtt::RemoteOptions ro;
+    ro.broker = no.broker;
+    ro.prefix = "bench1";
+    ro.components = {"display"};
+    mqtt::RemoteRobot robot(w, ro);
+    robot.start();
+    Row cmd{"command -> reply (display.show)", {}};
+    Row tick{"tick -> answer, 1 component", {}};
+    for (int i = 0; i < count; ++i) {
+      auto t0 = Clock::now();
+      robot.send("display", "show", {{"text", std::string("hello")}, {"type", std::string("NORMAL")}});
+      auto t1 = Clock::now();
+      robot.advance(std::chrono::milliseconds(10 * (i + 1)));
+      auto t2 = Clock::now();
+      cmd.us.push_back(micros(t1 - t0));
+      tick.us.push_back(micros(t2 - t1));
+    }
+    rows.push_back(cmd);
+    rows.push_back(tick);
+    node.stop();
+  }
+  {
+    mqtt::NodeOptions no;
+    no.broker = mqtt::parse_broker_url(url);
+    no.prefix = "bench5";
+    mqtt::ComponentNode node(w, no);
+    node.start();
+    mqtt::RemoteOptions ro;
+    ro.broker = no.broker;
+    ro.prefix = "bench5";
+    mqtt::RemoteRobot robot(w, ro);
+    robot.start();
+    Row tick{"tick -> answers, 5 components", {}};
+    for (int i = 0; i < count; ++i) {
+      auto t0 = Clock::now();
+      robot.advance(std::chrono::milliseconds(10 * (i + 1)));
+      tick.us.push_back(micros(Clock::now() - t0));
+    }
+    rows.push_back(tick);
+    node.stop();
+  }
+  print(rows);
+  if (broker > 0) {
+    ::kill(broker, SIGTERM);
+    ::waitpid(broker, nullptr, 0);
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
+  return 0;
+}
