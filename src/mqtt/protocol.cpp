@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
@@ -23,6 +24,12 @@ template <class T>
 T field(const json& j, const char* name, std::string_view what) {
   auto it = j.find(name);
   if (it == j.end()) throw ProtocolError(std::string(what) + ": no field '" + name + "'");
+  // Integers must be JSON integers (a float's conversion could overflow), ids not negative.
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    bool ok = std::is_unsigned_v<T> ? it->is_number_unsigned() : it->is_number_integer();
+    if (!ok) throw ProtocolError(std::string(what) + ": field '" + name + "' must be an integer" +
+                                 (std::is_unsigned_v<T> ? " at least 0" : ""));
+  }
   try {
     return it->get<T>();
   } catch (const json::exception&) {

@@ -65,6 +65,8 @@ TEST(Messages, MalformedPayloadsAreProtocolErrors) {
   EXPECT_THROW(decode_command("[1,2]", "base"), ProtocolError);
   EXPECT_THROW(decode_command(R"({"run":1,"verb":"stop"})", "base"), ProtocolError);  // no id
   EXPECT_THROW(decode_command(R"({"run":1,"id":"x","verb":"stop"})", "base"), ProtocolError);
+  EXPECT_THROW(decode_command(R"({"run":1,"id":-2,"verb":"stop"})", "base"), ProtocolError);
+  EXPECT_THROW(decode_command(R"({"run":1,"id":1e300,"verb":"stop"})", "base"), ProtocolError);
   EXPECT_THROW(decode_command(R"({"run":1,"id":2,"verb":"stop","args":{"a":[1]}})", "base"), ProtocolError);
   EXPECT_THROW(decode_tick(R"({"run":1,"tick":2,"events":{}})"), ProtocolError);
   EXPECT_THROW(decode_tick(R"({"run":1,"tick":2,"events":[{"fields":{}}]})"), ProtocolError);
