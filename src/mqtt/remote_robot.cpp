@@ -69,8 +69,10 @@ void RemoteRobot::on_message(const std::string& topic, const std::string& payloa
       else ++dropped_;
     } else if (std::string c = topics_.component_of(topic, "tick"); !c.empty()) {
       TickMessage t = decode_tick(payload);
-      if (t.run == run_) ticks_[c] = std::move(t);
-      else ++dropped_;
+      auto it = ticks_.find(c);
+      // A late repeat of an older answer must not hide the current one.
+      if (t.run != run_ || (it != ticks_.end() && it->second.tick > t.tick)) ++dropped_;
+      else ticks_[c] = std::move(t);
     } else if (std::string c = topics_.component_of(topic, "availability"); !c.empty()) {
       availability_[c] = payload;
     } else if (std::string d = topics_.door_of(topic); !d.empty()) {
