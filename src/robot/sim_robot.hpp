@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "exec/executor.hpp"
+#include "robot/command_port.hpp"
 #include "robot/component.hpp"
 #include "robot/faults.hpp"
 #include "robot/sim_components.hpp"
@@ -30,20 +31,7 @@
 
 namespace midas::robot {
 
-struct LoggedCommand {
-  Duration at{0};
-  Command command;
-};
-struct LoggedEvent {
-  Duration at{0};
-  Event event;
-};
-struct AppliedFault {
-  Duration at{0};  // when it took effect
-  Fault fault;
-};
-
-class SimRobot {
+class SimRobot : public CommandPort {
  public:
   // `world` (and `routes`' planner) must outlive the robot.
   SimRobot(const world::World& world, RouteFn routes, SimTimings timings = {});
@@ -61,7 +49,7 @@ class SimRobot {
 
   // Sends a command to its component; returns its request id (1, 2, ...). Throws CommandError for
   // an unknown component or a malformed command.
-  std::uint64_t send(Command c);
+  std::uint64_t send(Command c) override;
   std::uint64_t send(std::string component, std::string verb, Fields args = {});
 
   // Once per tick, after the executor's step, with its time: applies the faults that are due, then
@@ -77,12 +65,12 @@ class SimRobot {
 
   // The time of the last advance, or, once connected to an executor, the executor's time (so that
   // commands sent during a tick are stamped with it).
-  Duration now() const;
+  Duration now() const override;
 
   // Faults take effect at the first advance at or after their time.
   void add_fault(Fault f);
   void add_faults(const std::vector<Fault>& faults);
-  const std::vector<AppliedFault>& applied_faults() const { return applied_; }
+  const std::vector<AppliedFault>& applied_faults() const override { return applied_; }
 
   // Puts another component (a driver for the real one, a bridge to a remote process, a test
   // double) in place of the simulated one of the same name: commands go to it, it is advanced
@@ -92,7 +80,7 @@ class SimRobot {
   EventSink sink();
 
   SimWorld& world() { return world_; }
-  const SimWorld& world() const { return world_; }
+  const SimWorld& world() const override { return world_; }
   const SimTimings& timings() const { return timings_; }
   SimBase& base() { return *base_; }
   SimArm& arm() { return *arm_; }
@@ -101,12 +89,10 @@ class SimRobot {
   SimDisplay& display() { return *display_; }
 
   // The bumper as last reported by the base's events (what Base_IsBumperPressed() returns).
-  bool bumper_pressed() const { return bumper_pressed_; }
+  bool bumper_pressed() const override { return bumper_pressed_; }
 
-  const std::vector<LoggedCommand>& commands() const { return commands_; }
-  const std::vector<LoggedEvent>& events() const { return events_; }
-  // The commands no event has answered yet (in the order sent); stop commands need no answer.
-  std::vector<LoggedCommand> unanswered() const;
+  const std::vector<LoggedCommand>& commands() const override { return commands_; }
+  const std::vector<LoggedEvent>& events() const override { return events_; }
 
  private:
   void on_event(const Event& e);
@@ -144,7 +130,7 @@ class RunObserver : public exec::ExecutionListener {
     Duration at{0};
   };
   // `failed_state`: the final state a failure leads to (the translator's PlanFailed).
-  explicit RunObserver(SimRobot& robot, exec::ExecutionListener* next = nullptr, std::string failed_state = "PlanFailed")
+  explicit RunObserver(CommandPort& robot, exec::ExecutionListener* next = nullptr, std::string failed_state = "PlanFailed")
       : robot_(robot), next_(next), failed_state_(std::move(failed_state)) {}
 
   void state_entered(std::string_view agent, std::string_view state, std::uint64_t tick, Duration time) override;
@@ -179,7 +165,7 @@ class RunObserver : public exec::ExecutionListener {
   std::vector<Failure> find_failures(const std::vector<exec::AgentOutcome>& agents) const;
   std::string report(const std::vector<Failure>& failures) const;
 
-  SimRobot& robot_;
+  CommandPort& robot_;
   exec::ExecutionListener* next_;
   std::string failed_state_;
   std::vector<StateVisit> visits_;
