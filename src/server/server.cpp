@@ -197,6 +197,8 @@ void Server::submit(const std::string& goal, SubmitAnswer& answer) {
 void Server::routes() {
   auto& s = http_->server;
   s.set_payload_max_length(options_.max_body_bytes);
+  // Small answers: without this, Nagle's algorithm and delayed ACKs add 40 ms to each.
+  s.set_tcp_nodelay(true);
   s.set_read_timeout(std::chrono::seconds(5));
   s.set_keep_alive_timeout(5);
   const auto threads = static_cast<std::size_t>(options_.max_streams) + 8;
