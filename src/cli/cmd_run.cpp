@@ -41,6 +41,7 @@ struct Options {
   double tick_ms = 10;
   double time_limit = 30;
   double max_minutes = 60;
+  int max_replans = 3;
   std::string heuristic = "lmcut";
   bool quiet = false;
 };
@@ -57,6 +58,11 @@ class ProgressPrinter : public supervisor::MissionObserver {
     std::printf("plan: %zu actions, cost %lld, found in %.1f ms\n", p.plan.steps.size(),
                 static_cast<long long>(p.cost), p.planning_seconds * 1e3);
     flush();
+  }
+  void replanned(std::string_view reason, int attempt, const supervisor::MissionPlan& p) override {
+    if (!o_.quiet)
+      std::printf("replanning (%d/%d): %.*s\n", attempt, o_.max_replans, static_cast<int>(reason.size()), reason.data());
+    planned(p);
   }
   void state_entered(std::string_view state, std::string_view note, supervisor::Duration time) override {
     if (o_.quiet) return;
@@ -106,6 +112,8 @@ int run(const Options& o) {
   mo.max_duration = std::chrono::duration_cast<supervisor::Duration>(std::chrono::duration<double>(o.max_minutes * 60));
   mo.trace_path = o.trace;
   mo.faults = o.faults;
+  if (o.max_replans < 0) throw InputError(Diagnostic{{"--max-replans", 0, 0}, "must be 0 or more"});
+  mo.max_replans = o.max_replans;
   supervisor::Mission mission(o.dir, mo);
 
   ProgressPrinter printer(o);
@@ -122,6 +130,9 @@ int run(const Options& o) {
     if (!r.failed_state.empty()) std::printf("failed in state: %s\n", r.failed_state.c_str());
     std::printf("cause: %s\n", r.cause.c_str());
   }
+  for (const supervisor::Replan& rp : r.replans)
+    std::printf("replan %d: %s (plan %zu actions, cost %lld; observation to new scenario %.2f ms)\n", rp.attempt,
+                rp.reason.c_str(), rp.plan_length, static_cast<long long>(rp.plan_cost), rp.latency_seconds * 1e3);
   std::printf("summary: plan %zu actions (cost %lld), planning %.1f ms, simulated %.1f s, driven %.2f m, wall %.3f s\n",
               r.plan_length, static_cast<long long>(r.plan_cost), r.planning_seconds * 1e3, seconds(r.simulated),
               r.distance_driven_m, r.wall_seconds);
@@ -147,6 +158,8 @@ const cli::Registrar reg{
        app.add_option("--time-limit", o->time_limit, "Planner time limit in seconds (default 30)")
            ->check(CLI::PositiveNumber);
        app.add_option("--max-minutes", o->max_minutes, "Abandon the mission after this much run time (default 60)");
+       app.add_option("--max-replans", o->max_replans,
+                      "Replans allowed when the world disagrees with the plan (default 3; 0: none)");
        app.add_flag("-q,--quiet", o->quiet, "Print only the outcome and the summary");
        return cli::Runner([o] { return run(*o); });
      },

@@ -15,7 +15,8 @@ struct KindInfo {
 
 constexpr KindInfo kKinds[] = {
     {Fault::Kind::DoorClosed, "door-closed", "DOOR"},      {Fault::Kind::ArmFails, "arm-fails", nullptr},
-    {Fault::Kind::ObjectMissing, "object-missing", "ITEM"}, {Fault::Kind::Silent, "silent", "COMPONENT"},
+    {Fault::Kind::ObjectMissing, "object-missing", "ITEM"}, {Fault::Kind::ObjectMoved, "object-moved", "ITEM:SCENE"},
+    {Fault::Kind::Silent, "silent", "COMPONENT"},
     {Fault::Kind::Bumper, "bumper", nullptr},              {Fault::Kind::EmergencyStop, "emergency-stop", nullptr},
 };
 
@@ -84,6 +85,13 @@ Fault parse_fault(std::string_view text, const SourceLocation& where) {
   if (info->arg && (!has_arg || f.arg.empty()))
     fail(where, text, std::string(info->name) + " needs an argument: " + info->name + "=" + info->arg);
   if (!info->arg && has_arg) fail(where, text, std::string(info->name) + " takes no argument");
+  if (f.kind == Fault::Kind::ObjectMoved) {
+    auto colon = f.arg.find(':');
+    if (colon == std::string::npos || colon == 0 || colon + 1 == f.arg.size())
+      fail(where, text, "object-moved needs an item and a scene: object-moved=ITEM:SCENE");
+    f.scene = f.arg.substr(colon + 1);
+    f.arg.resize(colon);
+  }
   return f;
 }
 
@@ -97,6 +105,10 @@ void check_fault(const Fault& f, const world::World& w, const SourceLocation& wh
     case Fault::Kind::DoorClosed:
       if (!known(w.doors, f.arg)) fail(where, f.text, "unknown door '" + f.arg + "' (known: " + names_of(w.doors) + ")");
       break;
+    case Fault::Kind::ObjectMoved:
+      if (!known(w.scenes, f.scene))
+        fail(where, f.text, "unknown scene '" + f.scene + "' (known: " + names_of(w.scenes) + ")");
+      [[fallthrough]];
     case Fault::Kind::ObjectMissing:
       if (!known(w.items, f.arg)) fail(where, f.text, "unknown item '" + f.arg + "' (known: " + names_of(w.items) + ")");
       break;

@@ -5,6 +5,7 @@
 //   door-closed=DOOR      the door closes (a base on a route through it stops before it)
 //   arm-fails             the next arm command (move or barrier move, not the gripper) fails
 //   object-missing=ITEM   the item is not where the world says (camera and barrier miss it)
+//   object-moved=ITEM:SCENE  the item really lies in SCENE, not where the world file says
 //   silent=COMPONENT      base|arm|gripper|camera|display accepts commands and never answers
 //   bumper                the base's bumper is pressed
 //   emergency-stop        the person presses the emergency stop (User_EmergencyStop)
@@ -21,15 +22,16 @@
 namespace midas::robot {
 
 struct Fault {
-  enum class Kind { DoorClosed, ArmFails, ObjectMissing, Silent, Bumper, EmergencyStop };
+  enum class Kind { DoorClosed, ArmFails, ObjectMissing, ObjectMoved, Silent, Bumper, EmergencyStop };
   Kind kind = Kind::ArmFails;
-  std::string arg;   // the door, item or component
+  std::string arg;   // the door, item or component (object-moved: the item)
+  std::string scene; // object-moved: where the item really lies
   Duration at{0};    // simulated time since the start
   std::string text;  // as given, for reports: "door-closed=kitchen@12"
 };
 
 std::string_view fault_name(Fault::Kind k);  // "door-closed", ...
-// "door-closed=DOOR, arm-fails, object-missing=ITEM, silent=COMPONENT, bumper, emergency-stop"
+// "door-closed=DOOR, arm-fails, object-missing=ITEM, object-moved=ITEM:SCENE, silent=COMPONENT, ..."
 std::string fault_usage();
 // The components a fault can silence, in the robot's order.
 const std::vector<std::string>& component_names();

@@ -21,8 +21,9 @@ std::vector<std::string> sorted(std::set<std::string> s) { return {s.begin(), s.
 
 void register_sam_handlers(exec::HandlerRegistry& r, SimRobot& robot) {
   const world::World& w = robot.world().world();
-  std::set<std::string> waypoints, items, scenes, positions, rotations;
+  std::set<std::string> waypoints, items, scenes, positions, rotations, doors;
   for (const auto& p : w.waypoints) waypoints.insert(p.name);
+  for (const auto& d : w.doors) doors.insert(d.name);
   for (const auto& i : w.items) items.insert(i.name);
   for (const auto& s : w.scenes) scenes.insert(s.name);
   for (const KnownArmPose& p : robot.world().arm_poses()) {
@@ -58,6 +59,12 @@ void register_sam_handlers(exec::HandlerRegistry& r, SimRobot& robot) {
         },
         "moves the gripper forward until the object crosses the optical barrier (MaxDistance mm at most) "
         "-> Manus_OpticalBarrierCrossed | Manus_ArmCommandFailed");
+  ParamName door_param("Door");
+  if (!doors.empty()) door_param.one_of(sorted(doors));
+  r.add("CommandArmOpenDoor", {door_param},
+        [&robot](const std::string& door) { sending([&] { robot.send("arm", "open_door", {{"door", door}}); }); },
+          "pushes the door's handle open (the base within reach of it) -> Manus_ArmCommandFulfilled | "
+          "Manus_ArmCommandFailed");
   r.add("CommandArmStop", {}, [&robot] { sending([&] { robot.send("arm", "stop"); }); },
         "stops the arm at once (no event)");
   r.add("CommandGripperOpen", {ParamName("GripperAction").one_of({"SOPEN_GRIPPER_FULL"})},
@@ -81,7 +88,7 @@ void register_sam_handlers(exec::HandlerRegistry& r, SimRobot& robot) {
 }
 
 std::vector<std::string> sam_handler_names() {
-  return {"Base_IsBumperPressed",   "CommandArmMoveCartesian", "CommandArmMoveUntilBarrier",
+  return {"Base_IsBumperPressed",   "CommandArmMoveCartesian", "CommandArmMoveUntilBarrier", "CommandArmOpenDoor",
           "CommandArmStop",         "CommandBaseMoveTo",       "CommandBaseStop",
           "CommandCameraRecognize", "CommandGripperClose",     "CommandGripperOpen"};
 }

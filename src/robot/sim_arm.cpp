@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "robot/sim_components.hpp"
 
@@ -58,8 +59,10 @@ void SimArm::on_command(const Command& c) {
     std::int64_t mm = integer_arg(c, "max_distance_mm");
     if (mm <= 0) throw CommandError("arm.move_until_barrier: max_distance_mm must be positive (" + std::to_string(mm) + ")");
     m.max_distance_m = static_cast<double>(mm) / 1000.0;
+  } else if (c.verb == "open_door") {
+    m.door = string_arg(c, "door");
   } else {
-    throw CommandError("arm: unknown verb '" + c.verb + "' (known: move, move_until_barrier, stop)");
+    throw CommandError("arm: unknown verb '" + c.verb + "' (known: move, move_until_barrier, open_door, stop)");
   }
   if (motion_)  // one command at a time: the running one goes on
     answer_later({"Manus_ArmCommandFailed", {{"reason", busy_reason("arm", motion_->request)}}, m.request});
@@ -119,6 +122,26 @@ void SimArm::begin(Motion& m, Duration now) {
     fail_next_.reset();
     return;
   }
+  if (!m.door.empty()) {
+    const world::Door* d = world_.door(m.door);
+    if (!d) {
+      m.fail = "unknown door " + m.door;
+      return;
+    }
+    world::Point2 c = d->centre();
+    double away = std::hypot(world_.robot_pose.at.x - c.x, world_.robot_pose.at.y - c.y);
+    if (!d->openable) {
+      m.fail = "the arm cannot open the " + m.door;
+    } else if (away > d->handle_reach_m + 1e-9) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "the %s's handle is out of reach (%.2f m away, reach %.2f m)", m.door.c_str(), away,
+                    d->handle_reach_m);
+      m.fail = buf;
+    } else {
+      m.duration = from_seconds(world_.door_open(m.door) ? timings_.min_arm_move_s : d->opening_time_s);
+    }
+    return;
+  }
   if (!m.barrier) {
     m.fail = unreachable(m.position, m.rotation);
     if (m.fail) return;
@@ -157,7 +180,7 @@ void SimArm::on_advance(Duration now) {
   double t = m.duration.count() > 0 ? std::min(1.0, static_cast<double>((now - m.start).count()) /
                                                         static_cast<double>(m.duration.count()))
                                     : 1.0;
-  if (!m.barrier) {
+  if (!m.barrier && m.door.empty()) {
     if (t > 0) {
       world_.arm_position.clear();
       world_.arm_rotation.clear();
@@ -170,6 +193,10 @@ void SimArm::on_advance(Duration now) {
   Event e;
   if (m.fail) {
     e = {"Manus_ArmCommandFailed", {{"reason", *m.fail}}, m.request};
+  } else if (!m.door.empty()) {
+    world_.set_door(m.door, true);
+    world_.doors_believed_closed.erase(m.door);
+    e = {"Manus_ArmCommandFulfilled", {{"door", m.door}}, m.request};
   } else if (m.barrier) {
     world_.between_jaws = m.object;
     world_.touch();

@@ -93,10 +93,13 @@ void SimBase::begin(Move& m, Duration now) {
     m.fail = "unknown heading " + m.heading + " (the robot's is " + world_.world().robot.heading + ")";
     return;
   }
-  std::set<std::string> closed = world_.closed_doors();
+  // The route with the doors the robot believes closed: a door closed since is found by driving
+  // up to it (check_doors, with the ground truth).
+  std::set<std::string> closed = world_.doors_believed_closed;
   std::optional<world::Route> r = routes_ ? routes_(world_.robot_pose.at, goal->pose.at, closed) : std::nullopt;
   if (!r) {
-    m.fail = "no route from " + point_text(world_.robot_pose.at) + " to " + m.target + " (" + doors_text(closed) + ")";
+    m.fail = "no route from " + point_text(world_.robot_pose.at) + " to " + m.target + " (" + doors_text(closed) +
+             " on the robot's map)";
     return;
   }
   m.route = std::move(*r);
@@ -189,6 +192,7 @@ void SimBase::on_advance(Duration now) {
   }
   if (m.travelled < m.limit) return;
   if (!m.blocked_by.empty()) {
+    world_.doors_believed_closed.insert(m.blocked_by);  // seen with its own sensors
     Event e{"Base_MoveFailed",
             {{"reason", "the door " + m.blocked_by + " is closed on the route to " + m.target + "; stopped at " +
                             point_text(world_.robot_pose.at)},

@@ -73,8 +73,10 @@ class SimBase : public Component {
 };
 
 // MANUS arm. Verbs: move(position=POINT3D, rotation=ROTATION3D), move_until_barrier(object=ITEM,
-// max_distance_mm=INT) -> Manus_ArmCommandFulfilled | Manus_OpticalBarrierCrossed |
-// Manus_ArmCommandFailed(reason); stop() (no event).
+// max_distance_mm=INT), open_door(door=DOOR) -> Manus_ArmCommandFulfilled |
+// Manus_OpticalBarrierCrossed | Manus_ArmCommandFailed(reason); stop() (no event). open_door
+// pushes the door's handle: it takes the door's opening time and needs the base within the
+// door's handle reach of its centre and a door the arm can open; the door is then open.
 class SimArm : public Component {
  public:
   SimArm(SimWorld& world, const SimTimings& timings, EventSink sink);
@@ -92,6 +94,7 @@ class SimArm : public Component {
     bool barrier = false;
     std::string position, rotation;  // move: the target pose
     std::string object;              // barrier: the item expected between the jaws
+    std::string door;                // open_door: the door whose handle it pushes
     double max_distance_m = 0;
     bool started = false;
     Duration start{0};

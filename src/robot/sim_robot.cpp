@@ -93,6 +93,7 @@ void SimRobot::apply(const Fault& f) {
         world_.touch();
       }
       break;
+    case Fault::Kind::ObjectMoved: world_.put_in_scene(f.arg, f.scene); break;
     case Fault::Kind::Silent:
       if (Component* c = component(f.arg)) c->set_silent(true);
       break;

@@ -73,7 +73,10 @@ SimWorld::SimWorld(const world::World& w) : world_(&w) {
     }
     items_.emplace(i.name, std::move(s));
   }
-  for (const world::Door& d : w.doors) doors_[d.name] = d.open;
+  for (const world::Door& d : w.doors) {
+    doors_[d.name] = d.open;
+    if (!d.open) doors_believed_closed.insert(d.name);
+  }
 }
 
 const world::Waypoint* SimWorld::waypoint(std::string_view name) const { return find_named(world_->waypoints, name); }

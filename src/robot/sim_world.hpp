@@ -32,6 +32,8 @@ struct ItemState {
   // Fault object-missing: the item is not where everyone believes (scene and waypoint above):
   // the camera does not see it and the optical barrier does not cross it.
   bool missing = false;
+  // Fault object-moved: the item lies in another scene than the world file says (scene and
+  // waypoint above are the truth; the robot still believes the world file until it looks).
 };
 
 // A named arm pose of the world: one of the robot's four or the approach pose of a scene or item.
@@ -92,6 +94,10 @@ class SimWorld {
   void set_door(std::string_view door, bool open);
   std::set<std::string> closed_doors() const;
   std::uint64_t doors_version() const { return doors_version_; }
+  // What the robot's map says, not the ground truth: the doors it believes closed (the world
+  // file's, plus those its base found closed, minus those its arm opened). The base routes with
+  // these, so that it learns of a door closed since only by driving up to it.
+  std::set<std::string> doors_believed_closed;
 
   // --- Changes. Whoever changes a field above calls touch() (the methods here do it themselves),
   // so that a viewer redraws only when something moved.

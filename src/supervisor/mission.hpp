@@ -11,8 +11,10 @@
 //   MissionReport report = mission.run("bring migralgine to the person", printer);
 //   bool ok = report.outcome == MissionOutcome::GoalReached;
 //
-// Each run starts from the world as the world file describes it (issue 6's supervisor carries
-// the world over from one mission to the next). The run happens on the calling thread; emergency_stop() may be called from any thread (a web
+// Each run starts from the world as the world file describes it. Within a run, when an action
+// fails because the world is not as believed (a door found closed, an item not where it was), the
+// mission updates its belief, replans from the robot's actual situation and carries on, up to
+// max_replans times (docs/supervisor.md). The run happens on the calling thread; emergency_stop() may be called from any thread (a web
 // request, a signal handler's flag). Observers are told everything on the mission's thread.
 #include <atomic>
 #include <cstdint>
@@ -42,6 +44,9 @@ struct MissionOptions {
   Duration max_duration = std::chrono::hours(1);  // simulated time after which the mission is abandoned
   std::string trace_path;            // the executor's JSON Lines trace; empty: none
   std::vector<std::string> faults;   // "NAME[=ARG][@SECONDS]", see docs/robot.md
+  // Replans per goal after the world disagreed with the plan (a door found closed, an item not
+  // where it was believed); 0: the first failure ends the mission. docs/supervisor.md.
+  int max_replans = 3;
 };
 
 enum class MissionOutcome {
@@ -64,6 +69,18 @@ struct MissionPlan {
   scenario::Scenario scenario;
 };
 
+// One replan of a mission: why, and how long from the observation to the new scenario running.
+struct Replan {
+  int attempt = 0;          // 1 for the first replan
+  std::string reason;       // "the kitchen-door is closed", "the migralgine is not on the table"
+  std::string failed_state; // the plan's state in which the world disagreed
+  std::size_t plan_length = 0;
+  std::int64_t plan_cost = 0;
+  // Wall clock from the failure event (the observation) to the new scenario's first tick.
+  double latency_seconds = 0;
+  double planning_seconds = 0;  // of which extraction + planning
+};
+
 struct MissionReport {
   MissionOutcome outcome = MissionOutcome::GoalNotReached;
   std::string goal_pddl;
@@ -80,12 +97,16 @@ struct MissionReport {
   // The world at the end, as the domain's dynamic facts: "(mobile-base pt5 abm)", "(position
   // migralgine pt5)", ... (robot::SimWorld::init_facts()); empty when nothing was executed.
   std::vector<std::string> final_facts;
+  std::vector<Replan> replans;     // in order; plan_length and plan_cost above are the last plan's
 };
 
 class MissionObserver {
  public:
   virtual ~MissionObserver() = default;
   virtual void planned(const MissionPlan& /*plan*/) {}
+  // A new plan after the world disagreed (attempt 1, 2, ...), before it runs. By default it is
+  // passed on to planned().
+  virtual void replanned(std::string_view /*reason*/, int /*attempt*/, const MissionPlan& plan) { planned(plan); }
   // A state of the scenario was entered; `note` is the translator's description of the action.
   virtual void state_entered(std::string_view /*state*/, std::string_view /*note*/, Duration /*time*/) {}
   // What the display shows the person, and the executor's log lines (kind "display" or "log").

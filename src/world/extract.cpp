@@ -117,6 +117,44 @@ void check_pddl_goal(std::string_view s) {
 
 }  // namespace
 
+bool inside(const Polygon& poly, Point2 p) {
+  bool in = false;
+  const auto& v = poly.vertices;
+  if (v.size() < 3) return false;
+  for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
+    if ((v[i].y > p.y) != (v[j].y > p.y) && p.x < (v[j].x - v[i].x) * (p.y - v[i].y) / (v[j].y - v[i].y) + v[i].x)
+      in = !in;
+  }
+  return in;
+}
+
+std::vector<std::string> doors_crossed(const World& world, const std::vector<Point2>& line, double step_m) {
+  std::vector<std::string> out;
+  if (line.empty() || world.doors.empty()) return out;
+  if (!(step_m > 0)) step_m = 0.05;
+  auto visit = [&](Point2 p) {
+    for (const Door& d : world.doors)
+      if (inside(d.area, p) && std::find(out.begin(), out.end(), d.name) == out.end()) out.push_back(d.name);
+  };
+  visit(line.front());
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    Point2 a = line[i - 1], b = line[i];
+    double len = std::hypot(b.x - a.x, b.y - a.y);
+    int n = static_cast<int>(std::ceil(len / step_m));
+    for (int k = 1; k <= n; ++k) {
+      double t = static_cast<double>(k) / n;
+      visit({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
+    }
+  }
+  return out;
+}
+
+bool reaches_handle(const Door& door, Point2 p) {
+  if (!door.openable) return false;
+  Point2 c = door.centre();
+  return std::hypot(p.x - c.x, p.y - c.y) <= door.handle_reach_m + 1e-9;
+}
+
 int drive_time(const World& world, double length_m) {
   double t = std::ceil(length_m / world.robot.speed_m_s - 1e-9);
   return t < 1 ? 1 : t > 1e9 ? 1'000'000'000 : static_cast<int>(t);
@@ -147,10 +185,17 @@ Connectivity connect_waypoints(const World& world, const RoutePlanner& planner,
         out.via.push_back({wps[i].name, wps[j].name, wps[via].name});
         continue;
       }
+      std::vector<std::string> doors = doors_crossed(world, r->points);
+      if (doors.size() > 1) {
+        std::vector<std::string> entry = {wps[i].name, wps[j].name};
+        entry.insert(entry.end(), doors.begin(), doors.end());
+        out.many_doors.push_back(std::move(entry));
+        continue;
+      }
       int t = drive_time(world, r->length_m);
       std::vector<Point2> back(r->points.rbegin(), r->points.rend());
-      forward[i][j] = Connection{wps[i].name, wps[j].name, r->length_m, t, r->points};
-      forward[j][i] = Connection{wps[j].name, wps[i].name, r->length_m, t, std::move(back)};
+      forward[i][j] = Connection{wps[i].name, wps[j].name, r->length_m, t, r->points, doors};
+      forward[j][i] = Connection{wps[j].name, wps[i].name, r->length_m, t, std::move(back), doors};
     }
   for (auto& row : forward)
     for (auto& c : row)
@@ -204,7 +249,7 @@ Goal parse_goal(const World& world, std::string_view request) {
                           "or give a PDDL goal in parentheses");
 }
 
-std::string write_problem(const World& world, const Connectivity& c, const Goal& goal) {
+std::string write_problem(const World& world, const Connectivity& c, const Goal& goal, const ProblemState* state) {
   std::string o;
   auto flat = [](std::string s) {
     std::replace(s.begin(), s.end(), '\n', ' ');
@@ -223,27 +268,35 @@ std::string write_problem(const World& world, const Connectivity& c, const Goal&
                                        &world.robot.arm.hand_over};
   for (const Scene& s : world.scenes) poses.push_back(&s.approach);
   for (const Item& it : world.items) poses.push_back(&it.approach);
-  std::vector<std::string> wps, pos, rot, scenes, items;
+  std::vector<std::string> wps, pos, rot, scenes, items, doors;
   auto add = [](std::vector<std::string>& v, const std::string& n) {
     if (!n.empty() && std::find(v.begin(), v.end(), n) == v.end()) v.push_back(n);
   };
   for (const Waypoint& p : world.waypoints) add(wps, p.name);
+  if (state && state->here) add(wps, state->here->name);
   for (const ArmPose* p : poses) add(pos, p->position), add(rot, p->rotation);
   for (const Scene& s : world.scenes) add(scenes, s.name);
   for (const Item& it : world.items) add(items, it.name);
+  for (const Door& d : world.doors) add(doors, d.name);
   line(wps, "point2D");
   line(pos, "point3D");
   line(rot, "rotation3D");
   line({world.robot.heading}, "angle");
   line(scenes, "scene");
   line(items, "item");
+  line(doors, "door");
   o += "  )\n  (:init\n";
   auto fact = [&](const std::string& f) { o += "    " + f + "\n"; };
   const ArmPoses& arm = world.robot.arm;
-  fact("(mobile-base " + world.robot.start + " " + world.robot.heading + ")");
-  fact("(arm-pose " + arm.rest.position + " " + arm.rest.rotation + ")");
-  fact("(not-clamp-open)");  // closed: empty, or on the item it holds
-  if (!world.robot.holding.empty()) fact("(clamp-holds " + world.robot.holding + ")");
+  if (!state) {
+    fact("(mobile-base " + world.robot.start + " " + world.robot.heading + ")");
+    fact("(arm-pose " + arm.rest.position + " " + arm.rest.rotation + ")");
+    fact("(not-clamp-open)");  // closed: empty, or on the item it holds
+    if (!world.robot.holding.empty()) fact("(clamp-holds " + world.robot.holding + ")");
+  } else {
+    for (const std::string& f : state->facts)
+      if (f.rfind("(position ", 0) != 0 && f.rfind("(in-scene ", 0) != 0) fact(f);
+  }
   fact("(arm-transport " + arm.transport.position + " " + arm.transport.rotation + ")");
   fact("(arm-drop " + arm.drop.position + " " + arm.drop.rotation + ")");
   fact("(arm-hand-over " + arm.hand_over.position + " " + arm.hand_over.rotation + ")");
@@ -252,9 +305,24 @@ std::string write_problem(const World& world, const Connectivity& c, const Goal&
          s.approach.rotation + ")");
     fact("(scene-at " + s.name + " " + s.waypoint + ")");
   }
+  auto has_fact = [&](const std::string& f) {
+    return std::find(state->facts.begin(), state->facts.end(), f) != state->facts.end();
+  };
   for (const Item& it : world.items) {
     fact("(approach-x-y-z " + it.name + " " + it.approach.position + ") (approach-rx-ry-rz " + it.name + " " +
          it.approach.rotation + ")");
+    if (state) {
+      // Where the state says it lies: a position and, in a scene, the scene and its selection.
+      std::string f;
+      for (const std::string& s : state->facts)
+        if (s.rfind("(position " + it.name + " ", 0) == 0) f = s;
+      if (f.empty()) continue;
+      for (const Scene& sc : world.scenes)
+        if (has_fact("(in-scene " + it.name + " " + sc.name + ")"))
+          f += " (in-scene " + it.name + " " + sc.name + ") (usr-selected-zone " + sc.name + " " + it.name + ")";
+      fact(f);
+      continue;
+    }
     if (it.waypoint.empty()) continue;  // in the clamp
     std::string f = "(position " + it.name + " " + it.waypoint + ")";
     // The person's choice is scripted in simulation: every item in a scene is selectable there.
@@ -262,9 +330,26 @@ std::string write_problem(const World& world, const Connectivity& c, const Goal&
     fact(f);
   }
   if (!world.person.waypoint.empty()) fact("(person-at " + world.person.waypoint + ")");
-  for (const Connection& p : c.paths) fact("(path " + p.from + " " + p.to + ")");
-  for (const Connection& p : c.paths)
-    fact("(= (drive-time " + p.from + " " + p.to + ") " + std::to_string(p.drive_time_s) + ")");
+  for (const Door& d : world.doors) {
+    bool closed = state ? state->closed_doors.count(d.name) > 0 : !d.open;
+    fact(std::string(closed ? "(door-closed " : "(door-open ") + d.name + ")");
+  }
+  for (const Door& d : world.doors)
+    for (const Waypoint& p : world.waypoints)
+      if (reaches_handle(d, p.pose.at)) fact("(door-handle " + d.name + " " + p.name + ")");
+  std::vector<const Connection*> all;
+  for (const Connection& p : c.paths) all.push_back(&p);
+  if (state && state->here) {
+    for (const Connection& p : state->here->links) all.push_back(&p);
+    for (const std::string& d : state->here->handles) fact("(door-handle " + d + " " + state->here->name + ")");
+  }
+  for (const Connection* p : all)
+    fact(p->doors.empty() ? "(path " + p->from + " " + p->to + ")"
+                          : "(path-through " + p->from + " " + p->to + " " + p->doors.front() + ")");
+  for (const Connection* p : all)
+    fact("(= (drive-time " + p->from + " " + p->to + ") " + std::to_string(p->drive_time_s) + ")");
+  for (const Door& d : world.doors)
+      fact("(= (door-opening-time " + d.name + ") " + std::to_string(static_cast<long long>(std::ceil(d.opening_time_s - 1e-9))) + ")");
   fact("(= (total-cost) 0)");
   o += "  )\n  (:goal " + goal.pddl + ")\n  (:metric minimize (total-cost)))\n";
   return o;

@@ -19,6 +19,10 @@ struct Connection {
   double length_m = 0;
   int drive_time_s = 1;        // ceil(length / speed), at least 1: the move's action cost
   std::vector<Point2> route;   // the polyline the base drives
+  // The doors the route crosses (the robot's centre enters the door's polygon), in route order.
+  // None: a (path from to); one: a (path-through from to door). A route through two or more
+  // doors gets no fact (Connectivity::many_doors): the domain's moves need at most one door.
+  std::vector<std::string> doors;
 };
 
 // The path graph of the waypoints with a set of doors closed.
@@ -29,6 +33,31 @@ struct Connectivity {
   std::vector<std::vector<std::string>> via;
   // Pairs with no route at all.
   std::vector<std::pair<std::string, std::string>> unreachable;
+  // Pairs whose route crosses two or more doors: {a, b, door1, door2, ...} (first < second).
+  std::vector<std::vector<std::string>> many_doors;
+};
+
+// The doors a polyline crosses by the route planner's rule (a point of it, sampled every
+// `step_m`, lies inside the door's polygon), in the order met.
+std::vector<std::string> doors_crossed(const World& world, const std::vector<Point2>& line, double step_m = 0.05);
+
+// Whether `p` lies inside the polygon (even-odd rule).
+bool inside(const Polygon& polygon, Point2 p);
+
+// The robot's actual situation, when it is not what the world file says (replanning): the
+// dynamic facts as now observed and believed, which doors are believed closed, and where the
+// base stopped when that is between two waypoints.
+struct VirtualWaypoint {
+  std::string name = "here";
+  std::vector<Connection> links;     // from `name` to the ends of the connection it stopped on
+  std::vector<std::string> handles;  // the doors whose handle the arm reaches from there
+};
+struct ProblemState {
+  // (mobile-base ..), (arm-pose ..), (clamp-open)/(not-clamp-open), (clamp-holds ..), (position ..),
+  // (in-scene ..), (person-holds ..): the facts that change. Items in a scene are selectable there.
+  std::vector<std::string> facts;
+  std::set<std::string> closed_doors;  // believed closed: (door-closed d), the others (door-open d)
+  std::optional<VirtualWaypoint> here;
 };
 
 // Plans a route for every pair of waypoints. `closed_doors`: nullopt takes the world file's.
@@ -56,7 +85,14 @@ struct Goal {
 Goal parse_goal(const World& world, std::string_view request);
 
 // The problem's PDDL text: deterministic (world-file order for objects, waypoint order for paths).
-std::string write_problem(const World& world, const Connectivity& connectivity, const Goal& goal);
+// Without `state` the initial state is the world file's; with it, the dynamic facts and the doors
+// are the state's (the static ones, approach poses, scenes, paths, still come from the world).
+std::string write_problem(const World& world, const Connectivity& connectivity, const Goal& goal,
+                          const ProblemState* state = nullptr);
+
+// The door-handle facts' waypoints: those within the door's handle reach of its centre (none for
+// a door the arm cannot open).
+bool reaches_handle(const Door& door, Point2 p);
 
 // All three: connectivity with the given (or the world's) closed doors, goal, problem text.
 std::string extract_problem(const World& world, std::string_view request,

@@ -13,6 +13,15 @@ const T* find_named(const std::vector<T>& items, std::string_view name) {
 
 }  // namespace
 
+Point2 Door::centre() const {
+  Point2 c;
+  if (area.vertices.empty()) return c;
+  for (const Point2& v : area.vertices) c.x += v.x, c.y += v.y;
+  c.x /= static_cast<double>(area.vertices.size());
+  c.y /= static_cast<double>(area.vertices.size());
+  return c;
+}
+
 const Waypoint* World::waypoint(std::string_view name) const { return find_named(waypoints, name); }
 const Door* World::door(std::string_view name) const { return find_named(doors, name); }
 const Scene* World::scene(std::string_view name) const { return find_named(scenes, name); }

@@ -59,6 +59,12 @@ struct Door {
   bool open = true;
   std::vector<std::string> rooms;  // the rooms it joins (for messages: "the kitchen door")
   SourceLocation where;
+  // For the arm's open-door: how long pushing it open takes (the action's cost), whether the arm
+  // can open it at all, and how far from the polygon's centre the base may stand to reach its handle.
+  double opening_time_s = 15;
+  bool openable = true;
+  double handle_reach_m = 1.0;
+  Point2 centre() const;  // the mean of the polygon's vertices
 };
 
 struct ForbiddenZone {

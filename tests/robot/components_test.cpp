@@ -2,6 +2,8 @@
 // which event answers it and when.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "corridor.hpp"
 
 namespace midas::robot {
@@ -90,14 +92,66 @@ TEST(SimBase, FailsForAnUnknownWaypoint) {
   EXPECT_NE(b.reason().find("unknown waypoint pt9"), std::string::npos) << b.reason();
 }
 
+// The base routes with the doors its map says are closed: a known closed door leaves no route.
 TEST(SimBase, FailsAtOnceWhenNoRouteExists) {
   Bench b;
   b.robot.world().set_door("hall", false);
+  b.robot.world().doors_believed_closed.insert("hall");
   b.robot.send("base", "move_to", {{"target", std::string("pt5")}, {"heading", std::string("abm")}});
   ASSERT_TRUE(b.run_until("Base_MoveFailed", ms(20)));
   EXPECT_NE(b.reason().find("no route"), std::string::npos) << b.reason();
-  EXPECT_NE(b.reason().find("door hall closed"), std::string::npos) << b.reason();
+  EXPECT_NE(b.reason().find("door hall closed on the robot's map"), std::string::npos) << b.reason();
   EXPECT_EQ(b.robot.world().robot_waypoint, "pt1");
+}
+
+// A door closed that the robot does not know of is found by driving up to it; then it knows.
+TEST(SimBase, FindsAnUnknownClosedDoorInFrontOfIt) {
+  Bench b;
+  b.robot.world().set_door("hall", false);
+  EXPECT_TRUE(b.robot.world().doors_believed_closed.empty());
+  b.robot.send("base", "move_to", {{"target", std::string("pt5")}, {"heading", std::string("abm")}});
+  ASSERT_TRUE(b.run_until("Base_MoveFailed"));
+  EXPECT_EQ(std::get<std::string>(b.last().fields.at("door")), "hall");
+  EXPECT_LT(b.robot.world().robot_pose.at.x, 5.6);
+  EXPECT_GT(b.robot.world().robot_pose.at.x, 5.5);
+  EXPECT_EQ(b.robot.world().doors_believed_closed, (std::set<std::string>{"hall"}));
+}
+
+// The arm pushes a door open when the base is within reach of its handle, in its opening time.
+TEST(SimArm, OpensADoorWithinReach) {
+  world::World w = testing::corridor();
+  w.doors[0].opening_time_s = 4;
+  Bench b(w);
+  b.robot.world().set_door("hall", false);
+  b.robot.send("base", "move_to", {{"target", std::string("pt5")}, {"heading", std::string("abm")}});
+  ASSERT_TRUE(b.run_until("Base_MoveFailed"));
+  Duration stopped = b.last_at();
+  b.robot.send("arm", "open_door", {{"door", std::string("hall")}});
+  ASSERT_TRUE(b.run_until("Manus_ArmCommandFulfilled"));
+  EXPECT_NEAR(to_seconds(b.last_at() - stopped), 4.0, 0.05);
+  EXPECT_TRUE(b.robot.world().door_open("hall"));
+  EXPECT_TRUE(b.robot.world().doors_believed_closed.empty());
+  b.robot.send("base", "move_to", {{"target", std::string("pt5")}, {"heading", std::string("abm")}});
+  ASSERT_TRUE(b.run_until("Base_MoveFulfilled"));
+  EXPECT_EQ(b.robot.world().robot_waypoint, "pt5");
+}
+
+TEST(SimArm, CannotOpenADoorOutOfReachOrNotOpenable) {
+  world::World w = testing::corridor();
+  Bench far(w);
+  far.robot.world().set_door("hall", false);
+  far.robot.send("arm", "open_door", {{"door", std::string("hall")}});
+  ASSERT_TRUE(far.run_until("Manus_ArmCommandFailed", ms(20)));
+  EXPECT_NE(far.reason().find("out of reach"), std::string::npos) << far.reason();
+  EXPECT_FALSE(far.robot.world().door_open("hall"));
+  w.doors[0].openable = false;
+  w.doors[0].handle_reach_m = 100;
+  Bench stuck(w);
+  stuck.robot.world().set_door("hall", false);
+  stuck.robot.send("arm", "open_door", {{"door", std::string("hall")}});
+  ASSERT_TRUE(stuck.run_until("Manus_ArmCommandFailed", ms(20)));
+  EXPECT_NE(stuck.reason().find("cannot open the hall"), std::string::npos) << stuck.reason();
+  EXPECT_FALSE(stuck.robot.world().door_open("hall"));
 }
 
 TEST(SimBase, StopsBeforeADoorThatClosesOnItsRoute) {

@@ -152,14 +152,16 @@ TEST(EndToEnd, ADoorClosedOnTheWayStopsTheBaseAndFailsTheMove) {
   expect_stopped(run);
 }
 
-TEST(EndToEnd, ADoorClosedBeforeTheMoveLeavesNoRoute) {
+// Closed before the move, but the robot does not know it: the base drives up to it and stops.
+TEST(EndToEnd, ADoorClosedBeforeTheMoveIsFoundInFrontOfIt) {
   ScenarioRun run(table2_plan(), {"door-closed=hall"});
   exec::RunResult r = run.run();
   EXPECT_EQ(final_state(r), "PlanFailed");
   std::string report = run.observer.failure_report();
   EXPECT_TRUE(contains(report, "'move-mobile-base pt3 pt4 ptrt rotrt abm'")) << report;
-  EXPECT_TRUE(contains(report, "no route")) << report;
-  EXPECT_EQ(run.robot.world().robot_waypoint, "pt3");
+  EXPECT_TRUE(contains(report, "the door hall is closed on the route to pt4")) << report;
+  EXPECT_EQ(run.robot.world().robot_waypoint, "");
+  EXPECT_LT(run.robot.world().robot_pose.at.x, 5.6);
 }
 
 TEST(EndToEnd, TheArmFails) {

@@ -38,7 +38,7 @@ TEST(Faults, ParseNameArgumentAndTime) {
 TEST(Faults, RefuseWhatIsMalformed) {
   std::string e = error_of("door-opened=hall");
   EXPECT_NE(e.find("--fault: error: fault 'door-opened=hall': unknown fault 'door-opened'"), std::string::npos) << e;
-  EXPECT_NE(e.find("door-closed=DOOR, arm-fails, object-missing=ITEM, silent=COMPONENT"), std::string::npos) << e;
+  EXPECT_NE(e.find("door-closed=DOOR, arm-fails, object-missing=ITEM, object-moved=ITEM:SCENE, silent=COMPONENT"), std::string::npos) << e;
   EXPECT_NE(error_of("door-closed").find("door-closed needs an argument: door-closed=DOOR"), std::string::npos);
   EXPECT_NE(error_of("door-closed=").find("needs an argument"), std::string::npos);
   EXPECT_NE(error_of("arm-fails=now").find("arm-fails takes no argument"), std::string::npos);

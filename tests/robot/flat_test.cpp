@@ -3,6 +3,8 @@
 // the simulated robot; the goal is checked in the simulated world.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "pddl/parser.hpp"
 #include "planner/planner.hpp"
 #include "scenario_run.hpp"
@@ -49,29 +51,36 @@ INSTANTIATE_TEST_SUITE_P(Requests, Flat,
                                            Request{"hand the migralgine to the person", "(person-holds migralgine)"},
                                            Request{"put the book on the table", "(in-scene book table)"}));
 
-// The plan was made with the living-room door open; closed, the base drives round by the hall.
-TEST(FlatFaults, AClosedDoorOnTheWayIsDrivenRound) {
+// The plan was made with the living-room door open; the robot knows it is closed (its map says
+// so), and the base drives round by the hall.
+TEST(FlatFaults, AKnownClosedDoorOnTheWayIsDrivenRound) {
   world::World w = flat();
   plan::Plan plan = plan_for(w, "bring migralgine to the person");
   ScenarioRun open_run(plan, {}, w);
   open_run.run();
-  ScenarioRun run(plan, {"door-closed=living-door"}, w);
+  world::World shut = w;
+  for (world::Door& d : shut.doors)
+    if (d.name == "living-door") d.open = false;
+  ScenarioRun run(plan, {}, shut);
   exec::RunResult r = run.run();
   ASSERT_TRUE(r.all_final()) << run.observer.failure_report(r);
   EXPECT_TRUE(run.robot.world().holds("(position migralgine pt5)"));
   EXPECT_GT(run.robot.world().distance_driven_m, open_run.robot.world().distance_driven_m + 1.0);
 }
 
-TEST(FlatFaults, NoWayIntoTheLivingRoom) {
+// Closed unknown to the robot: it learns it in front of the door, and the move fails there (the
+// supervisor replans, docs/supervisor.md).
+TEST(FlatFaults, AnUnknownClosedDoorIsFoundInFrontOfIt) {
   world::World w = flat();
   plan::Plan plan = plan_for(w, "bring migralgine to the person");
   ScenarioRun run(plan, {"door-closed=living-door", "door-closed=hall-living-door"}, w);
   exec::RunResult r = run.run();
   EXPECT_EQ(final_state(r), "PlanFailed");
   std::string report = run.observer.failure_report(r);
-  EXPECT_NE(report.find("Base_MoveFailed: \"no route from"), std::string::npos) << report;
-  EXPECT_NE(report.find("to pt5"), std::string::npos) << report;
+  EXPECT_NE(report.find("Base_MoveFailed: \"the door living-door is closed on the route to pt5"), std::string::npos)
+      << report;
   EXPECT_EQ(run.robot.world().where("migralgine"), "in the gripper");
+  EXPECT_EQ(run.robot.world().doors_believed_closed, (std::set<std::string>{"living-door"}));
 }
 
 }  // namespace

@@ -52,9 +52,11 @@ bool has(const std::vector<std::string>& facts, const std::string& f) {
   return std::find(facts.begin(), facts.end(), f) != facts.end();
 }
 
-MissionReport run(const std::string& goal, std::vector<std::string> faults = {}, Recorder* rec = nullptr) {
+MissionReport run(const std::string& goal, std::vector<std::string> faults = {}, Recorder* rec = nullptr,
+                  int max_replans = 0) {
   MissionOptions o;
   o.faults = std::move(faults);
+  o.max_replans = max_replans;  // these tests see the first failure; replan_test.cpp the replans
   Mission mission(kSam, o);
   Recorder local;
   return mission.run(goal, rec ? *rec : local);
@@ -119,7 +121,7 @@ TEST(Mission, AnUnknownItemIsAnInputErrorNamingTheKnownOnes) {
 }
 
 // examples/sam copied to a fresh directory, with the bedroom door (the only way to the shelf)
-// closed in the world file.
+// closed in the world file, and one the arm cannot open.
 std::string sam_with_bedroom_closed() {
   namespace fs = std::filesystem;
   fs::path dir = fs::temp_directory_path() / ("midas-mission-test-" + std::to_string(::getpid()));
@@ -130,7 +132,7 @@ std::string sam_with_bedroom_closed() {
   std::size_t door = world.find("{name: bedroom-door,");
   std::size_t open = world.find("open: true", door);
   EXPECT_NE(open, std::string::npos);
-  world.replace(open, 10, "open: false");
+  world.replace(open, 10, "open: false, openable: false");
   write_file_atomically((dir / "world.yaml").string(), world);
   return dir.string();
 }
@@ -144,12 +146,14 @@ TEST(Mission, AGoalBehindAClosedDoorIsProvedUnreachable) {
   EXPECT_TRUE(r.final_facts.empty());  // nothing was executed
   EXPECT_TRUE(rec.states.empty());
   EXPECT_NE(r.cause.find("no plan"), std::string::npos) << r.cause;
+  EXPECT_NE(r.cause.find("the bedroom door is closed and I cannot open it"), std::string::npos) << r.cause;
   // The other rooms are still served.
   EXPECT_EQ(mission.run("bring migralgine to the person", rec).outcome, MissionOutcome::GoalReached);
   std::filesystem::remove_all(dir);
 }
 
-// --- Faults: each ends in PlanFailed with the state and the cause named, the robot stopped.
+// --- Faults, with no replan allowed: each ends in PlanFailed with the state and the cause named,
+// the robot stopped.
 
 void expect_failed(const MissionReport& r, const std::string& state_prefix, const std::string& cause_part) {
   EXPECT_EQ(r.outcome, MissionOutcome::GoalNotReached);
@@ -161,7 +165,7 @@ void expect_failed(const MissionReport& r, const std::string& state_prefix, cons
 
 TEST(MissionFaults, AClosedDoorWithNoWayRoundStopsTheBaseInFrontOfIt) {
   MissionReport r = run("bring migralgine to the person", {"door-closed=kitchen-door"});
-  expect_failed(r, "move-mobile-base pt2 pt3", "Base_MoveFailed");
+  expect_failed(r, "move-through-door pt2 pt3 kitchen-door", "Base_MoveFailed");
   EXPECT_NE(r.cause.find("kitchen-door"), std::string::npos) << r.cause;
   EXPECT_TRUE(has(r.final_facts, "(clamp-holds migralgine)"));  // it had grasped it, still holds it
 }

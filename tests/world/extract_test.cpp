@@ -66,7 +66,7 @@ planner::PlannerResult plan(const std::string& problem_text) {
 std::vector<std::string> moves(const planner::PlannerResult& r) {
   std::vector<std::string> out;
   for (const auto& s : r.plan.steps)
-    if (s.action == "move-mobile-base") out.push_back(s.args.at(0) + ">" + s.args.at(1));
+    if (s.action == "move-mobile-base" || s.action == "move-through-door") out.push_back(s.args.at(0) + ">" + s.args.at(1));
   return out;
 }
 

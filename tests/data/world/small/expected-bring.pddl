@@ -2,7 +2,8 @@
 ;  - a-b is 4 m of straight corridor: 4 / 0.2 = 20 s; b-c is 5 m: 25 s;
 ;  - a-c runs through b (distance 0 < 0.4 m), so it gets no path of its own;
 ;  - d is behind the closed store-door: no path to it at all;
-;  - the cup lies at d with no scene: a position, but no in-scene nor selection.
+;  - the cup lies at d with no scene: a position, but no in-scene nor selection;
+;  - the store-door is closed; d is 1.0 m from its centre, within the default handle reach.
 (define (problem bring-migralgine-to-the-person)
   (:domain sam)
   (:objects
@@ -11,7 +12,8 @@
     rotr3 rotrt rotrd rotrh rotr1 rotr2 rotr4 - rotation3D
     abm - angle
     table - scene
-    migralgine cup - item)
+    migralgine cup - item
+    store-door - door)
   (:init
     (mobile-base a abm)
     (arm-pose ptr3 rotr3)
@@ -26,9 +28,12 @@
     (approach-x-y-z cup ptr4) (approach-rx-ry-rz cup rotr4)
     (position cup d)
     (person-at c)
+    (door-closed store-door)
+    (door-handle store-door d)
     (path a b) (path b a) (path b c) (path c b)
     (= (drive-time a b) 20) (= (drive-time b a) 20)
     (= (drive-time b c) 25) (= (drive-time c b) 25)
+    (= (door-opening-time store-door) 15)
     (= (total-cost) 0))
   (:goal (position migralgine c))
   (:metric minimize (total-cost)))

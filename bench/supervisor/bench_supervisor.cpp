@@ -1,0 +1,71 @@
+// Replanning latency in the SAM apartment (examples/sam): the wall time from the observation (the
+// failure event the simulated robot sends) to the new scenario's first tick, which covers ending
+// the failed run, updating the belief, building the state (with a virtual waypoint when the base
+// stopped between waypoints), extraction, planning, translation and compiling. Target: < 10 ms.
+// Median and p99 over RUNS missions per case, as a table.
+//
+//   build/bench/supervisor/bench_supervisor [RUNS]      (default 20)
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "supervisor/mission.hpp"
+
+namespace {
+
+using namespace midas;
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  std::size_t i = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5);
+  return v[std::min(i, v.size() - 1)];
+}
+
+struct Case {
+  const char* name;
+  const char* goal;
+  std::vector<std::string> faults;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 20;
+  const std::string sam = std::string(MIDAS_SOURCE_DIR) + "/examples/sam";
+  const std::vector<Case> cases = {
+      {"kitchen-door closed (open it, from a virtual waypoint)", "bring migralgine to the person",
+       {"door-closed=kitchen-door"}},
+      {"living-door closed mid-route (open it)", "bring migralgine to the person", {"door-closed=living-door@40"}},
+      {"migralgine moved to the counter (search)", "bring migralgine to the person",
+       {"object-moved=migralgine:counter"}},
+      {"migralgine missing (3 replans, then no plan)", "bring migralgine to the person", {"object-missing=migralgine"}},
+  };
+  std::printf("Replanning latency, observation -> new scenario's first tick (wall clock), %d runs each\n\n", runs);
+  std::printf("| case | replans | median ms | p99 ms | planning median ms | outcome |\n");
+  std::printf("|---|---:|---:|---:|---:|---|\n");
+  for (const Case& c : cases) {
+    std::vector<double> latency, planning;
+    std::size_t replans = 0;
+    std::string outcome;
+    for (int i = 0; i < runs; ++i) {
+      supervisor::MissionOptions o;
+      o.faults = c.faults;
+      supervisor::Mission mission(sam, o);
+      supervisor::MissionObserver quiet;
+      supervisor::MissionReport r = mission.run(c.goal, quiet);
+      replans = r.replans.size();
+      outcome = std::string(supervisor::outcome_name(r.outcome));
+      for (const supervisor::Replan& p : r.replans)
+        if (p.plan_length > 0) {
+          latency.push_back(p.latency_seconds * 1e3);
+          planning.push_back(p.planning_seconds * 1e3);
+        }
+    }
+    std::printf("| %s | %zu | %.2f | %.2f | %.2f | %s |\n", c.name, replans, percentile(latency, 0.5),
+                percentile(latency, 0.99), percentile(planning, 0.5), outcome.c_str());
+  }
+  return 0;
+}

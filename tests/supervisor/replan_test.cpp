@@ -1,0 +1,227 @@
+// Replanning when the world disagrees (issue 6), on the SAM apartment: a door found closed leads
+// to a detour or to opening it, an item not where it was believed to a search of the other
+// scenes, an impossible goal to a safe stop with the reason in words, and the replan limit is
+// honoured. Every test checks the final world, not only the outcome.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "common/files.hpp"
+#include "robot/sim_world.hpp"
+#include "supervisor/mission.hpp"
+
+namespace {
+
+using namespace midas;
+using supervisor::Mission;
+using supervisor::MissionOptions;
+using supervisor::MissionOutcome;
+using supervisor::MissionReport;
+
+const std::string kSam = std::string(MIDAS_SOURCE_DIR) + "/examples/sam";
+
+struct Recorder : supervisor::MissionObserver {
+  std::vector<std::string> states;
+  std::vector<std::string> replans;  // "attempt: reason"
+  int plans = 0;
+  double last_x = 0, last_y = 0;
+  bool base_moving = false;
+
+  void planned(const supervisor::MissionPlan&) override { ++plans; }
+  void replanned(std::string_view reason, int attempt, const supervisor::MissionPlan& p) override {
+    replans.push_back(std::to_string(attempt) + ": " + std::string(reason));
+    planned(p);
+  }
+  void state_entered(std::string_view state, std::string_view, supervisor::Duration) override {
+    states.emplace_back(state);
+  }
+  void world_changed(const robot::SimWorld& w, supervisor::Duration) override {
+    last_x = w.robot_pose.at.x;
+    last_y = w.robot_pose.at.y;
+  }
+  bool visited(const std::string& prefix) const {
+    return std::any_of(states.begin(), states.end(), [&](const std::string& s) { return s.rfind(prefix, 0) == 0; });
+  }
+};
+
+bool has(const std::vector<std::string>& facts, const std::string& f) {
+  return std::find(facts.begin(), facts.end(), f) != facts.end();
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// examples/sam copied to a fresh directory, with `extra` added to the named door's entry.
+class SamCopy {
+ public:
+  SamCopy(const std::string& door, const std::string& extra) {
+    namespace fs = std::filesystem;
+    static int n = 0;
+    dir_ = (fs::temp_directory_path() / ("midas-replan-test-" + std::to_string(::getpid()) + "-" + std::to_string(++n)))
+               .string();
+    fs::create_directories(dir_);
+    for (const char* f : {"domain.pddl", "handlers.yaml", "map.yaml", "map.pgm"})
+      fs::copy_file(kSam + "/" + f, fs::path(dir_) / f, fs::copy_options::overwrite_existing);
+    std::string world = read_file(kSam + "/world.yaml");
+    std::size_t at = world.find("{name: " + door + ",");
+    EXPECT_NE(at, std::string::npos);
+    std::size_t open = world.find("open: true", at);
+    world.insert(open + 10, ", " + extra);
+    write_file_atomically(dir_ + "/world.yaml", world);
+  }
+  ~SamCopy() { std::filesystem::remove_all(dir_); }
+  const std::string& dir() const { return dir_; }
+
+ private:
+  std::string dir_;
+};
+
+MissionReport run(const std::string& dir, const std::string& goal, std::vector<std::string> faults, Recorder& rec,
+                  int max_replans = 3, std::string trace = "") {
+  MissionOptions o;
+  o.faults = std::move(faults);
+  o.max_replans = max_replans;
+  o.trace_path = std::move(trace);
+  Mission mission(dir, o);
+  return mission.run(goal, rec);
+}
+
+TEST(Replan, NoReplanWhenTheWorldAgrees) {
+  Recorder rec;
+  MissionReport r = run(kSam, "bring migralgine to the person", {}, rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  EXPECT_TRUE(r.replans.empty());
+  EXPECT_EQ(rec.plans, 1);
+  EXPECT_EQ(r.plan_length, 14u);  // the seed's plan, doors or not
+  EXPECT_FALSE(rec.visited("open-door"));
+  EXPECT_TRUE(has(r.final_facts, "(position migralgine pt5)"));
+}
+
+// The living-room door closes while the robot drives along the corridor; opening it would take
+// longer (here) than the way round through the hall, so the new plan drives round.
+TEST(Replan, ADoorClosedMidRouteLeadsToADetour) {
+  SamCopy sam("living-door", "opening_time: 600");
+  Recorder rec;
+  MissionReport r = run(sam.dir(), "bring migralgine to the person", {"door-closed=living-door@40"}, rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  ASSERT_EQ(r.replans.size(), 1u);
+  EXPECT_EQ(r.replans[0].reason, "the living-door is closed");
+  EXPECT_EQ(r.replans[0].failed_state.rfind("move-through-door pt4 pt5 living-door", 0), 0u) << r.replans[0].failed_state;
+  ASSERT_EQ(rec.replans.size(), 1u);
+  EXPECT_EQ(rec.replans[0], "1: the living-door is closed");
+  EXPECT_FALSE(rec.visited("open-door"));
+  EXPECT_TRUE(rec.visited("move-through-door pt9 pt5 hall-living-door"));  // through the hall
+  EXPECT_EQ(rec.states.back(), "PlanCompleted");
+  EXPECT_TRUE(has(r.final_facts, "(position migralgine pt5)"));
+  EXPECT_TRUE(has(r.final_facts, "(mobile-base pt5 abm)"));
+  EXPECT_GT(r.replans[0].latency_seconds, 0.0);
+}
+
+// The kitchen door is closed from the start: the robot learns it in front of the door, with the
+// migralgine in its gripper, and there is no other way out of the kitchen: it pushes it open.
+TEST(Replan, ADoorClosedWithNoDetourIsOpened) {
+  Recorder rec;
+  MissionReport r = run(kSam, "bring migralgine to the person", {"door-closed=kitchen-door"}, rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  ASSERT_EQ(r.replans.size(), 1u);
+  EXPECT_EQ(r.replans[0].reason, "the kitchen-door is closed");
+  EXPECT_TRUE(rec.visited("open-door kitchen-door here")) << "the arm opens it from where the base stopped";
+  EXPECT_TRUE(rec.visited("move-through-door here pt3 kitchen-door"));
+  EXPECT_TRUE(has(r.final_facts, "(position migralgine pt5)"));
+  EXPECT_FALSE(has(r.final_facts, "(clamp-holds migralgine)"));
+  EXPECT_TRUE(std::find(r.messages.begin(), r.messages.end(), "Opening the kitchen-door") != r.messages.end());
+}
+
+// The migralgine is really on the counter: not found on the table, the robot looks on the
+// nearest other scene, finds it there and brings it.
+TEST(Replan, AnObjectMovedIsSearchedForInTheOtherScenes) {
+  Recorder rec;
+  MissionReport r = run(kSam, "bring migralgine to the person", {"object-moved=migralgine:counter"}, rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  ASSERT_EQ(r.replans.size(), 1u);
+  EXPECT_EQ(r.replans[0].reason, "the migralgine is not on the table; looking on the counter");
+  EXPECT_TRUE(rec.visited("choose-object-in-scene table migralgine"));
+  EXPECT_TRUE(rec.visited("choose-object-in-scene counter migralgine"));
+  EXPECT_TRUE(has(r.final_facts, "(position migralgine pt5)"));
+  EXPECT_TRUE(has(r.final_facts, "(in-scene glass counter)"));  // the glass stayed
+}
+
+// On the shelf: the counter (nearer) is tried first, then the shelf.
+TEST(Replan, TheOtherScenesAreSearchedNearestFirst) {
+  Recorder rec;
+  MissionReport r = run(kSam, "bring migralgine to the person", {"object-moved=migralgine:shelf"}, rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  ASSERT_EQ(r.replans.size(), 2u);
+  EXPECT_EQ(r.replans[0].reason, "the migralgine is not on the table; looking on the counter");
+  EXPECT_EQ(r.replans[1].reason, "the migralgine is not on the counter; looking on the shelf");
+  EXPECT_TRUE(has(r.final_facts, "(position migralgine pt5)"));
+  EXPECT_TRUE(has(r.final_facts, "(in-scene book shelf)"));
+}
+
+// The kitchen door closed and one the arm cannot open: the robot stops in front of it, holding the
+// migralgine, and says why.
+TEST(Replan, AnImpossibleGoalStopsSafelyWithTheReason) {
+  SamCopy sam("kitchen-door", "openable: false");
+  Recorder rec;
+  MissionReport r = run(sam.dir(), "bring migralgine to the person", {"door-closed=kitchen-door"}, rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::Unsolvable);
+  EXPECT_EQ(r.cause, "the kitchen door is closed and I cannot open it");
+  ASSERT_FALSE(r.messages.empty());
+  EXPECT_EQ(r.messages.back(), "I have stopped: the kitchen door is closed and I cannot open it");
+  EXPECT_EQ(r.replans.size(), 1u);
+  EXPECT_TRUE(has(r.final_facts, "(clamp-holds migralgine)"));
+  EXPECT_FALSE(has(r.final_facts, "(position migralgine pt5)"));
+  EXPECT_GT(rec.last_y, 4.65);  // still in the kitchen, in front of the door
+  EXPECT_FALSE(rec.visited("open-door"));
+}
+
+// Missing everywhere: each scene is looked in once, then the robot says so.
+TEST(Replan, AnItemFoundNowhereStopsWithTheScenesLookedIn) {
+  Recorder rec;
+  MissionReport r = run(kSam, "bring migralgine to the person", {"object-missing=migralgine"}, rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::Unsolvable);
+  EXPECT_EQ(r.cause, "I cannot find the migralgine: it is not on the table, the counter or the shelf");
+  EXPECT_TRUE(has(r.final_facts, "(mobile-base pt6 abm)"));  // at the shelf, looked there last
+  EXPECT_FALSE(has(r.final_facts, "(clamp-holds migralgine)"));
+}
+
+TEST(Replan, TheReplanLimitIsHonoured) {
+  Recorder rec;
+  MissionReport r = run(kSam, "bring migralgine to the person", {"object-missing=migralgine"}, rec, 1);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalNotReached);
+  ASSERT_EQ(r.replans.size(), 1u);
+  EXPECT_EQ(rec.plans, 2);
+  EXPECT_TRUE(contains(r.cause, "I tried 2 plans and stopped: the migralgine is not on the counter")) << r.cause;
+  EXPECT_TRUE(has(r.final_facts, "(mobile-base pt7 abm)"));  // at the counter, the second plan's scene
+  EXPECT_FALSE(rec.visited("choose-object-in-scene shelf"));
+  ASSERT_FALSE(r.messages.empty());
+  EXPECT_TRUE(contains(r.messages.back(), "I tried 2 plans")) << r.messages.back();
+}
+
+TEST(Replan, NoReplansAllowedStopsAtTheFirstFailure) {
+  Recorder rec;
+  MissionReport r = run(kSam, "bring migralgine to the person", {"door-closed=kitchen-door"}, rec, 0);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalNotReached);
+  EXPECT_TRUE(r.replans.empty());
+  EXPECT_TRUE(contains(r.cause, "I tried 1 plan and stopped: the kitchen-door is closed")) << r.cause;
+  EXPECT_TRUE(has(r.final_facts, "(clamp-holds migralgine)"));
+}
+
+TEST(Replan, EachPlanHasItsTraceFile) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / ("midas-replan-trace-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  Recorder rec;
+  MissionReport r = run(kSam, "bring migralgine to the person", {"door-closed=kitchen-door"}, rec, 3,
+                        (dir / "run.jsonl").string());
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  EXPECT_TRUE(fs::exists(dir / "run.jsonl"));
+  ASSERT_TRUE(fs::exists(dir / "run.replan-1.jsonl"));
+  EXPECT_TRUE(contains(read_file((dir / "run.replan-1.jsonl").string()), "open-door kitchen-door here"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
