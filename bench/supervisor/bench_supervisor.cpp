@@ -2,7 +2,8 @@
 // failure event the simulated robot sends) to the new scenario's first tick, which covers ending
 // the failed run, updating the belief, building the state (with a virtual waypoint when the base
 // stopped between waypoints), extraction, planning, translation and compiling. Target: < 10 ms.
-// Median and p99 over RUNS missions per case, as a table.
+// Median and p99 over RUNS missions per case, as a table, in wall-clock time and in the mission
+// thread's CPU time (the wall clock also counts the time other processes had the core).
 //
 //   build/bench/supervisor/bench_supervisor [RUNS]      (default 20)
 #include <algorithm>
@@ -44,10 +45,10 @@ int main(int argc, char** argv) {
       {"migralgine missing (3 replans, then no plan)", "bring migralgine to the person", {"object-missing=migralgine"}},
   };
   std::printf("Replanning latency, observation -> new scenario's first tick (wall clock), %d runs each\n\n", runs);
-  std::printf("| case | replans | median ms | p99 ms | planning median ms | outcome |\n");
-  std::printf("|---|---:|---:|---:|---:|---|\n");
+  std::printf("| case | replans | wall median ms | wall p99 ms | CPU median ms | CPU p99 ms | planning median ms | outcome |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---|\n");
   for (const Case& c : cases) {
-    std::vector<double> latency, planning;
+    std::vector<double> latency, cpu, planning;
     std::size_t replans = 0;
     std::string outcome;
     for (int i = 0; i < runs; ++i) {
@@ -61,11 +62,13 @@ int main(int argc, char** argv) {
       for (const supervisor::Replan& p : r.replans)
         if (p.plan_length > 0) {
           latency.push_back(p.latency_seconds * 1e3);
+          cpu.push_back(p.latency_cpu_seconds * 1e3);
           planning.push_back(p.planning_seconds * 1e3);
         }
     }
-    std::printf("| %s | %zu | %.2f | %.2f | %.2f | %s |\n", c.name, replans, percentile(latency, 0.5),
-                percentile(latency, 0.99), percentile(planning, 0.5), outcome.c_str());
+    std::printf("| %s | %zu | %.2f | %.2f | %.2f | %.2f | %.2f | %s |\n", c.name, replans, percentile(latency, 0.5),
+                percentile(latency, 0.99), percentile(cpu, 0.5), percentile(cpu, 0.99), percentile(planning, 0.5),
+                outcome.c_str());
   }
   return 0;
 }

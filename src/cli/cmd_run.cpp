@@ -130,9 +130,15 @@ int run(const Options& o) {
     if (!r.failed_state.empty()) std::printf("failed in state: %s\n", r.failed_state.c_str());
     std::printf("cause: %s\n", r.cause.c_str());
   }
-  for (const supervisor::Replan& rp : r.replans)
-    std::printf("replan %d: %s (plan %zu actions, cost %lld; observation to new scenario %.2f ms)\n", rp.attempt,
-                rp.reason.c_str(), rp.plan_length, static_cast<long long>(rp.plan_cost), rp.latency_seconds * 1e3);
+  for (const supervisor::Replan& rp : r.replans) {
+    if (rp.plan_length == 0) {
+      std::printf("replan %d: %s (no plan)\n", rp.attempt, rp.reason.c_str());
+      continue;
+    }
+    std::printf("replan %d: %s (plan %zu actions, cost %lld; observation to new scenario %.2f ms, CPU %.2f ms)\n",
+                rp.attempt, rp.reason.c_str(), rp.plan_length, static_cast<long long>(rp.plan_cost),
+                rp.latency_seconds * 1e3, rp.latency_cpu_seconds * 1e3);
+  }
   std::printf("summary: plan %zu actions (cost %lld), planning %.1f ms, simulated %.1f s, driven %.2f m, wall %.3f s\n",
               r.plan_length, static_cast<long long>(r.plan_cost), r.planning_seconds * 1e3, seconds(r.simulated),
               r.distance_driven_m, r.wall_seconds);

@@ -137,7 +137,17 @@ int check(const Options& o) {
   std::printf("map %s: %d x %d cells at %.3f m\n", w.map.image.c_str(), w.map.width, w.map.height, w.map.resolution_m);
   std::printf("paths (%zu, both directions):\n", c.paths.size() / 2);
   for (const auto& p : c.paths)
-    if (p.from < p.to) std::printf("  %s - %s: %.2f m, %d s\n", p.from.c_str(), p.to.c_str(), p.length_m, p.drive_time_s);
+    if (p.from < p.to)
+      std::printf("  %s - %s: %.2f m, %d s%s\n", p.from.c_str(), p.to.c_str(), p.length_m, p.drive_time_s,
+                  p.doors.empty() ? "" : (", through " + p.doors.front()).c_str());
+  if (!c.many_doors.empty()) {
+    std::printf("through two or more doors, left out of the problem (%zu):\n", c.many_doors.size());
+    for (const auto& v : c.many_doors) {
+      std::string doors;
+      for (std::size_t i = 2; i < v.size(); ++i) doors += (i > 2 ? ", " : "") + v[i];
+      std::printf("  %s - %s crosses %s\n", v[0].c_str(), v[1].c_str(), doors.c_str());
+    }
+  }
   if (!c.via.empty()) {
     std::printf("through a third waypoint (%zu):\n", c.via.size());
     for (const auto& v : c.via) std::printf("  %s - %s passes %s\n", v[0].c_str(), v[1].c_str(), v[2].c_str());

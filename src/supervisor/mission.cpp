@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <limits>
 #include <map>
 #include <optional>
@@ -38,6 +39,13 @@ std::string_view outcome_name(MissionOutcome o) {
 }
 
 namespace {
+
+// The calling thread's CPU time, in seconds.
+double thread_cpu_seconds() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) / 1e9;
+}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -222,9 +230,12 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
   robot.add_faults(m.faults);
   exec::Executor* current = nullptr;
   std::optional<Clock::time_point> observed;  // wall time of the last failure event
+  double observed_cpu = 0;                    // and the thread's CPU time then
   robot.connect([&](const robot::Event& e) {
-    if (e.name == "Base_MoveFailed" || e.name == "Camera_ObjectNotFound" || e.name == "Manus_ArmCommandFailed")
+    if (e.name == "Base_MoveFailed" || e.name == "Camera_ObjectNotFound" || e.name == "Manus_ArmCommandFailed") {
       observed = Clock::now();
+      observed_cpu = thread_cpu_seconds();
+    }
     if (current) current->post_event(e.name);
   });
   Duration offset{0};                 // the simulated time before the current attempt
@@ -398,8 +409,10 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
     bool stop_posted = false, first_tick = true;
     executed = true;
     while (executor.step()) {
-      if (first_tick && attempt > 0 && observed)
+      if (first_tick && attempt > 0 && observed) {
         report.replans.back().latency_seconds = std::chrono::duration<double>(Clock::now() - *observed).count();
+        report.replans.back().latency_cpu_seconds = thread_cpu_seconds() - observed_cpu;
+      }
       first_tick = false;
       robot.advance(offset + executor.now());
       const robot::SimWorld& w = robot.world();
@@ -413,7 +426,7 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
       if (offset + executor.now() >= m.options.max_duration) executor.request_stop();
     }
     current = nullptr;
-    offset += executor.now() + m.options.tick_period;
+    offset += executor.now();
     report.messages.insert(report.messages.end(), messages.begin(), messages.end());
 
     // The goal is checked in the world, not in the plan.

@@ -78,7 +78,8 @@ struct Replan {
   std::int64_t plan_cost = 0;
   // Wall clock from the failure event (the observation) to the new scenario's first tick.
   double latency_seconds = 0;
-  double planning_seconds = 0;  // of which extraction + planning
+  double latency_cpu_seconds = 0;  // the same in the mission thread's CPU time (robust to a busy machine)
+  double planning_seconds = 0;     // of which extraction + planning (wall clock)
 };
 
 struct MissionReport {

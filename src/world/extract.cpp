@@ -117,17 +117,6 @@ void check_pddl_goal(std::string_view s) {
 
 }  // namespace
 
-bool inside(const Polygon& poly, Point2 p) {
-  bool in = false;
-  const auto& v = poly.vertices;
-  if (v.size() < 3) return false;
-  for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
-    if ((v[i].y > p.y) != (v[j].y > p.y) && p.x < (v[j].x - v[i].x) * (p.y - v[i].y) / (v[j].y - v[i].y) + v[i].x)
-      in = !in;
-  }
-  return in;
-}
-
 std::vector<std::string> doors_crossed(const World& world, const std::vector<Point2>& line, double step_m) {
   std::vector<std::string> out;
   if (line.empty() || world.doors.empty()) return out;

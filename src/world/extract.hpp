@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "world/occupancy_map.hpp"  // inside()
 #include "world/route.hpp"
 #include "world/world_model.hpp"
 
@@ -40,9 +41,6 @@ struct Connectivity {
 // The doors a polyline crosses by the route planner's rule (a point of it, sampled every
 // `step_m`, lies inside the door's polygon), in the order met.
 std::vector<std::string> doors_crossed(const World& world, const std::vector<Point2>& line, double step_m = 0.05);
-
-// Whether `p` lies inside the polygon (even-odd rule).
-bool inside(const Polygon& polygon, Point2 p);
 
 // The robot's actual situation, when it is not what the world file says (replanning): the
 // dynamic facts as now observed and believed, which doors are believed closed, and where the

@@ -161,7 +161,7 @@ TEST(EndToEnd, ADoorClosedBeforeTheMoveIsFoundInFrontOfIt) {
   EXPECT_TRUE(contains(report, "'move-mobile-base pt3 pt4 ptrt rotrt abm'")) << report;
   EXPECT_TRUE(contains(report, "the door hall is closed on the route to pt4")) << report;
   EXPECT_EQ(run.robot.world().robot_waypoint, "");
-  EXPECT_LT(run.robot.world().robot_pose.at.x, 5.6);
+  EXPECT_LE(run.robot.world().robot_pose.at.x, 5.6);  // in front of the door (its edge at 5.9)
 }
 
 TEST(EndToEnd, TheArmFails) {

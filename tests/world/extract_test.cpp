@@ -151,17 +151,21 @@ TEST(Extract, ClosingTheLivingRoomDoorLeavesTheHallDetour) {
   EXPECT_FALSE(has_path(shut, "pt4", "pt5"));
   EXPECT_TRUE(has_path(shut, "pt9", "pt5"));
   EXPECT_TRUE(shut.unreachable.empty());
-  // The way round through the hall and the hall-living-door passes no waypoint closely: it
-  // becomes a path of its own, slower than the corridor was.
-  ASSERT_TRUE(path(shut, "pt3", "pt5"));
+  // The way round from pt3 goes through the hall-door and the hall-living-door and passes no
+  // waypoint closely: two doors, so no fact of its own (the domain's moves cross one door);
+  // the plan goes by the hall's waypoint pt9, slower than the corridor was.
+  EXPECT_FALSE(has_path(shut, "pt3", "pt5"));
   EXPECT_FALSE(has_path(open, "pt3", "pt5"));
-  EXPECT_GT(path(shut, "pt3", "pt5")->drive_time_s,
-            path(open, "pt3", "pt4")->drive_time_s + path(open, "pt4", "pt5")->drive_time_s);
+  EXPECT_NE(std::find(shut.many_doors.begin(), shut.many_doors.end(),
+                      std::vector<std::string>{"pt3", "pt5", "hall-door", "hall-living-door"}),
+            shut.many_doors.end());
+  ASSERT_TRUE(path(shut, "pt9", "pt5"));
+  EXPECT_EQ(path(shut, "pt9", "pt5")->doors, (std::vector<std::string>{"hall-living-door"}));
   planner::PlannerResult before = plan(extract_problem(w, "bring migralgine to the person"));
   planner::PlannerResult after = plan(extract_problem(w, "bring migralgine to the person", std::set<std::string>{"living-door"}));
   ASSERT_EQ(before.outcome, planner::SearchOutcome::PlanFound);
   ASSERT_EQ(after.outcome, planner::SearchOutcome::PlanFound);
-  EXPECT_EQ(moves(after), (std::vector<std::string>{"pt1>pt2", "pt2>pt3", "pt3>pt5"}));
+  EXPECT_EQ(moves(after), (std::vector<std::string>{"pt1>pt2", "pt2>pt3", "pt3>pt9", "pt9>pt5"}));
   EXPECT_GT(after.cost, before.cost);
 }
 
@@ -189,6 +193,61 @@ TEST(Extract, HandOverAndPutAwayPlan) {
   ASSERT_EQ(put.outcome, planner::SearchOutcome::PlanFound);
   EXPECT_EQ(put.plan.steps.back().action, "place-object-in-scene");
   EXPECT_EQ(moves(put).front(), "pt1>pt2");  // pt1 reaches the corridor only past the table
+}
+
+// Doors: with every door open the routes still say which door they cross; a closed door is a
+// fact of the state, and the planner chooses between opening it and driving round by cost.
+TEST(Extract, RoutesThroughADoorArePathThroughFacts) {
+  const World& w = apartment();
+  RoutePlanner planner(w);
+  Connectivity c = connect_waypoints(w, planner, std::set<std::string>{});
+  ASSERT_TRUE(path(c, "pt2", "pt3"));
+  EXPECT_EQ(path(c, "pt2", "pt3")->doors, (std::vector<std::string>{"kitchen-door"}));
+  EXPECT_EQ(path(c, "pt3", "pt2")->doors, (std::vector<std::string>{"kitchen-door"}));
+  EXPECT_TRUE(path(c, "pt3", "pt4")->doors.empty());
+  EXPECT_EQ(path(c, "pt4", "pt5")->doors, (std::vector<std::string>{"living-door"}));
+  for (const auto& entry : c.many_doors) EXPECT_GE(entry.size(), 4u);
+  Facts f = facts_of(write_problem(w, c, parse_goal(w, "bring migralgine to the person")), "doors.pddl");
+  EXPECT_TRUE(f.init.count("(path-through pt2 pt3 kitchen-door)"));
+  EXPECT_FALSE(f.init.count("(path pt2 pt3)"));
+  EXPECT_TRUE(f.init.count("(path pt3 pt4)"));
+  EXPECT_TRUE(f.init.count("(door-open kitchen-door)"));
+  EXPECT_TRUE(f.init.count("(door-handle kitchen-door pt3)"));  // 0.55 m from its centre
+  EXPECT_FALSE(f.init.count("(door-handle kitchen-door pt2)"));  // 1.5 m
+  EXPECT_TRUE(f.init.count("(door-handle living-door pt4)"));
+  EXPECT_TRUE(f.values.count("(door-opening-time kitchen-door) = 15"));
+  EXPECT_TRUE(f.objects.count("kitchen-door - door"));
+}
+
+TEST(Extract, AClosedDoorIsOpenedOrDrivenRoundByCost) {
+  World w = apartment();
+  RoutePlanner planner(w);
+  Connectivity c = connect_waypoints(w, planner, std::set<std::string>{});
+  Goal g = parse_goal(w, "bring migralgine to the person");
+  auto plan_with = [&](double opening_time) {
+    for (Door& d : w.doors)
+      if (d.name == "living-door") d.open = false, d.opening_time_s = opening_time;
+    return plan(write_problem(w, c, g));
+  };
+  planner::PlannerResult open = plan_with(15);
+  ASSERT_EQ(open.outcome, planner::SearchOutcome::PlanFound);
+  auto opens = [](const planner::PlannerResult& r) {
+    return std::any_of(r.plan.steps.begin(), r.plan.steps.end(), [](const plan::PlanStep& s) {
+      return s.action == "open-door" && s.args.at(0) == "living-door" && s.args.at(1) == "pt4";
+    });
+  };
+  EXPECT_TRUE(opens(open));
+  EXPECT_EQ(moves(open), (std::vector<std::string>{"pt1>pt2", "pt2>pt3", "pt3>pt4", "pt4>pt5"}));
+  planner::PlannerResult round = plan_with(600);
+  ASSERT_EQ(round.outcome, planner::SearchOutcome::PlanFound);
+  EXPECT_FALSE(opens(round));
+  EXPECT_NE(moves(round), moves(open));
+  EXPECT_LT(round.cost, open.cost - 15 + 600);
+  for (Door& d : w.doors)
+    if (d.name == "living-door") d.openable = false;
+  Facts f = facts_of(write_problem(w, c, g), "shut.pddl");
+  EXPECT_TRUE(f.init.count("(door-closed living-door)"));
+  EXPECT_FALSE(f.init.count("(door-handle living-door pt4)"));
 }
 
 std::string goal_error(const std::string& request) {
