@@ -46,8 +46,9 @@ TEST(SamHandlers, EveryCallOfTheTable2ScenarioResolves) {
     if (seq.all_states) note(*seq.all_states);
   }
   for (const std::string& name : sam_handler_names())
-    if (name != "CommandArmOpenDoor")  // Table 2 opens no door (replan_test.cpp's plans do)
+    if (name != "CommandArmOpenDoor") {  // Table 2 opens no door (replan_test.cpp's plans do)
       EXPECT_TRUE(called.count(name)) << name << " is registered but the scenario never calls it";
+    }
   for (const std::string& name : called) EXPECT_NE(run.handlers.find(name), nullptr) << name;
 }
 

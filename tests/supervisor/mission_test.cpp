@@ -192,8 +192,10 @@ TEST(MissionFaults, ASilentBaseEndsByTheStatesTimeOut) {
 TEST(MissionFaults, TheEmergencyStopStopsTheRobotWhereItIs) {
   Recorder rec;
   MissionReport r = run("bring migralgine to the person", {"emergency-stop@40"}, &rec);
-  expect_failed(r, "move-mobile-base", "User_EmergencyStop");
-  // At 40 s the base drives from pt3 to pt4 (9.0, 4.0): it stops at once, short of pt4.
+  expect_failed(r, "move-through-door pt2 pt3 kitchen-door", "User_EmergencyStop");
+  // At 40 s the base drives from pt2 through the kitchen door to pt3 (3.5, 4.0): it stops at
+  // once, short of pt3 (and far from pt4).
+  EXPECT_GT(std::hypot(rec.last_x - 3.5, rec.last_y - 4.0), 0.3);
   EXPECT_GT(std::hypot(rec.last_x - 9.0, rec.last_y - 4.0), 0.5);
   EXPECT_LT(r.simulated, std::chrono::milliseconds(40100));
 }
