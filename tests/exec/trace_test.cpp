@@ -270,23 +270,24 @@ void expect_whole_lines(const std::string& path, std::size_t at_least) {
   all << in.rdbuf();
   std::string text = all.str();
   ASSERT_FALSE(text.empty());
-  EXPECT_EQ(text.back(), '\n') << "the killed process left half a line";
-  auto trace = read_trace(text, path);  // throws on any line that does not parse
-  EXPECT_FALSE(trace.truncated);
+  // One write() per line: every line but the last is whole. The last may be cut, since the
+  // kernel can end a write to a file at a page boundary when SIGKILL arrives; the reader then
+  // says the trace is truncated instead of failing.
+  auto trace = read_trace(text, path);  // throws on any line but the last that does not parse
   EXPECT_GE(trace.lines.size(), at_least);
   EXPECT_EQ(trace.lines.front().kind, "run_start");
   // The lines follow each other without a gap: ticks never decrease.
   for (std::size_t i = 1; i < trace.lines.size(); ++i) ASSERT_GE(trace.lines[i].tick, trace.lines[i - 1].tick);
 }
 
-TEST(TraceSurvival, AKilledExecutorLeavesOnlyWholeLines) {
+TEST(TraceSurvival, AKilledExecutorLeavesWholeLinesButTheLast) {
   std::string path = temp_path("killed.jsonl");
   run_and_kill({EXEC_TRACE_VICTIM, path}, path, 256 * 1024);
   expect_whole_lines(path, 1000);
   std::remove(path.c_str());
 }
 
-TEST(TraceSurvival, AKilledMidasExecLeavesOnlyWholeLines) {
+TEST(TraceSurvival, AKilledMidasExecLeavesWholeLinesButTheLast) {
   std::string xml = temp_path("endless.xml");
   {
     std::ofstream out(xml);
