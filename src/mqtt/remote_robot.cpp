@@ -43,7 +43,7 @@ std::string failure_event(std::string_view component) {
 }
 
 RemoteRobot::RemoteRobot(const world::World& world, RemoteOptions options)
-    : model_(world), options_(std::move(options)), world_(world), run_(new_run_id()) {
+    : options_(std::move(options)), world_(world), run_(new_run_id()) {
   topics_.prefix = options_.prefix;
   const std::vector<std::string>& known = robot::component_names();
   for (const std::string& c : known)  // in the robot's order, whatever the order given

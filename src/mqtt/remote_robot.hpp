@@ -129,7 +129,6 @@ class RemoteRobot : public robot::CommandPort {
   void deliver(const robot::Event& e);
   void lose_link();
 
-  const world::World& model_;
   RemoteOptions options_;
   Topics topics_;
   robot::SimWorld world_;
