@@ -7,6 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "common/yaml_depth.hpp"
 #include "scenario/check.hpp"
 #include "scenario/handler_call.hpp"
 #include "scenario/source_text.hpp"
@@ -27,29 +28,6 @@ bool is_event_name(std::string_view s) {
   return true;
 }
 
-// yaml-cpp recurses once per level of flow nesting; refuse absurd depths before it does.
-std::optional<std::size_t> too_deep(std::string_view text, int limit) {
-  int depth = 0;
-  char quote = 0;
-  bool comment = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    char c = text[i];
-    if (comment) {
-      comment = c != '\n';
-    } else if (quote) {
-      if (c == quote) quote = 0;
-    } else if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n')) {
-      comment = true;
-    } else if (c == '"' || c == '\'') {
-      quote = c;
-    } else if (c == '[' || c == '{') {
-      if (++depth > limit) return i;
-    } else if ((c == ']' || c == '}') && depth > 0) {
-      --depth;
-    }
-  }
-  return std::nullopt;
-}
 
 class LibraryReader {
  public:
@@ -58,7 +36,7 @@ class LibraryReader {
   HandlerLibrary read() {
     HandlerLibrary lib;
     lib.file = file_;
-    if (auto at = too_deep(src_, 64))
+    if (auto at = yaml_flow_too_deep(src_, 64))
       fail(scenario::location_at(src_, *at, file_), "brackets nested more than 64 deep");
     YAML::Node loaded;
     try {

@@ -11,6 +11,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "common/yaml_depth.hpp"
 #include "common/files.hpp"
 #include "world/occupancy_map.hpp"
 #include "world/route.hpp"
@@ -26,29 +27,6 @@ std::string join(const std::vector<std::string>& names) {
   return out.empty() ? "none" : out;
 }
 
-// yaml-cpp recurses once per level of flow nesting; refuse absurd depths before it does.
-std::optional<std::size_t> too_deep(std::string_view text, int limit) {
-  int depth = 0;
-  char quote = 0;
-  bool comment = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    char c = text[i];
-    if (comment) {
-      comment = c != '\n';
-    } else if (quote) {
-      if (c == quote) quote = 0;
-    } else if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n')) {
-      comment = true;
-    } else if (c == '"' || c == '\'') {
-      quote = c;
-    } else if (c == '[' || c == '{') {
-      if (++depth > limit) return i;
-    } else if ((c == ']' || c == '}') && depth > 0) {
-      --depth;
-    }
-  }
-  return std::nullopt;
-}
 
 SourceLocation location_at(std::string_view text, std::size_t offset, const std::string& file) {
   int line = 1, col = 1;
@@ -65,7 +43,7 @@ class WorldReader {
       : text_(text), file_(file), loader_(loader) {}
 
   World read() {
-    if (auto at = too_deep(text_, 32)) fail(location_at(text_, *at, file_), "brackets nested more than 32 deep");
+    if (auto at = yaml_flow_too_deep(text_, 32)) fail(location_at(text_, *at, file_), "brackets nested more than 32 deep");
     YAML::Node loaded;
     try {
       loaded = YAML::Load(std::string(text_));
