@@ -9,9 +9,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
+#include "common/files.hpp"
 #include "supervisor/mission.hpp"
 
 namespace {
@@ -29,7 +32,22 @@ struct Case {
   const char* name;
   const char* goal;
   std::vector<std::string> faults;
+  bool sensed = false;  // the living-door has a contact sensor (a copy of examples/sam)
 };
+
+// examples/sam with a sensor on the living-door, in a temporary directory.
+std::string sam_with_door_sensor(const std::string& sam) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / ("midas-bench-supervisor-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const char* f : {"domain.pddl", "handlers.yaml", "map.yaml", "map.pgm"})
+    fs::copy_file(sam + "/" + f, dir / f, fs::copy_options::overwrite_existing);
+  std::string world = midas::read_file(sam + "/world.yaml");
+  std::size_t at = world.find("open: true", world.find("{name: living-door,"));
+  world.replace(at, 10, "open: true, sensor: true");
+  midas::write_file_atomically((dir / "world.yaml").string(), world);
+  return dir.string();
+}
 
 }  // namespace
 
@@ -43,7 +61,12 @@ int main(int argc, char** argv) {
       {"migralgine moved to the counter (search)", "bring migralgine to the person",
        {"object-moved=migralgine:counter"}},
       {"migralgine missing (3 replans, then no plan)", "bring migralgine to the person", {"object-missing=migralgine"}},
+      {"living-door sensor reports closed mid-drive (drive stopped)", "bring migralgine to the person",
+       {"door-closed=living-door@40"}, true},
+      {"living-door sensor reports closed during the grasp (next action refused)", "bring migralgine to the person",
+       {"door-closed=living-door@20"}, true},
   };
+  const std::string sensed = sam_with_door_sensor(sam);
   std::printf("Replanning latency, observation -> new scenario's first tick (wall clock), %d runs each\n\n", runs);
   std::printf("| case | replans | wall median ms | wall p99 ms | CPU median ms | CPU p99 ms | planning median ms | outcome |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---|\n");
@@ -54,7 +77,7 @@ int main(int argc, char** argv) {
     for (int i = 0; i < runs; ++i) {
       supervisor::MissionOptions o;
       o.faults = c.faults;
-      supervisor::Mission mission(sam, o);
+      supervisor::Mission mission(c.sensed ? sensed : sam, o);
       supervisor::MissionObserver quiet;
       supervisor::MissionReport r = mission.run(c.goal, quiet);
       replans = r.replans.size();
@@ -70,5 +93,6 @@ int main(int argc, char** argv) {
                 percentile(latency, 0.99), percentile(cpu, 0.5), percentile(cpu, 0.99), percentile(planning, 0.5),
                 outcome.c_str());
   }
+  std::filesystem::remove_all(sensed);
   return 0;
 }

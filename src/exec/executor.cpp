@@ -11,6 +11,7 @@ std::string_view status_name(AgentStatus s) {
     case AgentStatus::Final: return "final";
     case AgentStatus::Failed: return "failed";
     case AgentStatus::Stopped: return "stopped";
+    case AgentStatus::Refused: return "refused";
   }
   return "?";
 }
@@ -212,7 +213,7 @@ void Executor::start() {
     try {
       if (a.all_states != kNone) run_calls(scenario_.states[a.all_states].on_entry, a.all_states, a);
       a.state = kNone;  // entering from nowhere
-      transition_into(a, seq.initial);
+      if (!refuse_entry(a, seq.initial)) transition_into(a, seq.initial);
     } catch (const std::exception& e) {
       if (a.state == kNone) a.state = seq.initial;
       fail_agent(a, e.what());
@@ -316,9 +317,27 @@ void Executor::fire(std::uint32_t trigger, std::uint32_t owner, AgentRun& a, std
 }
 
 void Executor::transition(AgentRun& a, std::uint32_t target) {
+  if (refuse_entry(a, target)) return;
   run_calls(scenario_.states[a.state].on_exit, a.state, a);
   ++transitions_;
   transition_into(a, target);
+}
+
+bool Executor::refuse_entry(AgentRun& a, std::uint32_t target) {
+  if (!options_.entry_check) return false;
+  const std::string& state = scenario_.states[target].name;
+  std::string why = options_.entry_check(scenario_.agents[a.agent].name, state);
+  if (why.empty()) return false;
+  if (trace_) {
+    trace_head("refused", a, a.state);
+    trace_->field("refused", state);
+    trace_->field("reason", why);
+    trace_->end();
+  }
+  a.error = std::move(why);
+  a.refused = state;
+  end_agent(a, AgentStatus::Refused);
+  return true;
 }
 
 void Executor::transition_into(AgentRun& a, std::uint32_t target) {
@@ -386,7 +405,7 @@ void Executor::store(std::uint32_t var, std::uint32_t owner, AgentRun& a) {
 }
 
 void Executor::leave(AgentRun& a) {
-  run_calls(scenario_.states[a.state].on_exit, a.state, a);
+  if (a.state != kNone) run_calls(scenario_.states[a.state].on_exit, a.state, a);
   if (a.all_states != kNone) run_calls(scenario_.states[a.all_states].on_exit, a.all_states, a);
 }
 
@@ -505,6 +524,7 @@ AgentOutcome Executor::outcome(const AgentRun& a) const {
   o.state = a.state != kNone ? scenario_.states[a.state].name : std::string();
   o.tick = a.status == AgentStatus::Running ? tick_ : a.ended_tick;
   o.error = a.error;
+  o.refused = a.refused;
   return o;
 }
 

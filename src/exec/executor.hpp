@@ -17,6 +17,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -34,15 +35,17 @@ enum class ClockKind {
   RealTime,   // a tick every tick_period of wall-clock time (and sooner when an event arrives)
 };
 
-enum class AgentStatus { Running, Final, Failed, Stopped };
-std::string_view status_name(AgentStatus s);  // "running", "final", "failed", "stopped"
+// Refused: the entry check (ExecOptions::entry_check) would not let it into its next state.
+enum class AgentStatus { Running, Final, Failed, Stopped, Refused };
+std::string_view status_name(AgentStatus s);  // "running", "final", "failed", "stopped", "refused"
 
 struct AgentOutcome {
   std::string name;
   AgentStatus status = AgentStatus::Running;
   std::string state;        // the state it is in or ended in
   std::uint64_t tick = 0;   // when it ended (or the last tick, while running)
-  std::string error;        // AgentStatus::Failed: which handler failed and why
+  std::string error;        // AgentStatus::Failed: which handler failed and why; Refused: the check's reason
+  std::string refused;      // AgentStatus::Refused: the state it was not let into
 };
 
 enum class EndReason { AllAgentsEnded, StopRequested, TickLimit };
@@ -80,6 +83,11 @@ struct ExecOptions {
   std::uint64_t max_ticks = 0;  // stop after this many ticks (not counting tick 0); 0: no limit
   std::string trace_path;       // JSON Lines trace; empty: none
   ExecutionListener* listener = nullptr;
+  // Asked before an agent enters a state, before the state it leaves runs ON_EXIT: an empty answer
+  // lets it in; any other is the reason it may not enter, and the agent ends where it is, refused,
+  // without running the refused state's handlers. The supervisor checks each action's
+  // preconditions against the world as now believed here, so that a doomed motion never starts.
+  std::function<std::string(std::string_view agent, std::string_view state)> entry_check;
 };
 
 class Executor {
@@ -127,6 +135,7 @@ class Executor {
     AgentStatus status = AgentStatus::Running;
     std::uint64_t ended_tick = 0;
     std::string error;
+    std::string refused;  // the state the entry check refused
   };
   struct PendingEvent {
     std::uint32_t id = kNone;  // index into scenario_.events, or kNone for a name no trigger waits for
@@ -147,6 +156,7 @@ class Executor {
   void fire(std::uint32_t trigger, std::uint32_t owner, AgentRun& a, std::size_t slot);
   void transition(AgentRun& a, std::uint32_t target);       // leaves the current state, then enters
   void transition_into(AgentRun& a, std::uint32_t target);  // enters (ends the agent on a final state)
+  bool refuse_entry(AgentRun& a, std::uint32_t target);     // asks the entry check; ends the agent if refused
   void run_calls(Span calls, std::uint32_t owner, AgentRun& a);
   bool invoke(std::uint32_t call, std::uint32_t owner, AgentRun& a);
   void store(std::uint32_t var, std::uint32_t owner, AgentRun& a);

@@ -193,6 +193,7 @@ std::string format_trace_line(const TraceLine& l) {
   if (k == "display") return out + "[" + l.text("type") + "] " + l.text("message");
   if (k == "log") return out + "log " + l.text("level") + ": " + l.text("message");
   if (k == "error") return out + state + " " + l.text("category") + " " + l.text("handler") + " failed: " + l.text("message");
+  if (k == "refused") return out + "may not enter " + l.text("refused") + ": " + l.text("reason");
   if (k == "agent_end") return out + "ends " + l.text("status") + " in " + state;
   // A kind this printer does not know (a newer writer): every field as it is.
   out += k;

@@ -275,6 +275,7 @@ bool RemoteRobot::advance(robot::Duration now) {
     world_.set_door(door, open);
     changes_["door." + door] = open ? "true" : "false";
     home_changes_.push_back({now_, door, open});
+    deliver({open ? "Home_DoorOpened" : "Home_DoorClosed", {{"door", door}, {"source", std::string("sensor")}}, 0});
   }
 
   ClockMessage clock{run_, tick_, now_, tick_ == 1, tick_ == 1 ? world_state(world_) : std::move(changes_)};

@@ -84,13 +84,13 @@ class RemoteRobot : public robot::CommandPort {
   // Every event from now on is also posted to the executor (by name); its stop is requested when
   // the broker is lost for good.
   void connect(exec::Executor& executor);
-  void connect(robot::EventSink sink) { forward_ = std::move(sink); }
+  void connect(robot::EventSink sink) override { forward_ = std::move(sink); }
 
   std::uint64_t send(robot::Command c) override;
   using CommandPort::send;
   // One tick of the shared clock, after the executor's step, with its time. True when the world
   // changed in this tick (for a viewer: redraw).
-  bool advance(robot::Duration now);
+  bool advance(robot::Duration now) override;
 
   // Publishes the world's state, retained, on <prefix>/world (at the end of a run).
   void publish_world();

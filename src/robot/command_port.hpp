@@ -38,6 +38,12 @@ class CommandPort {
     return send(Command{std::move(component), std::move(verb), std::move(args), 0});
   }
 
+  // Every event from now on also goes to `sink` (the executor's queue, the supervisor).
+  virtual void connect(EventSink sink) = 0;
+  // One tick of the run's clock, after the executor's step, with its time: the components move,
+  // and their events go out. True when the world changed in this tick (for a viewer: redraw).
+  virtual bool advance(Duration now) = 0;
+
   // The bumper as last reported by the base's events (what Base_IsBumperPressed() returns).
   virtual bool bumper_pressed() const = 0;
   // The ground truth as this side knows it: the world itself in process, the components' last

@@ -85,7 +85,11 @@ void SimRobot::add_faults(const std::vector<Fault>& faults) {
 void SimRobot::apply(const Fault& f) {
   applied_.push_back({now_, f});
   switch (f.kind) {
-    case Fault::Kind::DoorClosed: world_.set_door(f.arg, false); break;
+    case Fault::Kind::DoorClosed:
+      world_.set_door(f.arg, false);
+      if (const world::Door* d = world_.door(f.arg); d && d->sensor)
+        on_event({"Home_DoorClosed", {{"door", f.arg}, {"source", std::string("sensor")}}, 0});
+      break;
     case Fault::Kind::ArmFails: arm_->fail_next("fault " + f.text + ": the arm failed"); break;
     case Fault::Kind::ObjectMissing:
       if (ItemState* i = world_.item(f.arg)) {
@@ -178,6 +182,14 @@ std::vector<RunObserver::Failure> RunObserver::find_failures(const std::vector<e
       out.push_back(std::move(f));
       continue;
     }
+    if (o.status == exec::AgentStatus::Refused) {
+      f.state = o.refused;
+      f.at = robot_.now();
+      f.cause = o.error;
+      f.refused = true;
+      out.push_back(std::move(f));
+      continue;
+    }
     // The state the agent was in when things went wrong: the one before the failed state.
     const StateVisit* in = nullptr;
     const StateVisit* failed_at = nullptr;
@@ -223,7 +235,9 @@ std::string RunObserver::report(const std::vector<Failure>& failures) const {
   if (failures.empty()) return "";
   std::string out;
   for (const Failure& f : failures) {
-    if (f.cause == "still running when the run ended")
+    if (f.refused)
+      out += "agent " + f.agent + " did not start state '" + f.state + "' at " + time_text(f.at) + ": " + f.cause + "\n";
+    else if (f.cause == "still running when the run ended")
       out += "agent " + f.agent + " was still in state '" + f.state + "' when the run ended at " + time_text(f.at) + "\n";
     else
       out += "agent " + f.agent + " failed in state '" + f.state + "' at " + time_text(f.at) + ": " + f.cause + "\n";

@@ -45,7 +45,7 @@ class SimRobot : public CommandPort {
   // Every event from now on is also posted to the executor (by name; the fields stay in events()).
   void connect(exec::Executor& executor);
   // Or to any sink (an MQTT bridge, a test).
-  void connect(EventSink sink) { forward_ = std::move(sink); }
+  void connect(EventSink sink) override { forward_ = std::move(sink); }
 
   // Sends a command to its component; returns its request id (1, 2, ...). Throws CommandError for
   // an unknown component or a malformed command.
@@ -55,7 +55,7 @@ class SimRobot : public CommandPort {
   // Once per tick, after the executor's step, with its time: applies the faults that are due, then
   // advances every component (base, arm, gripper, camera, display). True when the ground truth
   // changed since the previous advance (for a viewer: redraw).
-  bool advance(Duration now);
+  bool advance(Duration now) override;
 
   // Thread-safe (a web request, a signal handler's flag): the person presses the emergency stop.
   // User_EmergencyStop is sent at the next advance, as from the robot's stop button.
@@ -147,9 +147,10 @@ class RunObserver : public exec::ExecutionListener {
     std::string state;  // the state before the failed state (or the one it was in)
     Duration at{0};     // when it entered the failed state (or the run ended)
     std::string cause;
+    bool refused = false;  // the entry check kept it out of `state` (its action's preconditions)
   };
-  // One per agent that did not end well: ended in the failed state, failed, was stopped, or was
-  // still running (give the run's result to see those).
+  // One per agent that did not end well: ended in the failed state, failed, was stopped, was
+  // refused a state, or was still running (give the run's result to see those).
   std::vector<Failure> failures() const;
   std::vector<Failure> failures(const exec::RunResult& result) const;
   // Why the run failed, in a few lines: the state the agent failed in and the cause (the failure

@@ -19,9 +19,11 @@
 #include "mqtt/remote_robot.hpp"
 #include "pddl/parser.hpp"
 #include "planner/planner.hpp"
+#include "planner/validate.hpp"
 #include "robot/faults.hpp"
 #include "robot/sam_handlers.hpp"
 #include "robot/sim_robot.hpp"
+#include "supervisor/belief.hpp"
 #include "translate/handler_library.hpp"
 #include "translate/translator.hpp"
 #include "world/extract.hpp"
@@ -117,9 +119,6 @@ struct Mission::Impl {
   // Set by emergency_stop() from any thread or a signal handler; the run loop turns it into the
   // User_EmergencyStop event at the next tick, so that the scenario's AllStates block stops the robot.
   std::atomic<bool> stop_requested{false};
-
-  // One plan carried out by the components behind the broker (issue 8); no replanning there yet.
-  MissionReport run_remote(std::string_view goal, MissionObserver& observer);
 };
 
 Mission::Mission(const std::string& robot_dir, MissionOptions options) : impl_(std::make_unique<Impl>()) {
@@ -178,15 +177,6 @@ std::string list_words(const std::vector<std::string>& names) {
   return out;
 }
 
-// What the robot believes of the world, beyond what it can see of itself: the doors closed, and
-// where the items lie that it has not handled (the world file's word until a look says otherwise).
-struct Belief {
-  std::set<std::string> closed_doors;
-  std::map<std::string, std::string> item_scene;           // believed scene ("" : nowhere known)
-  std::map<std::string, std::vector<std::string>> not_in;  // scenes looked in, in vain
-  std::set<std::string> handled;                           // items the gripper has held
-};
-
 // The trace of attempt `n` (0 the first plan): run.jsonl, run.replan-1.jsonl, ...
 std::string trace_of(const std::string& path, int n) {
   if (path.empty() || n == 0) return path;
@@ -197,137 +187,68 @@ std::string trace_of(const std::string& path, int n) {
   return path.substr(0, dot) + suffix + path.substr(dot);
 }
 
-// Where along a polyline the point `p` lies (the distance from its start to the nearest point).
-double along(const std::vector<world::Point2>& line, world::Point2 p) {
-  double best = std::numeric_limits<double>::infinity(), at = 0, walked = 0;
-  for (std::size_t i = 1; i < line.size(); ++i) {
-    world::Point2 a = line[i - 1], b = line[i];
-    double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy, len = std::sqrt(len2);
-    double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-    double d = std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
-    if (d < best) best = d, at = walked + t * len;
-    walked += len;
-  }
-  return at;
+// The events that answer an action with a failure the world may explain.
+bool is_failure(const std::string& name) {
+  return name == "Base_MoveFailed" || name == "Camera_ObjectNotFound" || name == "Manus_ArmCommandFailed";
 }
 
-// The polyline between distances s0 and s1 (s0 < s1) of `line`.
-std::vector<world::Point2> cut(const std::vector<world::Point2>& line, double s0, double s1) {
-  std::vector<world::Point2> out;
-  double walked = 0;
-  auto point = [&](std::size_t i, double s) {
-    world::Point2 a = line[i - 1], b = line[i];
-    double len = std::hypot(b.x - a.x, b.y - a.y);
-    double t = len > 0 ? (s - walked) / len : 0;
-    return world::Point2{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
-  };
-  for (std::size_t i = 1; i < line.size(); ++i) {
-    double len = std::hypot(line[i].x - line[i - 1].x, line[i].y - line[i - 1].y);
-    double end = walked + len;
-    if (end >= s0 && walked <= s1) {
-      if (out.empty()) out.push_back(point(i, std::max(s0, walked)));
-      out.push_back(end <= s1 ? line[i] : point(i, s1));
+std::string field(const robot::Event& e, const char* key) {
+  auto it = e.fields.find(key);
+  if (it == e.fields.end()) return "";
+  const auto* text = std::get_if<std::string>(&it->second);
+  return text ? *text : "";
+}
+
+// Where the base was last sent: the connection it is on when it stops between waypoints.
+std::string last_move_target(const robot::CommandPort& robot) {
+  const auto& commands = robot.commands();
+  for (auto it = commands.rbegin(); it != commands.rend(); ++it)
+    if (it->command.component == "base" && it->command.verb == "move_to") {
+      auto t = it->command.args.find("target");
+      if (t != it->command.args.end())
+        if (const auto* s = std::get_if<std::string>(&t->second)) return *s;
     }
-    walked = end;
-  }
-  if (out.empty() && !line.empty()) out.push_back(line.back());
-  return out;
+  return "";
 }
 
 }  // namespace
 
 MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
   Impl& m = *impl_;
-  if (!m.options.broker.empty()) return m.run_remote(goal, observer);
   auto t0 = Clock::now();
   m.stop_requested = false;  // a stop pressed before this mission began is not for it
   MissionReport report;
   world::Goal g = world::parse_goal(m.world, goal);
   report.goal_pddl = g.pddl;
+  Belief belief(m.world);
 
-  Belief belief;
-  for (const world::Door& d : m.world.doors)
-    if (!d.open) belief.closed_doors.insert(d.name);
-  for (const world::Item& it : m.world.items) belief.item_scene[it.name] = it.scene;
+  // The robot: simulated in this process, or (issue 8) its components behind the broker.
+  std::unique_ptr<robot::SimRobot> sim;
+  std::unique_ptr<mqtt::RemoteRobot> remote;
+  if (m.options.broker.empty()) {
+    sim = std::make_unique<robot::SimRobot>(m.world, *m.routes);
+    sim->add_faults(m.faults);
+  } else {
+    remote = std::make_unique<mqtt::RemoteRobot>(m.world, remote_options(m.options));
+    remote->start();  // std::runtime_error naming the broker or the components missing
+  }
+  robot::CommandPort& robot = sim ? static_cast<robot::CommandPort&>(*sim) : *remote;
 
-  robot::SimRobot robot(m.world, *m.routes);
-  robot.add_faults(m.faults);
   exec::Executor* current = nullptr;
-  std::optional<Clock::time_point> observed;  // wall time of the last failure event
+  std::optional<Clock::time_point> observed;  // wall time of the last observation that mattered
   double observed_cpu = 0;                    // and the thread's CPU time then
+  std::vector<robot::Event> home_news;        // door sensors' reports, handled after the tick
   robot.connect([&](const robot::Event& e) {
-    if (e.name == "Base_MoveFailed" || e.name == "Camera_ObjectNotFound" || e.name == "Manus_ArmCommandFailed") {
+    if (is_failure(e.name)) {
       observed = Clock::now();
       observed_cpu = thread_cpu_seconds();
     }
+    if (e.name == "Home_DoorClosed" || e.name == "Home_DoorOpened") home_news.push_back(e);
     if (current) current->post_event(e.name);
   });
-  Duration offset{0};                 // the simulated time before the current attempt
+  Duration offset{0};  // the simulated time before the current attempt
   std::string last_waypoint = robot.world().robot_waypoint;
   bool executed = false;
-
-  // The state to plan from: the robot's own state as it is (pose, arm, clamp, what it holds and
-  // has handled), the items it has not handled where it believes them, the doors as it believes.
-  auto state_now = [&](const std::string& move_target) {
-    const robot::SimWorld& w = robot.world();
-    world::ProblemState st;
-    st.closed_doors = belief.closed_doors;
-    for (const std::string& f : w.init_facts()) {
-      bool item_fact = f.rfind("(position ", 0) == 0 || f.rfind("(in-scene ", 0) == 0;
-      if (f.rfind("(mobile-base ", 0) == 0 || (item_fact)) continue;
-      st.facts.push_back(f);
-    }
-    for (const auto& [name, truth] : w.items()) {
-      bool known = belief.handled.count(name) || truth.place != robot::ItemPlace::Scene;
-      if (known) {
-        if (truth.missing || truth.waypoint.empty()) continue;
-        st.facts.push_back("(position " + name + " " + truth.waypoint + ")");
-        if (truth.place == robot::ItemPlace::Scene) st.facts.push_back("(in-scene " + name + " " + truth.scene + ")");
-        continue;
-      }
-      const std::string& sc = belief.item_scene[name];
-      const world::Scene* scene = m.world.scene(sc);
-      if (!scene) continue;  // nowhere known
-      st.facts.push_back("(position " + name + " " + scene->waypoint + ")");
-      st.facts.push_back("(in-scene " + name + " " + sc + ")");
-    }
-    const std::string& heading = m.world.robot.heading;
-    if (!w.robot_waypoint.empty()) {
-      st.facts.push_back("(mobile-base " + w.robot_waypoint + " " + heading + ")");
-      return st;
-    }
-    // Between waypoints: a virtual waypoint on the connection it was driving along.
-    const world::Connection* on = nullptr;
-    for (const world::Connection& c : m.connectivity.paths)
-      if (c.from == last_waypoint && c.to == move_target) on = &c;
-    if (!on || on->route.size() < 2) {
-      st.facts.push_back("(mobile-base " + w.nearest_waypoint() + " " + heading + ")");
-      return st;
-    }
-    world::VirtualWaypoint here;
-    while (m.world.waypoint(here.name)) here.name += "-";
-    double at = along(on->route, w.robot_pose.at);
-    double length = on->length_m;
-    std::vector<world::Point2> back = cut(on->route, 0, at), ahead = cut(on->route, at, length);
-    std::reverse(back.begin(), back.end());
-    back.front() = w.robot_pose.at;
-    ahead.front() = w.robot_pose.at;
-    for (auto* leg : {&back, &ahead}) {
-      world::Connection c;
-      c.from = here.name;
-      c.to = leg == &back ? on->from : on->to;
-      c.length_m = leg == &back ? at : std::max(0.0, length - at);
-      c.drive_time_s = world::drive_time(m.world, c.length_m);
-      c.route = *leg;
-      c.doors = world::doors_crossed(m.world, c.route);
-      if (c.doors.size() <= 1) here.links.push_back(std::move(c));
-    }
-    for (const world::Door& d : m.world.doors)
-      if (world::reaches_handle(d, w.robot_pose.at)) here.handles.push_back(d.name);
-    st.facts.push_back("(mobile-base " + here.name + " " + heading + ")");
-    st.here = std::move(here);
-    return st;
-  };
 
   struct Attempt {
     MissionPlan plan;
@@ -362,6 +283,7 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
     observer.message("display", text, offset);
   };
   auto finish = [&] {
+    if (remote) remote->publish_world();
     report.simulated = offset;
     report.distance_driven_m = robot.world().distance_driven_m;
     if (executed) report.final_facts = robot.world().init_facts();
@@ -384,9 +306,10 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
     return "";
   };
 
-  std::string reason, move_target;
+  std::string reason;
   for (int attempt = 0;; ++attempt) {
-    world::ProblemState st = state_now(move_target);
+    world::ProblemState st =
+        planning_state(m.world, m.connectivity, belief, robot.world(), last_waypoint, last_move_target(robot));
     Attempt a = plan_from(st);
     report.planning_seconds += a.plan.planning_seconds;
     if (a.solved.outcome != planner::SearchOutcome::PlanFound) {
@@ -416,6 +339,16 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
       observer.replanned(r.reason, attempt, a.plan);
     }
 
+    // The plan as it is carried out: each action's preconditions are checked just before it
+    // starts, in the state the actions done lead to, as corrected by what was observed since.
+    planner::PlanProgress progress(m.domain, a.problem, a.plan.plan);
+    std::vector<std::string> step_names = translate::state_names(a.plan.plan);
+    std::map<std::string, std::size_t, std::less<>> step_of;
+    for (std::size_t i = 0; i < step_names.size(); ++i) step_of.emplace(step_names[i], i);
+    std::size_t done = 0;     // progress holds the effects of steps [0, done)
+    std::size_t running = 0;  // the step being carried out
+    std::string changed;      // the last world change observed during this plan, in words
+
     exec::HandlerRegistry handlers = exec::HandlerRegistry::with_builtins();
     robot::register_sam_handlers(handlers, robot);
     exec::CompiledScenario compiled = exec::compile(a.plan.scenario, handlers);
@@ -429,10 +362,27 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
     eopts.tick_period = m.options.tick_period;
     eopts.trace_path = trace_of(m.options.trace_path, attempt);
     eopts.listener = &run_observer;
+    std::string broken;       // why the rest of the plan no longer holds; the next step is refused
+    eopts.entry_check = [&](std::string_view, std::string_view state) -> std::string {
+      auto it = step_of.find(state);
+      if (it == step_of.end()) return "";
+      std::string why = broken;
+      if (why.empty()) {
+        for (; done < it->second; ++done) progress.apply(done);
+        running = it->second;
+        why = progress.check(running);
+      }
+      if (why.empty()) return "";
+      // The replan starts now: its latency counts from this refusal.
+      observed = Clock::now();
+      observed_cpu = thread_cpu_seconds();
+      return why;
+    };
     exec::Executor executor(compiled, eopts);
     current = &executor;
     std::size_t first_event = robot.events().size();
     bool stop_posted = false, first_tick = true;
+    std::string interrupted;  // a world change broke the plan while an action ran
     executed = true;
     const auto paced_from = std::chrono::steady_clock::now();
     while (executor.step()) {
@@ -449,11 +399,37 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
       const robot::SimWorld& w = robot.world();
       if (!w.robot_waypoint.empty()) last_waypoint = w.robot_waypoint;
       if (!w.held.empty()) belief.handled.insert(w.held);
+      // A door sensor's report: the belief and the plan's state follow it. When the rest of the
+      // plan no longer holds, a drive in progress stops now (the plan from where it stands beats
+      // driving on); any other action finishes, and the next is refused at its entry: the robot
+      // replans as soon as it safely can.
+      for (const robot::Event& e : home_news) {
+        std::string door = field(e, "door");
+        bool open = e.name == "Home_DoorOpened";
+        if (open) belief.closed_doors.erase(door);
+        else belief.closed_doors.insert(door);
+        progress.set("(door-open " + door + ")", open);
+        progress.set("(door-closed " + door + ")", !open);
+        if (open) continue;
+        changed = "the " + door + " was reported closed";
+        observed = Clock::now();
+        observed_cpu = thread_cpu_seconds();
+        auto [blocked, why] = progress.first_blocked(running);
+        if (blocked < 0 || !broken.empty()) continue;
+        broken = changed + " (" + why + ")";
+        if (w.robot_waypoint.empty() || blocked == static_cast<int>(running)) {
+          robot.send("base", "stop");
+          interrupted = changed;
+          executor.request_stop();
+        }
+      }
+      home_news.clear();
       observer.world_changed(w, offset + executor.now());
       if (m.stop_requested && !stop_posted) {
         executor.post_event("User_EmergencyStop");
         stop_posted = true;
       }
+      if (remote && remote->link_lost()) executor.request_stop();
       if (offset + executor.now() >= m.options.max_duration) executor.request_stop();
     }
     current = nullptr;
@@ -481,67 +457,43 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
         report.failed_state = it->state;
         break;
       }
-    if (report.cause.empty() && result.reason == exec::EndReason::StopRequested)
+    const exec::AgentOutcome* refused = nullptr;
+    for (const exec::AgentOutcome& o : result.agents)
+      if (o.status == exec::AgentStatus::Refused) refused = &o;
+    if (refused) report.failed_state = refused->refused;
+    if (!interrupted.empty()) report.cause = interrupted + "; the robot stopped in " + report.failed_state;
+    if (remote && remote->link_lost())
+      report.cause = remote->link_error() + (report.cause.empty() ? "" : "\n" + report.cause);
+    if (report.cause.empty() && result.reason == exec::EndReason::StopRequested && interrupted.empty())
       report.cause = "the mission took longer than its limit of " +
                      std::to_string(std::chrono::duration_cast<std::chrono::seconds>(m.options.max_duration).count()) +
                      " s";
-    if (m.stop_requested || result.reason == exec::EndReason::StopRequested) return finish();
+    if (m.stop_requested || (remote && remote->link_lost())) return finish();
+    if (result.reason == exec::EndReason::StopRequested && interrupted.empty()) return finish();
 
-    // Did the world disagree in a way a new plan can answer? The failure event says how.
+    // Did the world disagree in a way a new plan can answer? The observation says how.
     reason.clear();
     const robot::Event* cause = nullptr;
-    for (std::size_t i = first_event; i < robot.events().size(); ++i) {
-      const robot::Event& e = robot.events()[i].event;
-      if (e.name == "Base_MoveFailed" || e.name == "Camera_ObjectNotFound" || e.name == "Manus_ArmCommandFailed")
-        cause = &e;
-    }
-    auto field = [&](const char* key) -> std::string {
-      auto it = cause->fields.find(key);
-      if (it == cause->fields.end()) return "";
-      const auto* text = std::get_if<std::string>(&it->second);
-      return text ? *text : "";
-    };
-    if (cause && cause->name == "Base_MoveFailed" && !field("door").empty()) {
-      std::string door = field("door");
+    for (std::size_t i = first_event; i < robot.events().size(); ++i)
+      if (is_failure(robot.events()[i].event.name)) cause = &robot.events()[i].event;
+    if (!interrupted.empty() || refused) {
+      reason = changed.empty() ? report.cause : changed;
+    } else if (cause && cause->name == "Base_MoveFailed" && !field(*cause, "door").empty()) {
+      std::string door = field(*cause, "door");
       belief.closed_doors.insert(door);
-      move_target = field("target");
       reason = "the " + door + " is closed";
-    } else if (cause && cause->name == "Camera_ObjectNotFound" && !field("object").empty()) {
-      std::string item = field("object");
-      std::string& believed = belief.item_scene[item];
-      if (!believed.empty()) belief.not_in[item].push_back(believed);
-      reason = "the " + item + " is not on the " + (believed.empty() ? std::string("scene") : believed);
-      // The other scenes, nearest first (drive time over the paths believed open).
-      std::map<std::string, int> cost;
-      std::string from = robot.world().nearest_waypoint();
-      cost[from] = 0;
-      std::set<std::pair<int, std::string>> queue{{0, from}};
-      while (!queue.empty()) {
-        auto [c, at] = *queue.begin();
-        queue.erase(queue.begin());
-        for (const world::Connection& p : m.connectivity.paths) {
-          if (p.from != at || (!p.doors.empty() && belief.closed_doors.count(p.doors.front()))) continue;
-          int next = c + p.drive_time_s;
-          auto it = cost.find(p.to);
-          if (it != cost.end() && it->second <= next) continue;
-          if (it != cost.end()) queue.erase({it->second, p.to});
-          cost[p.to] = next;
-          queue.insert({next, p.to});
-        }
-      }
-      std::string best;
-      int best_cost = std::numeric_limits<int>::max();
-      const auto& tried = belief.not_in[item];
-      for (const world::Scene& sc : m.world.scenes) {
-        if (std::find(tried.begin(), tried.end(), sc.name) != tried.end()) continue;
-        auto it = cost.find(sc.waypoint);
-        int c = it == cost.end() ? std::numeric_limits<int>::max() - 1 : it->second;
-        if (c < best_cost) best_cost = c, best = sc.name;
-      }
-      believed = best;
-      if (!best.empty()) reason += "; looking on the " + best;
+    } else if (cause && cause->name == "Camera_ObjectNotFound" && !field(*cause, "object").empty()) {
+      std::string item = field(*cause, "object");
+      std::string was = belief.item_scene[item];
+      std::string next = belief.not_found(item, m.world, m.connectivity, robot.world().nearest_waypoint());
+      reason = "the " + item + " is not on the " + (was.empty() ? std::string("scene") : was);
+      if (!next.empty()) reason += "; looking on the " + next;
+    } else if (cause && cause->name == "Manus_ArmCommandFailed") {
+      // A grasp that missed or a pose not reached: try again from the arm's actual pose.
+      std::string why = field(*cause, "reason");
+      reason = "the arm failed" + (why.empty() ? std::string() : ": " + why);
     } else {
-      return finish();  // a failure no belief explains: the report says what and where
+      return finish();  // a failure no observation explains (a silent component): the report says what and where
     }
     if (static_cast<int>(report.replans.size()) >= m.options.max_replans) {
       report.cause = "I tried " + std::to_string(report.replans.size() + 1) + " plan" +
@@ -553,8 +505,14 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
     // The arm stopped between poses: back to the transport pose first (the planner needs a pose).
     if (robot.world().arm_position.empty()) {
       const world::ArmPose& tp = m.world.robot.arm.transport;
-      robot.send("arm", "move", {{"position", tp.position}, {"rotation", tp.rotation}});
-      for (int i = 0; i < 100000 && robot.arm().busy(); ++i) {
+      std::size_t from = robot.events().size();
+      std::uint64_t id = robot.send("arm", "move", {{"position", tp.position}, {"rotation", tp.rotation}});
+      auto answered = [&] {
+        for (std::size_t i = from; i < robot.events().size(); ++i)
+          if (robot.events()[i].event.request_id == id) return true;
+        return false;
+      };
+      for (int i = 0; i < 100000 && !answered(); ++i) {
         offset += m.options.tick_period;
         robot.advance(offset);
       }
@@ -565,120 +523,6 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
     r.failed_state = report.failed_state;
     report.replans.push_back(std::move(r));
   }
-}
-
-MissionReport Mission::Impl::run_remote(std::string_view goal, MissionObserver& observer) {
-  Impl& m = *this;
-  auto t0 = std::chrono::steady_clock::now();
-  m.stop_requested = false;  // a stop pressed before this mission began is not for it
-  MissionReport report;
-
-  // Plan: the problem from the world as the world file describes it, and the goal.
-  MissionPlan planned;
-  planned.goal_request = std::string(goal);
-  world::Goal g = world::parse_goal(m.world, goal);
-  planned.goal_pddl = g.pddl;
-  report.goal_pddl = g.pddl;
-  planned.problem_pddl = world::write_problem(m.world, m.connectivity, g);
-  pddl::Problem problem = pddl::parse_problem(m.domain, planned.problem_pddl, "problem extracted from " + m.world.file);
-  planner::PlannerOptions popts;
-  popts.heuristic = m.options.heuristic;
-  popts.limits.time_seconds = m.options.planner_time_limit_s;
-  planner::PlannerResult solved = planner::solve(m.domain, problem, popts);
-  planned.planning_seconds = seconds_since(t0);
-  report.planning_seconds = planned.planning_seconds;
-  if (solved.outcome != planner::SearchOutcome::PlanFound) {
-    report.outcome = solved.outcome == planner::SearchOutcome::Unsolvable ? MissionOutcome::Unsolvable
-                                                                          : MissionOutcome::PlannerLimit;
-    report.cause = solved.outcome == planner::SearchOutcome::Unsolvable
-                       ? "no plan reaches " + g.pddl + (solved.unsolvable_reason.empty() ? "" : ": " + solved.unsolvable_reason)
-                       : std::string("the planner stopped before an answer: ") + planner::to_string(solved.outcome) +
-                             " (limit " + seconds_text(m.options.planner_time_limit_s) + ")";
-    report.wall_seconds = seconds_since(t0);
-    observer.finished(report);
-    return report;
-  }
-  planned.plan = solved.plan;
-  planned.cost = solved.cost;
-  report.plan_length = solved.plan.steps.size();
-  report.plan_cost = solved.cost;
-  planned.scenario = translate::translate(planned.plan, m.library, "plan of " + g.pddl);
-  observer.planned(planned);
-
-  // Execute on the simulated robot: in process, or (issue 8) its components behind the broker.
-  std::unique_ptr<robot::SimRobot> sim;
-  std::unique_ptr<mqtt::RemoteRobot> remote;
-  if (m.options.broker.empty()) {
-    sim = std::make_unique<robot::SimRobot>(m.world, *m.routes);
-    sim->add_faults(m.faults);
-  } else {
-    remote = std::make_unique<mqtt::RemoteRobot>(m.world, remote_options(m.options));
-    remote->start();  // std::runtime_error naming the broker or the components missing
-  }
-  robot::CommandPort& robot = sim ? static_cast<robot::CommandPort&>(*sim) : *remote;
-  exec::HandlerRegistry handlers = exec::HandlerRegistry::with_builtins();
-  robot::register_sam_handlers(handlers, robot);
-  exec::CompiledScenario compiled = exec::compile(planned.scenario, handlers);
-
-  ObserverBridge bridge(observer, planned.scenario, report.messages, Duration{0});
-  robot::RunObserver run_observer(robot, &bridge);
-  exec::ExecOptions eopts;
-  // Real time at another speed (midas serve --speed): the simulated clock, paced by this loop.
-  const bool paced = m.options.realtime && m.options.time_scale != 1 && m.options.time_scale > 0;
-  eopts.clock = m.options.realtime && !paced ? exec::ClockKind::RealTime : exec::ClockKind::Simulated;
-  eopts.tick_period = m.options.tick_period;
-  eopts.trace_path = m.options.trace_path;
-  eopts.listener = &run_observer;
-  exec::Executor executor(compiled, eopts);
-  if (sim) sim->connect(executor);
-  else remote->connect(executor);
-  bool stop_posted = false;
-  const auto paced_from = std::chrono::steady_clock::now();
-  while (executor.step()) {
-    if (paced) {
-      std::this_thread::sleep_until(paced_from + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                     executor.now() / m.options.time_scale));
-    }
-    if (sim) sim->advance(executor.now());
-    else remote->advance(executor.now());
-    observer.world_changed(robot.world(), executor.now());
-    if (m.stop_requested && !stop_posted) {
-      executor.post_event("User_EmergencyStop");
-      stop_posted = true;
-    }
-    if (executor.now() >= m.options.max_duration) executor.request_stop();
-  }
-  if (remote) remote->publish_world();
-
-  // The goal is checked in the world, not in the plan.
-  exec::RunResult result = executor.result();
-  report.simulated = result.time;
-  report.distance_driven_m = robot.world().distance_driven_m;
-  report.final_facts = robot.world().init_facts();
-  if (!result.agents.empty()) report.final_state = result.agents.front().state;
-  bool reached = true;
-  for (const pddl::Literal& l : problem.goal)
-    if (robot.world().holds(pddl::to_string(m.domain, problem, l.atom)) == l.negated) reached = false;
-  if (reached) {
-    report.outcome = MissionOutcome::GoalReached;
-  } else {
-    report.outcome = m.stop_requested ? MissionOutcome::Stopped : MissionOutcome::GoalNotReached;
-    report.cause = run_observer.failure_report();
-    const auto& visits = run_observer.visits();
-    for (auto it = visits.rbegin(); it != visits.rend(); ++it)
-      if (it->state != "PlanFailed" && it->state != "PlanCompleted") {
-        report.failed_state = it->state;
-        break;
-      }
-    if (remote && remote->link_lost()) report.cause = remote->link_error() + (report.cause.empty() ? "" : "\n" + report.cause);
-    if (report.cause.empty() && result.reason == exec::EndReason::StopRequested)
-      report.cause = "the mission took longer than its limit of " +
-                     std::to_string(std::chrono::duration_cast<std::chrono::seconds>(m.options.max_duration).count()) +
-                     " s";
-  }
-  report.wall_seconds = seconds_since(t0);
-  observer.finished(report);
-  return report;
 }
 
 }  // namespace midas::supervisor

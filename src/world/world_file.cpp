@@ -287,12 +287,13 @@ class WorldReader {
   void doors(const YAML::Node& list, World& w) {
     for (const YAML::Node& n : list) {
       if (!entry(n, "doors")) continue;
-      keys(n, {"name", "area", "open", "rooms", "opening_time", "openable", "handle_reach"}, "a door");
+      keys(n, {"name", "area", "open", "rooms", "opening_time", "openable", "handle_reach", "sensor"}, "a door");
       auto nm = name(required(n, "name", "a door"), "name");
       auto area = polygon(required(n, "area", "a door"), "area");
       Door d;
       if (const YAML::Node o = n["open"]) d.open = boolean(o, "open").value_or(true);
       if (const YAML::Node o = n["openable"]) d.openable = boolean(o, "openable").value_or(true);
+      if (const YAML::Node o = n["sensor"]) d.sensor = boolean(o, "sensor").value_or(false);
       if (const YAML::Node v = n["opening_time"])
         if (auto x = number(v, "opening_time"); x && check(v, *x > 0 && *x < 1e6, "'opening_time' should be positive (seconds)"))
           d.opening_time_s = *x;

@@ -64,6 +64,9 @@ struct Door {
   double opening_time_s = 15;
   bool openable = true;
   double handle_reach_m = 1.0;
+  // A contact sensor of the home reports the door's state: the robot learns that it closed when
+  // it closes, not when the base meets it (the simulated robot's Home_DoorClosed event).
+  bool sensor = false;
   Point2 centre() const;  // the mean of the polygon's vertices
 };
 

@@ -71,3 +71,56 @@ TEST(Validator, CountsActionCostsUnderTheMetric) {
   EXPECT_TRUE(v.valid);
   EXPECT_EQ(v.cost, 10);
 }
+
+// PlanProgress: a plan followed step by step while it is carried out, with observations.
+TEST(PlanProgress, FollowsTheSeedsPlanToItsGoal) {
+  auto p = fixtures::sam();
+  plan::Plan plan = table2();
+  PlanProgress progress(p.domain, p.problem, plan);
+  EXPECT_EQ(progress.first_blocked(0), std::make_pair(-1, std::string()));
+  for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+    EXPECT_EQ(progress.check(k), "") << "step " << k + 1;
+    progress.apply(k);
+  }
+  EXPECT_EQ(progress.cost(), 14);
+  EXPECT_TRUE(progress.holds("(position migralgine pt5)"));
+  EXPECT_EQ(progress.first_blocked(plan.steps.size()), std::make_pair(-1, std::string()));
+}
+
+TEST(PlanProgress, AnObservationThatBreaksALaterStepIsFoundAhead) {
+  auto p = fixtures::sam();
+  plan::Plan plan = table2();
+  PlanProgress progress(p.domain, p.problem, plan);
+  progress.apply(0);  // the arm is in its transport pose
+  ASSERT_TRUE(progress.holds("(arm-pose ptrt rotrt)"));
+  // Observed: it is not (someone pushed it).
+  EXPECT_TRUE(progress.set("(arm-pose ptrt rotrt)", false));
+  EXPECT_FALSE(progress.holds("(arm-pose ptrt rotrt)"));
+  EXPECT_EQ(progress.check(1), "precondition (arm-pose ptrt rotrt) does not hold");
+  auto [step, why] = progress.first_blocked(1);
+  EXPECT_EQ(step, 1);
+  EXPECT_EQ(why, "precondition (arm-pose ptrt rotrt) does not hold");
+  EXPECT_TRUE(progress.set("(arm-pose ptrt rotrt)", true));
+  EXPECT_EQ(progress.first_blocked(1).first, -1);
+}
+
+TEST(PlanProgress, ObservationsNamingUnknownThingsAreRefused) {
+  auto p = fixtures::sam();
+  plan::Plan plan = table2();
+  PlanProgress progress(p.domain, p.problem, plan);
+  EXPECT_FALSE(progress.set("(flying migralgine)", true));        // no such predicate
+  EXPECT_FALSE(progress.set("(position migralgine mars)", true));  // no such object
+  EXPECT_FALSE(progress.set("(position migralgine)", true));       // wrong arity
+  EXPECT_FALSE(progress.set("position migralgine pt5", true));     // not a fact
+  EXPECT_FALSE(progress.holds("(flying migralgine)"));
+}
+
+TEST(PlanProgress, ARestThatMissesTheGoalSaysSo) {
+  auto p = fixtures::sam();
+  plan::Plan plan = table2();
+  plan.steps.pop_back();
+  PlanProgress progress(p.domain, p.problem, plan);
+  auto [step, why] = progress.first_blocked(0);
+  EXPECT_EQ(step, static_cast<int>(plan.steps.size()));
+  EXPECT_NE(why.find("(position migralgine pt5) does not hold"), std::string::npos) << why;
+}

@@ -14,6 +14,7 @@
 #include "common/files.hpp"
 #include "robot/sim_world.hpp"
 #include "supervisor/mission.hpp"
+#include "../support/sam_copy.hpp"
 
 namespace {
 
@@ -120,25 +121,10 @@ TEST(Mission, AnUnknownItemIsAnInputErrorNamingTheKnownOnes) {
   }
 }
 
-// examples/sam copied to a fresh directory, with the bedroom door (the only way to the shelf)
-// closed in the world file, and one the arm cannot open.
-std::string sam_with_bedroom_closed() {
-  namespace fs = std::filesystem;
-  fs::path dir = fs::temp_directory_path() / ("midas-mission-test-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  for (const char* f : {"domain.pddl", "handlers.yaml", "map.yaml", "map.pgm"})
-    fs::copy_file(kSam + "/" + f, dir / f, fs::copy_options::overwrite_existing);
-  std::string world = read_file(kSam + "/world.yaml");
-  std::size_t door = world.find("{name: bedroom-door,");
-  std::size_t open = world.find("open: true", door);
-  EXPECT_NE(open, std::string::npos);
-  world.replace(open, 10, "open: false, openable: false");
-  write_file_atomically((dir / "world.yaml").string(), world);
-  return dir.string();
-}
-
 TEST(Mission, AGoalBehindAClosedDoorIsProvedUnreachable) {
-  std::string dir = sam_with_bedroom_closed();
+  // The bedroom door (the only way to the shelf) closed in the world file, and one the arm cannot open.
+  midas::testing::SamCopy sam("bedroom-door", "open: false, openable: false");
+  const std::string& dir = sam.dir();
   Mission mission(dir, {});
   Recorder rec;
   MissionReport r = mission.run("put glass on shelf", rec);
@@ -149,7 +135,6 @@ TEST(Mission, AGoalBehindAClosedDoorIsProvedUnreachable) {
   EXPECT_NE(r.cause.find("the bedroom door is closed and I cannot open it"), std::string::npos) << r.cause;
   // The other rooms are still served.
   EXPECT_EQ(mission.run("bring migralgine to the person", rec).outcome, MissionOutcome::GoalReached);
-  std::filesystem::remove_all(dir);
 }
 
 // --- Faults, with no replan allowed: each ends in PlanFailed with the state and the cause named,

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
 #include <filesystem>
 #include <string>
 #include <unistd.h>
@@ -13,6 +14,7 @@
 #include "common/files.hpp"
 #include "robot/sim_world.hpp"
 #include "supervisor/mission.hpp"
+#include "../support/sam_copy.hpp"
 
 namespace {
 
@@ -22,7 +24,7 @@ using supervisor::MissionOptions;
 using supervisor::MissionOutcome;
 using supervisor::MissionReport;
 
-const std::string kSam = std::string(MIDAS_SOURCE_DIR) + "/examples/sam";
+const std::string& kSam = midas::testing::kSamDir;
 
 struct Recorder : supervisor::MissionObserver {
   std::vector<std::string> states;
@@ -42,7 +44,10 @@ struct Recorder : supervisor::MissionObserver {
   void world_changed(const robot::SimWorld& w, supervisor::Duration) override {
     last_x = w.robot_pose.at.x;
     last_y = w.robot_pose.at.y;
+    for (const world::Door& d : w.world().doors)
+      if (!w.door_open(d.name)) closed_doors.insert(d.name);
   }
+  std::set<std::string> closed_doors;  // seen closed at some tick
   bool visited(const std::string& prefix) const {
     return std::any_of(states.begin(), states.end(), [&](const std::string& s) { return s.rfind(prefix, 0) == 0; });
   }
@@ -54,30 +59,7 @@ bool has(const std::vector<std::string>& facts, const std::string& f) {
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-// examples/sam copied to a fresh directory, with `extra` added to the named door's entry.
-class SamCopy {
- public:
-  SamCopy(const std::string& door, const std::string& extra) {
-    namespace fs = std::filesystem;
-    static int n = 0;
-    dir_ = (fs::temp_directory_path() / ("midas-replan-test-" + std::to_string(::getpid()) + "-" + std::to_string(++n)))
-               .string();
-    fs::create_directories(dir_);
-    for (const char* f : {"domain.pddl", "handlers.yaml", "map.yaml", "map.pgm"})
-      fs::copy_file(kSam + "/" + f, fs::path(dir_) / f, fs::copy_options::overwrite_existing);
-    std::string world = read_file(kSam + "/world.yaml");
-    std::size_t at = world.find("{name: " + door + ",");
-    EXPECT_NE(at, std::string::npos);
-    std::size_t open = world.find("open: true", at);
-    world.insert(open + 10, ", " + extra);
-    write_file_atomically(dir_ + "/world.yaml", world);
-  }
-  ~SamCopy() { std::filesystem::remove_all(dir_); }
-  const std::string& dir() const { return dir_; }
-
- private:
-  std::string dir_;
-};
+using midas::testing::SamCopy;
 
 MissionReport run(const std::string& dir, const std::string& goal, std::vector<std::string> faults, Recorder& rec,
                   int max_replans = 3, std::string trace = "") {
@@ -103,7 +85,7 @@ TEST(Replan, NoReplanWhenTheWorldAgrees) {
 // The living-room door closes while the robot drives along the corridor; opening it would take
 // longer (here) than the way round through the hall, so the new plan drives round.
 TEST(Replan, ADoorClosedMidRouteLeadsToADetour) {
-  SamCopy sam("living-door", "opening_time: 600");
+  SamCopy sam("living-door", "open: true, opening_time: 600");
   Recorder rec;
   MissionReport r = run(sam.dir(), "bring migralgine to the person", {"door-closed=living-door@40"}, rec);
   EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
@@ -164,7 +146,7 @@ TEST(Replan, TheOtherScenesAreSearchedNearestFirst) {
 // The kitchen door closed and one the arm cannot open: the robot stops in front of it, holding the
 // migralgine, and says why.
 TEST(Replan, AnImpossibleGoalStopsSafelyWithTheReason) {
-  SamCopy sam("kitchen-door", "openable: false");
+  SamCopy sam("kitchen-door", "open: true, openable: false");
   Recorder rec;
   MissionReport r = run(sam.dir(), "bring migralgine to the person", {"door-closed=kitchen-door"}, rec);
   EXPECT_EQ(r.outcome, MissionOutcome::Unsolvable);
@@ -222,6 +204,73 @@ TEST(Replan, EachPlanHasItsTraceFile) {
   ASSERT_TRUE(fs::exists(dir / "run.replan-1.jsonl"));
   EXPECT_TRUE(contains(read_file((dir / "run.replan-1.jsonl").string()), "open-door kitchen-door here"));
   fs::remove_all(dir);
+}
+
+// The living-room door has a contact sensor. It closes while the robot drives out of the
+// kitchen: the sensor's report breaks the rest of the plan, so the drive stops at once and the
+// new plan goes round through the hall from where the robot stands; it never drives to the
+// closed door. Without the sensor the same fault is found at the door, later and farther.
+TEST(Replan, ADoorSensorsReportStopsTheDriveAndReplansFromWhereItStands) {
+  SamCopy sensed("living-door", "open: true, sensor: true, opening_time: 600");
+  SamCopy blind("living-door", "open: true, opening_time: 600");
+  Recorder rec, blind_rec;
+  MissionReport r = run(sensed.dir(), "bring migralgine to the person", {"door-closed=living-door@40"}, rec);
+  MissionReport b = run(blind.dir(), "bring migralgine to the person", {"door-closed=living-door@40"}, blind_rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  ASSERT_EQ(r.replans.size(), 1u);
+  EXPECT_EQ(r.replans[0].reason, "the living-door was reported closed");
+  EXPECT_EQ(r.replans[0].failed_state.rfind("move-through-door pt2 pt3 kitchen-door", 0), 0u) << r.replans[0].failed_state;
+  EXPECT_FALSE(rec.visited("move-through-door pt4 pt5 living-door"));
+  EXPECT_TRUE(rec.visited("move-through-door pt9 pt5 hall-living-door"));
+  EXPECT_TRUE(has(r.final_facts, "(position migralgine pt5)"));
+  EXPECT_TRUE(rec.closed_doors.count("living-door"));
+  EXPECT_GT(r.replans[0].latency_seconds, 0.0);
+  // The blind robot met the door and turned back: a longer way and a later arrival.
+  ASSERT_EQ(b.outcome, MissionOutcome::GoalReached) << b.cause;
+  EXPECT_EQ(b.replans.at(0).reason, "the living-door is closed");
+  EXPECT_LT(r.distance_driven_m, b.distance_driven_m);
+  EXPECT_LT(r.simulated, b.simulated);
+}
+
+// The living-room door closes while the arm is grasping at the table. The grasp goes on (an arm
+// is not stopped halfway for a door across the flat); the next action is refused at its entry,
+// and the robot replans from the table before it moves.
+TEST(Replan, AWorldChangeDuringAnArmActionRefusesTheNextActionAndReplans) {
+  SamCopy sensed("living-door", "open: true, sensor: true, opening_time: 600");
+  Recorder rec;
+  MissionReport r = run(sensed.dir(), "bring migralgine to the person", {"door-closed=living-door@20"}, rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  ASSERT_EQ(r.replans.size(), 1u);
+  EXPECT_EQ(r.replans[0].reason, "the living-door was reported closed");
+  const std::string& refused = r.replans[0].failed_state;
+  EXPECT_TRUE(refused.rfind("move-mobile-base", 0) != 0 && refused.rfind("move-through-door", 0) != 0) << refused;
+  EXPECT_FALSE(rec.visited("move-through-door pt4 pt5 living-door"));
+  EXPECT_TRUE(rec.visited("move-through-door pt9 pt5 hall-living-door"));
+  EXPECT_TRUE(has(r.final_facts, "(position migralgine pt5)"));
+}
+
+// A door the plan does not cross closes: the sensor's report changes nothing.
+TEST(Replan, AWorldChangeThatTheRestOfThePlanDoesNotMindIsNoReplan) {
+  SamCopy sensed("bedroom-door", "open: true, sensor: true");
+  Recorder rec;
+  MissionReport r = run(sensed.dir(), "bring migralgine to the person", {"door-closed=bedroom-door@20"}, rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  EXPECT_TRUE(r.replans.empty());
+  EXPECT_EQ(r.plan_length, 14u);
+  EXPECT_TRUE(rec.closed_doors.count("bedroom-door"));  // the fault did happen
+  EXPECT_TRUE(has(r.final_facts, "(position migralgine pt5)"));
+}
+
+// The next arm command fails (a grasp that missed, a pose not reached): the robot plans again from
+// the arm's actual state and carries on.
+TEST(Replan, AnArmFailureIsPlannedAroundFromTheArmsActualState) {
+  Recorder rec;
+  MissionReport r = run(kSam, "bring migralgine to the person", {"arm-fails"}, rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  ASSERT_EQ(r.replans.size(), 1u);
+  EXPECT_TRUE(contains(r.replans[0].reason, "the arm failed")) << r.replans[0].reason;
+  EXPECT_EQ(r.replans[0].failed_state.rfind("arm-position-for-transportation", 0), 0u) << r.replans[0].failed_state;
+  EXPECT_TRUE(has(r.final_facts, "(position migralgine pt5)"));
 }
 
 }  // namespace

@@ -1,0 +1,44 @@
+#pragma once
+// What the robot believes of its home beyond what it sees of itself, and the planning state built
+// from it. The robot knows its own pose, arm, clamp and what it holds; of the rest it knows what
+// the world file says until it observes otherwise: a drive that meets a closed door, a look that
+// does not find an item, a door sensor's report. The supervisor updates the belief from those
+// observations and plans from it (docs/supervisor.md).
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "world/extract.hpp"
+#include "world/world_model.hpp"
+
+namespace midas::robot {
+class SimWorld;
+}
+
+namespace midas::supervisor {
+
+struct Belief {
+  explicit Belief(const world::World& world);  // as the world file describes the home
+
+  std::set<std::string> closed_doors;
+  std::map<std::string, std::string> item_scene;           // believed scene ("": nowhere known)
+  std::map<std::string, std::vector<std::string>> not_in;  // scenes looked in, in vain
+  std::set<std::string> handled;                           // items the gripper has held
+
+  // `item` was not on the scene it was believed on: remember that, and believe it on the nearest
+  // scene not yet looked in (by drive time from waypoint `from` over the connections believed
+  // open). Returns that scene; "" when every scene has been looked in.
+  std::string not_found(const std::string& item, const world::World& world, const world::Connectivity& paths,
+                        const std::string& from);
+};
+
+// The state to plan from: the robot's own state as `seen` shows it (pose, arm, clamp, what it
+// holds and has handled), the items it has not handled where it believes them, the doors as it
+// believes them. A robot stopped between waypoints stands on a virtual waypoint linked to both
+// ends of the connection it was driving along, from `last_waypoint` towards `move_target`.
+world::ProblemState planning_state(const world::World& world, const world::Connectivity& paths, const Belief& belief,
+                                   const robot::SimWorld& seen, const std::string& last_waypoint,
+                                   const std::string& move_target);
+
+}  // namespace midas::supervisor
