@@ -1,5 +1,6 @@
 #include "planner/validate.hpp"
 
+#include <algorithm>
 #include <optional>
 #include <stdexcept>
 
@@ -146,6 +147,14 @@ bool PlanProgress::set(std::string_view fact, bool holds) {
   if (holds) state_.insert(std::move(g));
   else state_.erase(g);
   return true;
+}
+
+std::vector<std::string> PlanProgress::facts() const {
+  std::vector<std::string> out;
+  out.reserve(state_.size());
+  for (const GroundAtom& g : state_) out.push_back(name_of(g));
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 bool PlanProgress::holds(std::string_view fact) const {

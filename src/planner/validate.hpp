@@ -46,6 +46,7 @@ class PlanProgress {
   // does not name a predicate and objects of the problem.
   bool set(std::string_view fact, bool holds);
   bool holds(std::string_view fact) const;
+  std::vector<std::string> facts() const;  // the current state, "(pred obj ...)", sorted
   std::int64_t cost() const { return cost_; }
 
  private:

@@ -307,9 +307,13 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
   };
 
   std::string reason;
+  // What the actions done taught the robot that the world model does not record (the camera
+  // recognised the chosen item), kept across a replan that no failure caused.
+  std::vector<std::string> carried;
   for (int attempt = 0;; ++attempt) {
     world::ProblemState st =
         planning_state(m.world, m.connectivity, belief, robot.world(), last_waypoint, last_move_target(robot));
+    st.facts.insert(st.facts.end(), carried.begin(), carried.end());
     Attempt a = plan_from(st);
     report.planning_seconds += a.plan.planning_seconds;
     if (a.solved.outcome != planner::SearchOutcome::PlanFound) {
@@ -366,12 +370,9 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
     eopts.entry_check = [&](std::string_view, std::string_view state) -> std::string {
       auto it = step_of.find(state);
       if (it == step_of.end()) return "";
-      std::string why = broken;
-      if (why.empty()) {
-        for (; done < it->second; ++done) progress.apply(done);
-        running = it->second;
-        why = progress.check(running);
-      }
+      for (; done < it->second; ++done) progress.apply(done);
+      running = it->second;
+      std::string why = broken.empty() ? progress.check(running) : broken;
       if (why.empty()) return "";
       // The replan starts now: its latency counts from this refusal.
       observed = Clock::now();
@@ -476,8 +477,13 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
     const robot::Event* cause = nullptr;
     for (std::size_t i = first_event; i < robot.events().size(); ++i)
       if (is_failure(robot.events()[i].event.name)) cause = &robot.events()[i].event;
+    carried.clear();
     if (!interrupted.empty() || refused) {
       reason = changed.empty() ? report.cause : changed;
+      for (std::string& f : progress.facts()) {
+        std::string_view predicate = std::string_view(f).substr(1, f.find_first_of(" )") - 1);
+        if (!world::observed_predicate(predicate)) carried.push_back(std::move(f));
+      }
     } else if (cause && cause->name == "Base_MoveFailed" && !field(*cause, "door").empty()) {
       std::string door = field(*cause, "door");
       belief.closed_doors.insert(door);

@@ -238,6 +238,15 @@ Goal parse_goal(const World& world, std::string_view request) {
                           "or give a PDDL goal in parentheses");
 }
 
+bool observed_predicate(std::string_view name) {
+  static const std::set<std::string, std::less<>> written = {
+      "mobile-base", "path", "path-through", "door-open", "door-closed", "door-handle", "arm-pose",
+      "arm-transport", "arm-drop", "arm-hand-over", "approach-x-y-z", "approach-rx-ry-rz", "clamp-open",
+      "not-clamp-open", "clamp-holds", "position", "scene-at", "in-scene", "person-at", "person-holds",
+      "usr-selected-zone"};
+  return written.count(name) > 0;
+}
+
 std::string write_problem(const World& world, const Connectivity& c, const Goal& goal, const ProblemState* state) {
   std::string o;
   auto flat = [](std::string s) {

@@ -82,6 +82,11 @@ struct Goal {
 // listing the known items or scenes when a name is unknown.
 Goal parse_goal(const World& world, std::string_view request);
 
+// The predicates whose facts the world model writes (what the robot observes or knows of its
+// home). A domain's other predicates are the execution's own record (evt-selected-object: the
+// camera has recognised the chosen item), known only from the actions carried out.
+bool observed_predicate(std::string_view name);
+
 // The problem's PDDL text: deterministic (world-file order for objects, waypoint order for paths).
 // Without `state` the initial state is the world file's; with it, the dynamic facts and the doors
 // are the state's (the static ones, approach poses, scenes, paths, still come from the world).

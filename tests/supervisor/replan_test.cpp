@@ -244,6 +244,10 @@ TEST(Replan, AWorldChangeDuringAnArmActionRefusesTheNextActionAndReplans) {
   EXPECT_EQ(r.replans[0].reason, "the living-door was reported closed");
   const std::string& refused = r.replans[0].failed_state;
   EXPECT_TRUE(refused.rfind("move-mobile-base", 0) != 0 && refused.rfind("move-through-door", 0) != 0) << refused;
+  // What the first plan's actions achieved is kept: the camera is not asked again.
+  EXPECT_EQ(std::count_if(rec.states.begin(), rec.states.end(),
+                          [](const std::string& s) { return s.rfind("choose-object-in-scene table migralgine", 0) == 0; }),
+            1);
   EXPECT_FALSE(rec.visited("move-through-door pt4 pt5 living-door"));
   EXPECT_TRUE(rec.visited("move-through-door pt9 pt5 hall-living-door"));
   EXPECT_TRUE(has(r.final_facts, "(position migralgine pt5)"));
