@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "cli/broker_flags.hpp"
 #include "cli/command.hpp"
 #include "common/diagnostic.hpp"
 #include "mqtt/broker.hpp"
@@ -27,7 +28,7 @@ struct Options {
   std::string name;
   std::string dir = "examples/sam";
   std::string broker;
-  std::string username, password, cafile, certfile, keyfile;
+  mqtt::BrokerLogin login;
   std::string prefix = "midas";
   bool quiet = false;
 };
@@ -42,15 +43,7 @@ std::vector<std::string> component_list(const std::string& text) {
 
 int run(const Options& o) {
   mqtt::NodeOptions no;
-  no.broker = mqtt::parse_broker_url(o.broker);
-  no.broker.username = o.username;
-  no.broker.password = o.password;
-  no.broker.cafile = o.cafile;
-  no.broker.certfile = o.certfile;
-  no.broker.keyfile = o.keyfile;
-  if (o.certfile.empty() != o.keyfile.empty())
-    throw InputError(Diagnostic{{o.certfile.empty() ? "--keyfile" : "--certfile", 0, 0},
-                                "give both --certfile and --keyfile, or neither"});
+  no.broker = mqtt::broker_options(o.broker, o.login);
   no.prefix = o.prefix;
   no.components = component_list(o.name);
   if (!o.quiet) no.log = &std::cout;
@@ -64,8 +57,11 @@ int run(const Options& o) {
             << o.prefix << "/'; stop with Ctrl-C" << std::endl;
   auto started = std::chrono::steady_clock::now();
   bool warned = false;
+  std::string fatal;
   while (!g_stop) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    // A refused login or a failed TLS handshake: the connections have stopped trying.
+    if (fatal = node.fatal_error(); !fatal.empty()) break;
     if (!warned && !node.connected() && std::chrono::steady_clock::now() - started > std::chrono::seconds(3)) {
       std::cerr << "midas component: waiting for the broker at " << mqtt::broker_text(no.broker) << "..." << std::endl;
       warned = true;
@@ -74,6 +70,7 @@ int run(const Options& o) {
   node.stop();
   std::signal(SIGINT, old_int);
   std::signal(SIGTERM, old_term);
+  if (!fatal.empty()) throw std::runtime_error(fatal);
   mqtt::NodeStats s = node.stats();
   std::cout << "midas component " << o.name << ": stopped after " << s.runs << " runs, " << s.commands_executed
             << " commands executed, " << s.commands_repeated << " repeats answered from memory, " << s.ticks
@@ -88,11 +85,7 @@ const cli::Registrar reg{
        app.add_option("name", o->name, "base, arm, gripper, camera, display, a list (base,arm) or all")->required();
        app.add_option("--broker", o->broker, "The MQTT broker: mqtt://HOST:PORT or mqtts://HOST:PORT")->required();
        app.add_option("--robot", o->dir, "The robot's directory, whose world.yaml the components simulate (default examples/sam)");
-       app.add_option("--username", o->username, "User name for the broker");
-       app.add_option("--password", o->password, "Password for the broker");
-       app.add_option("--cafile", o->cafile, "TLS: the CA certificate that signed the broker's");
-       app.add_option("--certfile", o->certfile, "TLS: this client's certificate");
-       app.add_option("--keyfile", o->keyfile, "TLS: this client's private key");
+       cli::add_broker_login_flags(app, o->login);
        app.add_option("--topic-prefix", o->prefix, "Root of the MQTT topics (default midas)");
        app.add_flag("-q,--quiet", o->quiet, "Do not print a line per command");
        return cli::Runner([o] { return run(*o); });

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/broker_flags.hpp"
 #include "cli/command.hpp"
 #include "common/diagnostic.hpp"
 #include "plan/plan_io.hpp"
@@ -44,7 +45,8 @@ struct Options {
   int max_replans = 3;
   std::string heuristic = "lmcut";
   bool quiet = false;
-  std::string broker, username, password, cafile, prefix = "midas";
+  std::string broker, prefix = "midas";
+  mqtt::BrokerLogin login;
 };
 
 // The progress lines: the plan, then one line per state and what the display shows the person.
@@ -114,9 +116,7 @@ int run(const Options& o) {
   mo.trace_path = o.trace;
   mo.faults = o.faults;
   mo.broker = o.broker;
-  mo.broker_username = o.username;
-  mo.broker_password = o.password;
-  mo.broker_cafile = o.cafile;
+  mo.broker_login = o.login;
   mo.broker_prefix = o.prefix;
   if (o.max_replans < 0) throw InputError(Diagnostic{{"--max-replans", 0, 0}, "must be 0 or more"});
   mo.max_replans = o.max_replans;
@@ -177,9 +177,7 @@ const cli::Registrar reg{
        app.add_option("--broker", o->broker,
                       "Talk to the components through this MQTT broker (mqtt://HOST:PORT or mqtts://...), "
                       "served by `midas component NAME --broker URL`");
-       app.add_option("--username", o->username, "User name for the broker");
-       app.add_option("--password", o->password, "Password for the broker");
-       app.add_option("--cafile", o->cafile, "TLS: the CA certificate that signed the broker's");
+       cli::add_broker_login_flags(app, o->login);
        app.add_option("--topic-prefix", o->prefix, "Root of the MQTT topics (default midas)");
        return cli::Runner([o] { return run(*o); });
      },

@@ -1,6 +1,10 @@
 #include "mqtt/broker.hpp"
 
+#include <cerrno>
 #include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
 
 #include "common/diagnostic.hpp"
 
@@ -11,6 +15,47 @@ namespace {
   throw InputError(Diagnostic{{std::string(field), 0, 0},
                               "broker URL '" + std::string(url) + "': " + what +
                                   " (expected mqtt://HOST[:PORT] or mqtts://HOST[:PORT])"});
+}
+
+[[noreturn]] void bad_file(std::string_view flag, const std::string& what) {
+  throw InputError(Diagnostic{{std::string(flag), 0, 0}, what});
+}
+
+// The file's text, or InputError at `flag` saying why it cannot be read.
+std::string read_tls_file(const std::string& path, std::string_view flag, std::string_view what) {
+  std::string name = std::string(what) + " '" + path + "'";
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) bad_file(flag, "the " + name + " is a directory, not a file");
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) bad_file(flag, "cannot read the " + name + ": " + std::strerror(errno));
+  std::string text;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, n);
+  bool failed = std::ferror(f) != 0;
+  std::fclose(f);
+  if (failed) bad_file(flag, "cannot read the " + name);
+  return text;
+}
+
+// libmosquitto (through OpenSSL) reads PEM only, and finds out only while connecting; a
+// passphrase would be asked for on the terminal, which a service does not have.
+void check_certificate_file(const std::string& path, std::string_view flag, std::string_view what) {
+  std::string text = read_tls_file(path, flag, what);
+  if (text.find("-----BEGIN CERTIFICATE-----") == std::string::npos)
+    bad_file(flag, "the " + std::string(what) + " '" + path +
+                       "' holds no PEM certificate (no '-----BEGIN CERTIFICATE-----' line; a DER file converts with "
+                       "`openssl x509 -inform der -in FILE -out FILE.pem`)");
+}
+
+void check_key_file(const std::string& path, std::string_view flag) {
+  std::string text = read_tls_file(path, flag, "private key file");
+  if (text.find("-----BEGIN ENCRYPTED PRIVATE KEY-----") != std::string::npos ||
+      text.find("Proc-Type: 4,ENCRYPTED") != std::string::npos)
+    bad_file(flag, "the private key file '" + path +
+                       "' is encrypted, and there is no terminal to ask for its passphrase: decrypt it with "
+                       "`openssl pkey -in FILE -out FILE.plain`");
+  if (text.find("PRIVATE KEY-----") == std::string::npos)
+    bad_file(flag, "the private key file '" + path + "' holds no PEM private key (no '-----BEGIN ... PRIVATE KEY-----' line)");
 }
 
 }  // namespace
@@ -52,6 +97,29 @@ BrokerOptions parse_broker_url(std::string_view url, std::string_view field) {
     b.port = port;
   }
   b.host = std::string(host);
+  return b;
+}
+
+void check_tls_files(const BrokerOptions& b) {
+  if (!b.cafile.empty()) check_certificate_file(b.cafile, "--cafile", "CA file");
+  if (b.certfile.empty() != b.keyfile.empty())
+    bad_file(b.certfile.empty() ? "--keyfile" : "--certfile", "give both --certfile and --keyfile, or neither");
+  if (!b.certfile.empty()) check_certificate_file(b.certfile, "--certfile", "certificate file");
+  if (!b.keyfile.empty()) check_key_file(b.keyfile, "--keyfile");
+}
+
+BrokerOptions broker_options(std::string_view url, const BrokerLogin& login) {
+  BrokerOptions b = parse_broker_url(url);
+  if (!login.password.empty() && login.username.empty())
+    throw InputError(Diagnostic{{"--password", 0, 0}, "a password (--password or MIDAS_BROKER_PASSWORD) needs a user name: give --username too"});
+  b.username = login.username;
+  b.password = login.password;
+  b.cafile = login.cafile;
+  b.certfile = login.certfile;
+  b.keyfile = login.keyfile;
+  // As Mosquitto's own clients do: a CA or a client certificate means TLS, whatever the scheme.
+  if (!b.cafile.empty() || !b.certfile.empty()) b.tls = true;
+  check_tls_files(b);
   return b;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Where the broker is and how to log in: `--broker mqtt://host:port` (or mqtts:// for TLS), with
-// `--username`, `--password`, `--cafile`, `--certfile`, `--keyfile` for a broker that needs them.
+// `--username`, `--password`, `--cafile`, `--certfile`, `--keyfile` for a broker that needs them
+// (docs/mqtt.md, "Security").
 #include <string>
 #include <string_view>
 
@@ -9,7 +10,7 @@ namespace midas::mqtt {
 struct BrokerOptions {
   std::string host = "127.0.0.1";
   int port = 1883;
-  bool tls = false;          // mqtts:// or a CA file given
+  bool tls = false;          // mqtts://, or a CA file given with mqtt://
   std::string username;      // empty: anonymous
   std::string password;
   std::string cafile;        // TLS: the CA that signed the broker's certificate
@@ -24,6 +25,23 @@ struct BrokerOptions {
 // Parses "mqtt://host[:port]" (port 1883) or "mqtts://host[:port]" (port 8883; TLS). Throws
 // InputError at `field` (e.g. "--broker") saying what is wrong.
 BrokerOptions parse_broker_url(std::string_view url, std::string_view field = "--broker");
+
+// How to log in, as `midas run` and `midas component` take it on their command line.
+struct BrokerLogin {
+  std::string username;  // --username
+  std::string password;  // --password (or $MIDAS_BROKER_PASSWORD)
+  std::string cafile;    // --cafile
+  std::string certfile;  // --certfile
+  std::string keyfile;   // --keyfile
+};
+
+// The broker's options from its URL and the login. Checks before any connection what can be
+// checked, naming the flag: a password without a user name, a certificate without its key, TLS
+// files that cannot be read or hold no PEM certificate or key. Throws InputError.
+BrokerOptions broker_options(std::string_view url, const BrokerLogin& login);
+
+// The TLS files' part of that check, for options built by hand (Client::start calls it).
+void check_tls_files(const BrokerOptions& b);
 
 // "mqtt://127.0.0.1:1883", for messages.
 std::string broker_text(const BrokerOptions& b);

@@ -5,6 +5,7 @@
 
 #include <mutex>
 #include <stdexcept>
+#include <string_view>
 
 namespace midas::mqtt {
 namespace {
@@ -16,12 +17,69 @@ void init_library() {
 
 std::string error_text(int rc) { return mosquitto_strerror(rc); }
 
+// A refused CONNACK: MQTT 3.1.1 return codes (1 to 5) or MQTT 5 reason codes (0x80 and up).
+enum class Refusal { Transient, Login, Permanent };
+
+Refusal refusal_of(int rc) {
+  switch (rc) {
+    case 3:     // 3.1.1: server unavailable
+    case 0x88:  // server unavailable
+    case 0x89:  // server busy
+    case 0x97:  // quota exceeded
+    case 0x9F:  // connection rate exceeded
+      return Refusal::Transient;
+    case 4:     // 3.1.1: bad user name or password
+    case 5:     // 3.1.1: not authorised
+    case 0x86:  // bad user name or password
+    case 0x87:  // not authorized
+    case 0x8C:  // bad authentication method
+      return Refusal::Login;
+    default:
+      return Refusal::Permanent;
+  }
+}
+
+std::string refusal_text(int rc) { return rc >= 0x80 ? mosquitto_reason_string(rc) : mosquitto_connack_string(rc); }
+
+// "OpenSSL Error[0]: error:0A000086:SSL routines::certificate verify failed" -> "certificate
+// verify failed": OpenSSL's "error:CODE:LIBRARY:FUNCTION:REASON".
+std::string openssl_reason(std::string_view log_line) {
+  auto at = log_line.find("error:");
+  if (at == std::string_view::npos) return std::string(log_line);
+  std::string_view rest = log_line.substr(at);
+  for (int field = 0; field < 4; ++field) {
+    auto colon = rest.find(':');
+    if (colon == std::string_view::npos) return std::string(log_line.substr(at));
+    rest = rest.substr(colon + 1);
+  }
+  return std::string(rest);
+}
+
+// What the user can do about a failed handshake, from OpenSSL's reason.
+std::string tls_hint(std::string_view reason, const BrokerOptions& b) {
+  auto has = [&](std::string_view s) { return reason.find(s) != std::string_view::npos; };
+  if (has("certificate verify failed")) {
+    std::string text = "the broker's certificate is not signed by ";
+    text += b.cafile.empty() ? "a CA this system trusts" : "the CA of --cafile '" + b.cafile + "'";
+    text += ", or does not name the host '" + b.host + "'";
+    if (b.cafile.empty()) text += "; give its CA with --cafile";
+    return text;
+  }
+  if (has("certificate required")) return "the broker wants a client certificate: give --certfile and --keyfile";
+  if (has("unknown ca") || has("bad certificate") || has("certificate unknown"))
+    return "the broker did not accept the client certificate of --certfile '" + b.certfile + "'";
+  if (has("wrong version number") || has("packet length too long") || has("record layer failure"))
+    return "is " + b.host + ":" + std::to_string(b.port) + " a TLS listener? a plain one takes mqtt://";
+  return {};
+}
+
 }  // namespace
 
 struct Client::Native {
   mosquitto* mosq = nullptr;
   mutable std::mutex error_mutex;
   std::string last_error;
+  std::string fatal_error;
 };
 
 Client::Client(const BrokerOptions& broker, std::string client_id, std::optional<Will> will)
@@ -36,10 +94,27 @@ Client::~Client() {
   mosquitto_destroy(native_->mosq);
 }
 
+void Client::set_fatal(std::string text) {
+  std::lock_guard lock(native_->error_mutex);
+  if (native_->fatal_error.empty()) native_->fatal_error = std::move(text);
+}
+
 void Client::handle_connect(Client& c, int rc) {
   if (rc != 0) {
-    std::lock_guard lock(c.native_->error_mutex);
-    c.native_->last_error = mosquitto_connack_string(rc);
+    std::string why = refusal_text(rc);
+    {
+      std::lock_guard lock(c.native_->error_mutex);
+      c.native_->last_error = why;
+    }
+    Refusal refusal = refusal_of(rc);
+    if (refusal == Refusal::Transient) return;  // libmosquitto tries again
+    std::string where = "the MQTT broker at " + broker_text(c.broker_);
+    if (refusal == Refusal::Permanent) c.set_fatal(where + " refused the connection: " + why);
+    else if (c.broker_.username.empty())
+      c.set_fatal(where + " refused a connection without a username/password (give --username and --password): " + why);
+    else c.set_fatal(where + " refused the username/password (user '" + c.broker_.username + "'): " + why);
+    // Trying again every second would only be refused again (and fill the broker's log).
+    mosquitto_disconnect(c.native_->mosq);
     return;
   }
   for (const std::string& s : c.subscriptions_) mosquitto_subscribe(c.native_->mosq, nullptr, s.c_str(), 1);
@@ -48,7 +123,31 @@ void Client::handle_connect(Client& c, int rc) {
   if (c.on_connect_) c.on_connect_();
 }
 
-void Client::handle_disconnect(Client& c, int) { c.connected_ = false; }
+void Client::handle_disconnect(Client& c, int rc) {
+  // A TLS listener drops a plain CONNECT without a word.
+  if (!c.connected_ && rc == MOSQ_ERR_CONN_LOST && !c.broker_.tls) {
+    std::lock_guard lock(c.native_->error_mutex);
+    c.native_->last_error = "the broker closed the connection before answering (a TLS listener? it takes mqtts://)";
+  }
+  c.connected_ = false;
+}
+
+// libmosquitto tells of a failed TLS handshake only in its log, and its network thread ends
+// there: no reconnection, no callback.
+void Client::handle_log(Client& c, int level, const char* text) {
+  if (level != MOSQ_LOG_ERR || !text) return;
+  std::string_view line = text;
+  if (!line.starts_with("OpenSSL Error")) {
+    std::lock_guard lock(c.native_->error_mutex);
+    if (c.native_->last_error.empty()) c.native_->last_error = std::string(line);
+    return;
+  }
+  std::string reason = openssl_reason(line);
+  std::string hint = tls_hint(reason, c.broker_);
+  std::string what = c.connections_ == 0 ? "TLS handshake with the MQTT broker at " + broker_text(c.broker_) + " failed: "
+                                         : "TLS error on the connection to the MQTT broker at " + broker_text(c.broker_) + ": ";
+  c.set_fatal(what + reason + (hint.empty() ? "" : " (" + hint + ")"));
+}
 
 void Client::handle_message(Client& c, const std::string& topic, const std::string& payload) {
   if (c.on_message_) c.on_message_(topic, payload);
@@ -80,6 +179,11 @@ void Client::start() {
     if (rc != MOSQ_ERR_SUCCESS) throw std::runtime_error("mqtt: bad user name: " + error_text(rc));
   }
   if (broker_.tls || !broker_.cafile.empty() || !broker_.capath.empty()) {
+    check_tls_files(broker_);  // InputError naming the flag, rather than libmosquitto's "invalid arguments"
+    // Only with TLS: libmosquitto formats every log line for a callback, one per packet.
+    mosquitto_log_callback_set(m, [](mosquitto*, void* self, int level, const char* text) {
+      handle_log(*static_cast<Client*>(self), level, text);
+    });
     std::string capath = broker_.capath;
     if (broker_.cafile.empty() && capath.empty()) capath = "/etc/ssl/certs";
     rc = mosquitto_tls_set(m, broker_.cafile.empty() ? nullptr : broker_.cafile.c_str(),
@@ -89,6 +193,7 @@ void Client::start() {
     if (rc != MOSQ_ERR_SUCCESS) throw std::runtime_error("mqtt: TLS options refused: " + error_text(rc));
   }
   rc = mosquitto_connect_async(m, broker_.host.c_str(), broker_.port, broker_.keepalive_s);
+  if (rc == MOSQ_ERR_TLS && !fatal_error().empty()) throw std::runtime_error(fatal_error());
   if (rc != MOSQ_ERR_SUCCESS && rc != MOSQ_ERR_ERRNO)
     throw std::runtime_error("mqtt: cannot connect to " + broker_text(broker_) + ": " + error_text(rc));
   if (rc == MOSQ_ERR_ERRNO) {
@@ -118,6 +223,11 @@ bool Client::publish(const std::string& topic, const std::string& payload, bool 
 std::string Client::last_error() const {
   std::lock_guard lock(native_->error_mutex);
   return native_->last_error;
+}
+
+std::string Client::fatal_error() const {
+  std::lock_guard lock(native_->error_mutex);
+  return native_->fatal_error;
 }
 
 std::string unique_client_id(const std::string& stem) {

@@ -50,12 +50,19 @@ class Client {
   unsigned connections() const { return connections_; }
   // Why the last connection attempt failed (the broker's refusal), empty if none.
   std::string last_error() const;
+  // A failure that trying again will not mend, after which the client has stopped trying: the
+  // broker refused the login ("the MQTT broker at mqtts://... refused the username/password ...")
+  // or the TLS handshake failed ("TLS handshake with the MQTT broker at ... failed: ..."). Empty
+  // if none.
+  std::string fatal_error() const;
   const std::string& id() const { return id_; }
 
  private:
   struct Native;
   static void handle_connect(Client& c, int rc);
   static void handle_disconnect(Client& c, int rc);
+  static void handle_log(Client& c, int level, const char* text);
+  void set_fatal(std::string text);
   static void handle_message(Client& c, const std::string& topic, const std::string& payload);
 
   BrokerOptions broker_;

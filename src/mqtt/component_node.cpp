@@ -86,6 +86,12 @@ bool ComponentNode::connected() const {
   return std::all_of(hosted_.begin(), hosted_.end(), [](const auto& h) { return h->client->connected(); });
 }
 
+std::string ComponentNode::fatal_error() const {
+  for (const auto& h : hosted_)
+    if (std::string e = h->client->fatal_error(); !e.empty()) return e;
+  return {};
+}
+
 NodeStats ComponentNode::stats() const {
   std::lock_guard lock(mutex_);
   return stats_;

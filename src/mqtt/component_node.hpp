@@ -60,6 +60,9 @@ class ComponentNode {
   void stop();
   // True once every component's connection is up.
   bool connected() const;
+  // A failure that retrying will not mend (Client::fatal_error) on one of the connections: a
+  // refused login, a failed TLS handshake. Empty if none.
+  std::string fatal_error() const;
   NodeStats stats() const;
   // The request ids executed in the current run, in order (for tests: none twice).
   std::vector<std::uint64_t> executed() const;

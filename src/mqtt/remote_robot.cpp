@@ -99,6 +99,8 @@ void RemoteRobot::start() {
   };
   while (Clock::now() < deadline) {
     if (client_->connected() && missing().empty()) break;
+    // A refused login or a failed TLS handshake: waiting would not help.
+    if (std::string fatal = client_->fatal_error(); !fatal.empty()) throw std::runtime_error(fatal);
     arrived_.wait_for(lock, std::chrono::milliseconds(20));
   }
   connections_seen_ = client_->connections();
@@ -155,6 +157,7 @@ RemoteRobot::Wait RemoteRobot::wait(Done done, Resend resend) {
     if (!client_->connected()) {
       if (!down_since_) down_since_ = now;
       if (now - *down_since_ >= seconds(options_.reconnect_timeout_s)) return Wait::LinkLost;
+      if (!client_->fatal_error().empty()) return Wait::LinkLost;  // the client has stopped trying
     } else if (down_since_ || client_->connections() != connections_seen_) {
       // Back after an outage: what was sent meanwhile may be lost; send it again, and give the
       // components their full time to come back too.
@@ -185,8 +188,11 @@ RemoteRobot::Wait RemoteRobot::wait(Done done, Resend resend) {
 void RemoteRobot::lose_link() {
   if (lost_) return;
   lost_ = true;
-  link_error_ = "the MQTT broker at " + broker_text(options_.broker) + " could not be reached for " +
-                seconds_text(options_.reconnect_timeout_s) + "; the run was stopped";
+  if (std::string fatal = client_->fatal_error(); !fatal.empty())
+    link_error_ = fatal + "; the run was stopped";
+  else
+    link_error_ = "the MQTT broker at " + broker_text(options_.broker) + " could not be reached for " +
+                  seconds_text(options_.reconnect_timeout_s) + "; the run was stopped";
   if (executor_) executor_->request_stop();
 }
 

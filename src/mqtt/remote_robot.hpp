@@ -22,8 +22,8 @@
 // next one sent to it) ends with the component's failure event (Base_MoveFailed,
 // Manus_ArmCommandFailed, Camera_ObjectNotFound) and a reason. A broker that goes away is waited
 // for: commands and ticks are sent again once it is back (the components answer repeats from
-// memory); after reconnect_timeout_s without it the run is stopped (Executor::request_stop) and
-// nothing more is sent.
+// memory); after reconnect_timeout_s without it (at once if the broker then refuses the login or
+// the TLS handshake) the run is stopped (Executor::request_stop) and nothing more is sent.
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -78,7 +78,8 @@ class RemoteRobot : public robot::CommandPort {
   RemoteRobot& operator=(const RemoteRobot&) = delete;
 
   // Connects and waits until every component is online. Throws std::runtime_error naming what is
-  // missing: the broker (and why it refused), or the components not online.
+  // missing: the broker (and why it refused), or the components not online. A refused login or
+  // a failed TLS handshake throws at once, without waiting for start_timeout_s.
   void start();
 
   // Every event from now on is also posted to the executor (by name); its stop is requested when

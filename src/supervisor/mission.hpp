@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "exec/handler.hpp"
+#include "mqtt/broker.hpp"
 #include "plan/plan.hpp"
 #include "scenario/scenario.hpp"
 #include "world/world_model.hpp"
@@ -49,8 +50,7 @@ struct MissionOptions {
   // with `midas component NAME --broker URL`) instead of in process; docs/mqtt.md. Empty: the
   // in-process simulated robot. Faults are the in-process robot's only.
   std::string broker;
-  std::string broker_username, broker_password;
-  std::string broker_cafile;              // TLS: the CA of the broker's certificate
+  mqtt::BrokerLogin broker_login;         // user name and password, TLS files (docs/mqtt.md, "Security")
   std::string broker_prefix = "midas";    // the topics' root
   // Replans per goal after the world disagreed with the plan (a door found closed, an item not
   // where it was believed); 0: the first failure ends the mission. docs/supervisor.md.

@@ -1,6 +1,6 @@
 #pragma once
-// Processes for the MQTT tests: a Mosquitto broker of their own on a free loopback port, and the
-// component processes. Every child gets SIGTERM when the test process dies (PR_SET_PDEATHSIG),
+// Processes for the MQTT tests: a Mosquitto broker of their own on a free loopback port (plain
+// or TLS, anonymous or with a password file), and the component processes. Every child gets SIGTERM when the test process dies (PR_SET_PDEATHSIG),
 // and the destructors stop what is left, so no broker outlives a failed test.
 #include <fcntl.h>
 #include <netinet/in.h>
@@ -15,10 +15,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "pki.hpp"
 
 namespace midas::mqtt::testing {
 
@@ -117,11 +120,30 @@ class TestBroker {
   struct User {
     std::string name, password;
   };
-  explicit TestBroker(std::vector<User> users = {}) : port_(free_port()) {
-    // Started as root, mosquitto drops to its own user, which must read the password file.
+  struct Config {
+    std::vector<User> users;           // empty: anonymous clients welcome
+    bool tls = false;                  // a TLS listener, with the certificates of pki()
+    bool require_certificate = false;  // TLS: clients must show a certificate signed by pki().ca()
+  };
+  explicit TestBroker(std::vector<User> users = {}) : TestBroker(Config{std::move(users)}) {}
+  explicit TestBroker(const Config& config) : port_(free_port()), tls_(config.tls) {
+    // Started as root, mosquitto drops to its own user, which must read the password file and
+    // the broker's key (throwaway ones).
     std::filesystem::permissions(dir_.file(""), std::filesystem::perms(0755));
     std::ofstream conf(dir_.file("mosquitto.conf"));
-    conf << "listener " << port_ << " 127.0.0.1\npersistence false\nset_tcp_nodelay true\n";
+    conf << "listener " << port_ << " 127.0.0.1\n";
+    if (config.tls) {
+      std::filesystem::create_directory(dir_.file("pki"));
+      pki_ = std::make_unique<TestPki>(dir_.file("pki"));
+      for (const auto& f : std::filesystem::directory_iterator(dir_.file("pki")))
+        std::filesystem::permissions(f.path(), std::filesystem::perms(0644));
+      conf << "cafile " << pki_->ca() << "\ncertfile " << pki_->server_cert() << "\nkeyfile " << pki_->server_key()
+           << "\nrequire_certificate " << (config.require_certificate ? "true" : "false") << "\n";
+    }
+    // Without set_tcp_nodelay the lock-step ticks wait for delayed ACKs, 40 ms each (through TLS
+    // a mission takes minutes instead of seconds).
+    conf << "persistence false\nset_tcp_nodelay true\n";
+    const std::vector<User>& users = config.users;
     if (users.empty()) {
       conf << "allow_anonymous true\n";
     } else {
@@ -137,7 +159,12 @@ class TestBroker {
     start();
   }
   int port() const { return port_; }
-  std::string url() const { return "mqtt://127.0.0.1:" + std::to_string(port_); }
+  std::string url() const { return (tls_ ? "mqtts://127.0.0.1:" : "mqtt://127.0.0.1:") + std::to_string(port_); }
+  // The certificates of a TLS broker (Config::tls).
+  const TestPki& pki() const {
+    if (!pki_) throw std::logic_error("not a TLS broker");
+    return *pki_;
+  }
   std::string log() const { return dir_.file("broker.log"); }
   const TempDir& dir() const { return dir_; }
 
@@ -162,6 +189,8 @@ class TestBroker {
  private:
   TempDir dir_;
   int port_;
+  bool tls_;
+  std::unique_ptr<TestPki> pki_;
   ChildProcess process_;
 };
 

@@ -1,29 +1,16 @@
 // `midas component` and `midas run --broker` on the SAM apartment (examples/sam), as a user runs them.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <sstream>
 
 #include "broker.hpp"
+#include "cli.hpp"
 
 namespace midas::mqtt {
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out;
-};
-
-CliRun midas(const std::string& args) {
-  CliRun r;
-  FILE* p = ::popen((std::string(MIDAS_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  std::array<char, 4096> buf;
-  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), p)) > 0;) r.out.append(buf.data(), n);
-  int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using testing::CliRun;
+using testing::midas;
 
 // The progress lines without the ones that hold wall-clock figures.
 std::string progress(const std::string& out) {
@@ -35,7 +22,7 @@ std::string progress(const std::string& out) {
 }
 
 TEST(ComponentCli, RunThroughTheBrokerPrintsWhatTheInProcessRunPrints) {
-  if (!testing::have_mosquitto()) GTEST_SKIP() << "no " << testing::kMosquitto << " (scripts/setup installs mosquitto)";
+  ASSERT_TRUE(testing::have_mosquitto()) << "no " << testing::kMosquitto << " (scripts/setup installs mosquitto)";
   testing::TestBroker broker;
   testing::ChildProcess components({MIDAS_BINARY, "component", "all", "--broker", broker.url(), "--topic-prefix", "cli"},
                                    broker.dir().file("component.out"));

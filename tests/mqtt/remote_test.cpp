@@ -25,8 +25,9 @@ using testing::ChildProcess;
 using testing::Outcome;
 using testing::TestBroker;
 
+// A missing broker fails the test, never skips it: scripts/setup installs mosquitto.
 #define REQUIRE_MOSQUITTO() \
-  if (!testing::have_mosquitto()) GTEST_SKIP() << "no " << testing::kMosquitto << " (scripts/setup installs mosquitto)"
+  ASSERT_TRUE(testing::have_mosquitto()) << "no " << testing::kMosquitto << " (scripts/setup installs mosquitto)"
 
 class Remote : public ::testing::Test {
  protected:
@@ -267,7 +268,9 @@ TEST(RemoteAuth, UsernameAndPassword) {
     intruder.start();
     ADD_FAILURE() << "a wrong password was accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("no connection to the MQTT broker"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the MQTT broker at " + broker.url() + " refused the username/password"),
+              std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("not authori"), std::string::npos) << e.what();
   }
 
