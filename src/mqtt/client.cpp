@@ -3,9 +3,14 @@
 #include <mosquitto.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <condition_variable>
+#include <cerrno>
+#include <cstring>
 #include <mutex>
 #include <stdexcept>
 #include <string_view>
+#include <thread>
 
 namespace midas::mqtt {
 namespace {
@@ -41,18 +46,31 @@ Refusal refusal_of(int rc) {
 
 std::string refusal_text(int rc) { return rc >= 0x80 ? mosquitto_reason_string(rc) : mosquitto_connack_string(rc); }
 
-// "OpenSSL Error[0]: error:0A000086:SSL routines::certificate verify failed" -> "certificate
-// verify failed": OpenSSL's "error:CODE:LIBRARY:FUNCTION:REASON".
-std::string openssl_reason(std::string_view log_line) {
+// "OpenSSL Error[0]: error:0A000086:SSL routines::certificate verify failed": OpenSSL's
+// "error:CODE:LIBRARY:FUNCTION:REASON".
+struct OpensslError {
+  std::string library;  // "SSL routines", "system library", ...
+  std::string reason;   // "certificate verify failed"
+};
+
+OpensslError openssl_error(std::string_view log_line) {
   auto at = log_line.find("error:");
-  if (at == std::string_view::npos) return std::string(log_line);
+  if (at == std::string_view::npos) return {{}, std::string(log_line)};
   std::string_view rest = log_line.substr(at);
-  for (int field = 0; field < 4; ++field) {
+  std::string_view fields[4];
+  for (std::string_view& f : fields) {
     auto colon = rest.find(':');
-    if (colon == std::string_view::npos) return std::string(log_line.substr(at));
+    if (colon == std::string_view::npos) return {{}, std::string(log_line.substr(at))};
+    f = rest.substr(0, colon);
     rest = rest.substr(colon + 1);
   }
-  return std::string(rest);
+  return {std::string(fields[2]), std::string(rest)};
+}
+
+// A connection cut (the broker stopped, the network went away) is worth another attempt; a
+// certificate or protocol the broker and the client do not agree on is not.
+bool is_connection_cut(const OpensslError& e) {
+  return e.library == "system library" || e.reason.find("unexpected eof") != std::string::npos;
 }
 
 // What the user can do about a failed handshake, from OpenSSL's reason.
@@ -80,6 +98,10 @@ struct Client::Native {
   mutable std::mutex error_mutex;
   std::string last_error;
   std::string fatal_error;
+  std::thread network;
+  std::mutex stop_mutex;
+  std::condition_variable stop_requested;
+  std::atomic<bool> stopping{false};
 };
 
 Client::Client(const BrokerOptions& broker, std::string client_id, std::optional<Will> will)
@@ -132,21 +154,24 @@ void Client::handle_disconnect(Client& c, int rc) {
   c.connected_ = false;
 }
 
-// libmosquitto tells of a failed TLS handshake only in its log, and its network thread ends
-// there: no reconnection, no callback.
+// libmosquitto tells what went wrong in TLS only in its log.
 void Client::handle_log(Client& c, int level, const char* text) {
   if (level != MOSQ_LOG_ERR || !text) return;
   std::string_view line = text;
+  std::string where = broker_text(c.broker_);
   if (!line.starts_with("OpenSSL Error")) {
     std::lock_guard lock(c.native_->error_mutex);
-    if (c.native_->last_error.empty()) c.native_->last_error = std::string(line);
+    c.native_->last_error = std::string(line);
     return;
   }
-  std::string reason = openssl_reason(line);
-  std::string hint = tls_hint(reason, c.broker_);
-  std::string what = c.connections_ == 0 ? "TLS handshake with the MQTT broker at " + broker_text(c.broker_) + " failed: "
-                                         : "TLS error on the connection to the MQTT broker at " + broker_text(c.broker_) + ": ";
-  c.set_fatal(what + reason + (hint.empty() ? "" : " (" + hint + ")"));
+  OpensslError e = openssl_error(line);
+  if (c.connected_ || is_connection_cut(e)) {  // the network thread tries again
+    std::lock_guard lock(c.native_->error_mutex);
+    c.native_->last_error = "TLS: " + e.reason;
+    return;
+  }
+  std::string hint = tls_hint(e.reason, c.broker_);
+  c.set_fatal("TLS handshake with the MQTT broker at " + where + " failed: " + e.reason + (hint.empty() ? "" : " (" + hint + ")"));
 }
 
 void Client::handle_message(Client& c, const std::string& topic, const std::string& payload) {
@@ -159,6 +184,8 @@ void Client::start() {
   mosquitto_int_option(m, MOSQ_OPT_PROTOCOL_VERSION, MQTT_PROTOCOL_V311);
   // Small messages in lock step: Nagle's algorithm would hold each one back for the last ACK.
   mosquitto_int_option(m, MOSQ_OPT_TCP_NODELAY, 1);
+  // publish() from other threads only queues and wakes run_network(), which writes.
+  mosquitto_threaded_set(m, true);
   mosquitto_connect_callback_set(m, [](mosquitto*, void* self, int rc) { handle_connect(*static_cast<Client*>(self), rc); });
   mosquitto_disconnect_callback_set(m, [](mosquitto*, void* self, int rc) {
     handle_disconnect(*static_cast<Client*>(self), rc);
@@ -167,7 +194,6 @@ void Client::start() {
     std::string payload(static_cast<const char*>(msg->payload), static_cast<std::size_t>(msg->payloadlen));
     handle_message(*static_cast<Client*>(self), msg->topic, payload);
   });
-  mosquitto_reconnect_delay_set(m, broker_.reconnect_delay_s, broker_.reconnect_delay_s, false);
   int rc = MOSQ_ERR_SUCCESS;
   if (will_) {
     rc = mosquitto_will_set(m, will_->topic.c_str(), static_cast<int>(will_->payload.size()), will_->payload.data(), 1,
@@ -192,25 +218,60 @@ void Client::start() {
                            broker_.keyfile.empty() ? nullptr : broker_.keyfile.c_str(), nullptr);
     if (rc != MOSQ_ERR_SUCCESS) throw std::runtime_error("mqtt: TLS options refused: " + error_text(rc));
   }
-  rc = mosquitto_connect_async(m, broker_.host.c_str(), broker_.port, broker_.keepalive_s);
-  if (rc == MOSQ_ERR_TLS && !fatal_error().empty()) throw std::runtime_error(fatal_error());
-  if (rc != MOSQ_ERR_SUCCESS && rc != MOSQ_ERR_ERRNO)
-    throw std::runtime_error("mqtt: cannot connect to " + broker_text(broker_) + ": " + error_text(rc));
-  if (rc == MOSQ_ERR_ERRNO) {
-    // Connection refused for now (the broker is not up yet): the network thread retries.
-    std::lock_guard lock(native_->error_mutex);
-    native_->last_error = error_text(rc);
-  }
-  rc = mosquitto_loop_start(m);
-  if (rc != MOSQ_ERR_SUCCESS) throw std::runtime_error("mqtt: cannot start the network thread: " + error_text(rc));
+  native_->stopping = false;
+  native_->network = std::thread([this] { run_network(); });
   started_ = true;
+}
+
+// Instead of mosquitto_loop_start: libmosquitto 2.0's thread ends for good at any TLS error, a
+// broker's restart included ("unexpected eof while reading"), and its reconnection retries a
+// refused handshake forever. This one tries again every reconnect_delay_s unless the failure is
+// final (fatal_error) or stop() was called. The attempts block (a refused port fails at once):
+// libmosquitto's non-blocking TLS connection to a port nobody listens on hangs until the
+// keepalive runs out.
+void Client::run_network() {
+  mosquitto* m = native_->mosq;
+  bool linked = attempt(true);  // a connection, or its CONNACK awaited
+  while (true) {
+    if (linked) {
+      // After stop(), only as long as the DISCONNECT is on its way out.
+      if (native_->stopping && !connected_) return;
+      if (mosquitto_loop(m, 1000, 1) == MOSQ_ERR_SUCCESS) continue;
+      linked = false;  // lost, refused, or ended by stop()
+    }
+    {
+      std::unique_lock lock(native_->stop_mutex);
+      if (native_->stopping || !fatal_error().empty()) return;
+      native_->stop_requested.wait_for(lock, std::chrono::seconds(broker_.reconnect_delay_s),
+                                       [&] { return native_->stopping.load(); });
+      if (native_->stopping) return;
+    }
+    linked = attempt(false);
+  }
+}
+
+bool Client::attempt(bool first) {
+  mosquitto* m = native_->mosq;
+  int rc = first ? mosquitto_connect(m, broker_.host.c_str(), broker_.port, broker_.keepalive_s) : mosquitto_reconnect(m);
+  if (rc == MOSQ_ERR_SUCCESS) return true;
+  std::string why = rc == MOSQ_ERR_ERRNO ? std::strerror(errno) : error_text(rc);
+  std::lock_guard lock(native_->error_mutex);
+  // A TLS failure's own words (from the log) say more than "A TLS error occurred."
+  if (rc != MOSQ_ERR_TLS || native_->last_error.empty()) native_->last_error = why;
+  return false;
 }
 
 void Client::stop() {
   if (!started_) return;
   started_ = false;
+  {
+    std::lock_guard lock(native_->stop_mutex);
+    native_->stopping = true;
+  }
+  native_->stop_requested.notify_all();
+  // Sends DISCONNECT (so the broker does not send the will); the loop ends when it is out.
   mosquitto_disconnect(native_->mosq);
-  mosquitto_loop_stop(native_->mosq, false);
+  native_->network.join();
   connected_ = false;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// One MQTT connection (libmosquitto, MQTT 3.1.1, QoS 1), run by libmosquitto's own network
-// thread, which also reconnects after the broker went away. Subscriptions are renewed and the
+// One MQTT connection (libmosquitto, MQTT 3.1.1, QoS 1), run by a network thread of its own,
+// which also reconnects after the broker went away (a TLS connection too), and gives up only on
+// what trying again will not mend: a refused login, a failed TLS handshake (fatal_error()). Subscriptions are renewed and the
 // `on_connect` callback runs again at every (re)connection, so a caller re-announces itself there.
 // Callbacks run on the network thread; publish() may be called from any thread.
 #include <atomic>
@@ -35,8 +36,8 @@ class Client {
   void on_connect(ConnectFn fn) { on_connect_ = std::move(fn); }
   void subscribe(std::string topic_filter) { subscriptions_.push_back(std::move(topic_filter)); }
 
-  // Starts connecting in the background; throws std::runtime_error when libmosquitto refuses the
-  // options (bad TLS files, ...). A broker that is not there yet is retried.
+  // Starts connecting in the background; throws InputError or std::runtime_error when the options
+  // are refused (TLS files that cannot be read, ...). A broker that is not there yet is retried.
   void start();
   // Ends the connection cleanly: the broker does not send the will.
   void stop();
@@ -62,6 +63,8 @@ class Client {
   static void handle_connect(Client& c, int rc);
   static void handle_disconnect(Client& c, int rc);
   static void handle_log(Client& c, int level, const char* text);
+  void run_network();
+  bool attempt(bool first);  // one connection attempt; false: try again later
   void set_fatal(std::string text);
   static void handle_message(Client& c, const std::string& topic, const std::string& payload);
 

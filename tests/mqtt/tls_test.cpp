@@ -106,6 +106,47 @@ TEST_F(Tls, SeedScenarioThroughTlsWithThePasswordIsAsInProcess) {
   EXPECT_EQ(components.stats().commands_executed, robot.commands().size());
 }
 
+// libmosquitto's own network thread ends for good at a TLS connection's abrupt end; the
+// client's own thread must reconnect as over plain TCP.
+TEST_F(Tls, BrokerRestartMidMissionIsSurvived) {
+  world::RoutePlanner planner(world_);
+  robot::SimRobot sim(world_, planner);
+  testing::Outcome local = testing::run_scenario(testing::table2_scenario(), sim);
+
+  BrokerOptions b = login(kPassword, broker_->pki().ca());
+  ComponentNode components(world_, node(b));
+  components.start();
+  RemoteRobot robot(world_, remote(b));
+  robot.start();
+  int restarts = 0;
+  testing::Outcome out = testing::run_scenario(testing::table2_scenario(), robot, [&](exec::Executor&) {
+    if (restarts == 0 && robot.world().robot_waypoint.empty()) {  // the base on its way to pt2
+      broker_->restart();
+      ++restarts;
+    }
+  });
+  EXPECT_EQ(restarts, 1);
+  EXPECT_EQ(out.final_state(), "PlanCompleted") << out.failure << robot.link_error();
+  EXPECT_EQ(out.states, local.states);
+  EXPECT_EQ(out.facts, local.facts);
+  EXPECT_GE(robot.stats().reconnections, 1u);
+  EXPECT_EQ(components.stats().commands_executed, robot.commands().size()) << "a command lost or executed twice";
+}
+
+TEST_F(Tls, ComponentsStartedBeforeTheBrokerConnectOnceItIsUp) {
+  broker_->stop();
+  BrokerOptions b = login(kPassword, broker_->pki().ca());
+  ComponentNode components(world_, node(b));
+  components.start();
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // an attempt or two on a closed port
+  EXPECT_FALSE(components.connected());
+  broker_->start();
+  EXPECT_TRUE(eventually([&] { return components.connected(); }));
+  EXPECT_EQ(components.fatal_error(), "");
+  RemoteRobot robot(world_, remote(b));
+  EXPECT_NO_THROW(robot.start());
+}
+
 TEST_F(Tls, WrongPasswordIsRefusedAtOnceSayingSo) {
   RemoteRobot robot(world_, remote(login("wrong", broker_->pki().ca())));
   std::string e = text_of([&] { robot.start(); });
@@ -127,6 +168,35 @@ TEST_F(Tls, NoLoginIsRefusedAtOnceSayingWhatIsMissing) {
   EXPECT_NE(e.find("refused a connection without a username/password (give --username and --password)"),
             std::string::npos)
       << e;
+}
+
+TEST_F(Tls, BrokerThatStartsRefusingTheLoginMidRunStopsTheRunAtOnce) {
+  BrokerOptions b = login(kPassword, broker_->pki().ca());
+  ComponentNode components(world_, node(b));
+  components.start();
+  RemoteOptions o = remote(b);
+  // Far longer than the test takes: the refusal must stop the run, not this time-out.
+  o.reconnect_timeout_s = 120;
+  RemoteRobot robot(world_, o);
+  robot.start();
+  bool changed = false;
+  testing::Outcome out = testing::run_scenario(testing::table2_scenario(), robot, [&](exec::Executor&) {
+    if (!changed && robot.world().robot_waypoint.empty()) {  // on the way from pt1 to pt2
+      std::string cmd = "/usr/bin/mosquitto_passwd -b " + broker_->dir().file("passwd") + " robot changed";
+      ASSERT_EQ(std::system(cmd.c_str()), 0);
+      broker_->restart();
+      changed = true;
+    }
+  });
+  ASSERT_TRUE(changed);
+  EXPECT_TRUE(robot.link_lost());
+  EXPECT_NE(robot.link_error().find("the MQTT broker at " + url() + " refused the username/password (user 'robot')"),
+            std::string::npos)
+      << robot.link_error();
+  EXPECT_NE(robot.link_error().find("the run was stopped"), std::string::npos) << robot.link_error();
+  EXPECT_EQ(out.result.reason, exec::EndReason::StopRequested);
+  EXPECT_FALSE(robot.world().holds("(position migralgine pt5)"));
+  EXPECT_TRUE(eventually([&] { return !components.fatal_error().empty(); }));
 }
 
 TEST_F(Tls, CaThatDidNotSignTheBrokersCertificateFailsTheHandshake) {
