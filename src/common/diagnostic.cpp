@@ -1,7 +1,17 @@
 #include "common/diagnostic.hpp"
 
+#include <ostream>
+
 namespace midas {
 namespace {
+
+// The name given last on this thread: a reader makes a location per node from one file's name,
+// and they all share it.
+std::shared_ptr<const std::string> shared_name(std::string_view name) {
+  thread_local std::shared_ptr<const std::string> last;
+  if (!last || *last != name) last = std::make_shared<const std::string>(name);
+  return last;
+}
 
 std::string_view line_of(std::string_view source, int line) {
   int current = 1;
@@ -30,9 +40,22 @@ std::string join_messages(const std::vector<Diagnostic>& ds) {
 
 }  // namespace
 
+FileName::FileName(const std::string& name) : FileName(std::string_view(name)) {}
+FileName::FileName(const char* name) : FileName(std::string_view(name ? name : "")) {}
+FileName::FileName(std::string_view name) {
+  if (!name.empty()) name_ = shared_name(name);
+}
+
+const std::string& FileName::str() const {
+  static const std::string none;
+  return name_ ? *name_ : none;
+}
+
+std::ostream& operator<<(std::ostream& out, const FileName& f) { return out << f.str(); }
+
 std::string format_diagnostic(const Diagnostic& d, std::string_view source, std::string_view severity) {
   std::string out;
-  if (!d.where.file.empty()) out += d.where.file + ":";
+  if (!d.where.file.empty()) out.append(d.where.file.str()).append(1, ':');
   if (d.where.line > 0) {
     out += std::to_string(d.where.line) + ":";
     if (d.where.column > 0) out += std::to_string(d.where.column) + ":";

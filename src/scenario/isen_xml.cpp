@@ -75,7 +75,7 @@ std::size_t raw_offset(std::string_view raw, std::size_t decoded, bool entities)
 
 class IsenReader {
  public:
-  IsenReader(std::string_view text, const std::string& file) : source_(text), lines_(text, file), buffer_(text) {}
+  IsenReader(std::string_view text, const std::string& file) : source_(text), lines_(text, FileName(file)), buffer_(text) {}
 
   Scenario read() {
     // Parse in place so that every name and value points into buffer_ at its source offset.
@@ -208,7 +208,7 @@ class IsenReader {
   template <std::size_t N>
   std::array<pugi::xml_attribute, N> allow_attributes(pugi::xml_node n, const char* const (&names)[N]) {
     std::array<pugi::xml_attribute, N> found;
-    for (pugi::xml_attribute a : n.attributes()) {
+    for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute()) {
       const char* raw = a.name();
       std::size_t k = 0;
       while (k < N && !same(raw, names[k])) ++k;
@@ -221,7 +221,7 @@ class IsenReader {
     return found;
   }
   void no_attributes(pugi::xml_node n) {
-    for (pugi::xml_attribute a : n.attributes()) unknown_attribute(n, a, nullptr, 0);
+    for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute()) unknown_attribute(n, a, nullptr, 0);
   }
   void unknown_attribute(pugi::xml_node n, pugi::xml_attribute a, const char* const* names, std::size_t count) {
     std::string_view name = a.name();
@@ -232,15 +232,16 @@ class IsenReader {
                       (list.empty() ? std::string(" (it takes none)") : " (expected " + list + ")"));
   }
 
-  // `context` names the owner in the message ("of state 'x'"); built only when the attribute is missing.
-  std::optional<std::string> required(pugi::xml_node n, pugi::xml_attribute a, const char* attr,
-                                      const std::string* context = nullptr, const char* context_kind = nullptr) {
-    if (!a) {
-      std::string what = context ? std::string(" ") + context_kind + " " + quoted(*context) : std::string();
-      report(at(n), tag(n.name()) + what + " needs a " + attr + " attribute");
-      return std::nullopt;
+  // Sets `out` to the attribute's value, or reports it missing. `context` names the owner in the
+  // message ("of state 'x'"); built only when the attribute is missing.
+  void required(pugi::xml_node n, pugi::xml_attribute a, const char* attr, std::string& out,
+                const std::string* context = nullptr, const char* context_kind = nullptr) {
+    if (a) {
+      out = a.value();
+      return;
     }
-    return std::string(a.value());
+    std::string what = context ? std::string(" ") + context_kind + " " + quoted(*context) : std::string();
+    report(at(n), tag(n.name()) + what + " needs a " + attr + " attribute");
   }
 
   void properties(pugi::xml_node set, Scenario& scenario) {
@@ -249,7 +250,7 @@ class IsenReader {
     for (pugi::xml_node n : set.children()) {
       if (!element(n, "IsenPropertiesSet")) continue;
       if (is(n, "constant") || is(n, "variable")) scenario.variables.push_back(variable(n));
-      else if (is(n, "sequence")) scenario.sequences.push_back(sequence(n));
+      else if (is(n, "sequence")) sequence(n, scenario.sequences.emplace_back());
       else if (is(n, "agent")) scenario.agents.push_back(agent(n));
       else unknown(n, "IsenPropertiesSet", "constant, variable, sequence or agent");
     }
@@ -262,7 +263,7 @@ class IsenReader {
     const char* what = v.constant ? "constant" : "variable";
     auto [name, type, contents] = allow_attributes(n, {"name", "type", "contents"});
     no_children(n);
-    v.name = required(n, name, "name").value_or("");
+    required(n, name, "name", v.name);
     std::string label = std::string(what) + " " + quoted(v.name);
     if (!type) {
       report(at(n), label + " needs a type attribute (integer, boolean, string or vector)");
@@ -293,27 +294,28 @@ class IsenReader {
     return v;
   }
 
-  // The handler call held as text by <action> or <condition>.
-  std::optional<HandlerCall> call(pugi::xml_node n) {
+  // Reads the handler call held as text by <action> or <condition> into `out`, which is left as it
+  // was when there is none (reported).
+  bool call(pugi::xml_node n, HandlerCall& out) {
     no_attributes(n);
     pugi::xml_node text;
     bool several = false;
-    for (pugi::xml_node c : n.children()) {
+    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
       if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
         several = several || text;
         if (!text) text = c;
       } else if (c.type() == pugi::node_element) {
         report(at(c), "<" + std::string(n.name()) + "> holds a handler call as text, not an element <" + c.name() + ">");
-        return std::nullopt;
+        return false;
       }
     }
     if (!text) {
       report(at(n), "empty <" + std::string(n.name()) + ">: expected a handler call such as Name(arg=value)");
-      return std::nullopt;
+      return false;
     }
     if (several) {
       report(at(n), "<" + std::string(n.name()) + "> is split in pieces; write the handler call as one text");
-      return std::nullopt;
+      return false;
     }
     std::string_view value = text.value();
     const char* p = text.value();
@@ -325,46 +327,45 @@ class IsenReader {
       return in_buffer ? lines_.at(off + raw_offset(raw, decoded, entities)) : at(n);
     };
     try {
-      HandlerCall c = parse_handler_call(value);
+      out = parse_handler_call(value);
       std::size_t first = value.find_first_not_of(" \t\r\n");
-      c.where = locate(first == std::string_view::npos ? 0 : first);
-      return c;
+      out.where = locate(first == std::string_view::npos ? 0 : first);
+      return true;
     } catch (const HandlerCallError& e) {
       report(locate(e.offset()), e.what());
-      return std::nullopt;
+      return false;
     }
   }
 
   void calls(pugi::xml_node block, std::vector<HandlerCall>& out) {
     no_attributes(block);
-    for (pugi::xml_node n : block.children()) {
+    for (pugi::xml_node n = block.first_child(); n; n = n.next_sibling()) {
       if (!element(n, block.name())) continue;
       if (is(n, "action")) {
-        if (auto c = call(n)) out.push_back(std::move(*c));
+        if (!call(n, out.emplace_back())) out.pop_back();
       } else {
         unknown(n, block.name(), "action");
       }
     }
   }
 
-  Trigger trigger(pugi::xml_node n, const std::string& state) {
-    Trigger t;
+  void trigger(pugi::xml_node n, const std::string& state, Trigger& t) {
     t.where = at(n);
     bool event = is(n, "on_event");
     t.kind = event ? Trigger::Kind::Event : Trigger::Kind::Condition;
     if (event) {
       auto [name, note] = allow_attributes(n, {"name", "note"});
-      t.event = required(n, name, "name", &state, "of state").value_or("");
-      t.note = note.value();
+      required(n, name, "name", t.event, &state, "of state");
+      if (note) t.note = note.value();
     } else {
       auto [note] = allow_attributes(n, {"note"});
-      t.note = note.value();
+      if (note) t.note = note.value();
     }
     bool has_condition = false, has_transition = false;
-    for (pugi::xml_node c : n.children()) {
+    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
       if (!element(c, n.name())) continue;
       if (is(c, "action")) {
-        if (auto a = call(c)) t.actions.push_back(std::move(*a));
+        if (!call(c, t.actions.emplace_back())) t.actions.pop_back();
       } else if (is(c, "transition")) {
         if (has_transition) {
           report(at(c), "a second <transition> in one <" + std::string(n.name()) + ">; a trigger leads to one state");
@@ -386,67 +387,62 @@ class IsenReader {
           continue;
         }
         has_condition = true;
-        if (auto cond = call(c)) t.condition = std::move(*cond);
-        else t.condition.handler = "Unreadable";  // reported already; keeps the checker quiet
+        if (!call(c, t.condition)) t.condition.handler = "Unreadable";  // reported already; keeps the checker quiet
       } else {
         unknown(c, n.name(), event ? "action or transition" : "condition, action or transition");
       }
     }
     if (!event && !has_condition)
       report(at(n), "<on_condition> of state " + quoted(state) + " needs a <condition> (a handler call returning BOOLEAN)");
-    return t;
   }
 
-  State state(pugi::xml_node n) {
-    State st;
+  void state(pugi::xml_node n, State& st) {
     st.where = at(n);
     auto [name, type, note] = allow_attributes(n, {"name", "type", "note"});
-    st.name = required(n, name, "name").value_or("");
-    st.note = note.value();
+    required(n, name, "name", st.name);
+    if (note) st.note = note.value();
     if (type) {
       if (auto k = parse_kind(type.value())) st.kind = *k;
       else
         report(value_at(type), "unknown state type " + quoted(type.value()) + " of state " + quoted(st.name) +
                                    " (expected INITIAL_STATE, NORMAL_STATE or FINAL_STATE)");
     }
-    for (pugi::xml_node c : n.children()) {
+    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
       if (!element(c, "state")) continue;
       if (is(c, "on_entry")) calls(c, st.on_entry);
       else if (is(c, "on_do")) calls(c, st.on_do);
       else if (is(c, "on_exit")) calls(c, st.on_exit);
-      else if (is(c, "on_event") || is(c, "on_condition")) st.triggers.push_back(trigger(c, st.name));
+      else if (is(c, "on_event") || is(c, "on_condition")) trigger(c, st.name, st.triggers.emplace_back());
       else unknown(c, "state", "on_entry, on_do, on_exit, on_event or on_condition");
     }
-    return st;
   }
 
-  Sequence sequence(pugi::xml_node n) {
-    Sequence seq;
+  void sequence(pugi::xml_node n, Sequence& seq) {
     seq.where = at(n);
     auto [name] = allow_attributes(n, {"name"});
-    seq.name = required(n, name, "name").value_or("");
+    required(n, name, "name", seq.name);
     // A plan's sequence may hold 100,000 states: size the vector once instead of moving them all
     // each time it grows.
+    // Each state is read in its place in the vector, and moved out again if it is AllStates.
     std::size_t states = 0;
-    for (pugi::xml_node c : n.children("state")) (void)c, ++states;
+    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) states += is(c, "state");
     seq.states.reserve(states);
-    for (pugi::xml_node c : n.children()) {
+    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
       if (!element(c, "sequence")) continue;
       if (!is(c, "state")) {
         unknown(c, "sequence", "state");
         continue;
       }
-      State st = state(c);
-      if (st.name != kAllStates) {
-        seq.states.push_back(std::move(st));
-      } else if (seq.all_states) {
+      State& st = seq.states.emplace_back();
+      state(c, st);
+      if (st.name != kAllStates) continue;
+      if (seq.all_states)
         report(st.where, "a second AllStates in sequence " + quoted(seq.name) + " (the first is at line " +
                              std::to_string(seq.all_states->where.line) + ")");
-      } else {
+      else
         seq.all_states = std::move(st);
-      }
+      seq.states.pop_back();
     }
-    return seq;
   }
 
   Agent agent(pugi::xml_node n) {
@@ -454,8 +450,8 @@ class IsenReader {
     a.where = at(n);
     auto [name, start_sequence, p] = allow_attributes(n, {"name", "start_sequence", "start_priority"});
     no_children(n);
-    a.name = required(n, name, "name").value_or("");
-    a.start_sequence = required(n, start_sequence, "start_sequence", &a.name, "of agent").value_or("");
+    required(n, name, "name", a.name);
+    required(n, start_sequence, "start_sequence", a.start_sequence, &a.name, "of agent");
     if (p) {
       auto v = parse_integer(p.value());
       if (!v || *v < -1000000 || *v > 1000000)

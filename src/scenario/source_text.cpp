@@ -25,7 +25,7 @@ SourceLocation advance(const SourceLocation& start, std::string_view text, std::
   return loc;
 }
 
-LineIndex::LineIndex(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {}
+LineIndex::LineIndex(std::string_view text, FileName file) : text_(text), file_(std::move(file)) {}
 
 namespace {
 

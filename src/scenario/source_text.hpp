@@ -23,13 +23,13 @@ SourceLocation advance(const SourceLocation& start, std::string_view text, std::
 // found late) counts again from the start. `text` must outlive the index.
 class LineIndex {
  public:
-  LineIndex(std::string_view text, std::string file);
+  LineIndex(std::string_view text, FileName file);
   SourceLocation at(std::size_t offset) const;
-  const std::string& file() const { return file_; }
+  const FileName& file() const { return file_; }
 
  private:
   std::string_view text_;
-  std::string file_;
+  FileName file_;  // shared by every location it makes
   // The previous look-up: its offset, its line, and where that line starts.
   mutable std::size_t offset_ = 0, line_ = 1, line_start_ = 0;
 };
