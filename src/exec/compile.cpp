@@ -116,6 +116,8 @@ class Compiler {
     state_ids_.reset(seq.states.size());
     std::uint32_t initial_count = 0;
     for (std::uint32_t i = 0; i < seq.states.size(); ++i) {
+      if (i + NameIndex::kPrefetchAhead < seq.states.size())
+        state_ids_.prefetch(seq.states[i + NameIndex::kPrefetchAhead].name);
       const State& s = seq.states[i];
       std::uint32_t id = cs.states.first + i;
       if (s.name.empty()) error(s.where, "state without a name in sequence " + quoted(seq.name));
