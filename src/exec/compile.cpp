@@ -1,6 +1,7 @@
 // Checking a scenario against the handler registry and compiling it into index tables. One pass
 // collects every problem instead of stopping at the first, so that an author fixes them all at once.
 #include <algorithm>
+#include <array>
 #include <string_view>
 #include <unordered_map>
 
@@ -54,32 +55,17 @@ class Compiler {
     diagnostics_.push_back({where, std::move(message)});
   }
 
-  // One pass to size the tables, so that compiling a large scenario never moves them.
+  // Sizes the tables for a plan's chain (a call and a condition per state, each with an argument
+  // or so), so that compiling a large scenario seldom moves them. Counting exactly took a walk over
+  // every state and call, which cost more than the moves it saved.
   void reserve() {
-    std::size_t states = 0, calls = 0, args = 0, triggers = 0;
-    auto count = [&](const State& s) {
-      ++states;
-      auto add = [&](const HandlerCall& c) {
-        ++calls;
-        args += c.args.size() + 2;  // defaults may add some
-      };
-      for (const auto* list : {&s.on_entry, &s.on_do, &s.on_exit})
-        for (const auto& c : *list) add(c);
-      for (const auto& t : s.triggers) {
-        ++triggers;
-        if (t.kind == Trigger::Kind::Condition) add(t.condition);
-        for (const auto& c : t.actions) add(c);
-      }
-    };
-    for (const auto& seq : scenario_.sequences) {
-      for (const auto& s : seq.states) count(s);
-      if (seq.all_states) count(*seq.all_states);
-    }
-    out_.states.reserve(states);
-    out_.calls.reserve(calls);
-    out_.args.reserve(args);
-    out_.literals.reserve(args);
-    out_.triggers.reserve(triggers);
+    std::size_t states = 0;
+    for (const auto& seq : scenario_.sequences) states += seq.states.size() + (seq.all_states ? 1 : 0);
+    out_.states.reserve(states);  // exact: compile_state holds a reference into it
+    out_.calls.reserve(2 * states);
+    out_.args.reserve(2 * states);
+    out_.literals.reserve(2 * states);
+    out_.triggers.reserve(states);
   }
 
   void compile_variables() {
@@ -194,9 +180,11 @@ class Compiler {
   }
 
   std::uint32_t intern_event(const std::string& name) {
-    auto [it, added] = out_.event_ids.emplace(name, static_cast<std::uint32_t>(out_.events.size()));
-    if (added) out_.events.push_back(name);
-    return it->second;
+    if (auto it = out_.event_ids.find(name); it != out_.event_ids.end()) return it->second;  // no node built
+    auto id = static_cast<std::uint32_t>(out_.events.size());
+    out_.event_ids.emplace(name, id);
+    out_.events.push_back(name);
+    return id;
   }
 
   Span compile_calls(const std::vector<HandlerCall>& calls, Category category, const SourceLocation& fallback = {}) {
@@ -226,7 +214,7 @@ class Compiler {
     const SourceLocation& where = known(hc.where) ? hc.where : known(fallback) ? fallback : state_->where;
     category_ = category;
     handler_ = &hc.handler;
-    const HandlerSpec* spec = registry_.find(hc.handler);
+    const HandlerSpec* spec = find_handler(hc.handler);
     if (!spec) {
       std::string msg = ctx() + ": unknown handler";
       auto near = registry_.similar(hc.handler);
@@ -391,8 +379,18 @@ class Compiler {
     return static_cast<std::uint32_t>(out_.literals.size() - 1);
   }
 
+  // A scenario calls a few handlers many times: the last ones found are compared by name before
+  // the registry's hash table is asked (hashing every call's name was a sixth of the compile).
+  const HandlerSpec* find_handler(const std::string& name) {
+    for (const auto& [known, spec] : recent_)
+      if (spec && known == name) return spec;
+    const HandlerSpec* spec = registry_.find(name);
+    if (spec) recent_[next_recent_++ % recent_.size()] = {spec->name, spec};
+    return spec;
+  }
+
   std::uint32_t handler_index(const HandlerSpec* spec) {
-    auto [it, added] = handler_ids_.emplace(spec, static_cast<std::uint32_t>(out_.handlers.size()));
+    auto [it, added] = handler_ids_.try_emplace(spec, static_cast<std::uint32_t>(out_.handlers.size()));
     if (added) out_.handlers.push_back(*spec);
     return it->second;
   }
@@ -430,6 +428,8 @@ class Compiler {
   const scenario::Sequence* sequence_ = nullptr;
   std::uint32_t first_state_ = 0;
   std::unordered_map<const HandlerSpec*, std::uint32_t> handler_ids_;
+  std::array<std::pair<std::string_view, const HandlerSpec*>, 8> recent_{};  // see find_handler
+  std::size_t next_recent_ = 0;
   const State* state_ = nullptr;
   std::vector<ArgInfo> info_;
   Category category_ = Category::OnEntry;

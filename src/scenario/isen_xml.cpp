@@ -423,9 +423,11 @@ class IsenReader {
     required(n, name, "name", seq.name);
     // A plan's sequence may hold 100,000 states: size the vector once instead of moving them all
     // each time it grows.
-    // Each state is read in its place in the vector, and moved out again if it is AllStates.
+    // Each state is read in its place in the vector, and moved out again if it is AllStates. The
+    // children are counted by their nodes' type, not their names: the names lie in the text, and
+    // reading 100,000 of them scattered over it was a cache miss each.
     std::size_t states = 0;
-    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) states += is(c, "state");
+    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) states += c.type() == pugi::node_element;
     seq.states.reserve(states);
     for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
       if (!element(c, "sequence")) continue;

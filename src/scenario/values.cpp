@@ -157,13 +157,11 @@ std::string contents_text(const Value& v) {
 }
 
 bool is_identifier(std::string_view s) {
-  if (s.empty()) return false;
-  auto first = static_cast<unsigned char>(s.front());
-  if (!(std::isalpha(first) || first == '_')) return false;
-  for (char c : s) {
-    auto u = static_cast<unsigned char>(c);
-    if (!(std::isalnum(u) || u == '_')) return false;
-  }
+  // ASCII, as the handler-call syntax: std::isalpha would follow the locale, and costs a call.
+  auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
+  if (s.empty() || !letter(s.front())) return false;
+  for (char c : s)
+    if (!letter(c) && !(c >= '0' && c <= '9')) return false;
   return true;
 }
 
