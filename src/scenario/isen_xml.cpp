@@ -78,9 +78,11 @@ class IsenReader {
   IsenReader(std::string_view text, const std::string& file) : source_(text), lines_(text, FileName(file)), buffer_(text) {}
 
   Scenario read() {
-    // Parse in place so that every name and value points into buffer_ at its source offset.
-    pugi::xml_parse_result parsed =
-        doc_.load_buffer_inplace(buffer_.data(), buffer_.size(), pugi::parse_default, pugi::encoding_utf8);
+    // Parse in place so that every name and value points into buffer_ at its source offset. An
+    // element's first text is kept in the element instead of a child node (parse_embed_pcdata): a
+    // quarter fewer nodes in a plan's scenario, whose every <action> and <condition> holds a text.
+    pugi::xml_parse_result parsed = doc_.load_buffer_inplace(
+        buffer_.data(), buffer_.size(), pugi::parse_default | pugi::parse_embed_pcdata, pugi::encoding_utf8);
     if (!parsed) {
       auto off = static_cast<std::size_t>(parsed.offset);
       std::string message = syntax_message(parsed);
@@ -106,6 +108,7 @@ class IsenReader {
     if (std::strcmp(root.name(), "Model_Xml") != 0)
       fail(at(root), "the root element is <" + std::string(root.name()) + ">, expected <Model_Xml>");
     no_attributes(root);
+    no_text(root);
     Scenario scenario;
     pugi::xml_node set;
     for (pugi::xml_node n : root.children()) {
@@ -179,18 +182,24 @@ class IsenReader {
 
   // True for an element child; reports stray text, skips comments and processing instructions.
   bool element(pugi::xml_node n, const char* parent) {
-    if (n.type() == pugi::node_element) return true;
-    if (n.type() == pugi::node_pcdata || n.type() == pugi::node_cdata) {
-      std::string_view text = n.value();
-      std::size_t first = text.find_first_not_of(" \t\r\n");
-      std::size_t last = text.find_last_not_of(" \t\r\n");
-      text = first == std::string_view::npos ? std::string_view{} : text.substr(first, last - first + 1);
-      std::string shown = text.size() > 30 ? std::string(text.substr(0, 27)) + "..." : std::string(text);
-      SourceLocation where = at(n);
-      if (first != std::string_view::npos) where = at_ptr(n.value() + first);
-      report(where, "unexpected text " + quoted(shown) + " in " + tag(parent));
-    }
+    pugi::xml_node_type type = n.type();
+    if (type == pugi::node_element) return true;
+    if (type == pugi::node_pcdata || type == pugi::node_cdata) stray_text(n.value(), parent);
     return false;
+  }
+  // Reports the text an element holds before its first child (see parse_embed_pcdata above),
+  // where only elements belong.
+  void no_text(pugi::xml_node n) {
+    const char* text = n.value();
+    if (*text) stray_text(text, n.name());
+  }
+  void stray_text(const char* value, const char* parent) {
+    std::string_view text = value;
+    std::size_t first = text.find_first_not_of(" \t\r\n");
+    std::size_t last = text.find_last_not_of(" \t\r\n");
+    text = first == std::string_view::npos ? std::string_view{} : text.substr(first, last - first + 1);
+    std::string shown = text.size() > 30 ? std::string(text.substr(0, 27)) + "..." : std::string(text);
+    report(at_ptr(value + (first == std::string_view::npos ? 0 : first)), "unexpected text " + quoted(shown) + " in " + tag(parent));
   }
 
   void unknown(pugi::xml_node n, const char* parent, const char* expected) {
@@ -198,6 +207,7 @@ class IsenReader {
   }
 
   void no_children(pugi::xml_node n) {
+    no_text(n);
     for (pugi::xml_node c : n.children())
       if (element(c, n.name())) report(at(c), tag(n.name()) + " holds no elements, found " + tag(c.name()));
   }
@@ -247,6 +257,7 @@ class IsenReader {
   void properties(pugi::xml_node set, Scenario& scenario) {
     auto [name] = allow_attributes(set, {"name"});
     scenario.name = name.value();
+    no_text(set);
     for (pugi::xml_node n : set.children()) {
       if (!element(n, "IsenPropertiesSet")) continue;
       if (is(n, "constant") || is(n, "variable")) scenario.variables.push_back(variable(n));
@@ -298,31 +309,35 @@ class IsenReader {
   // was when there is none (reported).
   bool call(pugi::xml_node n, HandlerCall& out) {
     no_attributes(n);
-    pugi::xml_node text;
-    bool several = false;
+    // The text is the element's own (parse_embed_pcdata) unless it starts with a CDATA section;
+    // more text after it (split by a CDATA section or an element) is refused.
+    const char* p = n.value();
+    bool entities = true;  // PCDATA: pugixml decoded its entities
+    int pieces = *p ? 1 : 0;
     for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
-      if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
-        several = several || text;
-        if (!text) text = c;
-      } else if (c.type() == pugi::node_element) {
+      pugi::xml_node_type type = c.type();
+      if (type == pugi::node_pcdata || type == pugi::node_cdata) {
+        if (pieces++ == 0) {
+          p = c.value();
+          entities = type == pugi::node_pcdata;
+        }
+      } else if (type == pugi::node_element) {
         report(at(c), "<" + std::string(n.name()) + "> holds a handler call as text, not an element <" + c.name() + ">");
         return false;
       }
     }
-    if (!text) {
+    if (pieces == 0) {
       report(at(n), "empty <" + std::string(n.name()) + ">: expected a handler call such as Name(arg=value)");
       return false;
     }
-    if (several) {
+    if (pieces > 1) {
       report(at(n), "<" + std::string(n.name()) + "> is split in pieces; write the handler call as one text");
       return false;
     }
-    std::string_view value = text.value();
-    const char* p = text.value();
+    std::string_view value = p;
     std::size_t off = static_cast<std::size_t>(p - buffer_.data());
     bool in_buffer = p >= buffer_.data() && off <= buffer_.size();
     std::string_view raw = in_buffer ? source_.substr(off) : std::string_view{};
-    bool entities = text.type() == pugi::node_pcdata;
     auto locate = [&](std::size_t decoded) {
       return in_buffer ? lines_.at(off + raw_offset(raw, decoded, entities)) : at(n);
     };
@@ -339,6 +354,7 @@ class IsenReader {
 
   void calls(pugi::xml_node block, std::vector<HandlerCall>& out) {
     no_attributes(block);
+    no_text(block);
     for (pugi::xml_node n = block.first_child(); n; n = n.next_sibling()) {
       if (!element(n, block.name())) continue;
       if (is(n, "action")) {
@@ -361,12 +377,14 @@ class IsenReader {
       auto [note] = allow_attributes(n, {"note"});
       if (note) t.note = note.value();
     }
+    no_text(n);
     bool has_condition = false, has_transition = false;
     for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
       if (!element(c, n.name())) continue;
-      if (is(c, "action")) {
+      const char* child = c.name();
+      if (same(child, "action")) {
         if (!call(c, t.actions.emplace_back())) t.actions.pop_back();
-      } else if (is(c, "transition")) {
+      } else if (same(child, "transition")) {
         if (has_transition) {
           report(at(c), "a second <transition> in one <" + std::string(n.name()) + ">; a trigger leads to one state");
           continue;
@@ -381,7 +399,7 @@ class IsenReader {
           t.next_state_where = value_at(next);
         }
         if (note) t.note = note.value();
-      } else if (!event && is(c, "condition")) {
+      } else if (!event && same(child, "condition")) {
         if (has_condition) {
           report(at(c), "a second <condition> in one <on_condition>; write one condition per on_condition");
           continue;
@@ -407,12 +425,14 @@ class IsenReader {
         report(value_at(type), "unknown state type " + quoted(type.value()) + " of state " + quoted(st.name) +
                                    " (expected INITIAL_STATE, NORMAL_STATE or FINAL_STATE)");
     }
+    no_text(n);
     for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
       if (!element(c, "state")) continue;
-      if (is(c, "on_entry")) calls(c, st.on_entry);
-      else if (is(c, "on_do")) calls(c, st.on_do);
-      else if (is(c, "on_exit")) calls(c, st.on_exit);
-      else if (is(c, "on_event") || is(c, "on_condition")) trigger(c, st.name, st.triggers.emplace_back());
+      const char* child = c.name();
+      if (same(child, "on_entry")) calls(c, st.on_entry);
+      else if (same(child, "on_do")) calls(c, st.on_do);
+      else if (same(child, "on_exit")) calls(c, st.on_exit);
+      else if (same(child, "on_event") || same(child, "on_condition")) trigger(c, st.name, st.triggers.emplace_back());
       else unknown(c, "state", "on_entry, on_do, on_exit, on_event or on_condition");
     }
   }
@@ -426,6 +446,7 @@ class IsenReader {
     // Each state is read in its place in the vector, and moved out again if it is AllStates. The
     // children are counted by their nodes' type, not their names: the names lie in the text, and
     // reading 100,000 of them scattered over it was a cache miss each.
+    no_text(n);
     std::size_t states = 0;
     for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) states += c.type() == pugi::node_element;
     seq.states.reserve(states);

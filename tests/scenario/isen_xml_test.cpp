@@ -310,6 +310,54 @@ TEST(IsenXmlRefusal, UnknownElementsAndAttributes) {
                   {6, 3, "unexpected text 'stray text' in <state>"}});
 }
 
+// Text before an element's first child is held in the element itself (the reader parses with
+// pugixml's parse_embed_pcdata): it is refused all the same, in every element.
+TEST(IsenXmlRefusal, TextBeforeTheFirstChildOfAnyElement) {
+  expect_refused(wrap("<state name=\"start\" type=\"INITIAL_STATE\">first words\n"
+                      "  <on_entry>in entry<action>A()</action></on_entry>\n"
+                      "  <on_event name=\"e\">in event<transition next_state=\"start\">in transition</transition></on_event>\n"
+                      "  <on_condition>in condition<condition>True()</condition></on_condition>\n"
+                      "</state>\n"),
+                 {{3, 42, "unexpected text 'first words' in <state>"},
+                  {4, 13, "unexpected text 'in entry' in <on_entry>"},
+                  {5, 22, "unexpected text 'in event' in <on_event>"},
+                  {5, 61, "unexpected text 'in transition' in <transition>"},
+                  {6, 17, "unexpected text 'in condition' in <on_condition>"}});
+  expect_refused("<Model_Xml>root text<IsenPropertiesSet>set text\n"
+                 "<constant name=\"c\" type=\"integer\" contents=\"1\">c text</constant>\n"
+                 "<sequence name=\"s\">seq text\n"
+                 "<state name=\"start\" type=\"INITIAL_STATE\"/>\n"
+                 "</sequence>\n"
+                 "<agent name=\"a\" start_sequence=\"s\">agent text</agent>\n"
+                 "</IsenPropertiesSet></Model_Xml>\n",
+                 {{1, 12, "unexpected text 'root text' in <Model_Xml>"},
+                  {1, 40, "unexpected text 'set text' in <IsenPropertiesSet>"},
+                  {2, 48, "unexpected text 'c text' in <constant>"},
+                  {3, 20, "unexpected text 'seq text' in <sequence>"},
+                  {6, 36, "unexpected text 'agent text' in <agent>"}});
+}
+
+// A handler call is one text: its own (PCDATA) or one CDATA section, not pieces, nor elements.
+TEST(IsenXmlRefusal, HandlerCallTextInPieces) {
+  expect_refused(wrap("<state name=\"start\" type=\"INITIAL_STATE\">\n"
+                      "  <on_entry><action><![CDATA[A(x=\"<b>\")]]></action><action>B(<![CDATA[1]]>)</action>"
+                      "<action>C()<x/></action></on_entry>\n"
+                      "</state>\n"),
+                 {{4, 52, "<action> is split in pieces"},
+                  {4, 96, "<action> holds a handler call as text, not an element <x>"}});
+}
+
+TEST(IsenXml, HandlerCallInACdataSection) {
+  Scenario s = read_isen_xml(wrap("<state name=\"start\" type=\"INITIAL_STATE\">\n"
+                                  "  <on_entry><action><![CDATA[A(x=\"<b>\")]]></action></on_entry>\n"
+                                  "</state>\n"),
+                             "cdata.xml");
+  const HandlerCall& call = s.sequences.at(0).states.at(0).on_entry.at(0);
+  EXPECT_EQ(std::get<std::string>(call.args.at(0).literal), "<b>");
+  EXPECT_EQ(call.where.line, 4);
+  EXPECT_EQ(call.where.column, 30);
+}
+
 TEST(IsenXmlRefusal, HandlerCallSyntaxAtItsPlace) {
   expect_refused(wrap("<state name=\"start\" type=\"INITIAL_STATE\">\n"
                       "  <on_entry><action>Open(a=&quot;x&quot;, b=)</action></on_entry>\n"
