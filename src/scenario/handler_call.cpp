@@ -46,16 +46,15 @@ class CallParser {
     if (peek() != ')') {
       while (true) {
         std::size_t arg_start = pos_;
-        Argument arg;
+        Argument& arg = call.args.emplace_back();  // read in its place: no move per argument
         arg.name = identifier("an argument name");
-        for (const auto& a : call.args)
-          if (a.name == arg.name) fail(arg_start, "argument " + arg.name + " is given twice");
+        for (std::size_t i = 0; i + 1 < call.args.size(); ++i)
+          if (call.args[i].name == arg.name) fail(arg_start, "argument " + arg.name + " is given twice");
         skip();
         if (peek() != '=') fail(pos_, "expected '=' after the argument name " + arg.name);
         ++pos_;
         skip();
         value(arg);
-        call.args.push_back(std::move(arg));
         skip();
         if (peek() == ',') {
           ++pos_;

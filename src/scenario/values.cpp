@@ -73,7 +73,7 @@ std::optional<std::int64_t> parse_integer(std::string_view s) {
   if (digits.front() == '+' || digits.front() == '-') digits.remove_prefix(1);
   if (digits.empty()) return std::nullopt;
   for (char c : digits)
-    if (!std::isdigit(static_cast<unsigned char>(c))) return std::nullopt;
+    if (c < '0' || c > '9') return std::nullopt;
   if (s.front() == '+') s.remove_prefix(1);
   std::int64_t v = 0;
   auto res = std::from_chars(s.data(), s.data() + s.size(), v);

@@ -34,6 +34,20 @@ TEST(LineIndex, BackwardAndRepeatedLookupsMatchTheScan) {
   }
 }
 
+TEST(LineIndex, ForwardJumpsOfAnyLengthMatchTheScan) {
+  // Line breaks alone, in runs and far apart, so that jumps cross them in every byte of a word.
+  std::mt19937 rng(11);
+  std::string text;
+  for (int i = 0; i < 4000; ++i) {
+    if (rng() % 4 == 0) text += '\n';
+    else if (rng() % 50 == 0) text += std::string(70, 'x');
+    else text += static_cast<char>('a' + rng() % 26);
+  }
+  LineIndex lines(text, "f.xml");
+  std::uniform_int_distribution<std::size_t> jump(0, 40);
+  for (std::size_t off = 0; off <= text.size(); off += jump(rng)) expect_same(lines.at(off), location_at(text, off, "f.xml"), off);
+}
+
 TEST(LineIndex, OffsetsPastTheEndStopAtTheEnd) {
   LineIndex lines(kText, "f.xml");
   expect_same(lines.at(kText.size() + 100), location_at(kText, kText.size(), "f.xml"), kText.size() + 100);
