@@ -73,7 +73,7 @@ std::optional<std::int64_t> parse_integer(std::string_view s) {
   if (digits.front() == '+' || digits.front() == '-') digits.remove_prefix(1);
   if (digits.empty()) return std::nullopt;
   for (char c : digits)
-    if (!std::isdigit(static_cast<unsigned char>(c))) return std::nullopt;
+    if (c < '0' || c > '9') return std::nullopt;
   if (s.front() == '+') s.remove_prefix(1);
   std::int64_t v = 0;
   auto res = std::from_chars(s.data(), s.data() + s.size(), v);
@@ -157,13 +157,11 @@ std::string contents_text(const Value& v) {
 }
 
 bool is_identifier(std::string_view s) {
-  if (s.empty()) return false;
-  auto first = static_cast<unsigned char>(s.front());
-  if (!(std::isalpha(first) || first == '_')) return false;
-  for (char c : s) {
-    auto u = static_cast<unsigned char>(c);
-    if (!(std::isalnum(u) || u == '_')) return false;
-  }
+  // ASCII, as the handler-call syntax: std::isalpha would follow the locale, and costs a call.
+  auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
+  if (s.empty() || !letter(s.front())) return false;
+  for (char c : s)
+    if (!letter(c) && !(c >= '0' && c <= '9')) return false;
   return true;
 }
 
