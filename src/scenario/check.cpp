@@ -101,7 +101,8 @@ class Checker {
     names.reset(seq.states.size());
     std::vector<const State*> initials;
     for (std::uint32_t i = 0; i < seq.states.size(); ++i) {
-      if (i + NameIndex::kPrefetchAhead < seq.states.size()) names.prefetch(seq.states[i + NameIndex::kPrefetchAhead].name);
+      if (i + NameIndex::kPrefetchAhead < seq.states.size())
+        names.prefetch(seq.states[i + NameIndex::kPrefetchAhead].name);
       const State& st = seq.states[i];
       if (st.name.empty()) report(st.where, "a state" + in() + " has an empty name");
       if (st.name == kAllStates)

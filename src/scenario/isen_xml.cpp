@@ -75,7 +75,8 @@ std::size_t raw_offset(std::string_view raw, std::size_t decoded, bool entities)
 
 class IsenReader {
  public:
-  IsenReader(std::string_view text, const std::string& file) : source_(text), lines_(text, FileName(file)), buffer_(text) {}
+  IsenReader(std::string_view text, const std::string& file)
+      : source_(text), lines_(text, FileName(file)), buffer_(text) {}
 
   Scenario read() {
     // Parse in place so that every name and value points into buffer_ at its source offset. An
@@ -199,7 +200,8 @@ class IsenReader {
     std::size_t last = text.find_last_not_of(" \t\r\n");
     text = first == std::string_view::npos ? std::string_view{} : text.substr(first, last - first + 1);
     std::string shown = text.size() > 30 ? std::string(text.substr(0, 27)) + "..." : std::string(text);
-    report(at_ptr(value + (first == std::string_view::npos ? 0 : first)), "unexpected text " + quoted(shown) + " in " + tag(parent));
+    report(at_ptr(value + (first == std::string_view::npos ? 0 : first)),
+           "unexpected text " + quoted(shown) + " in " + tag(parent));
   }
 
   void unknown(pugi::xml_node n, const char* parent, const char* expected) {

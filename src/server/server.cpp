@@ -39,7 +39,8 @@ void send_error(httplib::Response& res, int status, const std::string& reason, j
 json diagnostics_json(const InputError& e) {
   json out = json::array();
   for (const auto& d : e.diagnostics()) {
-    out.push_back({{"file", d.where.file.str()}, {"line", d.where.line}, {"column", d.where.column}, {"message", d.message}});
+    out.push_back({{"file", d.where.file.str()}, {"line", d.where.line}, {"column", d.where.column},
+                   {"message", d.message}});
   }
   return out;
 }

@@ -45,7 +45,8 @@ TEST(LineIndex, ForwardJumpsOfAnyLengthMatchTheScan) {
   }
   LineIndex lines(text, "f.xml");
   std::uniform_int_distribution<std::size_t> jump(0, 40);
-  for (std::size_t off = 0; off <= text.size(); off += jump(rng)) expect_same(lines.at(off), location_at(text, off, "f.xml"), off);
+  for (std::size_t off = 0; off <= text.size(); off += jump(rng))
+    expect_same(lines.at(off), location_at(text, off, "f.xml"), off);
 }
 
 TEST(LineIndex, OffsetsPastTheEndStopAtTheEnd) {
