@@ -165,10 +165,17 @@ function drawPlan() {
   markPlan();
 }
 
+// A later stage of a step is a state of its own, "<step's state> [NAME]" (docs/scenarios.md):
+// in the plan's table it is its step.
+function stepOf(state) {
+  return (state || "").replace(/ \[[^\]]*\]$/, "");
+}
+
 function markPlan() {
+  const current = stepOf(view.state);
   for (const tr of $("plan").tBodies[0].rows) {
-    tr.classList.toggle("current", tr.dataset.state === view.state);
-    tr.classList.toggle("done", view.entered.has(tr.dataset.state) && tr.dataset.state !== view.state);
+    tr.classList.toggle("current", tr.dataset.state === current);
+    tr.classList.toggle("done", view.entered.has(tr.dataset.state) && tr.dataset.state !== current);
   }
 }
 

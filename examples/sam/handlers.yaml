@@ -4,6 +4,8 @@
 #
 #   command handlers (start an action; its end comes back as an event)
 #     CommandBaseMoveTo(Target=WORD, Heading=WORD)      -> Base_MoveFulfilled | Base_MoveFailed
+#     CommandBaseApproach(Object=WORD)                  -> Base_ApproachFulfilled | Base_ApproachFailed
+#                                                       (closer until the object is within the arm's reach)
 #     CommandBaseStop()
 #     CommandArmMoveCartesian(Position=WORD, Rotation=WORD)
 #                                                       -> Manus_ArmCommandFulfilled | Manus_ArmCommandFailed
@@ -15,6 +17,11 @@
 #     CommandGripperClose(GripperAction=SCLOSE_GRIPPER_FULL | SCLOSE_GRIPPER_ON_OBJECT)
 #                                                       -> Manus_ArmCommandFulfilled | Manus_ArmCommandFailed
 #     CommandCameraRecognize(Scene=WORD, Object=WORD)   -> Camera_ObjectRecognized | Camera_ObjectNotFound
+#
+# An operator is one state of the scenario, or several in a row with `stages:` (each with its
+# own on_entry, completion_event, failure_events, on_failure, timeout); the first state keeps the
+# step's name, a later one is named "<step> [NAME]" (docs/scenarios.md).
+#
 #   display handlers (immediate)
 #     DisplayMessage(Message=STRING, Type=INTEGER)      Type: $LOW, $NORMAL or $HIGH
 #     DisplayAgentStatus(Brief=BOOLEAN)
@@ -131,16 +138,30 @@ operators:
       - CommandArmStop()
     timeout: 60
 
+  # Two stages: the base first moves closer if the object lies out of the arm's reach (0 m
+  # when it does not), then the arm takes the grasping pose. The plan's step stays one action:
+  # metric reach is the robot's business, not the PDDL domain's.
   arm-position-in-front-of-object:
     parameters: ?o ?pt2 ?rot2 ?pt ?rot
     note: bring the gripper in front of the ?o
-    on_entry:
-      - CommandArmMoveCartesian(Position=?pt, Rotation=?rot)
-    completion_event: Manus_ArmCommandFulfilled
-    failure_events: Manus_ArmCommandFailed
-    on_failure:
-      - CommandArmStop()
-    timeout: 60
+    stages:
+      - name: approach
+        note: move the base closer to the ?o if it lies out of the arm's reach
+        on_entry:
+          - CommandBaseApproach(Object=?o)
+        completion_event: Base_ApproachFulfilled
+        failure_events: Base_ApproachFailed
+        on_failure:
+          - CommandBaseStop()
+        timeout: 120      # a few metres at 20 cm/s
+      - name: arm
+        on_entry:
+          - CommandArmMoveCartesian(Position=?pt, Rotation=?rot)
+        completion_event: Manus_ArmCommandFulfilled
+        failure_events: Manus_ArmCommandFailed
+        on_failure:
+          - CommandArmStop()
+        timeout: 60
 
   arm-position-for-transportation:
     parameters: ?pt1 ?rot1 ?pt2 ?rot2

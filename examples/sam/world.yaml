@@ -9,7 +9,8 @@ robot:
   radius: 0.35
   speed: 0.2           # m/s, the seed's speed
   arm_speed: 0.05
-  arm:                 # the gripper's named poses, in the robot's frame
+  arm:                 # the gripper's named poses, in the robot's frame, and its reach
+    reach: 0.8         # metres from the base's centre on the floor plane (the MANUS: about 0.8 m)
     rest:      {position: ptr3, rotation: rotr3, xyz: [0.10, 0.00, 0.40], rpy: [0, 1.571, 0]}
     transport: {position: ptrt, rotation: rotrt, xyz: [0.25, 0.00, 0.60], rpy: [0, 0.785, 0]}
     drop:      {position: ptrd, rotation: rotrd, xyz: [0.55, 0.00, 0.45], rpy: [0, 1.571, 0]}
@@ -77,3 +78,4 @@ items:
     icon: "📖"
     scene: shelf
     approach: {position: ptr7, rotation: rotr7, xyz: [0.50, 0.00, 0.85], rpy: [0, 1.571, 0]}
+    at: [0.95, 0.00, 0.85]   # deep on the shelf: out of the arm's reach from pt6, the base moves closer

@@ -9,6 +9,8 @@
 
 #include "cli/command.hpp"
 #include "common/files.hpp"
+#include "robot/faults.hpp"
+#include "robot/sim_components.hpp"
 #include "world/extract.hpp"
 #include "world/render.hpp"
 #include "world/route.hpp"
@@ -74,6 +76,12 @@ void print_error(const midas::InputError& e, const std::string& request) {
   }
 }
 
+std::string metres(double m) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f m", m);
+  return buf;
+}
+
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
@@ -128,6 +136,7 @@ int problem(const Options& o) {
 
 int check(const Options& o) {
   mw::World w = mw::load_world(o.world);
+  midas::robot::parse_faults(w.faults, w);  // the world file's faults name its doors, items, components
   std::set<std::string> closed = closed_doors(w, o);
   mw::RoutePlanner planner(w);
   mw::Connectivity c = mw::connect_waypoints(w, planner, closed);
@@ -135,6 +144,11 @@ int check(const Options& o) {
               o.world.c_str(), w.waypoints.size(), w.rooms.size(), w.doors.size(),
               names({closed.begin(), closed.end()}).c_str(), w.forbidden.size(), w.scenes.size(), w.items.size());
   std::printf("map %s: %d x %d cells at %.3f m\n", w.map.image.c_str(), w.map.width, w.map.height, w.map.resolution_m);
+  if (!w.faults.empty()) {
+    std::vector<std::string> faults;
+    for (const auto& f : w.faults) faults.push_back(f.text);
+    std::printf("faults injected in every run (%zu): %s\n", faults.size(), names(faults).c_str());
+  }
   std::printf("paths (%zu, both directions):\n", c.paths.size() / 2);
   for (const auto& p : c.paths)
     if (p.from < p.to)
@@ -154,6 +168,19 @@ int check(const Options& o) {
   }
   std::printf("unreachable pairs (%zu)%s\n", c.unreachable.size(), c.unreachable.empty() ? "" : ":");
   for (const auto& [a, b] : c.unreachable) std::printf("  %s - %s\n", a.c_str(), b.c_str());
+  // Items the arm cannot reach from their waypoint: the base moves closer first (docs/robot.md).
+  for (const auto& item : w.items) {
+    const mw::Waypoint* wp = w.waypoint(item.waypoint);
+    std::optional<mw::Point2> p = mw::item_point(w, item);
+    if (!wp || !p) continue;
+    double d = std::hypot(p->x - wp->pose.at.x, p->y - wp->pose.at.y);
+    if (d <= w.robot.arm.reach_m) continue;
+    double within = w.robot.arm.reach_m - midas::robot::SimTimings{}.approach_margin_m;  // as the simulated base
+    std::optional<mw::Route> r = planner.approach(wp->pose.at, *p, within, closed).route;
+    std::printf("out of the arm's reach (%.2f m) from %s: %s, %.2f m away; %s\n", w.robot.arm.reach_m,
+                wp->name.c_str(), item.name.c_str(), d,
+                r ? ("the base moves " + metres(r->length_m) + " closer").c_str() : "the base cannot get close enough");
+  }
   return midas::cli::kOk;
 }
 

@@ -28,7 +28,10 @@ std::unique_ptr<robot::Component> make_component(const std::string& name, robot:
         w, [&planner](world::Point2 a, world::Point2 b, const std::set<std::string>& closed) {
           return planner.route(a, b, closed);
         },
-        timings, std::move(sink));
+        timings, std::move(sink),
+        [&planner](world::Point2 from, world::Point2 target, double within, const std::set<std::string>& closed) {
+          return planner.approach(from, target, within, closed);
+        });
   if (name == "arm") return std::make_unique<robot::SimArm>(w, timings, std::move(sink));
   if (name == "gripper") return std::make_unique<robot::SimGripper>(w, timings, std::move(sink));
   if (name == "camera") return std::make_unique<robot::SimCamera>(w, timings, std::move(sink));

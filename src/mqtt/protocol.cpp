@@ -115,7 +115,8 @@ WorldState world_state(const robot::SimWorld& w) {
     s["item." + name] = json{{"place", std::string(robot::place_name(item.place))},
                              {"scene", item.scene},
                              {"waypoint", item.waypoint},
-                             {"missing", item.missing}}
+                             {"missing", item.missing},
+                             {"at", item.at ? json::array({item.at->x, item.at->y}) : json(nullptr)}}
                             .dump(-1, ' ', false, json::error_handler_t::replace);
   for (const world::Door& d : w.world().doors) s["door." + d.name] = json(w.door_open(d.name)).dump(-1, ' ', false, json::error_handler_t::replace);
   return s;
@@ -165,6 +166,10 @@ void apply_world(robot::SimWorld& w, const WorldState& changes) {
         item->scene = v.at("scene").get<std::string>();
         item->waypoint = v.at("waypoint").get<std::string>();
         item->missing = v.at("missing").get<bool>();
+        // Where it lies (absent from a peer of an older version: left as it was).
+        if (auto at = v.find("at"); at != v.end())
+          item->at = at->is_null() ? std::nullopt
+                                   : std::optional<world::Point2>(world::Point2{at->at(0).get<double>(), at->at(1).get<double>()});
       } else if (key.starts_with("door.")) {
         std::string_view door = std::string_view(key).substr(5);
         if (!w.door(door)) continue;

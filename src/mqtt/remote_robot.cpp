@@ -35,8 +35,8 @@ std::uint64_t new_run_id() {
 
 }  // namespace
 
-std::string failure_event(std::string_view component) {
-  if (component == "base") return "Base_MoveFailed";
+std::string failure_event(std::string_view component, std::string_view verb) {
+  if (component == "base") return verb == "approach" ? "Base_ApproachFailed" : "Base_MoveFailed";
   if (component == "arm" || component == "gripper") return "Manus_ArmCommandFailed";
   if (component == "camera") return "Camera_ObjectNotFound";
   return {};
@@ -191,7 +191,13 @@ void RemoteRobot::lose_link() {
 }
 
 void RemoteRobot::fail(const Peer& p, std::uint64_t request, const std::string& reason) {
-  std::string name = failure_event(p.name);
+  std::string verb;
+  for (auto it = commands_.rbegin(); it != commands_.rend(); ++it)
+    if (it->command.request_id == request) {
+      verb = it->command.verb;
+      break;
+    }
+  std::string name = failure_event(p.name, verb);
   if (name.empty()) return;
   failures_.push_back({name, {{"reason", reason}, {"component", p.name}}, request});
 }

@@ -166,8 +166,9 @@ class RemoteRobot : public robot::CommandPort {
 };
 
 // The event that ends a component's command when the component is gone: Base_MoveFailed for the
-// base, Manus_ArmCommandFailed for the arm and the gripper, Camera_ObjectNotFound for the camera;
-// empty for the display (its commands expect no answer).
-std::string failure_event(std::string_view component);
+// base (Base_ApproachFailed for its approach verb), Manus_ArmCommandFailed for the arm and the
+// gripper, Camera_ObjectNotFound for the camera; empty for the display (its commands expect no
+// answer).
+std::string failure_event(std::string_view component, std::string_view verb = {});
 
 }  // namespace midas::mqtt

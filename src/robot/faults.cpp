@@ -126,14 +126,13 @@ void check_fault(const Fault& f, const world::World& w, const SourceLocation& wh
   }
 }
 
-std::vector<Fault> parse_faults(const std::vector<std::string>& texts, const world::World& world,
-                                const SourceLocation& where) {
+std::vector<Fault> parse_faults(const std::vector<world::FaultText>& listed, const world::World& world) {
   std::vector<Fault> out;
   std::vector<Diagnostic> problems;
-  for (const std::string& t : texts) {
+  for (const world::FaultText& t : listed) {
     try {
-      Fault f = parse_fault(t, where);
-      check_fault(f, world, where);
+      Fault f = parse_fault(t.text, t.where);
+      check_fault(f, world, t.where);
       out.push_back(std::move(f));
     } catch (const InputError& e) {
       problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
@@ -141,6 +140,19 @@ std::vector<Fault> parse_faults(const std::vector<std::string>& texts, const wor
   }
   if (!problems.empty()) throw InputError(std::move(problems));
   return out;
+}
+
+std::vector<Fault> parse_faults(const std::vector<std::string>& texts, const world::World& world,
+                                const SourceLocation& where) {
+  std::vector<world::FaultText> listed;
+  for (const std::string& t : texts) listed.push_back({t, where});
+  return parse_faults(listed, world);
+}
+
+std::vector<Fault> run_faults(const world::World& world, const std::vector<std::string>& command_line) {
+  std::vector<world::FaultText> listed = world.faults;
+  for (const std::string& t : command_line) listed.push_back({t, {"--fault", 0, 0}});
+  return parse_faults(listed, world);
 }
 
 }  // namespace midas::robot

@@ -47,5 +47,9 @@ void check_fault(const Fault& fault, const world::World& world, const SourceLoca
 // Parses and checks every text; one InputError with every problem.
 std::vector<Fault> parse_faults(const std::vector<std::string>& texts, const world::World& world,
                                 const SourceLocation& where);
+// The same for the world file's faults (world.faults), each at its own line and column.
+std::vector<Fault> parse_faults(const std::vector<world::FaultText>& listed, const world::World& world);
+// A run's faults: the world file's, then the command line's (`--fault`, reported as such).
+std::vector<Fault> run_faults(const world::World& world, const std::vector<std::string>& command_line);
 
 }  // namespace midas::robot

@@ -39,6 +39,12 @@ void register_sam_handlers(exec::HandlerRegistry& r, CommandPort& robot) {
           sending([&] { robot.send("base", "move_to", {{"target", target}, {"heading", heading}}); });
         },
         "drives the base to a waypoint -> Base_MoveFulfilled | Base_MoveFailed");
+  r.add("CommandBaseApproach", {ParamName("Object").one_of(sorted(items))},
+        [&robot](const std::string& object) {
+          sending([&] { robot.send("base", "approach", {{"object", object}}); });
+        },
+        "drives the base closer until the object lies within the arm's reach (0 m if it does) -> "
+        "Base_ApproachFulfilled | Base_ApproachFailed");
   r.add("CommandBaseStop", {}, [&robot] { sending([&] { robot.send("base", "stop"); }); },
         "stops the base at once (no event)");
   r.add("Base_IsBumperPressed", {}, [&robot] { return robot.bumper_pressed(); },
@@ -88,9 +94,9 @@ void register_sam_handlers(exec::HandlerRegistry& r, CommandPort& robot) {
 }
 
 std::vector<std::string> sam_handler_names() {
-  return {"Base_IsBumperPressed",   "CommandArmMoveCartesian", "CommandArmMoveUntilBarrier", "CommandArmOpenDoor",
-          "CommandArmStop",         "CommandBaseMoveTo",       "CommandBaseStop",
-          "CommandCameraRecognize", "CommandGripperClose",     "CommandGripperOpen"};
+  return {"Base_IsBumperPressed", "CommandArmMoveCartesian", "CommandArmMoveUntilBarrier", "CommandArmOpenDoor",
+          "CommandArmStop",      "CommandBaseApproach",     "CommandBaseMoveTo",          "CommandBaseStop",
+          "CommandCameraRecognize", "CommandGripperClose",  "CommandGripperOpen"};
 }
 
 }  // namespace midas::robot

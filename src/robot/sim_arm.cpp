@@ -83,7 +83,12 @@ std::optional<std::string> SimArm::unreachable(const std::string& position, cons
             ", the base is " + base_at(world_) + ")";
     } else if (p->kind == K::ItemApproach) {
       const ItemState* i = world_.item(p->owner);
-      if (i && !i->waypoint.empty() && i->waypoint == world_.robot_waypoint) return std::nullopt;
+      if (i && !i->waypoint.empty() && i->waypoint == world_.robot_waypoint) {
+        std::optional<std::string> far = world_.beyond_reach(p->owner);
+        if (!far) return std::nullopt;
+        why = *far;
+        continue;
+      }
       why = "the " + p->owner + " is not in front of the robot (it is " + world_.where(p->owner) + ", the base is " +
             base_at(world_) + ")";
     } else {
@@ -108,6 +113,7 @@ std::optional<std::string> SimArm::barrier_miss(const std::string& object) const
   if (i->waypoint != world_.robot_waypoint)
     return "the " + object + " is " + world_.where(object) + ", the base is " + base_at(world_);
   if (i->missing) return "the " + object + " is not there";
+  if (std::optional<std::string> far = world_.beyond_reach(object)) return far;
   return std::nullopt;
 }
 
@@ -261,14 +267,15 @@ void SimGripper::finish(Action& a) {
     emit({"User_ObjectTaken", {{"object", item}}, 0});
     return;
   }
+  // It lands where the gripper is.
   for (const world::Scene& s : world_.world().scenes) {
     if (world_.arm_at(s.approach) && s.waypoint == at) {
-      world_.put_in_scene(item, s.name);
+      world_.put_in_scene(item, s.name, world_.gripper_point());
       return;
     }
   }
   // The drop pose puts it down at the waypoint; anywhere else it falls there.
-  world_.put_at_waypoint(item, world_.nearest_waypoint());
+  world_.put_at_waypoint(item, world_.nearest_waypoint(), world_.gripper_point());
 }
 
 void SimGripper::on_advance(Duration now) {

@@ -1,5 +1,5 @@
 // The simulated mobile base: follows the route planner's polyline at the world's speed, and
-// stops in front of a door that closes on its way.
+// stops in front of a door that closes on its way; moves closer to an item out of the arm's reach.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -59,10 +59,27 @@ std::string doors_text(const std::set<std::string>& doors) {
   return out + " closed";
 }
 
+// What stands between the base and an item it cannot get close enough to, in words.
+std::string blocker_text(const world::Approach& a, const ItemState& item) {
+  using B = world::Approach::Blocker;
+  switch (a.blocker) {
+    case B::Obstacle: return item.place == ItemPlace::Scene ? "the " + item.scene : std::string("an obstacle");
+    case B::Forbidden: return "the forbidden zone " + a.blocker_name;
+    case B::Door: return "the closed door " + a.blocker_name;
+    case B::Outside: return "the edge of the map";
+    case B::None: break;
+  }
+  return "the way";
+}
+
 }  // namespace
 
-SimBase::SimBase(SimWorld& world, RouteFn routes, const SimTimings& timings, EventSink sink)
-    : Component("base", std::move(sink)), world_(world), routes_(std::move(routes)), timings_(timings) {}
+SimBase::SimBase(SimWorld& world, RouteFn routes, const SimTimings& timings, EventSink sink, ApproachFn approaches)
+    : Component("base", std::move(sink)),
+      world_(world),
+      routes_(std::move(routes)),
+      approaches_(std::move(approaches)),
+      timings_(timings) {}
 
 void SimBase::set_bumper(bool pressed) { bumper_ = pressed; }
 
@@ -73,17 +90,23 @@ void SimBase::on_command(const Command& c) {
     m.target = string_arg(c, "target");
     m.heading = string_arg(c, "heading");
     move_ = std::move(m);  // a new goal replaces the old one, as a navigation stack does
+  } else if (c.verb == "approach") {
+    Move m;
+    m.request = c.request_id;
+    m.object = string_arg(c, "object");
+    move_ = std::move(m);
   } else if (c.verb == "stop") {
     // Stops where the last tick left it: no motion is simulated between ticks.
     move_.reset();
   } else {
-    throw CommandError("base: unknown verb '" + c.verb + "' (known: move_to, stop)");
+    throw CommandError("base: unknown verb '" + c.verb + "' (known: move_to, approach, stop)");
   }
 }
 
 void SimBase::begin(Move& m, Duration now) {
   m.started = true;
   m.start = now;
+  if (!m.object.empty()) return begin_approach(m);
   const world::Waypoint* goal = world_.waypoint(m.target);
   if (!goal) {
     m.fail = "unknown waypoint " + m.target;
@@ -102,7 +125,50 @@ void SimBase::begin(Move& m, Duration now) {
              " on the robot's map)";
     return;
   }
-  m.route = std::move(*r);
+  follow(m, std::move(*r));
+}
+
+void SimBase::begin_approach(Move& m) {
+  const ItemState* item = world_.item(m.object);
+  if (!item) {
+    m.fail = "unknown item " + m.object;
+    return;
+  }
+  m.works_from = world_.robot_waypoint;
+  std::optional<double> d = world_.item_distance(m.object);
+  // Where the robot believes it lies: a missing item is found missing by the camera or the
+  // optical barrier, not by the base.
+  if (!d) {
+    m.fail = "the " + m.object + " is " + world_.where(m.object) + ", not lying where the base could approach it";
+    return;
+  }
+  double reach = world_.world().robot.arm.reach_m;
+  if (*d <= reach + 1e-9) {  // already within reach: 0 m
+    follow(m, world::Route{{world_.robot_pose.at}, 0.0});
+    return;
+  }
+  double within = std::max(0.0, reach - timings_.approach_margin_m);
+  if (!approaches_) {
+    m.fail = "the " + m.object + " is out of reach and this base cannot plan an approach";
+    return;
+  }
+  // With the doors it believes closed, as a move: one closed since is found on the way.
+  world::Approach a = approaches_(world_.robot_pose.at, *item->at, within, world_.doors_believed_closed);
+  if (!a.route) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "the %s is out of reach: %s blocks the base %.2f m short (it gets no closer than %.2f m, the arm "
+                  "reaches %.2f m)",
+                  m.object.c_str(), blocker_text(a, *item).c_str(), std::max(0.0, a.closest_m - reach), a.closest_m,
+                  reach);
+    m.fail = buf;
+    return;
+  }
+  follow(m, std::move(*a.route));
+}
+
+void SimBase::follow(Move& m, world::Route route) {
+  m.route = std::move(route);
   if (m.route.points.empty()) m.route.points.push_back(world_.robot_pose.at);
   m.along.assign(1, 0.0);
   for (std::size_t i = 1; i < m.route.points.size(); ++i) {
@@ -147,6 +213,11 @@ void SimBase::check_doors(Move& m) {
   }
 }
 
+Event SimBase::failed(const Move& m, std::string reason) const {
+  if (!m.object.empty()) return {"Base_ApproachFailed", {{"reason", std::move(reason)}, {"object", m.object}}, m.request};
+  return {"Base_MoveFailed", {{"reason", std::move(reason)}, {"target", m.target}}, m.request};
+}
+
 Point2 SimBase::point_at(const Move& m, double distance, double* heading) const {
   const auto& pts = m.route.points;
   std::size_t i = 1;
@@ -172,7 +243,7 @@ void SimBase::on_advance(Duration now) {
   Move& m = *move_;
   if (!m.started) begin(m, now);
   if (m.fail) {
-    Event e{"Base_MoveFailed", {{"reason", *m.fail}, {"target", m.target}}, m.request};
+    Event e = failed(m, *m.fail);
     move_.reset();
     emit(std::move(e));
     return;
@@ -187,18 +258,28 @@ void SimBase::on_advance(Duration now) {
     double heading = world_.robot_pose.theta;
     world_.robot_pose.at = point_at(m, m.travelled, &heading);
     world_.robot_pose.theta = heading;
-    world_.robot_waypoint.clear();
+    world_.robot_waypoint = m.works_from;  // an approach still works from its waypoint
     world_.touch();
   }
   if (m.travelled < m.limit) return;
   if (!m.blocked_by.empty()) {
     world_.doors_believed_closed.insert(m.blocked_by);  // seen with its own sensors
-    Event e{"Base_MoveFailed",
-            {{"reason", "the door " + m.blocked_by + " is closed on the route to " + m.target + "; stopped at " +
-                            point_text(world_.robot_pose.at)},
-             {"target", m.target},
-             {"door", m.blocked_by}},
-            m.request};
+    Event e = failed(m, "the door " + m.blocked_by + " is closed on the " +
+                            (m.object.empty() ? "route to " + m.target : "way to the " + m.object) + "; stopped at " +
+                            point_text(world_.robot_pose.at));
+    e.fields["door"] = m.blocked_by;
+    move_.reset();
+    emit(std::move(e));
+    return;
+  }
+  if (!m.object.empty()) {
+    if (m.along.back() > 0) {  // face the item, for the arm
+      const ItemState* item = world_.item(m.object);
+      if (item && item->at)
+        world_.robot_pose.theta = std::atan2(item->at->y - world_.robot_pose.at.y, item->at->x - world_.robot_pose.at.x);
+      world_.touch();
+    }
+    Event e{"Base_ApproachFulfilled", {{"object", m.object}, {"distance_m", m.along.back()}}, m.request};
     move_.reset();
     emit(std::move(e));
     return;

@@ -23,18 +23,26 @@ struct SimTimings {
   double camera_recognition_s = 2.0;      // one recognition in the arm cameras' image
   double barrier_object_distance_m = 0.05;  // from an item's approach pose to the item between the jaws
   double door_check_step_m = 0.05;        // spacing of the points of a route checked against a closed door
+  double approach_margin_m = 0.05;        // an approach stops this much inside the arm's reach
 };
 
 // The route planner as the base sees it (world::RoutePlanner::route, or a test double).
 using RouteFn = std::function<std::optional<world::Route>(world::Point2 from, world::Point2 to,
                                                           const std::set<std::string>& closed_doors)>;
+// Moving closer to a point, as world::RoutePlanner::approach.
+using ApproachFn = std::function<world::Approach(world::Point2 from, world::Point2 target, double within,
+                                                 const std::set<std::string>& closed_doors)>;
 
 // Mobile base. Verbs: move_to(target=WAYPOINT, heading=ANGLE) -> Base_MoveFulfilled |
-// Base_MoveFailed(reason); stop() (no event; a move in progress ends without an answer).
+// Base_MoveFailed(reason); approach(object=ITEM) -> Base_ApproachFulfilled(object, distance_m) |
+// Base_ApproachFailed(object, reason): drives the shortest way until the item lies within the
+// arm's reach (less SimTimings::approach_margin_m), 0 m when it already does, still working from
+// the waypoint it stood at; stop() (no event; a move in progress ends without an answer).
 // Bumper changes (fault `bumper`) are sent as Base_BumperPressed / Base_BumperReleased.
 class SimBase : public Component {
  public:
-  SimBase(SimWorld& world, RouteFn routes, const SimTimings& timings, EventSink sink);
+  // Without `approaches`, approach commands fail (a base with no planner for them).
+  SimBase(SimWorld& world, RouteFn routes, const SimTimings& timings, EventSink sink, ApproachFn approaches = {});
   bool busy() const override { return move_.has_value(); }
   // The route being followed (nullptr when standing).
   const world::Route* route() const { return move_ ? &move_->route : nullptr; }
@@ -50,6 +58,8 @@ class SimBase : public Component {
     std::uint64_t request = 0;
     std::string target;
     std::string heading;
+    std::string object;       // an approach of this item (target and heading empty)
+    std::string works_from;   // an approach: the waypoint the base still works from
     std::optional<std::string> fail;  // fails at the next advance, for this reason
     bool started = false;
     Duration start{0};
@@ -61,11 +71,15 @@ class SimBase : public Component {
     std::uint64_t doors_seen = 0;
   };
   void begin(Move& m, Duration now);
+  void begin_approach(Move& m);
+  void follow(Move& m, world::Route route);
   void check_doors(Move& m);
+  Event failed(const Move& m, std::string reason) const;
   world::Point2 point_at(const Move& m, double distance, double* heading) const;
 
   SimWorld& world_;
   RouteFn routes_;
+  ApproachFn approaches_;
   const SimTimings& timings_;
   std::optional<Move> move_;
   bool bumper_ = false;

@@ -14,16 +14,16 @@ std::string time_text(Duration d) {
 }
 
 bool is_failure(std::string_view event) {
-  return event == "Base_MoveFailed" || event == "Manus_ArmCommandFailed" || event == "Camera_ObjectNotFound" ||
-         event == "User_EmergencyStop" || event == "Base_BumperPressed";
+  return event == "Base_MoveFailed" || event == "Base_ApproachFailed" || event == "Manus_ArmCommandFailed" ||
+         event == "Camera_ObjectNotFound" || event == "User_EmergencyStop" || event == "Base_BumperPressed";
 }
 
 }  // namespace
 
-SimRobot::SimRobot(const world::World& world, RouteFn routes, SimTimings timings)
+SimRobot::SimRobot(const world::World& world, RouteFn routes, SimTimings timings, ApproachFn approaches)
     : timings_(timings), world_(world) {
   EventSink sink = [this](const Event& e) { on_event(e); };
-  base_ = std::make_unique<SimBase>(world_, std::move(routes), timings_, sink);
+  base_ = std::make_unique<SimBase>(world_, std::move(routes), timings_, sink, std::move(approaches));
   arm_ = std::make_unique<SimArm>(world_, timings_, sink);
   gripper_ = std::make_unique<SimGripper>(world_, timings_, sink);
   camera_ = std::make_unique<SimCamera>(world_, timings_, sink);

@@ -33,12 +33,19 @@ namespace midas::robot {
 
 class SimRobot : public CommandPort {
  public:
-  // `world` (and `routes`' planner) must outlive the robot.
-  SimRobot(const world::World& world, RouteFn routes, SimTimings timings = {});
+  // `world` (and `routes`' planner) must outlive the robot. Without `approaches` the base cannot
+  // move closer to an item out of the arm's reach.
+  SimRobot(const world::World& world, RouteFn routes, SimTimings timings = {}, ApproachFn approaches = {});
   SimRobot(const world::World& world, const world::RoutePlanner& planner, SimTimings timings = {})
-      : SimRobot(world, [&planner](world::Point2 a, world::Point2 b, const std::set<std::string>& closed) {
-          return planner.route(a, b, closed);
-        }, timings) {}
+      : SimRobot(
+            world,
+            [&planner](world::Point2 a, world::Point2 b, const std::set<std::string>& closed) {
+              return planner.route(a, b, closed);
+            },
+            timings,
+            [&planner](world::Point2 from, world::Point2 target, double within, const std::set<std::string>& closed) {
+              return planner.approach(from, target, within, closed);
+            }) {}
   SimRobot(const SimRobot&) = delete;
   SimRobot& operator=(const SimRobot&) = delete;
 

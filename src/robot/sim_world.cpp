@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace midas::robot {
@@ -71,6 +72,12 @@ SimWorld::SimWorld(const world::World& w) : world_(&w) {
       s.place = ItemPlace::Waypoint;
       s.waypoint = i.waypoint;
     }
+    if (i.name == w.robot.holding) {  // in the clamp from the start
+      s.place = ItemPlace::Held;
+      s.waypoint.clear();
+      held = i.name;
+    }
+    if (s.place != ItemPlace::Held) s.at = world::item_point(w, i);
     items_.emplace(i.name, std::move(s));
   }
   for (const world::Door& d : w.doors) {
@@ -127,25 +134,52 @@ std::string SimWorld::where(std::string_view name) const {
   return text;
 }
 
-void SimWorld::put_in_scene(std::string_view name, std::string_view scene_name) {
+// Where an item put down at a waypoint lies when nobody says: where its approach pose reaches
+// from there.
+std::optional<world::Point2> default_point(const world::World& w, std::string_view item, std::string_view waypoint) {
+  const world::Item* model = w.item(item);
+  const world::Waypoint* wp = w.waypoint(waypoint);
+  if (!model || !wp) return std::nullopt;
+  return world::map_point(wp->pose, model->approach.xyz);
+}
+
+void SimWorld::put_in_scene(std::string_view name, std::string_view scene_name, std::optional<world::Point2> at) {
   ItemState* s = item(name);
   const world::Scene* sc = scene(scene_name);
   if (!s || !sc) return;
   s->place = ItemPlace::Scene;
   s->scene = sc->name;
   s->waypoint = sc->waypoint;
+  s->at = at ? at : default_point(*world_, name, sc->waypoint);
   if (held == name) held.clear();
   touch();
 }
 
-void SimWorld::put_at_waypoint(std::string_view name, std::string_view waypoint_name) {
+void SimWorld::put_at_waypoint(std::string_view name, std::string_view waypoint_name, std::optional<world::Point2> at) {
   ItemState* s = item(name);
   if (!s) return;
   s->place = ItemPlace::Waypoint;
   s->scene.clear();
   s->waypoint = std::string(waypoint_name);
+  s->at = at ? at : default_point(*world_, name, waypoint_name);
   if (held == name) held.clear();
   touch();
+}
+
+std::optional<double> SimWorld::item_distance(std::string_view name) const {
+  const ItemState* s = item(name);
+  if (!s || !s->at) return std::nullopt;
+  return std::hypot(s->at->x - robot_pose.at.x, s->at->y - robot_pose.at.y);
+}
+
+std::optional<std::string> SimWorld::beyond_reach(std::string_view name) const {
+  std::optional<double> d = item_distance(name);
+  double reach = world_->robot.arm.reach_m;
+  if (!d || *d <= reach + 1e-9) return std::nullopt;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "the %.*s is out of the arm's reach: it lies %.2f m from the base, the arm reaches %.2f m",
+                static_cast<int>(name.size()), name.data(), *d, reach);
+  return std::string(buf);
 }
 
 void SimWorld::give_to_person(std::string_view name) {
@@ -154,6 +188,7 @@ void SimWorld::give_to_person(std::string_view name) {
   s->place = ItemPlace::Person;
   s->scene.clear();
   s->waypoint.clear();
+  s->at.reset();
   if (held == name) held.clear();
   touch();
 }
@@ -164,6 +199,7 @@ void SimWorld::grip(std::string_view name) {
   s->place = ItemPlace::Held;
   s->scene.clear();
   s->waypoint.clear();
+  s->at.reset();
   held = std::string(name);
   if (between_jaws == name) between_jaws.clear();
   touch();

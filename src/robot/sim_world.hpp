@@ -29,6 +29,9 @@ struct ItemState {
   ItemPlace place = ItemPlace::Waypoint;
   std::string scene;     // ItemPlace::Scene
   std::string waypoint;  // Scene (the scene's) and Waypoint; empty otherwise
+  // Where it lies on the floor plane, in the map frame (Scene and Waypoint): how far the arm must
+  // reach for it. Nullopt when held or with the person.
+  std::optional<world::Point2> at;
   // Fault object-missing: the item is not where everyone believes (scene and waypoint above):
   // the camera does not see it and the optical barrier does not cross it.
   bool missing = false;
@@ -76,6 +79,14 @@ class SimWorld {
   std::string held;          // the item in the gripper; empty when none
   std::string between_jaws;  // the item the optical barrier sees; empty when none
   bool arm_at(const world::ArmPose& p) const { return arm_position == p.position && arm_rotation == p.rotation; }
+  // Where the gripper is on the floor plane, in the map frame.
+  world::Point2 gripper_point() const { return world::map_point(robot_pose, arm_xyz); }
+  // How far the item lies from the base's centre; nullopt when it lies nowhere (held, with the
+  // person, unknown).
+  std::optional<double> item_distance(std::string_view item) const;
+  // Why the arm cannot reach the item from where the base stands ("the book is out of the arm's
+  // reach: it lies 0.95 m from the base, the arm reaches 0.80 m"); nullopt when it can.
+  std::optional<std::string> beyond_reach(std::string_view item) const;
 
   // --- Items.
   const ItemState* item(std::string_view name) const;
@@ -83,9 +94,10 @@ class SimWorld {
   const std::map<std::string, ItemState, std::less<>>& items() const { return items_; }
   // "at pt5", "in the table (at pt2)", "in the gripper", "with the person"; "(missing)" appended.
   std::string where(std::string_view item) const;
-  // Puts an item down: in a scene, at a waypoint, with the person; held by the gripper.
-  void put_in_scene(std::string_view item, std::string_view scene);
-  void put_at_waypoint(std::string_view item, std::string_view waypoint);
+  // Puts an item down: in a scene, at a waypoint (`at` where it lands; by default where its
+  // approach pose reaches from the waypoint), with the person; held by the gripper.
+  void put_in_scene(std::string_view item, std::string_view scene, std::optional<world::Point2> at = std::nullopt);
+  void put_at_waypoint(std::string_view item, std::string_view waypoint, std::optional<world::Point2> at = std::nullopt);
   void give_to_person(std::string_view item);
   void grip(std::string_view item);
 

@@ -132,14 +132,15 @@ Mission::Mission(const std::string& robot_dir, MissionOptions options) : impl_(s
   std::string handlers_file = robot_dir + "/handlers.yaml";
   m.library = translate::read_handler_library(read_file(handlers_file), handlers_file);
   m.world = world::load_world(robot_dir + "/world.yaml");
-  m.faults = robot::parse_faults(m.options.faults, m.world, {"--fault", 0, 0});
+  m.faults = robot::run_faults(m.world, m.options.faults);  // the world file's and --fault's
   m.routes = std::make_unique<world::RoutePlanner>(m.world);
   m.connectivity = world::connect_waypoints(m.world, *m.routes, std::set<std::string>{});
   if (!m.options.broker.empty()) {
     mqtt::parse_broker_url(m.options.broker);  // InputError now rather than at the run
-    if (!m.options.faults.empty())
-      throw InputError(Diagnostic{{"--fault", 0, 0}, "faults are injected into the in-process robot; with --broker, "
-                                                     "stop a component or publish a door sensor's state instead (docs/mqtt.md)"});
+    const char* why = "faults are injected into the in-process robot; with --broker, "
+                      "stop a component or publish a door sensor's state instead (docs/mqtt.md)";
+    if (!m.world.faults.empty()) throw InputError(Diagnostic{m.world.faults.front().where, why});
+    if (!m.options.faults.empty()) throw InputError(Diagnostic{{"--fault", 0, 0}, why});
   }
 }
 

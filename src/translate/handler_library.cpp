@@ -319,8 +319,8 @@ class LibraryReader {
       report(at(key), label + " maps to its handlers (parameters, on_entry, completion_event, ...)");
       return op;
     }
-    keys(n, {"parameters", "note", "on_entry", "on_do", "on_exit", "completion_event", "completion_condition",
-             "on_completion", "failure_events", "failure_conditions", "on_failure", "timeout"},
+    keys(n, {"parameters", "note", "stages", "name", "on_entry", "on_do", "on_exit", "completion_event",
+             "completion_condition", "on_completion", "failure_events", "failure_conditions", "on_failure", "timeout"},
          label);
     // Parameters: "?pt1 ?pt2" as in PDDL, or a list.
     for (const auto& item : items(n["parameters"], label + " parameters")) {
@@ -343,32 +343,79 @@ class LibraryReader {
       }
     }
     op.note = text(n["note"], label + " note").value_or("");
-    op.on_entry = calls(n["on_entry"], label + " on_entry", &op.parameters);
-    op.on_do = calls(n["on_do"], label + " on_do", &op.parameters);
-    op.on_exit = calls(n["on_exit"], label + " on_exit", &op.parameters);
+    const YAML::Node stages = n["stages"];
+    if (!stages) {
+      if (n["name"]) report(at(n["name"]), "'name' names a stage of " + label + "; the operator has no 'stages'");
+      op.stages.push_back(stage(n, label, op.where, op.parameters, false));
+      return op;
+    }
+    // Several stages: the stage keys belong in them, not beside them.
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      std::string k = it->first.IsScalar() ? it->first.Scalar() : "";
+      if (!k.empty() && k != "parameters" && k != "note" && k != "stages")
+        report(at(it->first), quoted(k) + " of " + label + " belongs in one of its stages (it has 'stages')");
+    }
+    if (!stages.IsSequence() || stages.size() == 0) {
+      report(at(stages), "'stages' of " + label + " is a list of stages, each {on_entry, completion_event, ...}");
+      return op;
+    }
+    for (std::size_t i = 0; i < stages.size(); ++i) {
+      const YAML::Node& sn = stages[i];
+      std::string stage_label = "stage " + std::to_string(i + 1) + " of " + label;
+      if (!sn.IsMap()) {
+        report(at(sn), stage_label + " is a mapping {name, note, on_entry, completion_event, ...}");
+        continue;
+      }
+      keys(sn, {"name", "note", "on_entry", "on_do", "on_exit", "completion_event", "completion_condition",
+                "on_completion", "failure_events", "failure_conditions", "on_failure", "timeout"},
+           stage_label);
+      Stage st = stage(sn, stage_label, at(sn), op.parameters, true);
+      if (auto nm = text(sn["name"], stage_label + " name")) {
+        if (!scenario::is_word(*nm) || nm->find_first_of("[]") != std::string::npos)
+          report(at(sn["name"]), "name " + quoted(*nm) + " of " + stage_label + " is not a word");
+        for (const Stage& other : op.stages)
+          if (other.name == *nm)
+            report(at(sn["name"]), "two stages of " + label + " are named " + quoted(*nm));
+        st.name = *nm;
+      }
+      op.stages.push_back(std::move(st));
+    }
+    return op;
+  }
+
+  // A stage's keys, from the operator itself (one stage) or from one entry of its `stages`.
+  // `entry`: one of `stages` (its note is its own).
+  Stage stage(const YAML::Node& n, const std::string& label, const SourceLocation& where,
+              const std::vector<std::string>& params, bool entry) {
+    Stage st;
+    st.where = where;
+    if (entry) st.note = text(n["note"], label + " note").value_or("");  // else the operator's note
+    st.on_entry = calls(n["on_entry"], label + " on_entry", &params);
+    st.on_do = calls(n["on_do"], label + " on_do", &params);
+    st.on_exit = calls(n["on_exit"], label + " on_exit", &params);
     if (auto e = text(n["completion_event"], label + " completion_event")) {
-      op.completion_event = *e;
+      st.completion_event = *e;
       if (!is_event_name(*e)) report(at(n["completion_event"]), "event name " + quoted(*e) + " is not a name");
     }
     if (n["completion_condition"]) {
       if (!n["completion_condition"].IsScalar()) report(at(n["completion_condition"]), "completion_condition is one handler call");
-      else op.completion_condition = call(n["completion_condition"], &op.parameters);
+      else st.completion_condition = call(n["completion_condition"], &params);
     }
-    if (op.completion_event.empty() && !n["completion_condition"])
-      report(op.where, label + " needs a completion_event or a completion_condition: nothing would end the action");
-    op.on_completion = calls(n["on_completion"], label + " on_completion", &op.parameters);
+    if (st.completion_event.empty() && !n["completion_condition"])
+      report(where, label + " needs a completion_event or a completion_condition: nothing would end the action");
+    st.on_completion = calls(n["on_completion"], label + " on_completion", &params);
     for (const auto& e : items(n["failure_events"], label + " failure_events")) {
       if (!is_event_name(e.Scalar())) report(at(e), "event name " + quoted(e.Scalar()) + " is not a name");
-      op.failure_events.push_back(e.Scalar());
+      st.failure_events.push_back(e.Scalar());
     }
-    op.failure_conditions = calls(n["failure_conditions"], label + " failure_conditions", &op.parameters);
-    op.on_failure = calls(n["on_failure"], label + " on_failure", &op.parameters);
+    st.failure_conditions = calls(n["failure_conditions"], label + " failure_conditions", &params);
+    st.on_failure = calls(n["on_failure"], label + " on_failure", &params);
     if (auto t = text(n["timeout"], label + " timeout")) {
       auto v = scenario::parse_integer(*t);
       if (!v || *v <= 0) report(at(n["timeout"]), "timeout " + quoted(*t) + " of " + label + " is not a positive whole number of seconds");
-      else op.timeout_seconds = *v;
+      else st.timeout_seconds = *v;
     }
-    return op;
+    return st;
   }
 
   std::string_view src_;

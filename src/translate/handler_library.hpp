@@ -23,15 +23,17 @@ inline constexpr const char* kFailedState = "PlanFailed";
 // `Seconds` seconds. The executor provides it (docs/handlers.md).
 inline constexpr const char* kTimeoutHandler = "ElapsedInState";
 
-// How one operator is carried out. Calls are templates: a value `?pt2` names a parameter of
-// the operator, replaced by the ground action's argument (in strings too: "to ?pt2").
-struct OperatorHandlers {
-  std::string name;                     // "move-mobile-base", lower case as in plans
-  std::vector<std::string> parameters;  // "?pt1", "?pt2", ... in the operator's order
-  std::string note;                     // template of the state's note
+// One state's worth of an operator: what it runs, what ends it, what fails it. Calls are
+// templates: a value `?pt2` names a parameter of the operator, replaced by the ground action's
+// argument (in strings too: "to ?pt2").
+struct Stage {
+  // Names the state of a stage after the first: "<step's state> [name]" (docs/scenarios.md);
+  // empty: "<step's state> [stage N]".
+  std::string name;
+  std::string note;  // template of the state's note; empty: the operator's
   std::vector<scenario::HandlerCall> on_entry, on_do, on_exit;
 
-  // Completion: the event that ends the action, or a condition, or both (whichever comes first).
+  // Completion: the event that ends the stage, or a condition, or both (whichever comes first).
   std::string completion_event;
   std::optional<scenario::HandlerCall> completion_condition;
   std::vector<scenario::HandlerCall> on_completion;  // run before moving to the next state
@@ -42,6 +44,16 @@ struct OperatorHandlers {
   std::vector<scenario::HandlerCall> on_failure;  // run before moving to the failed state
   std::optional<std::int64_t> timeout_seconds;
 
+  SourceLocation where;
+};
+
+// How one operator is carried out: one stage (the operator's own keys) or several (`stages:`),
+// each a state of the scenario, run one after the other.
+struct OperatorHandlers {
+  std::string name;                     // "move-mobile-base", lower case as in plans
+  std::vector<std::string> parameters;  // "?pt1", "?pt2", ... in the operator's order
+  std::string note;                     // template of the states' note
+  std::vector<Stage> stages;            // at least one once read
   SourceLocation where;
 };
 

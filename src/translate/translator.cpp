@@ -153,6 +153,17 @@ void check_plan_against(const plan::Plan& plan, const HandlerLibrary& lib, const
 
 }  // namespace
 
+std::string stage_state_name(const std::string& step_state, const Stage& stage, std::size_t index) {
+  if (index == 0) return step_state;
+  return step_state + " [" + (stage.name.empty() ? "stage " + std::to_string(index + 1) : stage.name) + "]";
+}
+
+std::string_view step_state(std::string_view state) {
+  if (state.empty() || state.back() != ']') return state;
+  std::size_t open = state.rfind(" [");
+  return open == std::string_view::npos ? state : state.substr(0, open);
+}
+
 std::vector<std::string> state_names(const plan::Plan& plan) {
   std::vector<std::string> names;
   names.reserve(plan.steps.size());
@@ -175,7 +186,7 @@ scenario::Scenario translate(const plan::Plan& plan, const HandlerLibrary& lib, 
 
   scenario::Sequence seq;
   seq.name = lib.sequence;
-  seq.states.reserve(plan.steps.size() + 2);
+  seq.states.reserve(plan.steps.size() + 2);  // more with multi-stage operators
   std::vector<std::string> names = state_names(plan);
   for (std::size_t i = 0; i < plan.steps.size(); ++i) {
     const auto& step = plan.steps[i];
@@ -184,36 +195,45 @@ scenario::Scenario translate(const plan::Plan& plan, const HandlerLibrary& lib, 
     for (std::size_t k = 0; k < op.parameters.size(); ++k) b.emplace_back(op.parameters[k], step.args[k]);
     std::stable_sort(b.begin(), b.end(), [](const auto& x, const auto& y) { return x.first.size() > y.first.size(); });
 
-    State st;
-    st.name = names[i];
-    st.kind = i == 0 ? StateKind::Initial : StateKind::Normal;
-    st.note = fill_text(op.note, b);
-    st.on_entry = fill(op.on_entry, b);
-    st.on_do = fill(op.on_do, b);
-    st.on_exit = fill(op.on_exit, b);
-    st.where = op.where;
-    st.triggers.reserve(2 + op.failure_events.size() + op.failure_conditions.size() + 1);
-    const std::string& next = i + 1 < plan.steps.size() ? names[i + 1] : std::string(kCompletedState);
-    // Completion first: when an action both completes and fails in one tick, it has completed.
-    if (!op.completion_event.empty())
-      st.triggers.push_back(event_trigger(op.completion_event, fill(op.on_completion, b), next, op.completion_event, op.where));
-    if (op.completion_condition)
-      st.triggers.push_back(condition_trigger(fill(*op.completion_condition, b), fill(op.on_completion, b), next,
-                                              "completed", op.where));
-    for (const auto& e : op.failure_events)
-      st.triggers.push_back(event_trigger(e, fill(op.on_failure, b), kFailedState, "failed: " + e, op.where));
-    for (const auto& c : op.failure_conditions)
-      st.triggers.push_back(condition_trigger(fill(c, b), fill(op.on_failure, b), kFailedState,
-                                              "failed: " + c.handler, op.where));
-    if (op.timeout_seconds) {
-      HandlerCall timeout;
-      timeout.handler = kTimeoutHandler;
-      timeout.args.push_back(Argument{"Seconds", Argument::Kind::Literal, *op.timeout_seconds, ""});
-      timeout.where = op.where;
-      st.triggers.push_back(condition_trigger(std::move(timeout), fill(op.on_failure, b), kFailedState,
-                                              "time-out after " + std::to_string(*op.timeout_seconds) + " s", op.where));
+    // The step's stages, one state each: the first keeps the step's name (the supervisor and the
+    // page find a step by it), each completion leads to the next stage, the last one's to the
+    // next step.
+    const std::string& after = i + 1 < plan.steps.size() ? names[i + 1] : std::string(kCompletedState);
+    for (std::size_t k = 0; k < op.stages.size(); ++k) {
+      const Stage& stage = op.stages[k];
+      std::string next = k + 1 < op.stages.size() ? stage_state_name(names[i], op.stages[k + 1], k + 1) : after;
+      State st;
+      st.name = stage_state_name(names[i], stage, k);
+      st.kind = i == 0 && k == 0 ? StateKind::Initial : StateKind::Normal;
+      st.note = fill_text(stage.note.empty() ? op.note : stage.note, b);
+      st.on_entry = fill(stage.on_entry, b);
+      st.on_do = fill(stage.on_do, b);
+      st.on_exit = fill(stage.on_exit, b);
+      st.where = stage.where;
+      st.triggers.reserve(2 + stage.failure_events.size() + stage.failure_conditions.size() + 1);
+      // Completion first: when an action both completes and fails in one tick, it has completed.
+      if (!stage.completion_event.empty())
+        st.triggers.push_back(event_trigger(stage.completion_event, fill(stage.on_completion, b), next,
+                                            stage.completion_event, stage.where));
+      if (stage.completion_condition)
+        st.triggers.push_back(condition_trigger(fill(*stage.completion_condition, b), fill(stage.on_completion, b), next,
+                                                "completed", stage.where));
+      for (const auto& e : stage.failure_events)
+        st.triggers.push_back(event_trigger(e, fill(stage.on_failure, b), kFailedState, "failed: " + e, stage.where));
+      for (const auto& c : stage.failure_conditions)
+        st.triggers.push_back(condition_trigger(fill(c, b), fill(stage.on_failure, b), kFailedState,
+                                                "failed: " + c.handler, stage.where));
+      if (stage.timeout_seconds) {
+        HandlerCall timeout;
+        timeout.handler = kTimeoutHandler;
+        timeout.args.push_back(Argument{"Seconds", Argument::Kind::Literal, *stage.timeout_seconds, ""});
+        timeout.where = stage.where;
+        st.triggers.push_back(condition_trigger(std::move(timeout), fill(stage.on_failure, b), kFailedState,
+                                                "time-out after " + std::to_string(*stage.timeout_seconds) + " s",
+                                                stage.where));
+      }
+      seq.states.push_back(std::move(st));
     }
-    seq.states.push_back(std::move(st));
   }
   seq.states.push_back(block_state(kCompletedState, StateKind::Final, "every action of the plan is done", lib.completed));
   seq.states.push_back(block_state(kFailedState, StateKind::Final, "an action failed or timed out", lib.failed));

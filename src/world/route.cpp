@@ -97,6 +97,32 @@ std::vector<std::uint8_t> inflate(const OccupancyGrid& map, double radius_cells)
 
 double dist(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
+// The polyline of a path of cells from `from` to `to`, keeping only the cells where the
+// direction of travel changes.
+Route polyline(const OccupancyGrid& map, Point2 from, const std::vector<Cell>& cells, Point2 to) {
+  Route out;
+  out.points.push_back(from);
+  for (std::size_t i = 1; i + 1 < cells.size(); ++i) {
+    int ax = cells[i].col - cells[i - 1].col, ay = cells[i].row - cells[i - 1].row;
+    int bx = cells[i + 1].col - cells[i].col, by = cells[i + 1].row - cells[i].row;
+    if (ax != bx || ay != by) out.points.push_back(cell_centre(map, cells[i]));
+  }
+  out.points.push_back(to);
+  for (std::size_t i = 1; i < out.points.size(); ++i) out.length_m += dist(out.points[i - 1], out.points[i]);
+  return out;
+}
+
+// The cells of a search's path ending at `goal`, from its start.
+std::vector<Cell> path_to(std::size_t goal, const std::vector<std::uint32_t>& parent, int width) {
+  std::vector<Cell> cells;
+  for (std::size_t i = goal;; i = parent[i]) {
+    cells.push_back(Cell{static_cast<int>(i % width), static_cast<int>(i / width)});
+    if (parent[i] == std::numeric_limits<std::uint32_t>::max()) break;
+  }
+  std::reverse(cells.begin(), cells.end());
+  return cells;
+}
+
 }  // namespace
 
 RoutePlanner::RoutePlanner(const World& world) {
@@ -308,23 +334,96 @@ std::optional<Route> RoutePlanner::route(Point2 from, Point2 to, const std::set<
     }
   }
   if (!found) return std::nullopt;
+  return polyline(map, from, path_to(g, parent, w), to);
+}
 
-  std::vector<Cell> cells;
-  for (std::size_t i = g;; i = parent[i]) {
-    cells.push_back(Cell{static_cast<int>(i % w), static_cast<int>(i / w)});
-    if (i == s) break;
+Approach RoutePlanner::approach(Point2 from, Point2 target, double within, const std::set<std::string>& closed) const {
+  Approach out;
+  out.closest = from;
+  out.closest_m = dist(from, target);
+  if (out.closest_m <= within + 1e-9) {
+    out.route = Route{{from}, 0.0};
+    return out;
   }
-  std::reverse(cells.begin(), cells.end());
-  Route out;
-  out.points.push_back(from);
-  // Keep a cell only where the direction of travel changes.
-  for (std::size_t i = 1; i + 1 < cells.size(); ++i) {
-    int ax = cells[i].col - cells[i - 1].col, ay = cells[i].row - cells[i - 1].row;
-    int bx = cells[i + 1].col - cells[i].col, by = cells[i + 1].row - cells[i].row;
-    if (ax != bx || ay != by) out.points.push_back(cell_centre(map, cells[i]));
+  const OccupancyGrid& map = impl_->world->map;
+  const int w = impl_->width, h = impl_->height;
+  std::vector<std::uint8_t> blocked = blocked_grid(closed);
+  auto index = [w](int c, int r) { return static_cast<std::size_t>(r) * w + c; };
+  auto start = cell_at(map, from);
+  if (start && !impl_->base.empty() && !blocked[index(start->col, start->row)]) {
+    // A* in cell units towards the disc of radius `within` round the target: the distance to
+    // the disc is admissible and consistent (it shrinks by at most the length of a step).
+    const double res = map.resolution_m;
+    auto to_disc = [&](std::size_t i) {
+      return std::max(0.0, dist(cell_centre(map, Cell{static_cast<int>(i % w), static_cast<int>(i / w)}), target) - within) / res;
+    };
+    constexpr double kDiag = 1.4142135623730951;
+    std::vector<double> cost(blocked.size(), std::numeric_limits<double>::infinity());
+    std::vector<std::uint32_t> parent(blocked.size(), std::numeric_limits<std::uint32_t>::max());
+    using Entry = std::pair<double, std::uint32_t>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+    std::size_t s = index(start->col, start->row);
+    cost[s] = 0;
+    open.emplace(to_disc(s), static_cast<std::uint32_t>(s));
+    static constexpr int dc[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+    static constexpr int dr[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+    while (!open.empty()) {
+      auto [f, cur] = open.top();
+      open.pop();
+      if (blocked[cur] == 2) continue;
+      blocked[cur] = 2;
+      int c = static_cast<int>(cur % w), r = static_cast<int>(cur / w);
+      Point2 centre = cell_centre(map, Cell{c, r});
+      double d = dist(centre, target);
+      if (d <= within + 1e-9) {  // a cell exactly that far counts, whatever the rounding
+        out.route = polyline(map, from, path_to(cur, parent, w), centre);
+        return out;
+      }
+      if (d < out.closest_m) out.closest = centre, out.closest_m = d;
+      for (int k = 0; k < 8; ++k) {
+        int nc = c + dc[k], nr = r + dr[k];
+        if (nc < 0 || nr < 0 || nc >= w || nr >= h) continue;
+        std::size_t ni = index(nc, nr);
+        if (blocked[ni] == 1) continue;
+        if (k >= 4 && (blocked[index(nc, r)] == 1 || blocked[index(c, nr)] == 1)) continue;
+        double ng = cost[cur] + (k >= 4 ? kDiag : 1.0);
+        if (ng < cost[ni]) {
+          cost[ni] = ng;
+          parent[ni] = cur;
+          open.emplace(ng + to_disc(ni), static_cast<std::uint32_t>(ni));
+        }
+      }
+    }
   }
-  out.points.push_back(to);
-  for (std::size_t i = 1; i < out.points.size(); ++i) out.length_m += dist(out.points[i - 1], out.points[i]);
+  // No way into the disc: what stands between the nearest place and the target, first.
+  const World& world = *impl_->world;
+  double step = map.resolution_m / 2;
+  for (double t = 0; t <= out.closest_m; t += step) {
+    Point2 p{out.closest.x + (target.x - out.closest.x) * t / out.closest_m,
+             out.closest.y + (target.y - out.closest.y) * t / out.closest_m};
+    auto cell = cell_at(map, p);
+    if (!cell || impl_->base.empty()) {
+      out.blocker = Approach::Blocker::Outside;
+      return out;
+    }
+    std::size_t i = index(cell->col, cell->row);
+    if (impl_->base[i] == kObstacle) {
+      out.blocker = Approach::Blocker::Obstacle;
+      return out;
+    }
+    if (impl_->forbidden_zone[i] >= 0) {
+      out.blocker = Approach::Blocker::Forbidden;
+      out.blocker_name = world.forbidden[impl_->forbidden_zone[i]].name;
+      return out;
+    }
+    for (std::size_t d = 0; d < world.doors.size(); ++d)
+      if (closed.count(world.doors[d].name) &&
+          std::binary_search(impl_->door_cells[d].begin(), impl_->door_cells[d].end(), i)) {
+        out.blocker = Approach::Blocker::Door;
+        out.blocker_name = world.doors[d].name;
+        return out;
+      }
+  }
   return out;
 }
 

@@ -24,6 +24,20 @@ struct Route {
   double length_m = 0;
 };
 
+// The base moving closer to a point (an item out of the arm's reach): see RoutePlanner::approach.
+struct Approach {
+  // The shortest route to a place where the base's centre is within the distance asked of the
+  // target (a cell's centre, or the start itself: one point, 0 m); nullopt when there is none.
+  std::optional<Route> route;
+  // Without a route: the place the base can reach nearest to the target, its distance to the
+  // target, and what lies between them, first along the straight line from there.
+  Point2 closest;
+  double closest_m = 0;
+  enum class Blocker { None, Obstacle, Forbidden, Door, Outside };
+  Blocker blocker = Blocker::None;
+  std::string blocker_name;  // the forbidden zone or the door
+};
+
 class RoutePlanner {
  public:
   // Inflates the map once; `world` must outlive the planner.
@@ -34,6 +48,12 @@ class RoutePlanner {
   // on a blocked cell. The polyline starts at `from`, ends at `to` and keeps only the cells where
   // the route turns; length_m is the polyline's length. Unknown door names are ignored.
   std::optional<Route> route(Point2 from, Point2 to, const std::set<std::string>& closed_doors) const;
+
+  // The shortest collision-free route (as route()) from `from` to any place whose distance to
+  // `target` is at most `within`, e.g. to bring an item into the arm's reach; the target itself
+  // may lie on a blocked cell (a book on a shelf). Without such a route, where the base gets
+  // closest and what stops it.
+  Approach approach(Point2 from, Point2 target, double within, const std::set<std::string>& closed_doors) const;
 
   // The doors closed in the world file.
   std::set<std::string> closed_doors() const;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <initializer_list>
 #include <map>
@@ -54,7 +55,8 @@ class WorldReader {
     if (!root.IsMap())
       fail(root.IsDefined() && root.Mark().line >= 0 ? at(root) : SourceLocation{file_, 1, 1},
            "a world file is a YAML mapping with 'map', 'robot', 'person' and 'waypoints'");
-    keys(root, {"map", "via_radius", "robot", "person", "rooms", "doors", "forbidden", "waypoints", "scenes", "items"},
+    keys(root, {"map", "via_radius", "robot", "person", "rooms", "doors", "forbidden", "waypoints", "scenes", "items",
+                "faults"},
          "the world file");
     World w;
     w.file = file_;
@@ -75,7 +77,9 @@ class WorldReader {
     items(list(root["items"], "items"), w);
     robot(required(root, "robot", "the world file"), w);
     person(required(root, "person", "the world file"), w);
+    faults(list(root["faults"], "faults"), w);
     references(w);
+    reach_checks(w);
     if (!w.map_file.empty()) map_checks(w);
     if (!problems_.empty()) {
       std::stable_sort(problems_.begin(), problems_.end(), [](const Diagnostic& a, const Diagnostic& b) {
@@ -232,6 +236,7 @@ class WorldReader {
     if (const YAML::Node v = n["rpy"])
       if (auto xs = numbers(v, field + ".rpy", 3, "[roll, pitch, yaw] in radians")) p.rpy = Point3{(*xs)[0], (*xs)[1], (*xs)[2]};
     arm_names(p, n);
+    if (n["xyz"]) poses_.push_back({p.xyz, n["xyz"]});  // within the arm's reach? (reach_checks)
     return p;
   }
 
@@ -361,7 +366,7 @@ class WorldReader {
   void items(const YAML::Node& list, World& w) {
     for (const YAML::Node& n : list) {
       if (!entry(n, "items")) continue;
-      keys(n, {"name", "label", "icon", "scene", "waypoint", "approach"}, "an item");
+      keys(n, {"name", "label", "icon", "scene", "waypoint", "approach", "at"}, "an item");
       auto nm = name(required(n, "name", "an item"), "name");
       Item it;
       if (const YAML::Node l = n["label"]) it.label = text(l, "label").value_or("");
@@ -371,6 +376,9 @@ class WorldReader {
       if (const YAML::Node p = n["waypoint"])
         if (auto wn = name(p, "waypoint")) it.waypoint = *wn, waypoint_refs_.push_back({*wn, p});
       it.approach = arm_pose(required(n, "approach", "an item"), "approach");
+      if (const YAML::Node v = n["at"])
+        if (auto xs = numbers(v, "at", 3, "[x, y, z] in metres, ahead, left and up of the base at the item's waypoint"))
+          it.at = Point3{(*xs)[0], (*xs)[1], (*xs)[2]};
       if (!nm || !unique(w.items, *nm, "item", n)) continue;
       it.name = *nm;
       if (it.label.empty()) it.label = it.name;
@@ -401,7 +409,10 @@ class WorldReader {
     const YAML::Node arm = required(n, "arm", "'robot'");
     if (!arm.IsDefined()) return;
     if (!arm.IsMap()) return report(arm, "'arm' should map rest, transport, drop and hand_over to poses");
-    keys(arm, {"rest", "transport", "drop", "hand_over"}, "'arm'");
+    keys(arm, {"rest", "transport", "drop", "hand_over", "reach"}, "'arm'");
+    if (const YAML::Node v = arm["reach"])
+      if (auto x = number(v, "reach"); x && check(v, *x > 0 && *x < 100, "'reach' should be positive (metres)"))
+        w.robot.arm.reach_m = *x, reach_given_ = true;
     w.robot.arm.rest = arm_pose(required(arm, "rest", "'arm'"), "rest");
     w.robot.arm.transport = arm_pose(required(arm, "transport", "'arm'"), "transport");
     w.robot.arm.drop = arm_pose(required(arm, "drop", "'arm'"), "drop");
@@ -414,6 +425,16 @@ class WorldReader {
     w.person.name = text(n["name"], "name").value_or("the person");
     if (auto s = name(required(n, "waypoint", "'person'"), "waypoint"))
       w.person.waypoint = *s, waypoint_refs_.push_back({*s, n["waypoint"]});
+  }
+
+  void faults(const YAML::Node& list, World& w) {
+    for (const YAML::Node& n : list) {
+      if (!n.IsScalar() || n.Scalar().empty()) {
+        report(n, "each entry of 'faults' is one fault, NAME[=ARG][@SECONDS] as --fault takes it");
+        continue;
+      }
+      w.faults.push_back(FaultText{n.Scalar(), at(n)});
+    }
   }
 
   // ---- references between sections ----------------------------------------------------------
@@ -441,6 +462,7 @@ class WorldReader {
         report(n, "item " + q(it.name) + " is in the robot's clamp ('holds' of 'robot'): give it no 'scene' or 'waypoint'");
       if (!held && !n["scene"] && !n["waypoint"])
         report(n, "an item needs a 'scene' (where it lies) or a 'waypoint', unless the robot 'holds' it");
+      if (held && n["at"]) report(n["at"], "item " + q(it.name) + " is in the robot's clamp: it lies nowhere, give it no 'at'");
       if (it.scene.empty()) continue;
       const Scene* s = w.scene(it.scene);
       if (!s) {
@@ -465,6 +487,28 @@ class WorldReader {
         if (const Waypoint* p = w.waypoint(s.waypoint)) s.room = p->room;
   }
 
+  // Every arm pose must be one the arm can take: within its reach of the base's centre, on the
+  // floor plane (the base cannot bring a pose closer; it can bring an item closer).
+  void reach_checks(const World& w) {
+    double reach = w.robot.arm.reach_m;
+    for (const auto& [xyz, n] : poses_) {
+      double d = std::hypot(xyz.x, xyz.y);
+      if (d > reach + 1e-9)
+        report(n, "the pose lies " + metres(d) + " from the base's centre, beyond the arm's reach of " + metres(reach) +
+                      (reach_given_ ? "" : " (the default; set robot.arm.reach)"));
+    }
+  }
+  static std::string metres(double d) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f m", d);
+    return buf;
+  }
+  static std::string point_text(Point2 p) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "(%.2f, %.2f)", p.x, p.y);
+    return buf;
+  }
+
   // ---- against the map ---------------------------------------------------------------------
   void map_checks(World& w) {
     try {
@@ -481,6 +525,12 @@ class WorldReader {
       std::string why = planner.why_blocked(p.pose.at, closed);
       if (!why.empty()) report(waypoint_nodes_[i]["pose"], "waypoint " + q(p.name) + " is " + why);
     }
+    for (std::size_t i = 0; i < w.items.size(); ++i) {
+      const Item& it = w.items[i];
+      std::optional<Point2> p = it.at ? item_point(w, it) : std::nullopt;
+      if (p && !cell_at(w.map, *p))
+        report(item_nodes_[i]["at"], "item " + q(it.name) + " lies at " + point_text(*p) + " of the map frame, outside the map");
+    }
     for (const Door& d : w.doors)
       if (d.area.vertices.size() >= 3 && cells_inside(w.map, d.area).empty())
         report(d.where, "door " + q(d.name) + " covers no cell of the map (is it outside the map, or thinner than a cell?)");
@@ -494,7 +544,9 @@ class WorldReader {
   std::map<std::string, Point3> positions_, rotations_;
   std::vector<std::pair<std::string, YAML::Node>> waypoint_refs_, room_refs_, door_rooms_;
   std::vector<YAML::Node> waypoint_nodes_, item_nodes_;
+  std::vector<std::pair<Point3, YAML::Node>> poses_;  // each arm pose's xyz, for reach_checks
   YAML::Node holds_;
+  bool reach_given_ = false;
 };
 
 }  // namespace

@@ -82,12 +82,17 @@ struct ArmPose {
   Point3 rpy;            // roll, pitch, yaw in radians
 };
 
-// The arm's named poses (the domain's arm-pose facts other than approach poses).
+// The arm's named poses (the domain's arm-pose facts other than approach poses), and how far it
+// reaches.
 struct ArmPoses {
   ArmPose rest;       // where the arm starts
   ArmPose transport;  // for driving around
   ArmPose drop;       // for putting an item down at a waypoint
   ArmPose hand_over;  // in front of the person's mouth
+  // The farthest an item may lie from the base's centre, on the floor plane, for the gripper to
+  // grasp it (the MANUS reaches about 0.8 m). Only the base can change that distance; the height
+  // is the approach pose's business.
+  double reach_m = 0.8;
 };
 
 // A place things lie on (table, shelf, counter): the arm faces it from its waypoint.
@@ -109,6 +114,9 @@ struct Item {
                          // both empty when the robot holds it (Robot::holding)
   ArmPose approach;      // the arm's pose for grasping it from there
   SourceLocation where;
+  // Where it really lies, in the frame of the base standing at its waypoint (x ahead, y left,
+  // z up: the frame of approach.xyz). Not given: where the approach pose says, within reach.
+  std::optional<Point3> at;
 };
 
 struct Person {
@@ -137,6 +145,13 @@ struct OccupancyGrid {
   bool is_occupied(int col, int row) const { return occupied[static_cast<std::size_t>(row) * width + col] != 0; }
 };
 
+// A fault of the world file (`faults:`), as written: robot::parse_faults reads it (the world
+// stage comes before the robot's, which knows the faults' syntax).
+struct FaultText {
+  std::string text;  // "door-closed=kitchen-door@12"
+  SourceLocation where;
+};
+
 struct World {
   std::string file;      // the world file it was loaded from
   std::string map_file;  // the map_server YAML it names, as resolved (relative to the world file)
@@ -152,6 +167,7 @@ struct World {
   std::vector<ForbiddenZone> forbidden;
   std::vector<Scene> scenes;
   std::vector<Item> items;
+  std::vector<FaultText> faults;
 
   const Waypoint* waypoint(std::string_view name) const;
   const Door* door(std::string_view name) const;
@@ -159,5 +175,11 @@ struct World {
   const Item* item(std::string_view name) const;
   const Room* room(std::string_view name) const;
 };
+
+// A point of the robot's frame (x ahead, y left) seen from `base`, in the map frame.
+Point2 map_point(const Pose2& base, const Point3& in_robot_frame);
+// Where the item lies on the floor plane, in the map frame, as the world file says: its `at`, or
+// the xyz of its approach pose, from its waypoint. Nullopt when it has no waypoint (held).
+std::optional<Point2> item_point(const World& world, const Item& item);
 
 }  // namespace midas::world

@@ -89,7 +89,24 @@
           <transition note="time-out after 60 s" next_state="PlanFailed" />
         </on_condition>
       </state>
-      <state name="arm-position-in-front-of-object migralgine ptr1 rotr1 ptr2 rotr2" type="NORMAL_STATE" note="bring the gripper in front of the migralgine">
+      <state name="arm-position-in-front-of-object migralgine ptr1 rotr1 ptr2 rotr2" type="NORMAL_STATE" note="move the base closer to the migralgine if it lies out of the arm's reach">
+        <on_entry>
+          <action>CommandBaseApproach(Object=migralgine)</action>
+        </on_entry>
+        <on_event name="Base_ApproachFulfilled">
+          <transition note="Base_ApproachFulfilled" next_state="arm-position-in-front-of-object migralgine ptr1 rotr1 ptr2 rotr2 [arm]" />
+        </on_event>
+        <on_event name="Base_ApproachFailed">
+          <action>CommandBaseStop()</action>
+          <transition note="failed: Base_ApproachFailed" next_state="PlanFailed" />
+        </on_event>
+        <on_condition>
+          <condition>ElapsedInState(Seconds=120)</condition>
+          <action>CommandBaseStop()</action>
+          <transition note="time-out after 120 s" next_state="PlanFailed" />
+        </on_condition>
+      </state>
+      <state name="arm-position-in-front-of-object migralgine ptr1 rotr1 ptr2 rotr2 [arm]" type="NORMAL_STATE" note="bring the gripper in front of the migralgine">
         <on_entry>
           <action>CommandArmMoveCartesian(Position=ptr2, Rotation=rotr2)</action>
         </on_entry>

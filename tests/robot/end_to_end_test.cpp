@@ -34,8 +34,9 @@ TEST(EndToEnd, TheTable2PlanBringsTheMigralgineToPt5) {
   EXPECT_EQ(run.robot.world().robot_waypoint, "pt5");
   EXPECT_NEAR(run.robot.world().distance_driven_m, 8.0, 1e-6);
   EXPECT_EQ(run.observer.failure_report(), "");
-  // Every step's state was entered, in plan order.
-  EXPECT_EQ(run.observer.visits().size(), 14u + 1u);
+  // Every step's state was entered, in plan order: 14 steps, the second stage of
+  // arm-position-in-front-of-object (the base's approach is the first), PlanCompleted.
+  EXPECT_EQ(run.observer.visits().size(), 14u + 1u + 1u);
   // The person's screen got the library's messages, in order, ending with "Task done".
   const auto& lines = run.robot.display().lines();
   ASSERT_GE(lines.size(), 3u);

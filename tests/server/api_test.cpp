@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -248,10 +249,18 @@ TEST(ServerApi, AMissionRunsToTheGoalAndEveryViewFollows) {
   }
   EXPECT_EQ(crossings, 1) << route.dump();
 
-  // Every state of the plan was entered, in order, then the final one.
-  ASSERT_EQ(st["states_entered"].size(), 15u);
-  for (std::size_t k = 0; k < 14; ++k) EXPECT_EQ(st["states_entered"][k]["state"], plan["steps"][k]["state"]);
-  EXPECT_EQ(st["states_entered"][14]["state"], "PlanCompleted");
+  // Every step's state was entered, in order, then the final one; a later stage of a step is a
+  // state of its own, named after the step's with " [NAME]" (here the arm's, after the base's approach).
+  ASSERT_EQ(st["states_entered"].size(), 16u);
+  std::vector<std::string> steps, stages;
+  for (const json& e : st["states_entered"]) {
+    std::string s = e["state"];
+    (s.back() == ']' ? stages : steps).push_back(s);
+  }
+  ASSERT_EQ(steps.size(), 15u);
+  for (std::size_t k = 0; k < 14; ++k) EXPECT_EQ(steps[k], plan["steps"][k]["state"]);
+  EXPECT_EQ(steps[14], "PlanCompleted");
+  EXPECT_EQ(stages, std::vector<std::string>{"arm-position-in-front-of-object migralgine ptr1 rotr1 ptr2 rotr2 [arm]"});
 
   json sc = body_of(c.Get("/api/scenario"));
   const json& seq = sc["sequences"][0];

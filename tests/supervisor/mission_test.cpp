@@ -76,7 +76,12 @@ TEST(Mission, TheSeedsScenarioBringsTheMigralgineFromTheTableToPt5) {
   EXPECT_EQ(rec.states.front(), "arm-position-for-transportation ptr3 rotr3 ptrt rotrt");
   EXPECT_EQ(rec.states.back(), "PlanCompleted");
   EXPECT_NE(std::find(rec.states.begin(), rec.states.end(), "move-mobile-base pt3 pt4 ptrt rotrt abm"), rec.states.end());
-  EXPECT_EQ(rec.states.size(), r.plan_length + 1);
+  // One state per step, the second stage of arm-position-in-front-of-object (the base's approach
+  // comes first: 0 m, the migralgine is within reach), PlanCompleted.
+  EXPECT_EQ(rec.states.size(), r.plan_length + 2);
+  EXPECT_NE(std::find(rec.states.begin(), rec.states.end(),
+                      "arm-position-in-front-of-object migralgine ptr1 rotr1 ptr2 rotr2 [arm]"),
+            rec.states.end());
   EXPECT_EQ(r.final_state, "PlanCompleted");
   EXPECT_GT(r.distance_driven_m, 5.0);
   EXPECT_GT(r.simulated, std::chrono::seconds(30));  // 0.2 m/s over several metres

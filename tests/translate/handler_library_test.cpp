@@ -36,10 +36,13 @@ TEST(SamLibrary, DescribesEveryOperatorOfTheDomainWithItsParameters) {
     const OperatorHandlers* op = lib.find(name);
     ASSERT_NE(op, nullptr) << name;
     EXPECT_EQ(op->parameters, params) << name;
-    EXPECT_FALSE(op->on_entry.empty()) << name << " does nothing";
-    EXPECT_FALSE(op->completion_event.empty()) << name;
-    EXPECT_FALSE(op->failure_events.empty()) << name;
-    EXPECT_TRUE(op->timeout_seconds.has_value()) << name;
+    ASSERT_FALSE(op->stages.empty()) << name;
+    for (const Stage& st : op->stages) {
+      EXPECT_FALSE(st.on_entry.empty()) << name << " does nothing";
+      EXPECT_FALSE(st.completion_event.empty()) << name;
+      EXPECT_FALSE(st.failure_events.empty()) << name;
+      EXPECT_TRUE(st.timeout_seconds.has_value()) << name;
+    }
   }
 }
 
@@ -50,8 +53,8 @@ TEST(SamLibrary, HoldsTheSeedsCallsAndEmergencyBlock) {
   EXPECT_EQ(lib.agent, "Automate1");
   const OperatorHandlers* open = lib.find("open-clamp");
   ASSERT_NE(open, nullptr);
-  EXPECT_EQ(scenario::print_handler_call(open->on_entry[0]), "CommandGripperOpen(GripperAction=SOPEN_GRIPPER_FULL)");
-  EXPECT_EQ(open->completion_event, "Manus_ArmCommandFulfilled");
+  EXPECT_EQ(scenario::print_handler_call(open->stages[0].on_entry[0]), "CommandGripperOpen(GripperAction=SOPEN_GRIPPER_FULL)");
+  EXPECT_EQ(open->stages[0].completion_event, "Manus_ArmCommandFulfilled");
   ASSERT_EQ(lib.emergency.triggers.size(), 2u);
   EXPECT_EQ(lib.emergency.triggers[0].event, "User_EmergencyStop");
   EXPECT_EQ(lib.emergency.triggers[0].next_state, kFailedState);
@@ -59,7 +62,7 @@ TEST(SamLibrary, HoldsTheSeedsCallsAndEmergencyBlock) {
   EXPECT_EQ(lib.emergency.triggers[0].actions[1].handler, "CommandBaseStop");
   EXPECT_EQ(lib.emergency.triggers[1].kind, scenario::Trigger::Kind::Condition);
   ASSERT_NE(lib.find("move-mobile-base"), nullptr);
-  EXPECT_EQ(lib.find("move-mobile-base")->on_entry[1].where.line > 0, true);
+  EXPECT_EQ(lib.find("move-mobile-base")->stages[0].on_entry[1].where.line > 0, true);
 }
 
 struct Expected {
@@ -159,10 +162,61 @@ TEST(HandlerLibrary, AcceptsListsOrSingleValuesAndVectorsBothWays) {
   const OperatorHandlers* look = lib.find("look");
   ASSERT_NE(look, nullptr);
   EXPECT_EQ(look->parameters, (std::vector<std::string>{"?x", "?y"}));
-  ASSERT_EQ(look->on_entry.size(), 1u);
-  ASSERT_TRUE(look->completion_condition.has_value());
-  EXPECT_EQ(look->completion_condition->result, "seen");
-  EXPECT_EQ(look->failure_conditions.size(), 1u);
+  ASSERT_EQ(look->stages[0].on_entry.size(), 1u);
+  ASSERT_TRUE(look->stages[0].completion_condition.has_value());
+  EXPECT_EQ(look->stages[0].completion_condition->result, "seen");
+  EXPECT_EQ(look->stages[0].failure_conditions.size(), 1u);
+}
+
+TEST(HandlerLibrary, ReadsAnOperatorOfSeveralStages) {
+  HandlerLibrary lib = read_handler_library(
+      "operators:\n  fetch:\n    parameters: ?o ?p\n    note: fetch the ?o\n    stages:\n"
+      "      - name: closer\n        note: drive closer to the ?o\n        on_entry: Approach(Object=?o)\n"
+      "        completion_event: Near\n        failure_events: Far\n        on_failure: Stop()\n        timeout: 90\n"
+      "      - on_entry: Reach(Pose=?p)\n        completion_event: Reached\n",
+      "lib.yaml");
+  const OperatorHandlers* fetch = lib.find("fetch");
+  ASSERT_NE(fetch, nullptr);
+  EXPECT_EQ(fetch->note, "fetch the ?o");
+  ASSERT_EQ(fetch->stages.size(), 2u);
+  EXPECT_EQ(fetch->stages[0].name, "closer");
+  EXPECT_EQ(fetch->stages[0].note, "drive closer to the ?o");
+  EXPECT_EQ(fetch->stages[0].on_entry[0].handler, "Approach");
+  EXPECT_EQ(fetch->stages[0].completion_event, "Near");
+  EXPECT_EQ(fetch->stages[0].failure_events, std::vector<std::string>{"Far"});
+  EXPECT_EQ(fetch->stages[0].on_failure[0].handler, "Stop");
+  EXPECT_EQ(fetch->stages[0].timeout_seconds, 90);
+  EXPECT_EQ(fetch->stages[0].where.line, 6);
+  EXPECT_EQ(fetch->stages[1].name, "");
+  EXPECT_EQ(fetch->stages[1].note, "");  // the operator's, when translated
+  EXPECT_EQ(fetch->stages[1].completion_event, "Reached");
+  EXPECT_FALSE(fetch->stages[1].timeout_seconds.has_value());
+  // The single-stage form reads into one stage.
+  HandlerLibrary one = read_handler_library("operators:\n  a:\n    note: n\n    completion_event: E\n", "lib.yaml");
+  ASSERT_EQ(one.find("a")->stages.size(), 1u);
+  EXPECT_EQ(one.find("a")->stages[0].completion_event, "E");
+  EXPECT_EQ(one.find("a")->stages[0].note, "");
+  EXPECT_EQ(one.find("a")->note, "n");
+}
+
+TEST(HandlerLibraryRefusal, Stages) {
+  // Stage keys beside `stages`, a stage without a completion, a parameter not declared.
+  expect_refused("operators:\n  a:\n    parameters: ?x\n    completion_event: E\n    stages:\n"
+                 "      - on_entry: Go(To=?y)\n      - completion_event: F\n        timeout: 0\n",
+                 {{4, 5, "'completion_event' of operator 'a' belongs in one of its stages"},
+                  {6, 9, "stage 1 of operator 'a' needs a completion_event or a completion_condition"},
+                  {6, 19, "?y in Go(To=...) is not a parameter of the operator"},
+                  {8, 18, "timeout '0' of stage 2 of operator 'a' is not a positive whole number of seconds"}});
+  expect_refused("operators:\n  a:\n    stages: []\n  b:\n    stages:\n      - Go()\n",
+                 {{3, 13, "'stages' of operator 'a' is a list of stages"},
+                  {6, 9, "stage 1 of operator 'b' is a mapping"}});
+  expect_refused("operators:\n  a:\n    stages:\n      - {name: up, completion_event: E}\n"
+                 "      - {name: up, completion_event: F}\n      - {name: 'two words', completion_event: G, tmeout: 3}\n",
+                 {{5, 16, "two stages of operator 'a' are named 'up'"},
+                  {6, 16, "name 'two words' of stage 3 of operator 'a' is not a word"},
+                  {6, 50, "unknown key 'tmeout' in stage 3 of operator 'a'"}});
+  expect_refused("operators:\n  a:\n    name: up\n    completion_event: E\n",
+                 {{3, 11, "'name' names a stage of operator 'a'; the operator has no 'stages'"}});
 }
 
 }  // namespace

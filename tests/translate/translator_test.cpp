@@ -32,32 +32,47 @@ TEST(Translator, SamPlanGivesTheGoldenScenario) {
 
 TEST(Translator, OneStatePerActionChainedInPlanOrder) {
   plan::Plan plan = table2();
-  scenario::Scenario s = translate(plan, sam_library(), "plan-table2.txt");
+  HandlerLibrary lib = sam_library();
+  scenario::Scenario s = translate(plan, lib, "plan-table2.txt");
   EXPECT_TRUE(scenario::check_scenario(s).empty());
   EXPECT_EQ(s.name, "sam scenario");
   ASSERT_EQ(s.sequences.size(), 1u);
   const auto& seq = s.sequences[0];
   EXPECT_EQ(seq.name, "Collection1");
-  ASSERT_EQ(seq.states.size(), plan.steps.size() + 2);
+  // One state per stage of each step's operator, the step's first under the step's own name.
+  std::vector<std::string> names = state_names(plan);
+  std::size_t states = 0;
+  for (const auto& step : plan.steps) states += lib.find(step.action)->stages.size();
+  EXPECT_GT(states, plan.steps.size());  // arm-position-in-front-of-object has two
+  ASSERT_EQ(seq.states.size(), states + 2);
+  std::size_t at = 0;
   for (std::size_t i = 0; i < plan.steps.size(); ++i) {
-    const auto& st = seq.states[i];
-    EXPECT_EQ(st.name, plan.steps[i].ground_name());
-    EXPECT_EQ(st.kind, i == 0 ? StateKind::Initial : StateKind::Normal);
-    ASSERT_FALSE(st.triggers.empty());
-    // The completion event leads to the next action, or to PlanCompleted after the last.
-    EXPECT_EQ(st.triggers[0].kind, Trigger::Kind::Event);
-    EXPECT_EQ(st.triggers[0].next_state, i + 1 < plan.steps.size() ? plan.steps[i + 1].ground_name() : kCompletedState);
-    // Every other trigger is a failure or a time-out.
-    for (std::size_t k = 1; k < st.triggers.size(); ++k) EXPECT_EQ(st.triggers[k].next_state, kFailedState);
-    EXPECT_EQ(st.triggers.back().kind, Trigger::Kind::Condition);
-    EXPECT_EQ(st.triggers.back().condition.handler, kTimeoutHandler);
+    std::size_t stages = lib.find(plan.steps[i].action)->stages.size();
+    for (std::size_t k = 0; k < stages; ++k, ++at) {
+      const auto& st = seq.states[at];
+      EXPECT_EQ(st.name, k == 0 ? names[i] : names[i] + " [" + lib.find(plan.steps[i].action)->stages[k].name + "]");
+      EXPECT_EQ(step_state(st.name), names[i]);
+      EXPECT_EQ(st.kind, at == 0 ? StateKind::Initial : StateKind::Normal);
+      ASSERT_FALSE(st.triggers.empty());
+      // The completion event leads to the next stage, the next action, or PlanCompleted after the last.
+      EXPECT_EQ(st.triggers[0].kind, Trigger::Kind::Event);
+      std::string next = k + 1 < stages ? seq.states[at + 1].name
+                         : i + 1 < plan.steps.size() ? names[i + 1]
+                                                     : std::string(kCompletedState);
+      EXPECT_EQ(st.triggers[0].next_state, next);
+      // Every other trigger is a failure or a time-out.
+      for (std::size_t t = 1; t < st.triggers.size(); ++t) EXPECT_EQ(st.triggers[t].next_state, kFailedState);
+      EXPECT_EQ(st.triggers.back().kind, Trigger::Kind::Condition);
+      EXPECT_EQ(st.triggers.back().condition.handler, kTimeoutHandler);
+    }
   }
   EXPECT_EQ(seq.states[0].name, "arm-position-for-transportation ptr3 rotr3 ptrt rotrt");
   EXPECT_EQ(seq.states[1].name, "move-mobile-base pt1 pt2 ptrt rotrt abm");
-  EXPECT_EQ(seq.states[plan.steps.size()].name, kCompletedState);
-  EXPECT_EQ(seq.states[plan.steps.size()].kind, StateKind::Final);
-  EXPECT_EQ(seq.states[plan.steps.size() + 1].name, kFailedState);
-  EXPECT_EQ(seq.states[plan.steps.size() + 1].kind, StateKind::Final);
+  ASSERT_NE(seq.find("arm-position-in-front-of-object migralgine ptr1 rotr1 ptr2 rotr2 [arm]"), nullptr);
+  EXPECT_EQ(seq.states[states].name, kCompletedState);
+  EXPECT_EQ(seq.states[states].kind, StateKind::Final);
+  EXPECT_EQ(seq.states[states + 1].name, kFailedState);
+  EXPECT_EQ(seq.states[states + 1].kind, StateKind::Final);
   ASSERT_TRUE(seq.all_states.has_value());
   EXPECT_EQ(seq.all_states->triggers.size(), 2u);
   ASSERT_EQ(s.agents.size(), 1u);
@@ -146,6 +161,89 @@ TEST(Translator, RepeatedActionsGetNumberedStates) {
   EXPECT_EQ(st[4].name, "wait #2");
   EXPECT_EQ(st[1].triggers[0].next_state, "go a b #2");
   EXPECT_TRUE(scenario::check_scenario(s).empty());
+}
+
+const char* kStagedLibrary = R"(
+operators:
+  fetch:
+    parameters: ?o ?p
+    note: fetch the ?o
+    stages:
+      - name: closer
+        note: drive closer to the ?o
+        on_entry:
+          - Approach(Object=?o)
+        completion_event: Near
+        failure_events: Far
+        on_failure:
+          - StopBase()
+        timeout: 90
+      - on_entry:
+          - Reach(Pose=?p)
+        completion_condition: Holds(Object=?o)
+        failure_events: [Missed, Slipped]
+        failure_conditions:
+          - Jammed()
+        timeout: 30
+      - name: lift
+        on_entry:
+          - Lift()
+        completion_event: Lifted
+  wait:
+    completion_event: Done
+)";
+
+TEST(Translator, AnOperatorOfSeveralStagesGivesConsecutiveStates) {
+  HandlerLibrary lib = read_handler_library(kStagedLibrary, "staged.yaml");
+  plan::Plan plan = plan::read_plan("(fetch book p7)\n(wait)\n(fetch book p7)\n", "p.txt");
+  scenario::Scenario s = translate(plan, lib, "p.txt");
+  EXPECT_TRUE(scenario::check_scenario(s).empty());
+  const auto& st = s.sequences[0].states;
+  ASSERT_EQ(st.size(), 3u + 1u + 3u + 2u);
+  // The first state of each step keeps the name state_names gives it.
+  EXPECT_EQ(state_names(plan), (std::vector<std::string>{"fetch book p7", "wait", "fetch book p7 #2"}));
+  EXPECT_EQ(st[0].name, "fetch book p7");
+  EXPECT_EQ(st[1].name, "fetch book p7 [stage 2]");
+  EXPECT_EQ(st[2].name, "fetch book p7 [lift]");
+  EXPECT_EQ(st[3].name, "wait");
+  EXPECT_EQ(st[4].name, "fetch book p7 #2");
+  EXPECT_EQ(st[5].name, "fetch book p7 #2 [stage 2]");
+  EXPECT_EQ(st[6].name, "fetch book p7 #2 [lift]");
+  EXPECT_EQ(step_state(st[6].name), "fetch book p7 #2");
+  EXPECT_EQ(step_state("wait"), "wait");
+  EXPECT_EQ(st[0].kind, StateKind::Initial);
+  EXPECT_EQ(st[1].kind, StateKind::Normal);
+  // Notes: the stage's own, else the operator's.
+  EXPECT_EQ(st[0].note, "drive closer to the book");
+  EXPECT_EQ(st[1].note, "fetch the book");
+  EXPECT_EQ(scenario::print_handler_call(st[0].on_entry[0]), "Approach(Object=book)");
+  EXPECT_EQ(scenario::print_handler_call(st[1].on_entry[0]), "Reach(Pose=p7)");
+  // Stage 1: completes to stage 2; its failure and its time-out lead to PlanFailed, with its on_failure.
+  ASSERT_EQ(st[0].triggers.size(), 3u);
+  EXPECT_EQ(st[0].triggers[0].event, "Near");
+  EXPECT_EQ(st[0].triggers[0].next_state, "fetch book p7 [stage 2]");
+  EXPECT_EQ(st[0].triggers[1].event, "Far");
+  EXPECT_EQ(st[0].triggers[1].next_state, kFailedState);
+  EXPECT_EQ(st[0].triggers[1].actions[0].handler, "StopBase");
+  EXPECT_EQ(scenario::print_handler_call(st[0].triggers[2].condition), "ElapsedInState(Seconds=90)");
+  EXPECT_EQ(st[0].triggers[2].next_state, kFailedState);
+  EXPECT_EQ(st[0].triggers[2].actions[0].handler, "StopBase");
+  // Stage 2: a completion condition to stage 3; two failure events, a failure condition, a time-out.
+  ASSERT_EQ(st[1].triggers.size(), 5u);
+  EXPECT_EQ(scenario::print_handler_call(st[1].triggers[0].condition), "Holds(Object=book)");
+  EXPECT_EQ(st[1].triggers[0].next_state, "fetch book p7 [lift]");
+  for (std::size_t t = 1; t < 5; ++t) EXPECT_EQ(st[1].triggers[t].next_state, kFailedState) << t;
+  EXPECT_EQ(st[1].triggers[1].event, "Missed");
+  EXPECT_EQ(st[1].triggers[2].event, "Slipped");
+  EXPECT_EQ(st[1].triggers[3].condition.handler, "Jammed");
+  EXPECT_EQ(scenario::print_handler_call(st[1].triggers[4].condition), "ElapsedInState(Seconds=30)");
+  // Stage 3 (no failure, no time-out) completes to the next step; the last step's to PlanCompleted.
+  ASSERT_EQ(st[2].triggers.size(), 1u);
+  EXPECT_EQ(st[2].triggers[0].next_state, "wait");
+  EXPECT_EQ(st[3].triggers[0].next_state, "fetch book p7 #2");
+  EXPECT_EQ(st[6].triggers[0].next_state, kCompletedState);
+  // It reads back from its XML.
+  EXPECT_EQ(scenario::read_isen_xml(scenario::write_isen_xml(s), "staged.xml"), s);
 }
 
 TEST(Translator, ListsEveryMissingOperatorOnce) {

@@ -267,5 +267,108 @@ TEST(Route, DistanceToPolyline) {
   EXPECT_NEAR(distance_to_polyline({2, 3}, line), 1, 1e-12);
 }
 
+// --- Approaches: moving closer to a point until it lies within a distance.
+
+double to(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+TEST(Approach, StopsAtTheFirstPlaceWithinTheDistance) {
+  World w = world_from_art({"..........", "..........", ".........."});
+  RoutePlanner planner(w);
+  Approach a = planner.approach(at(w, 0, 1), at(w, 9, 1), 0.3, {});
+  ASSERT_TRUE(a.route);
+  EXPECT_EQ(a.route->points.front(), at(w, 0, 1));
+  EXPECT_LE(to(a.route->points.back(), at(w, 9, 1)), 0.3 + 1e-9);
+  EXPECT_NEAR(a.route->length_m, 0.6, 1e-9);  // 0.9 m away, 0.3 m is close enough
+  // Already close enough: a route of one point, 0 m.
+  Approach here = planner.approach(at(w, 7, 1), at(w, 9, 1), 0.3, {});
+  ASSERT_TRUE(here.route);
+  EXPECT_EQ(here.route->points.size(), 1u);
+  EXPECT_EQ(here.route->length_m, 0.0);
+}
+
+TEST(Approach, TheTargetMayLieOnAnObstacle) {
+  // A shelf along the top: the target lies on it; the base stops in front of it.
+  World w = world_from_art({
+      "##########",
+      "..........",
+      "..........",
+      "..........",
+      "..........",
+  });
+  RoutePlanner planner(w);
+  Point2 book = at(w, 5, 0);
+  Approach a = planner.approach(at(w, 5, 4), book, 0.25, {});
+  ASSERT_TRUE(a.route);
+  EXPECT_NEAR(a.route->length_m, 0.2, 1e-9);  // from 0.4 m to 0.2 m away, straight ahead
+  EXPECT_LE(to(a.route->points.back(), book), 0.25);
+}
+
+TEST(Approach, TakesTheShortestDriveNotTheNearestPlace) {
+  // The target is behind a wall: the nearer side of the wall is close enough; no detour.
+  World w = world_from_art({
+      "..........",
+      "....#.....",
+      "....#.....",
+      "....#.....",
+      "..........",
+  });
+  RoutePlanner planner(w);
+  Point2 target = at(w, 5, 2);
+  Approach a = planner.approach(at(w, 0, 2), target, 0.25, {});
+  ASSERT_TRUE(a.route);
+  EXPECT_NEAR(a.route->length_m, 0.3, 1e-9);  // to col 3, 0.2 m from the target through the wall
+  expect_clear(w, *a.route, planner.blocked_grid({}));
+}
+
+TEST(Approach, SaysHowCloseItGetsAndWhatStandsInTheWay) {
+  // A deep shelf: the target lies 0.4 m inside it, the base is a point, the disc is 0.2 m.
+  World w = world_from_art({
+      "##########",
+      "##########",
+      "##########",
+      "##########",
+      "..........",
+      "..........",
+  });
+  RoutePlanner planner(w);
+  Point2 target = at(w, 5, 0);
+  Approach a = planner.approach(at(w, 5, 5), target, 0.2, {});
+  EXPECT_FALSE(a.route);
+  EXPECT_EQ(a.closest, at(w, 5, 4));
+  EXPECT_NEAR(a.closest_m, 0.4, 1e-9);
+  EXPECT_EQ(a.blocker, Approach::Blocker::Obstacle);
+  // A forbidden zone in front of it, and a closed door.
+  World z = world_from_art({"..........", "..........", "..........", ".........."});
+  z.forbidden.push_back(ForbiddenZone{"rug", cells_box(z, 0, 1, 9, 1), {}});
+  RoutePlanner zp(z);
+  Approach f = zp.approach(at(z, 5, 3), at(z, 5, 0), 0.15, {});
+  EXPECT_FALSE(f.route);
+  EXPECT_EQ(f.closest, at(z, 5, 2));
+  EXPECT_EQ(f.blocker, Approach::Blocker::Forbidden);
+  EXPECT_EQ(f.blocker_name, "rug");
+  World d = world_from_art({"..........", "..........", "..........", ".........."});
+  d.doors.push_back(Door{"pantry", cells_box(d, 0, 1, 9, 1), true, {}, {}});
+  RoutePlanner dp(d);
+  Approach shut = dp.approach(at(d, 5, 3), at(d, 5, 0), 0.15, {"pantry"});
+  EXPECT_FALSE(shut.route);
+  EXPECT_EQ(shut.blocker, Approach::Blocker::Door);
+  EXPECT_EQ(shut.blocker_name, "pantry");
+  Approach open = dp.approach(at(d, 5, 3), at(d, 5, 0), 0.15, {});
+  ASSERT_TRUE(open.route);
+  EXPECT_NEAR(open.route->length_m, 0.2, 1e-9);
+}
+
+TEST(Approach, FromABlockedPlaceThereIsNoRoute) {
+  World w = world_from_art({"..........", "....#.....", ".........."});
+  RoutePlanner planner(w);
+  Approach a = planner.approach(at(w, 4, 1), at(w, 9, 1), 0.2, {});
+  EXPECT_FALSE(a.route);
+  EXPECT_EQ(a.closest, at(w, 4, 1));
+  EXPECT_EQ(a.blocker, Approach::Blocker::Obstacle);
+  Approach out = planner.approach({-5, -5}, at(w, 9, 1), 0.2, {});
+  EXPECT_FALSE(out.route);
+  EXPECT_EQ(out.blocker, Approach::Blocker::Outside);
+}
+
 }  // namespace
 }  // namespace midas::world

@@ -120,7 +120,7 @@ TEST(WorldFile, RefusesDuplicateNames) {
   // Waypoints, scenes, items and arm poses are all PDDL objects of one problem.
   EXPECT_EQ(errors(replaced(kValid, "{name: pen,", "{name: p2,")),
             "w.yaml:19:5: error: item 'p2' has the name of the waypoint at line 15");
-  EXPECT_EQ(errors(replaced(kValid, "{position: pb, rotation: rb}", "{position: pa, rotation: rb, xyz: [1, 2, 3]}")),
+  EXPECT_EQ(errors(replaced(kValid, "{position: pb, rotation: rb}", "{position: pa, rotation: rb, xyz: [0.1, 0.2, 0.3]}")),
             "w.yaml:19:68: error: arm position 'pa' is given two different values");
 }
 
@@ -173,6 +173,62 @@ TEST(WorldFile, TheRobotMayStartHoldingAnItem) {
   EXPECT_EQ(errors(replaced(held, "holds: pen", "holds: ink")),
             "w.yaml:5:10: error: unknown item 'ink' (known: pen)\n"
             "w.yaml:20:5: error: an item needs a 'scene' (where it lies) or a 'waypoint', unless the robot 'holds' it");
+}
+
+// The arm's reach, and where an item really lies (robot frame at its waypoint).
+TEST(WorldFile, ReadsTheArmsReachAndWhereAnItemLies) {
+  World plain = read(kValid);
+  EXPECT_DOUBLE_EQ(plain.robot.arm.reach_m, 0.8);  // the MANUS's, by default
+  EXPECT_FALSE(plain.item("pen")->at.has_value());
+  // Without `at`, where its approach pose says: at its waypoint (no xyz given: the base's centre).
+  ASSERT_TRUE(item_point(plain, *plain.item("pen")).has_value());
+  EXPECT_NEAR(item_point(plain, *plain.item("pen"))->x, 1.7, 1e-9);
+  std::string far = replaced(replaced(kValid, "  arm:\n", "  arm:\n    reach: 0.9\n"), "scene: desk,",
+                             "scene: desk, at: [0.5, 0.1, 0.7],");
+  World w = read(far);
+  EXPECT_DOUBLE_EQ(w.robot.arm.reach_m, 0.9);
+  ASSERT_TRUE(w.item("pen")->at.has_value());
+  EXPECT_DOUBLE_EQ(w.item("pen")->at->y, 0.1);
+  // p2 stands at (1.7, 0.5) facing -x (3.14): 0.5 m ahead and 0.1 m to its left is (1.2, 0.4).
+  auto p = item_point(w, *w.item("pen"));
+  ASSERT_TRUE(p.has_value());
+  EXPECT_NEAR(p->x, 1.2, 1e-2);
+  EXPECT_NEAR(p->y, 0.4, 1e-2);
+}
+
+TEST(WorldFile, RefusesABadReachOrPlace) {
+  std::string reach = replaced(kValid, "  arm:\n", "  arm:\n    reach: -1\n");
+  EXPECT_EQ(errors(reach), "w.yaml:6:12: error: 'reach' should be positive (metres)");
+  EXPECT_EQ(errors(replaced(reach, "reach: -1", "reach: far")), "w.yaml:6:12: error: 'reach' should be a number, not 'far'");
+  // The desk's approach pose lies 0.4 m ahead: beyond a reach of 0.3 m.
+  EXPECT_EQ(errors(replaced(reach, "reach: -1", "reach: 0.3")),
+            "w.yaml:18:76: error: the pose lies 0.40 m from the base's centre, beyond the arm's reach of 0.30 m");
+  EXPECT_EQ(errors(replaced(kValid, "xyz: [0.4, 0, 0.7]", "xyz: [0.9, 0, 0.7]")),
+            "w.yaml:17:76: error: the pose lies 0.90 m from the base's centre, beyond the arm's reach of 0.80 m "
+            "(the default; set robot.arm.reach)");
+  EXPECT_EQ(errors(replaced(kValid, "scene: desk,", "scene: desk, at: [0.5, 0.1],")),
+            "w.yaml:19:62: error: 'at' should be [x, y, z] in metres, ahead, left and up of the base at the item's waypoint");
+  EXPECT_EQ(errors(replaced(kValid, "scene: desk,", "scene: desk, at: [0.5, .inf, 0],")),
+            "w.yaml:19:68: error: 'at' should be a finite number, not '.inf'");
+  // p2 at x = 1.7 facing -x: 5 m ahead is outside the 2 m x 1 m map.
+  EXPECT_EQ(errors(replaced(kValid, "scene: desk,", "scene: desk, at: [5, 0, 0],")),
+            "w.yaml:19:62: error: item 'pen' lies at (-3.30, 0.51) of the map frame, outside the map");
+  std::string held = replaced(replaced(kValid, "  radius: 0.1\n", "  radius: 0.1\n  holds: pen\n"), " scene: desk,", " at: [0.5, 0, 0],");
+  EXPECT_EQ(errors(held), "w.yaml:20:49: error: item 'pen' is in the robot's clamp: it lies nowhere, give it no 'at'");
+}
+
+TEST(WorldFile, KeepsItsFaultsWithTheirPlace) {
+  World w = read(kValid + "faults:\n  - door-closed=front@12\n  - arm-fails\n");
+  ASSERT_EQ(w.faults.size(), 2u);
+  EXPECT_EQ(w.faults[0].text, "door-closed=front@12");  // checked by robot::parse_faults, not here
+  EXPECT_EQ(w.faults[0].where.file, "w.yaml");
+  EXPECT_EQ(w.faults[0].where.line, 21);
+  EXPECT_EQ(w.faults[0].where.column, 5);
+  EXPECT_EQ(w.faults[1].where.line, 22);
+  EXPECT_TRUE(read(kValid + "faults: []\n").faults.empty());
+  EXPECT_EQ(errors(kValid + "faults:\n  - {door-closed: front}\n"),
+            "w.yaml:21:5: error: each entry of 'faults' is one fault, NAME[=ARG][@SECONDS] as --fault takes it");
+  EXPECT_EQ(errors(kValid + "faults: arm-fails\n"), "w.yaml:20:9: error: 'faults' should be a list");
 }
 
 TEST(WorldFile, RefusesMalformedYaml) {
