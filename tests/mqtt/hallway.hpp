@@ -2,7 +2,8 @@
 // The MQTT tests' world: the seed's Table 2 problem (examples/sam/problem.pddl, the same names)
 // in a hallway 8 m by 1.6 m with cells of 0.1 m and walls round it. pt1..pt5 lie 1.6 m apart on
 // its axis; the table (at pt2) holds the migralgine; the person waits at pt5; the door `hall`
-// crosses the hallway at x = 4.8, between pt3 and pt4. Shared by the tests and the component
+// crosses the hallway at x = 4.8, between pt3 and pt4. The migralgine lies 1.2 m ahead of pt2,
+// out of the arm's reach: the base approaches it. Shared by the tests and the component
 // processes they start, so that both sides load the same world.
 #include <string>
 
@@ -38,6 +39,7 @@ inline world::World hallway() {
   pill.scene = "table";
   pill.waypoint = "pt2";
   pill.approach = {"ptr2", "rotr2", {0.70, 0.05, 0.75}, {}};
+  pill.at = world::Point3{1.2, 0.05, 0.75};
   w.items.push_back(pill);
   return w;
 }

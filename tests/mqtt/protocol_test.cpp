@@ -102,6 +102,25 @@ TEST(WorldState, ChangesCarryOneCopyToAnother) {
   apply_world(a, {{"item.unknown", "{}"}, {"door.unknown", "true"}});  // not in this world: ignored
 }
 
+// Where an item lies travels too: the arm's process judges its reach from it.
+TEST(WorldState, WhereAnItemLiesTravels) {
+  world::World w = testing::hallway();
+  robot::SimWorld a(w), b(w);
+  b.put_at_waypoint("migralgine", "pt4", world::Point2{5.25, 0.75});
+  apply_world(a, world_changes(world_state(a), world_state(b)));
+  ASSERT_TRUE(a.item("migralgine")->at.has_value());
+  EXPECT_EQ(a.item("migralgine")->at->x, 5.25);
+  EXPECT_EQ(a.item("migralgine")->at->y, 0.75);
+  b.grip("migralgine");  // held: it lies nowhere
+  apply_world(a, world_changes(world_state(a), world_state(b)));
+  EXPECT_FALSE(a.item("migralgine")->at.has_value());
+  // A peer that does not send it leaves it as it was; a malformed one is refused.
+  apply_world(a, {{"item.migralgine", R"({"place":"waypoint","scene":"","waypoint":"pt1","missing":false})"}});
+  EXPECT_FALSE(a.item("migralgine")->at.has_value());
+  EXPECT_THROW(apply_world(a, {{"item.migralgine", R"({"place":"waypoint","scene":"","waypoint":"pt1","missing":false,"at":[1]})"}}),
+               ProtocolError);
+}
+
 TEST(DoorSensor, Payloads) {
   EXPECT_EQ(decode_door("closed"), false);
   EXPECT_EQ(decode_door("OPEN\n"), true);

@@ -86,6 +86,13 @@ TEST_F(Remote, SeedScenarioWithEachComponentInItsOwnProcessIsAsInProcess) {
   EXPECT_EQ(remote.facts, local.facts);
   EXPECT_TRUE(robot.world().holds("(position migralgine pt5)"));
   EXPECT_TRUE(robot.dead_components().empty());
+  // The migralgine lies out of the arm's reach from pt2 (hallway.hpp): the base's approach went
+  // through the broker, and the arm, in another process, reached it from where the base stopped.
+  const robot::Event* closer = nullptr;
+  for (const robot::LoggedEvent& e : robot.events())
+    if (e.event.name == "Base_ApproachFulfilled") closer = &e.event;
+  ASSERT_NE(closer, nullptr);
+  EXPECT_GT(std::get<double>(closer->fields.at("distance_m")), 0.4);
 
   // Every command reached its component exactly once.
   std::vector<std::uint64_t> ids = executed_ids();
@@ -276,6 +283,16 @@ TEST(RemoteAuth, UsernameAndPassword) {
   good.start_timeout_s = 10;
   RemoteRobot robot(w, good);
   EXPECT_NO_THROW(robot.start());
+}
+
+// A command cut short by its component's death ends with the failure event its state waits for.
+TEST(RemoteFailure, TheEventOfEachComponentAndVerb) {
+  EXPECT_EQ(failure_event("base", "move_to"), "Base_MoveFailed");
+  EXPECT_EQ(failure_event("base", "approach"), "Base_ApproachFailed");
+  EXPECT_EQ(failure_event("arm", "move"), "Manus_ArmCommandFailed");
+  EXPECT_EQ(failure_event("gripper"), "Manus_ArmCommandFailed");
+  EXPECT_EQ(failure_event("camera", "recognize"), "Camera_ObjectNotFound");
+  EXPECT_EQ(failure_event("display", "show"), "");
 }
 
 TEST(RemoteStart, MissingComponentsAreNamed) {

@@ -55,8 +55,8 @@ world::World double_world() {
                  {"pt3", {{4, 3}, 0}, "living-room", {}},  {"pt4", {{6, 3}, 0}, "kitchen", {}},
                  {"pt5", {{8.5, 1.5}, 0}, "kitchen", {}}};
   w.scenes = {{"table", "pt2", {}, "living-room", {}}, {"shelf", "pt4", {}, "kitchen", {}}};
-  w.items = {{"migralgine", "migraine tablets", "\xF0\x9F\x92\x8A", "table", "pt2", {}, {}},
-             {"water", "bottle of water", "\xF0\x9F\xA5\xA4", "shelf", "pt4", {}, {}}};
+  w.items = {{"migralgine", "migraine tablets", "\xF0\x9F\x92\x8A", "table", "pt2", {}, {}, {}},
+             {"water", "bottle of water", "\xF0\x9F\xA5\xA4", "shelf", "pt4", {}, {}, {}}};
   w.person = {"Sam", "pt5"};
   w.robot.start = "pt1";
   return w;
@@ -150,10 +150,15 @@ supervisor::MissionReport MissionDouble::run(std::string_view goal, supervisor::
   observer.message("display", "I am going to bring you " + item->label + ".", now);
   report.messages.push_back("I am going to bring you " + item->label + ".");
   const auto& states = mp.scenario.sequences.at(0).states;
+  const std::vector<std::string> step_states = translate::state_names(mp.plan);
+  std::size_t next_state = 0;
   for (std::size_t k = 0; k < mp.plan.steps.size(); ++k) {
     const auto& step = mp.plan.steps[k];
-    observer.state_entered(states.at(k).name, states.at(k).note, now);
-    observer.message("log", "enter " + states.at(k).name, now);
+    // The step's state, then those of its later stages ("<step> [NAME]"), one after the other.
+    for (; next_state < states.size() && translate::step_state(states[next_state].name) == step_states[k]; ++next_state) {
+      observer.state_entered(states[next_state].name, states[next_state].note, now);
+      observer.message("log", "enter " + states[next_state].name, now);
+    }
     if (step.action == "move-mobile-base") {
       const auto* from = find_waypoint(world_, step.args.at(0));
       const auto* to = find_waypoint(world_, step.args.at(1));
@@ -164,7 +169,7 @@ supervisor::MissionReport MissionDouble::run(std::string_view goal, supervisor::
       for (int t = 1; t <= ticks; ++t) {
         if (!advance()) {
           observer.message("display", "Emergency stop", now);
-          report.failed_state = states.at(k).name;
+          report.failed_state = step_states[k];
           return end(supervisor::MissionOutcome::Stopped, "PlanFailed", "User_EmergencyStop: the person pressed the emergency stop");
         }
         snap.distance_driven_m += length / ticks;
@@ -178,7 +183,7 @@ supervisor::MissionReport MissionDouble::run(std::string_view goal, supervisor::
       for (int t = 0; t < 10; ++t) {
         if (!advance()) {
           observer.message("display", "Emergency stop", now);
-          report.failed_state = states.at(k).name;
+          report.failed_state = step_states[k];
           return end(supervisor::MissionOutcome::Stopped, "PlanFailed", "User_EmergencyStop: the person pressed the emergency stop");
         }
       }

@@ -209,4 +209,95 @@ TEST(MissionFaults, AFaultNamingAnUnknownDoorIsAnInputError) {
   EXPECT_THROW(run("bring migralgine to the person", {"door-closed=garage-door"}), InputError);
 }
 
+// --- Faults given in the world file (`faults:`), as --fault's.
+
+// A copy of examples/sam whose world file ends with `extra` (a `faults:` list).
+class WorldFileFaults : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("midas-world-faults-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+    for (const char* f : {"domain.pddl", "handlers.yaml", "map.yaml", "map.pgm", "world.yaml"})
+      std::filesystem::copy_file(kSam + "/" + f, dir_ / f);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  // Appends to the world file; returns the line of its first appended line.
+  int append(const std::string& extra) {
+    std::string path = (dir_ / "world.yaml").string();
+    std::string text = read_file(path);
+    int line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1;
+    write_file_atomically(path, text + extra);
+    return line;
+  }
+  MissionReport run(const std::string& goal, std::vector<std::string> faults = {}) {
+    MissionOptions o;
+    o.faults = std::move(faults);
+    o.max_replans = 0;
+    Mission mission(dir_.string(), o);
+    Recorder rec;
+    return mission.run(goal, rec);
+  }
+  std::string world_file() const { return (dir_ / "world.yaml").string(); }
+  std::filesystem::path dir_;
+};
+
+TEST_F(WorldFileFaults, AFaultInTheWorldFileEndsAsThatFaultDoes) {
+  append("faults:\n  - arm-fails\n");
+  MissionReport r = run("bring migralgine to the person");
+  expect_failed(r, "arm-position-for-transportation", "Manus_ArmCommandFailed");
+  EXPECT_NE(r.cause.find("fault arm-fails took effect at 0.000 s"), std::string::npos) << r.cause;
+  EXPECT_TRUE(has(r.final_facts, "(mobile-base pt1 abm)"));  // never left the dock
+}
+
+TEST_F(WorldFileFaults, TheWorldFilesFaultsAndTheCommandLinesHappenTogether) {
+  append("faults:\n  - emergency-stop@40\n");
+  MissionReport r = run("bring migralgine to the person", {"door-closed=bedroom-door@5"});
+  expect_failed(r, "move-through-door pt2 pt3 kitchen-door", "User_EmergencyStop");
+  EXPECT_NE(r.cause.find("fault door-closed=bedroom-door@5 took effect at 5.000 s"), std::string::npos) << r.cause;
+  EXPECT_NE(r.cause.find("fault emergency-stop@40 took effect at 40.000 s"), std::string::npos) << r.cause;
+}
+
+TEST_F(WorldFileFaults, ABadFaultNamesTheWorldFilesLineAndColumn) {
+  int line = append("faults:\n  - arm-fails\n  - door-closed=garage-door@3\n  - object-missing=aspirin\n");
+  try {
+    run("bring migralgine to the person", {"silent=wheels"});
+    FAIL() << "a bad fault was accepted";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 3u) << e.what();
+    EXPECT_EQ(e.diagnostics()[0].where.file, world_file());
+    EXPECT_EQ(e.diagnostics()[0].where.line, line + 2);
+    EXPECT_EQ(e.diagnostics()[0].where.column, 5);
+    EXPECT_NE(e.diagnostics()[0].message.find("fault 'door-closed=garage-door@3': unknown door 'garage-door' (known: "),
+              std::string::npos)
+        << e.diagnostics()[0].message;
+    EXPECT_EQ(e.diagnostics()[1].where.line, line + 3);
+    EXPECT_NE(e.diagnostics()[1].message.find("unknown item 'aspirin'"), std::string::npos);
+    EXPECT_EQ(e.diagnostics()[2].where.file, "--fault");  // the command line's, as before
+    EXPECT_NE(e.diagnostics()[2].message.find("unknown component 'wheels'"), std::string::npos);
+    // Printed as the other world file errors are: world.yaml:LINE:COL: error: ...
+    EXPECT_NE(std::string(e.what()).find(world_file() + ":" + std::to_string(line + 2) + ":5: error: fault "),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(WorldFileFaults, WithABrokerTheWorldFilesFaultsAreAnError) {
+  int line = append("faults:\n  - arm-fails\n");
+  MissionOptions o;
+  o.broker = "mqtt://127.0.0.1:1";
+  try {
+    Mission mission(dir_.string(), o);
+    FAIL() << "faults accepted with a broker";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u);
+    EXPECT_EQ(e.diagnostics()[0].where.file, world_file());
+    EXPECT_EQ(e.diagnostics()[0].where.line, line + 1);
+    EXPECT_NE(e.diagnostics()[0].message.find("faults are injected into the in-process robot; with --broker"),
+              std::string::npos)
+        << e.diagnostics()[0].message;
+  }
+}
+
 }  // namespace

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -150,6 +151,36 @@ TEST_F(WorldCli, CheckReportsPathsAndUnreachablePairs) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("closed: bathroom-door"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("unreachable pairs (8):\n  pt1 - pt8\n"), std::string::npos) << r.out;
+}
+
+// The example's book lies deep on the shelf: check says the base moves closer to it.
+TEST_F(WorldCli, CheckReportsItemsOutOfTheArmsReach) {
+  Result r = midas("world check " + kWorld);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("out of the arm's reach (0.80 m) from pt6: book, 0.95 m away; the base moves 0.2"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("migralgine, "), std::string::npos) << r.out;  // within reach
+}
+
+// The world file's faults: listed by check, and a bad one named at its line and column.
+TEST_F(WorldCli, CheckReportsTheWorldFilesFaults) {
+  std::string file = path("world.yaml");
+  std::string text = midas::read_file(std::string(MIDAS_SOURCE_DIR) + "/" + kWorld);
+  text.replace(text.find("map: map.yaml"), 13, "map: " + std::string(MIDAS_SOURCE_DIR) + "/examples/sam/map.yaml");
+  int line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1;
+  midas::write_file_atomically(file, text + "faults:\n  - door-closed=hall-door@12\n  - arm-fails\n");
+  Result r = midas("world check " + file);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("faults injected in every run (2): door-closed=hall-door@12, arm-fails"), std::string::npos) << r.out;
+  midas::write_file_atomically(file, text + "faults:\n  - arm-fails\n  - door-closed=garage@12\n");
+  r = midas("world check " + file);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(file + ":" + std::to_string(line + 2) + ":5: error: fault 'door-closed=garage@12': unknown door "
+                                                                "'garage' (known: kitchen-door, "),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("\n    - door-closed=garage@12\n      ^"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");  // nothing half-written
 }
 
 }  // namespace
