@@ -1,7 +1,7 @@
 // Fuzzes the simulated robot with any sequence of commands, clock advances, door changes and
 // faults: nothing crashes, a malformed command is refused with a CommandError, and the ground
-// truth stays consistent (an item is held exactly when the gripper says so; every command gets
-// at most one answer).
+// truth stays consistent (an item is held exactly when the gripper says so, and lies somewhere on
+// the map exactly when it is in a scene or at a waypoint; every command gets at most one answer).
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -36,8 +36,8 @@ const std::vector<std::string> kWords = {"pt1", "pt2", "pt3", "pt4", "pt5", "pt9
                                          "rotrh", "table", "migralgine", "SOPEN_GRIPPER_FULL", "SCLOSE_GRIPPER_FULL",
                                          "SCLOSE_GRIPPER_ON_OBJECT", ""};
 const std::vector<std::string> kComponents = {"base", "arm", "gripper", "camera", "display", "wheel"};
-const std::vector<std::string> kVerbs = {"move_to", "stop", "move", "move_until_barrier", "open", "close",
-                                         "recognize", "show", "fly"};
+const std::vector<std::string> kVerbs = {"move_to", "approach", "stop", "move", "move_until_barrier", "open",
+                                         "close", "recognize", "show", "fly"};
 const std::vector<std::string> kArgs = {"target", "heading", "position", "rotation", "object", "max_distance_mm",
                                         "action", "scene", "text", "type"};
 const std::vector<std::string> kFaults = {"door-closed=hall", "arm-fails", "object-missing=migralgine", "silent=base",
@@ -96,6 +96,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const auto& [name, item] : w.items()) {
       bool held = item.place == robot::ItemPlace::Held;
       if (held != (w.held == name)) std::abort();
+      bool lies = item.place == robot::ItemPlace::Scene || item.place == robot::ItemPlace::Waypoint;
+      if (lies != item.at.has_value()) std::abort();
     }
     if (!w.held.empty() && w.gripper_open) std::abort();
   }

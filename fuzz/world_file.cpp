@@ -1,9 +1,11 @@
 // Fuzzes the world file reader: the input is a world YAML; its map is a fixed 3 m x 2 m room.
-// Any input must either load or raise InputError; a loaded world is extracted into a problem
-// for its first item and drawn, so that extraction and rendering see odd worlds too.
+// Any input must either load or raise InputError; a loaded world's faults are parsed, and it is
+// extracted into a problem for its first item and drawn, so that extraction and rendering see
+// odd worlds too.
 #include <cstdint>
 #include <string>
 
+#include "robot/faults.hpp"
 #include "world/extract.hpp"
 #include "world/render.hpp"
 #include "world/world_file.hpp"
@@ -28,6 +30,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string text(reinterpret_cast<const char*>(data), size);
   try {
     midas::world::World w = midas::world::read_world(text, "world.yaml", room);
+    try {
+      midas::robot::parse_faults(w.faults, w);
+    } catch (const midas::InputError&) {
+    }
     if (w.waypoints.size() > 60) return 0;  // every pair is routed: keep runs short
     std::string request = w.items.empty() ? "(and)" : "bring " + w.items.front().name + " to me";
     midas::world::extract_problem(w, request);

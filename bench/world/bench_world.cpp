@@ -1,5 +1,5 @@
 // Times of the world stage on the example apartment (examples/sam/world.yaml): loading, the
-// route planner's set-up and single route() calls as the simulated robot makes them, the path
+// route planner's set-up, single route() and approach() calls as the simulated robot makes them, the path
 // graph, the whole problem extraction and the pictures. Prints a table; each figure is the
 // median of repeated runs, wall-clock.
 #include <algorithm>
@@ -49,6 +49,16 @@ int main(int argc, char** argv) {
       }));
   row("route pt1 -> pt8, bathroom-door closed (none)", median_ms(200, [&] {
         sink += planner.route(at("pt1"), at("pt8"), {"bathroom-door"}).has_value();
+      }));
+  // The base moving closer to the book deep on the shelf (0.75 m: the reach less the margin),
+  // and to a point behind the shelf's wall, which no place is near enough to: the search then
+  // covers every cell the base can reach from pt6 (the whole flat, doors open).
+  Point2 book = *item_point(w, *w.item("book"));
+  row("approach pt6 -> book (0.2 m closer)", median_ms(200, [&] {
+        sink += planner.approach(at("pt6"), book, 0.75, {}).route.has_value();
+      }));
+  row("approach pt6 -> behind the shelf (none)", median_ms(50, [&] {
+        sink += planner.approach(at("pt6"), Point2{book.x, book.y + 0.4}, 0.75, {}).route.has_value();
       }));
   row("connect_waypoints (36 pairs)", median_ms(20, [&] { sink += connect_waypoints(w, planner).paths.size(); }));
   row("extract_problem (planner + paths + text)", median_ms(20, [&] {

@@ -371,7 +371,7 @@ class LibraryReader {
            stage_label);
       Stage st = stage(sn, stage_label, at(sn), op.parameters, true);
       if (auto nm = text(sn["name"], stage_label + " name")) {
-        if (!scenario::is_word(*nm) || nm->find_first_of("[]") != std::string::npos)
+        if (!scenario::is_word(*nm))  // no brackets: they end the state's name
           report(at(sn["name"]), "name " + quoted(*nm) + " of " + stage_label + " is not a word");
         for (const Stage& other : op.stages)
           if (other.name == *nm)
