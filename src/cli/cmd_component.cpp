@@ -28,7 +28,7 @@ struct Options {
   std::string name;
   std::string dir = "examples/sam";
   std::string broker;
-  mqtt::BrokerLogin login;
+  mqtt::BrokerSettings settings;
   std::string prefix = "midas";
   bool quiet = false;
 };
@@ -43,7 +43,7 @@ std::vector<std::string> component_list(const std::string& text) {
 
 int run(const Options& o) {
   mqtt::NodeOptions no;
-  no.broker = mqtt::broker_options(o.broker, o.login);
+  no.broker = mqtt::broker_options(o.broker, o.settings);
   no.prefix = o.prefix;
   no.components = component_list(o.name);
   if (!o.quiet) no.log = &std::cout;
@@ -85,7 +85,7 @@ const cli::Registrar reg{
        app.add_option("name", o->name, "base, arm, gripper, camera, display, a list (base,arm) or all")->required();
        app.add_option("--broker", o->broker, "The MQTT broker: mqtt://HOST:PORT or mqtts://HOST:PORT")->required();
        app.add_option("--robot", o->dir, "The robot's directory, whose world.yaml the components simulate (default examples/sam)");
-       cli::add_broker_login_flags(app, o->login);
+       cli::add_broker_settings_flags(app, o->settings);
        app.add_option("--topic-prefix", o->prefix, "Root of the MQTT topics (default midas)");
        app.add_flag("-q,--quiet", o->quiet, "Do not print a line per command");
        return cli::Runner([o] { return run(*o); });

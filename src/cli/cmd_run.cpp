@@ -46,7 +46,7 @@ struct Options {
   std::string heuristic = "lmcut";
   bool quiet = false;
   std::string broker, prefix = "midas";
-  mqtt::BrokerLogin login;
+  mqtt::BrokerSettings settings;
 };
 
 // The progress lines: the plan, then one line per state and what the display shows the person.
@@ -116,7 +116,7 @@ int run(const Options& o) {
   mo.trace_path = o.trace;
   mo.faults = o.faults;
   mo.broker = o.broker;
-  mo.broker_login = o.login;
+  mo.broker_settings = o.settings;
   mo.broker_prefix = o.prefix;
   if (o.max_replans < 0) throw InputError(Diagnostic{{"--max-replans", 0, 0}, "must be 0 or more"});
   mo.max_replans = o.max_replans;
@@ -177,7 +177,7 @@ const cli::Registrar reg{
        app.add_option("--broker", o->broker,
                       "Talk to the components through this MQTT broker (mqtt://HOST:PORT or mqtts://...), "
                       "served by `midas component NAME --broker URL`");
-       cli::add_broker_login_flags(app, o->login);
+       cli::add_broker_settings_flags(app, o->settings);
        app.add_option("--topic-prefix", o->prefix, "Root of the MQTT topics (default midas)");
        return cli::Runner([o] { return run(*o); });
      },

@@ -108,15 +108,18 @@ void check_tls_files(const BrokerOptions& b) {
   if (!b.keyfile.empty()) check_key_file(b.keyfile, "--keyfile");
 }
 
-BrokerOptions broker_options(std::string_view url, const BrokerLogin& login) {
+BrokerOptions broker_options(std::string_view url, const BrokerSettings& settings) {
   BrokerOptions b = parse_broker_url(url);
-  if (!login.password.empty() && login.username.empty())
+  if (!settings.password.empty() && settings.username.empty())
     throw InputError(Diagnostic{{"--password", 0, 0}, "a password (--password or MIDAS_BROKER_PASSWORD) needs a user name: give --username too"});
-  b.username = login.username;
-  b.password = login.password;
-  b.cafile = login.cafile;
-  b.certfile = login.certfile;
-  b.keyfile = login.keyfile;
+  if (settings.mqtt_version == "5") b.version = MqttVersion::v5;
+  else if (settings.mqtt_version != "3.1.1")
+    throw InputError(Diagnostic{{"--mqtt-version", 0, 0}, "unknown MQTT version '" + settings.mqtt_version + "' (3.1.1 or 5)"});
+  b.username = settings.username;
+  b.password = settings.password;
+  b.cafile = settings.cafile;
+  b.certfile = settings.certfile;
+  b.keyfile = settings.keyfile;
   // As Mosquitto's own clients do: a CA or a client certificate means TLS, whatever the scheme.
   if (!b.cafile.empty() || !b.certfile.empty()) b.tls = true;
   check_tls_files(b);

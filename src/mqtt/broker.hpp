@@ -7,6 +7,8 @@
 
 namespace midas::mqtt {
 
+enum class MqttVersion { v3_1_1, v5 };
+
 struct BrokerOptions {
   std::string host = "127.0.0.1";
   int port = 1883;
@@ -17,6 +19,7 @@ struct BrokerOptions {
   std::string capath;        // TLS: a directory of CA certificates (default: the system's, for mqtts://)
   std::string certfile;      // TLS client certificate (both or neither of cert and key)
   std::string keyfile;
+  MqttVersion version = MqttVersion::v3_1_1;
   int keepalive_s = 10;      // the broker sends a dead client's last will after 1.5 times this
   // Seconds between reconnection attempts after the broker went away.
   unsigned reconnect_delay_s = 1;
@@ -26,19 +29,22 @@ struct BrokerOptions {
 // InputError at `field` (e.g. "--broker") saying what is wrong.
 BrokerOptions parse_broker_url(std::string_view url, std::string_view field = "--broker");
 
-// How to log in, as `midas run` and `midas component` take it on their command line.
-struct BrokerLogin {
+// How to log in and which protocol to speak, as `midas run` and `midas component` take it on
+// their command line.
+struct BrokerSettings {
   std::string username;  // --username
   std::string password;  // --password (or $MIDAS_BROKER_PASSWORD)
   std::string cafile;    // --cafile
   std::string certfile;  // --certfile
   std::string keyfile;   // --keyfile
+  std::string mqtt_version = "3.1.1";  // --mqtt-version: "3.1.1" or "5"
 };
 
-// The broker's options from its URL and the login. Checks before any connection what can be
+// The broker's options from its URL and the settings. Checks before any connection what can be
 // checked, naming the flag: a password without a user name, a certificate without its key, TLS
-// files that cannot be read or hold no PEM certificate or key. Throws InputError.
-BrokerOptions broker_options(std::string_view url, const BrokerLogin& login);
+// files that cannot be read or hold no PEM certificate or key, an unknown MQTT version. Throws
+// InputError.
+BrokerOptions broker_options(std::string_view url, const BrokerSettings& settings);
 
 // The TLS files' part of that check, for options built by hand (Client::start calls it).
 void check_tls_files(const BrokerOptions& b);

@@ -1,11 +1,13 @@
 #include "mqtt/client.hpp"
 
 #include <mosquitto.h>
+#include <mqtt_protocol.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <condition_variable>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <stdexcept>
@@ -45,6 +47,15 @@ Refusal refusal_of(int rc) {
 }
 
 std::string refusal_text(int rc) { return rc >= 0x80 ? mosquitto_reason_string(rc) : mosquitto_connack_string(rc); }
+
+// MQTT 5: the broker's own words, if it sent any (a CONNACK's or a DISCONNECT's reason string).
+std::string broker_reason(const mosquitto_property* props) {
+  char* text = nullptr;
+  if (!mosquitto_property_read_string(props, MQTT_PROP_REASON_STRING, &text, false) || !text) return {};
+  std::string out = text;
+  std::free(text);
+  return out;
+}
 
 // "OpenSSL Error[0]: error:0A000086:SSL routines::certificate verify failed": OpenSSL's
 // "error:CODE:LIBRARY:FUNCTION:REASON".
@@ -121,15 +132,15 @@ void Client::set_fatal(std::string text) {
   if (native_->fatal_error.empty()) native_->fatal_error = std::move(text);
 }
 
-void Client::handle_connect(Client& c, int rc) {
+void Client::handle_connect(Client& c, int rc, const std::string& reason) {
   if (rc != 0) {
-    std::string why = refusal_text(rc);
+    std::string why = refusal_text(rc) + (reason.empty() ? "" : " (the broker says: " + reason + ")");
     {
       std::lock_guard lock(c.native_->error_mutex);
       c.native_->last_error = why;
     }
     Refusal refusal = refusal_of(rc);
-    if (refusal == Refusal::Transient) return;  // libmosquitto tries again
+    if (refusal == Refusal::Transient) return;  // run_network() tries again
     std::string where = "the MQTT broker at " + broker_text(c.broker_);
     if (refusal == Refusal::Permanent) c.set_fatal(where + " refused the connection: " + why);
     else if (c.broker_.username.empty())
@@ -145,9 +156,13 @@ void Client::handle_connect(Client& c, int rc) {
   if (c.on_connect_) c.on_connect_();
 }
 
-void Client::handle_disconnect(Client& c, int rc) {
-  // A TLS listener drops a plain CONNECT without a word.
-  if (!c.connected_ && rc == MOSQ_ERR_CONN_LOST && !c.broker_.tls) {
+void Client::handle_disconnect(Client& c, int rc, const std::string& reason) {
+  if (rc >= 0x80) {  // MQTT 5: the broker ended the connection, with a reason code
+    std::lock_guard lock(c.native_->error_mutex);
+    c.native_->last_error = "the broker ended the connection: " + std::string(mosquitto_reason_string(rc)) +
+                            (reason.empty() ? "" : " (" + reason + ")");
+  } else if (!c.connected_ && rc == MOSQ_ERR_CONN_LOST && !c.broker_.tls) {
+    // A TLS listener drops a plain CONNECT without a word.
     std::lock_guard lock(c.native_->error_mutex);
     c.native_->last_error = "the broker closed the connection before answering (a TLS listener? it takes mqtts://)";
   }
@@ -181,15 +196,26 @@ void Client::handle_message(Client& c, const std::string& topic, const std::stri
 void Client::start() {
   if (started_) return;
   mosquitto* m = native_->mosq;
-  mosquitto_int_option(m, MOSQ_OPT_PROTOCOL_VERSION, MQTT_PROTOCOL_V311);
+  const bool v5 = broker_.version == MqttVersion::v5;
+  mosquitto_int_option(m, MOSQ_OPT_PROTOCOL_VERSION, v5 ? MQTT_PROTOCOL_V5 : MQTT_PROTOCOL_V311);
   // Small messages in lock step: Nagle's algorithm would hold each one back for the last ACK.
   mosquitto_int_option(m, MOSQ_OPT_TCP_NODELAY, 1);
   // publish() from other threads only queues and wakes run_network(), which writes.
   mosquitto_threaded_set(m, true);
-  mosquitto_connect_callback_set(m, [](mosquitto*, void* self, int rc) { handle_connect(*static_cast<Client*>(self), rc); });
-  mosquitto_disconnect_callback_set(m, [](mosquitto*, void* self, int rc) {
-    handle_disconnect(*static_cast<Client*>(self), rc);
-  });
+  if (v5) {
+    // MQTT 5's callbacks: with the broker's reason codes and strings, also when it ends a connection.
+    mosquitto_connect_v5_callback_set(m, [](mosquitto*, void* self, int rc, int, const mosquitto_property* props) {
+      handle_connect(*static_cast<Client*>(self), rc, broker_reason(props));
+    });
+    mosquitto_disconnect_v5_callback_set(m, [](mosquitto*, void* self, int rc, const mosquitto_property* props) {
+      handle_disconnect(*static_cast<Client*>(self), rc, broker_reason(props));
+    });
+  } else {
+    mosquitto_connect_callback_set(m, [](mosquitto*, void* self, int rc) { handle_connect(*static_cast<Client*>(self), rc, {}); });
+    mosquitto_disconnect_callback_set(m, [](mosquitto*, void* self, int rc) {
+      handle_disconnect(*static_cast<Client*>(self), rc, {});
+    });
+  }
   mosquitto_message_callback_set(m, [](mosquitto*, void* self, const mosquitto_message* msg) {
     std::string payload(static_cast<const char*>(msg->payload), static_cast<std::size_t>(msg->payloadlen));
     handle_message(*static_cast<Client*>(self), msg->topic, payload);
@@ -252,9 +278,17 @@ void Client::run_network() {
 
 bool Client::attempt(bool first) {
   mosquitto* m = native_->mosq;
+  // libmosquitto sets OpenSSL up for the process at the first TLS connection, without a lock:
+  // two clients connecting at once on their threads would both do it (a data race; the leak
+  // sanitizer finds the second UI_METHOD). One TLS attempt at a time, then, in this process.
+  static std::mutex tls_attempts;
+  std::unique_lock<std::mutex> serial;
+  if (broker_.tls || !broker_.cafile.empty() || !broker_.capath.empty()) serial = std::unique_lock(tls_attempts);
   int rc = first ? mosquitto_connect(m, broker_.host.c_str(), broker_.port, broker_.keepalive_s) : mosquitto_reconnect(m);
+  int error = errno;
+  if (serial.owns_lock()) serial.unlock();
   if (rc == MOSQ_ERR_SUCCESS) return true;
-  std::string why = rc == MOSQ_ERR_ERRNO ? std::strerror(errno) : error_text(rc);
+  std::string why = rc == MOSQ_ERR_ERRNO ? std::strerror(error) : error_text(rc);
   std::lock_guard lock(native_->error_mutex);
   // A TLS failure's own words (from the log) say more than "A TLS error occurred."
   if (rc != MOSQ_ERR_TLS || native_->last_error.empty()) native_->last_error = why;

@@ -1,5 +1,5 @@
 #pragma once
-// One MQTT connection (libmosquitto, MQTT 3.1.1, QoS 1), run by a network thread of its own,
+// One MQTT connection (libmosquitto, MQTT 3.1.1 or 5, QoS 1), run by a network thread of its own,
 // which also reconnects after the broker went away (a TLS connection too), and gives up only on
 // what trying again will not mend: a refused login, a failed TLS handshake (fatal_error()). Subscriptions are renewed and the
 // `on_connect` callback runs again at every (re)connection, so a caller re-announces itself there.
@@ -60,8 +60,9 @@ class Client {
 
  private:
   struct Native;
-  static void handle_connect(Client& c, int rc);
-  static void handle_disconnect(Client& c, int rc);
+  // `reason`: MQTT 5's reason string from the broker, if any.
+  static void handle_connect(Client& c, int rc, const std::string& reason);
+  static void handle_disconnect(Client& c, int rc, const std::string& reason);
   static void handle_log(Client& c, int level, const char* text);
   void run_network();
   bool attempt(bool first);  // one connection attempt; false: try again later

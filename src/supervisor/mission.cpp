@@ -91,7 +91,7 @@ class ObserverBridge : public exec::ExecutionListener {
 // The remote robot's options from the mission's (issue 8).
 mqtt::RemoteOptions remote_options(const MissionOptions& o) {
   mqtt::RemoteOptions r;
-  r.broker = mqtt::broker_options(o.broker, o.broker_login);
+  r.broker = mqtt::broker_options(o.broker, o.broker_settings);
   r.prefix = o.broker_prefix;
   return r;
 }
@@ -134,7 +134,7 @@ Mission::Mission(const std::string& robot_dir, MissionOptions options) : impl_(s
   m.connectivity = world::connect_waypoints(m.world, *m.routes, std::set<std::string>{});
   if (!m.options.broker.empty()) {
     // InputError now rather than at the run: the URL, the login, the TLS files.
-    mqtt::broker_options(m.options.broker, m.options.broker_login);
+    mqtt::broker_options(m.options.broker, m.options.broker_settings);
     if (!m.options.faults.empty())
       throw InputError(Diagnostic{{"--fault", 0, 0}, "faults are injected into the in-process robot; with --broker, "
                                                      "stop a component or publish a door sensor's state instead (docs/mqtt.md)"});

@@ -50,7 +50,7 @@ struct MissionOptions {
   // with `midas component NAME --broker URL`) instead of in process; docs/mqtt.md. Empty: the
   // in-process simulated robot. Faults are the in-process robot's only.
   std::string broker;
-  mqtt::BrokerLogin broker_login;         // user name and password, TLS files (docs/mqtt.md, "Security")
+  mqtt::BrokerSettings broker_settings;  // login, TLS files, MQTT version (docs/mqtt.md, "Security")
   std::string broker_prefix = "midas";    // the topics' root
   // Replans per goal after the world disagreed with the plan (a door found closed, an item not
   // where it was believed); 0: the first failure ends the mission. docs/supervisor.md.

@@ -8,7 +8,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <thread>
 
 #include "broker.hpp"
@@ -20,6 +19,7 @@
 #include "mqtt/component_node.hpp"
 #include "mqtt/remote_robot.hpp"
 #include "robot/sim_robot.hpp"
+#include "wait.hpp"
 #include "world/route.hpp"
 
 namespace midas::mqtt {
@@ -29,6 +29,8 @@ using testing::ChildProcess;
 using testing::CliRun;
 using testing::midas;
 using testing::TestBroker;
+using testing::eventually;
+using testing::text_of;
 
 const char* kUser = "robot";
 const char* kPassword = "s3cret";
@@ -37,20 +39,6 @@ const char* kPassword = "s3cret";
 #define REQUIRE_TOOLS()                                                                                       \
   ASSERT_TRUE(testing::have_mosquitto()) << "no " << testing::kMosquitto << " (scripts/setup installs mosquitto)"; \
   ASSERT_EQ(::access(testing::kOpenssl, X_OK), 0) << "no " << testing::kOpenssl << " (scripts/setup installs openssl)"
-
-std::string text_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
-
-bool eventually(const std::function<bool()>& pred) {
-  for (int i = 0; i < 1000 && !pred(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  return pred();
-}
 
 class Tls : public ::testing::Test {
  protected:
@@ -247,7 +235,7 @@ TEST_F(TlsClientCertificate, WithoutOneTheHandshakeFailsSayingWhatIsMissing) {
 // Before any connection: the flag and the file named, an InputError (exit 2 from `midas`).
 class TlsFiles : public ::testing::Test {
  protected:
-  std::string check(const BrokerLogin& l, const std::string& url = "mqtts://127.0.0.1:8883") {
+  std::string check(const BrokerSettings& l, const std::string& url = "mqtts://127.0.0.1:8883") {
     try {
       broker_options(url, l);
     } catch (const InputError& e) {
@@ -308,6 +296,10 @@ TEST_F(TlsFiles, LoginAndScheme) {
   EXPECT_EQ(b.cafile, ca);
   EXPECT_EQ(broker_text(b), "mqtts://127.0.0.1:1883");
   EXPECT_FALSE(broker_options("mqtt://127.0.0.1", {}).tls);
+  EXPECT_EQ(broker_options("mqtt://127.0.0.1", {}).version, MqttVersion::v3_1_1);
+  EXPECT_EQ(broker_options("mqtt://127.0.0.1", {"", "", "", "", "", "5"}).version, MqttVersion::v5);
+  EXPECT_NE(check({"", "", "", "", "", "4"}).find("--mqtt-version: error: unknown MQTT version '4' (3.1.1 or 5)"),
+            std::string::npos);
   EXPECT_EQ(broker_options("mqtts://127.0.0.1", {}).port, 8883);
 }
 
