@@ -427,8 +427,13 @@ async function refreshAll() {
   const status = await api("/api/status");
   const hasPlan = status.status === 200 && status.body.has_plan;
   const [plan, scenario] = hasPlan ? await Promise.all([api("/api/plan"), api("/api/scenario")]) : [{}, {}];
-  view.plan = plan.status === 200 ? plan.body : null;
-  view.scenario = scenario.status === 200 ? scenario.body : null;
+  // A "plan" event that arrived while the status was on its way is newer than a status without a
+  // plan: keep what the event brought.
+  const stale = status.status === 200 && status.body.event_id < view.lastEvent;
+  if (hasPlan || !stale) {
+    view.plan = plan.status === 200 ? plan.body : null;
+    view.scenario = scenario.status === 200 ? scenario.body : null;
+  }
   drawPlan();
   if (status.status === 200) applyStatus(status.body);
   await loadTrace();
