@@ -409,7 +409,7 @@ class WorldReader {
     positive("arm_speed", w.robot.arm_speed_m_s);
     const YAML::Node arm = required(n, "arm", "'robot'");
     if (!arm.IsDefined()) return;
-    if (!arm.IsMap()) return report(arm, "'arm' should map rest, transport, drop and hand_over to poses");
+    if (!arm.IsMap()) return report(arm, "'arm' should map rest, transport, drop and hand_over to poses (and may give its reach)");
     keys(arm, {"rest", "transport", "drop", "hand_over", "reach"}, "'arm'");
     if (const YAML::Node v = arm["reach"])
       if (auto x = number(v, "reach"); x && check(v, *x > 0 && *x < 100, "'reach' should be positive (metres)"))

@@ -31,7 +31,7 @@ bool has(const std::vector<std::string>& facts, const std::string& f) {
 }
 
 TEST(RemoteReplan, ADoorSensorOverTheBrokerLeadsToADetour) {
-  if (!testing::have_mosquitto()) GTEST_SKIP() << "no " << testing::kMosquitto << " (scripts/setup installs mosquitto)";
+  ASSERT_TRUE(testing::have_mosquitto()) << "no " << testing::kMosquitto << " (scripts/setup installs mosquitto)";
   midas::testing::SamCopy sam("living-door", "open: true, opening_time: 600");  // driving round beats opening it
   testing::TestBroker broker;
   const std::string prefix = "replan";
