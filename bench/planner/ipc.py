@@ -8,6 +8,7 @@ whose cost differs from a proved optimum is reported as a BUG and makes the exit
 
 usage: bench/planner/ipc.py [--midas build/src/cli/midas] [--time-limit 30] [--heuristic lmcut]
                             [--benchmarks ../shared/benchmarks] [--domain NAME ...]
+                            [--planner-arg=--navigation=none ...]
 """
 import argparse, json, os, subprocess, sys, tempfile, time
 
@@ -25,6 +26,8 @@ def main():
     ap.add_argument("--memory-limit", type=float, default=8192, help="MB")
     ap.add_argument("--heuristic", default="lmcut")
     ap.add_argument("--domain", action="append", help="only these domains")
+    ap.add_argument("--planner-arg", action="append", default=[],
+                    help="passed on to midas plan, e.g. --planner-arg=--navigation=none")
     args = ap.parse_args()
 
     rows = []
@@ -47,7 +50,7 @@ def main():
         if os.path.exists(plan_file):
             os.remove(plan_file)
         cmd = [args.midas, "plan", dfile, pfile, "--heuristic", args.heuristic, "--format", "json",
-               "-o", plan_file, "--time-limit", str(args.time_limit), "--memory-limit", str(args.memory_limit), "-q"]
+               "-o", plan_file, "--time-limit", str(args.time_limit), "--memory-limit", str(args.memory_limit), "-q"] + args.planner_arg
         t0 = time.monotonic()
         try:
             proc = subprocess.run(cmd, capture_output=True, text=True, timeout=args.time_limit + 30)

@@ -20,6 +20,7 @@ struct PlanArgs {
   double memory_limit_mb = 0;
   std::string pruning = "stubborn";
   std::string symmetry = "objects";
+  std::string navigation = "compress";
   bool quiet = false;
 };
 
@@ -54,6 +55,8 @@ nlohmann::json statistics(const PddlInput& in, const planner::PlannerResult& r) 
           {"evaluated", r.search.evaluated},
           {"pruned", r.search.pruned},
           {"symmetric_objects", r.symmetric_objects},
+          {"navigation_variables", r.search.navigation_variables},
+          {"macro_moves", r.search.macro_moves},
           {"initial_h", r.search.initial_h},
           {"peak_memory_mb", peak_memory_mb()}};
 }
@@ -65,6 +68,7 @@ int run(const PlanArgs& a) {
   options.heuristic = a.heuristic;
   options.search.stubborn_sets = a.pruning == "stubborn";
   options.search.symmetry = a.symmetry == "objects";
+  options.search.navigation = a.navigation == "compress";
   options.limits.time_seconds = a.time_limit;
   options.limits.memory_bytes = static_cast<std::size_t>(a.memory_limit_mb * 1024 * 1024);
   planner::PlannerResult r;
@@ -94,6 +98,9 @@ int run(const PlanArgs& a) {
                  in.parse_seconds, r.ground_seconds, r.search_seconds, r.facts, r.operators, a.heuristic.c_str(),
                  static_cast<long long>(r.search.initial_h), r.search.expanded, r.search.generated,
                  r.search.evaluated, peak_memory_mb());
+    if (r.search.navigation_variables > 0)
+      std::fprintf(stderr, "  navigation: %d variable(s) compressed, %zu macro moves generated\n",
+                   r.search.navigation_variables, r.search.macro_moves);
   }
   return status_of(r.outcome);
 }
@@ -114,6 +121,10 @@ const Registrar reg{{"plan", "Find an optimal plan for a PDDL domain and problem
                        app.add_option("--symmetry", a->symmetry,
                                       "objects (search one state per orbit of interchangeable objects, default) or none")
                            ->check(CLI::IsMember({"objects", "none"}));
+                       app.add_option("--navigation", a->navigation,
+                                      "compress (drive straight to where something can happen next, default) or "
+                                      "none; plans stay optimal")
+                           ->check(CLI::IsMember({"compress", "none"}));
                        app.add_option("--format", a->format, "table (the seed's Table 2, default), ipc or json")
                            ->check(CLI::IsMember({"table", "ipc", "json"}));
                        app.add_option("-o,--output", a->output, "write the plan to FILE (atomically) instead of stdout");

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <memory>
 
+#include "planner/navigation.hpp"
+#include "planner/route_bound.hpp"
 #include "planner/symmetry.hpp"
 
 namespace midas::planner {
@@ -27,7 +29,15 @@ PlannerResult solve(const pddl::Domain& domain, const pddl::Problem& problem, co
   result.operators = static_cast<int>(task.operators.size());
   result.unsolvable_reason = task.unsolvable_reason;
 
-  auto heuristic = make_heuristic(options.heuristic, task);
+  std::unique_ptr<Navigation> navigation;
+  if (options.search.navigation) {
+    navigation = std::make_unique<Navigation>(task);
+    if (navigation->empty()) navigation.reset();
+  }
+  // Blind search stays blind; the others count the robot's travel apart (route_bound.hpp).
+  std::unique_ptr<Heuristic> heuristic = navigation && options.heuristic != "blind"
+                                             ? std::make_unique<RouteBound>(task, *navigation, options.heuristic)
+                                             : make_heuristic(options.heuristic, task);
   SearchLimits limits = options.limits;
   if (limits.time_seconds > 0) {
     limits.time_seconds -= result.ground_seconds;
@@ -42,7 +52,7 @@ PlannerResult solve(const pddl::Domain& domain, const pddl::Problem& problem, co
     for (const auto& c : symmetry->classes()) result.symmetric_objects += static_cast<int>(c.size());
     if (symmetry->trivial()) symmetry.reset();
   }
-  SearchResult found = astar(task, *heuristic, limits, options.search, symmetry.get());
+  SearchResult found = astar(task, *heuristic, limits, options.search, symmetry.get(), navigation.get());
   result.outcome = found.outcome;
   result.search = found.stats;
   result.search_seconds = found.stats.seconds;

@@ -10,6 +10,7 @@
 #include <unistd.h>
 #include <unordered_map>
 
+#include "planner/navigation.hpp"
 #include "planner/state.hpp"
 #include "planner/stubborn.hpp"
 #include "planner/symmetry.hpp"
@@ -98,9 +99,15 @@ struct Node {
   Cost g = kDeadEnd;
   Cost h = 0;
   StateId parent = -1;
-  OperatorId op = -1;
+  OperatorId op = -1;  // the operator that led here, or macro_step(i) for macros_[i]
   bool closed = false;
+  // A macro move's successor is first queued with the bound h(parent) - cost, which is admissible
+  // (h(parent) <= h*(parent) <= cost + h*(child)); most are never evaluated, as their f is too high.
+  bool evaluated = true;
 };
+
+constexpr OperatorId macro_step(std::size_t i) { return -2 - static_cast<OperatorId>(i); }
+constexpr std::size_t macro_index(OperatorId op) { return static_cast<std::size_t>(-2 - op); }
 
 }  // namespace
 
@@ -108,11 +115,11 @@ struct Node {
 // is kept with the permutation that maps it onto the canonical one, and each canonical operator
 // is mapped back through that permutation's inverse.
 std::vector<OperatorId> unfold_symmetric_path(const Task& task, ObjectSymmetry& symmetry, const std::vector<Word>& init,
-                                              const StateRegistry& registry, const std::vector<StateId>& states,
+                                              const std::vector<std::vector<Word>>& states,
                                               const std::vector<OperatorId>& ops) {
   std::unordered_map<std::string, OperatorId> by_name;
   for (OperatorId o = 0; o < static_cast<OperatorId>(task.operators.size()); ++o) by_name[task.operators[o].name()] = o;
-  const int words = registry.words();
+  const int words = static_cast<int>(init.size());
   std::vector<Word> real = init, canonical(words), child(words);
   std::vector<int> sigma, tau, inverse;
   symmetry.canonicalize(real.data(), canonical.data(), sigma);
@@ -132,8 +139,7 @@ std::vector<OperatorId> unfold_symmetric_path(const Task& task, ObjectSymmetry& 
     for (int f : real_op.add) set(real.data(), f);
     plan.push_back(it->second);
     // The canonical child as the search made it, and the permutation that led there.
-    const Word* parent = registry.get(states[i]);
-    std::copy(parent, parent + words, child.begin());
+    child = states[i];
     for (int f : op.del) clear(child.data(), f);
     for (int f : op.add) set(child.data(), f);
     symmetry.canonicalize(child.data(), canonical.data(), tau);
@@ -142,8 +148,40 @@ std::vector<OperatorId> unfold_symmetric_path(const Task& task, ObjectSymmetry& 
   return plan;
 }
 
+namespace {
+
+// The operators from the initial state to `goal`: each macro move unrolled into its route, and
+// with symmetry, mapped back from canonical states onto the real objects.
+std::vector<OperatorId> extract_plan(const Task& task, const StateRegistry& registry, const std::vector<Node>& nodes,
+                                     StateId goal, const std::vector<MacroMove>& macros, Navigation* navigation,
+                                     ObjectSymmetry* symmetry, const std::vector<Word>& init) {
+  std::vector<StateId> path;
+  for (StateId s = goal; nodes[s].parent >= 0; s = nodes[s].parent) path.push_back(s);
+  std::reverse(path.begin(), path.end());
+  std::vector<OperatorId> plan;
+  std::vector<std::vector<Word>> parents;  // the (canonical) state each operator applies to
+  for (StateId s : path) {
+    const Word* from = registry.get(nodes[s].parent);
+    std::vector<Word> state(from, from + registry.words());
+    OperatorId step = nodes[s].op;
+    std::vector<OperatorId> ops{step};
+    if (step <= macro_step(0)) ops = navigation->route(state.data(), macros[macro_index(step)]);
+    if (ops.empty()) throw std::logic_error("a macro move's route is gone when the plan is read back");
+    for (OperatorId o : ops) {
+      parents.push_back(state);
+      plan.push_back(o);
+      for (int f : task.operators[o].del) clear(state.data(), f);
+      for (int f : task.operators[o].add) set(state.data(), f);
+    }
+  }
+  if (symmetry) plan = unfold_symmetric_path(task, *symmetry, init, parents, plan);
+  return plan;
+}
+
+}  // namespace
+
 SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& limits, const SearchOptions& options,
-                   ObjectSymmetry* symmetry) {
+                   ObjectSymmetry* symmetry, Navigation* navigation) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   SearchResult result;
@@ -157,8 +195,11 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
 
   try {
     SuccessorGenerator successors(task);
+    if (navigation) stats.navigation_variables = navigation->variables();
     std::unique_ptr<StubbornSets> stubborn;
     if (options.stubborn_sets) stubborn = std::make_unique<StubbornSets>(task);
+    std::vector<MacroMove> macros, generated_macros;
+    std::vector<OperatorId> all_applicable;
     std::vector<OperatorId> applicable;
     StateRegistry registry(task.num_facts());
     std::vector<Node> nodes;
@@ -189,66 +230,115 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
       open.pop_back();
       Node& node = nodes[top.id];
       if (node.closed || top.f != node.g + node.h) continue;  // a stale entry
-      node.closed = true;
       const Word* state = registry.get(top.id);
-      if (is_goal(task, state)) {
-        std::vector<StateId> path;
-        for (StateId s = top.id; nodes[s].parent >= 0; s = nodes[s].parent) {
-          result.plan.push_back(nodes[s].op);
-          path.push_back(nodes[s].parent);
+      if (!node.evaluated) {
+        node.evaluated = true;
+        Cost h = heuristic.evaluate(state);
+        ++stats.evaluated;
+        if (h == kDeadEnd) {
+          ++stats.dead_ends;
+          node.h = kDeadEnd;
+          node.closed = true;
+          continue;
         }
-        std::reverse(result.plan.begin(), result.plan.end());
-        std::reverse(path.begin(), path.end());
+        if (h > node.h) {
+          node.h = h;
+          open.push_back({node.g + h, h, top.id});
+          std::push_heap(open.begin(), open.end());
+          continue;
+        }
+      }
+      node.closed = true;
+      if (is_goal(task, state)) {
         result.cost = node.g;
-        if (symmetry) result.plan = unfold_symmetric_path(task, *symmetry, init_state, registry, path, result.plan);
+        result.plan = extract_plan(task, registry, nodes, top.id, generated_macros, navigation, symmetry,
+                                   init_state);
         return finish(SearchOutcome::PlanFound);
       }
       ++stats.expanded;
-      if ((stats.expanded & 1023) == 0) {
-        if (limits.time_seconds > 0 &&
-            std::chrono::duration<double>(Clock::now() - start).count() > limits.time_seconds)
-          return finish(SearchOutcome::TimeLimit);
-        if (limits.memory_bytes > 0 && resident_bytes() > limits.memory_bytes) return finish(SearchOutcome::MemoryLimit);
-      }
+      // The clock often (an expansion with macro moves or a costly heuristic may take milliseconds),
+      // the resident size, read from /proc, seldom.
+      if ((stats.expanded & 15) == 0 && limits.time_seconds > 0 &&
+          std::chrono::duration<double>(Clock::now() - start).count() > limits.time_seconds)
+        return finish(SearchOutcome::TimeLimit);
+      if ((stats.expanded & 1023) == 0 && limits.memory_bytes > 0 && resident_bytes() > limits.memory_bytes)
+        return finish(SearchOutcome::MemoryLimit);
       const Cost g = node.g;
       // Copy the parent: inserting successors may move the registry's pool.
       std::copy(state, state + registry.words(), parent.begin());
       applicable.clear();
       successors.for_each_applicable(parent.data(), [&](OperatorId o) { applicable.push_back(o); });
-      if (stubborn) stubborn->prune(parent.data(), applicable);
-      for (OperatorId o : applicable) {
-        const Operator& op = task.operators[o];
-        std::copy(parent.begin(), parent.end(), buffer.begin());
-        for (int f : op.del) clear(buffer.data(), f);
-        for (int f : op.add) set(buffer.data(), f);
+      bool with_macros = navigation != nullptr;
+      if (stubborn) {
+        if (navigation) all_applicable = applicable;
+        stubborn->prune(parent.data(), applicable);
+        // Some optimal plan starts with an operator of the stubborn set. If none of them is a move,
+        // that operator is expanded and no macro is needed; if one is, a compressed plan need not
+        // start with it (navigation.hpp moves place-free operators before runs of moves), so the
+        // state is expanded in full.
+        if (navigation) {
+          if (std::any_of(applicable.begin(), applicable.end(), [&](OperatorId o) { return navigation->is_move(o); }))
+            applicable = all_applicable;
+          else
+            with_macros = false;
+        }
+      }
+      if (navigation)
+        applicable.erase(std::remove_if(applicable.begin(), applicable.end(),
+                                        [&](OperatorId o) { return navigation->is_move(o); }),
+                         applicable.end());
+      const Cost parent_h = node.h;
+      // A successor reached at new_g through `step`; `lazy_h` >= 0 queues it unevaluated (a macro).
+      auto reach = [&](OperatorId step, Cost new_g, Cost lazy_h) {
         ++stats.generated;
         bool is_new = false;
         StateId id = registry.insert(representative(buffer), is_new);
-        Cost new_g = g + op.cost;
         if (is_new) {
-          Cost h = heuristic.evaluate(registry.get(id));
-          ++stats.evaluated;
-          nodes.push_back(Node{new_g, h, top.id, o, false});
+          Cost h = lazy_h;
+          if (lazy_h < 0) {
+            h = heuristic.evaluate(registry.get(id));
+            ++stats.evaluated;
+          }
+          nodes.push_back(Node{new_g, h, top.id, step, false, lazy_h < 0});
           if (h == kDeadEnd) {
             ++stats.dead_ends;
             nodes.back().closed = true;
-            continue;
+            return;
           }
           open.push_back({new_g + h, h, id});
           std::push_heap(open.begin(), open.end());
-          continue;
+          return;
         }
         Node& known = nodes[id];
-        if (known.h == kDeadEnd || new_g >= known.g) continue;
+        if (known.h == kDeadEnd || new_g >= known.g) return;
         if (known.closed) {
           known.closed = false;
           ++stats.reopened;
         }
         known.g = new_g;
         known.parent = top.id;
-        known.op = o;
+        known.op = step;
         open.push_back({new_g + known.h, known.h, id});
         std::push_heap(open.begin(), open.end());
+      };
+      for (OperatorId o : applicable) {
+        const Operator& op = task.operators[o];
+        std::copy(parent.begin(), parent.end(), buffer.begin());
+        for (int f : op.del) clear(buffer.data(), f);
+        for (int f : op.add) set(buffer.data(), f);
+        reach(o, g + op.cost, -1);
+      }
+      if (with_macros) {
+        macros.clear();
+        navigation->macros(parent.data(), macros);
+        for (const MacroMove& m : macros) {
+          std::copy(parent.begin(), parent.end(), buffer.begin());
+          clear(buffer.data(), m.from);
+          set(buffer.data(), m.to);
+          ++stats.macro_moves;
+          generated_macros.push_back(m);
+          reach(macro_step(generated_macros.size() - 1), g + m.cost, std::max<Cost>(0, parent_h - m.cost));
+        }
       }
       if (stubborn) stats.pruned = stubborn->pruned();
     }

@@ -108,7 +108,7 @@ TEST(PlanCommand, DistinguishesUnsolvableFromLimitReached) {
   EXPECT_NE(r.out.find("proved unsolvable"), std::string::npos) << r.out;
   std::filesystem::remove(domain);
   std::filesystem::remove(problem);
-  Outcome limited = run("plan --heuristic blind --memory-limit 1 " + long_corridor_problem());
+  Outcome limited = run("plan --heuristic blind --navigation none --memory-limit 1 " + long_corridor_problem());
   EXPECT_EQ(limited.status, 4) << limited.out;
   EXPECT_NE(limited.out.find("memory limit reached"), std::string::npos) << limited.out;
   Outcome directory = run("plan examples " + kSam.substr(kSam.find(' ') + 1));

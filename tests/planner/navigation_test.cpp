@@ -1,0 +1,168 @@
+#include <gtest/gtest.h>
+
+#include "common/files.hpp"
+#include "planner/ground.hpp"
+#include "planner/navigation.hpp"
+#include "planner/planner.hpp"
+#include "planner/reachability.hpp"
+#include "planner/validate.hpp"
+#include "tasks.hpp"
+
+using namespace midas;
+using namespace midas::planner;
+
+namespace {
+
+struct Cell {
+  int x, y;
+};
+struct Carry {
+  Cell from, to;
+};
+
+// A SAM problem on a W x H grid, as bench/planner/sam_grid.py writes it: the robot in a corner,
+// each item on a scene of its own at `from`, to be carried to `to`.
+fixtures::PddlPair sam_grid(int w, int h, const std::vector<Carry>& items) {
+  auto wp = [](Cell c) { return "w" + std::to_string(c.x) + "-" + std::to_string(c.y); };
+  std::string points, poses = "ptrest ptrt ptrd", rots = "rotrest rotrt rotrd", scenes, names;
+  std::string init = "(mobile-base w0-0 abm) (arm-pose ptrest rotrest) (not-clamp-open) (arm-transport ptrt rotrt) "
+                     "(arm-drop ptrd rotrd) (= (total-cost) 0)";
+  std::string goal;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      points += " " + wp({x, y});
+      for (Cell n : {Cell{x + 1, y}, Cell{x, y + 1}})
+        if (n.x < w && n.y < h)
+          for (auto [p, q] : {std::pair{wp({x, y}), wp(n)}, std::pair{wp(n), wp({x, y})}})
+            init += " (path " + p + " " + q + ") (= (drive-time " + p + " " + q + ") 1)";
+    }
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    std::string n = std::to_string(i), s = "scene" + n, o = "item" + n;
+    poses += " pts" + n + " pto" + n;
+    rots += " rots" + n + " roto" + n;
+    scenes += " " + s;
+    names += " " + o;
+    init += " (approach-x-y-z " + s + " pts" + n + ") (approach-rx-ry-rz " + s + " rots" + n + ") (approach-x-y-z " +
+            o + " pto" + n + ") (approach-rx-ry-rz " + o + " roto" + n + ") (position " + o + " " + wp(items[i].from) +
+            ") (usr-selected-zone " + s + " " + o + ") (scene-at " + s + " " + wp(items[i].from) + ") (in-scene " + o +
+            " " + s + ")";
+    goal += " (position " + o + " " + wp(items[i].to) + ")";
+  }
+  std::string problem = "(define (problem grid) (:domain sam) (:objects" + points + " - point2D " + poses +
+                        " - point3D " + rots + " - rotation3D abm - angle" + scenes + " - scene" + names +
+                        " - item) (:init " + init + ") (:goal (and" + goal + ")) (:metric minimize (total-cost)))";
+  return fixtures::parse_pair(read_file(std::string(MIDAS_SOURCE_DIR) + "/examples/sam/domain.pddl"), problem);
+}
+
+PlannerResult solve_with(const fixtures::PddlPair& p, const std::string& heuristic, bool navigation) {
+  PlannerOptions o;
+  o.heuristic = heuristic;
+  o.search.navigation = navigation;
+  return solve(p.domain, p.problem, o);
+}
+
+// Moves on roads need the car, moves on rails the train, and a place-free switch changes which:
+// a run of moves can then not be merged across a switch, so no compression is allowed.
+const char* kModesDomain = R"(
+(define (domain modes) (:requirements :strips)
+  (:predicates (at ?p) (road ?a ?b) (rail ?a ?b) (car) (train) (done ?p))
+  (:action drive :parameters (?a ?b) :precondition (and (at ?a) (road ?a ?b) (car))
+    :effect (and (not (at ?a)) (at ?b)))
+  (:action ride :parameters (?a ?b) :precondition (and (at ?a) (rail ?a ?b) (train))
+    :effect (and (not (at ?a)) (at ?b)))
+  (:action to-train :precondition (car) :effect (and (not (car)) (train)))
+  (:action to-car :precondition (train) :effect (and (not (train)) (car)))
+  (:action work :parameters (?p) :precondition (at ?p) :effect (done ?p)))
+)";
+const char* kModesProblem = R"(
+(define (problem p) (:domain modes) (:objects a b c d e)
+  (:init (at a) (car) (road a b) (road b c) (rail c d) (rail d e) (road b a) (road c b) (rail d c) (rail e d))
+  (:goal (done e)))
+)";
+
+}  // namespace
+
+TEST(Navigation, FindsTheBaseOfSamAndNotTheArm) {
+  auto p = fixtures::sam();
+  Task task = ground(p.domain, p.problem);
+  Navigation nav(task);
+  ASSERT_EQ(nav.variables(), 1);
+  EXPECT_EQ(nav.places(0), 5);  // pt1 .. pt5
+  int moves = 0;
+  for (OperatorId o = 0; o < static_cast<OperatorId>(task.operators.size()); ++o) {
+    const std::string& action = task.operators[o].action;
+    EXPECT_EQ(nav.is_move(o), action == "move-mobile-base") << task.operators[o].name();
+    moves += nav.is_move(o);
+  }
+  EXPECT_GT(moves, 0);
+}
+
+TEST(Navigation, LeavesMovesThatAskDifferentThingsOfPlaceFreeOperatorsAlone) {
+  auto p = fixtures::parse_pair(kModesDomain, kModesProblem);
+  Task task = ground(p.domain, p.problem);
+  EXPECT_TRUE(Navigation(task).empty());
+  PlannerResult r = solve(p.domain, p.problem, {});
+  ASSERT_EQ(r.outcome, SearchOutcome::PlanFound);
+  EXPECT_EQ(r.cost, 6);  // drive, drive, to-train, ride, ride, work
+  EXPECT_EQ(r.search.navigation_variables, 0);
+}
+
+TEST(Navigation, KeepsPlansOptimalAndValidOnGrids) {
+  const std::vector<std::pair<std::string, fixtures::PddlPair>> grids = {
+      {"3x3, one item", sam_grid(3, 3, {{{2, 0}, {0, 2}}})},
+      {"4x3, two items", sam_grid(4, 3, {{{3, 0}, {0, 2}}, {{1, 2}, {3, 2}}})},
+      {"4x4, two items crossing", sam_grid(4, 4, {{{3, 3}, {0, 1}}, {{0, 3}, {3, 0}}})},
+  };
+  for (const auto& [name, p] : grids) {
+    for (const std::string heuristic : {"lmcut", "hmax"}) {
+      PlannerResult full = solve_with(p, heuristic, false);
+      PlannerResult compressed = solve_with(p, heuristic, true);
+      ASSERT_EQ(full.outcome, SearchOutcome::PlanFound) << name;
+      ASSERT_EQ(compressed.outcome, SearchOutcome::PlanFound) << name;
+      EXPECT_EQ(compressed.cost, full.cost) << name << ", " << heuristic;
+      EXPECT_EQ(compressed.search.navigation_variables, 1) << name;
+      EXPECT_GT(compressed.search.macro_moves, 0u) << name;
+      EXPECT_LT(compressed.search.expanded, full.search.expanded) << name << ", " << heuristic;
+      // The macro moves come back as the real drives, one waypoint at a time.
+      Validation v = validate(p.domain, p.problem, compressed.plan);
+      EXPECT_TRUE(v.valid) << name << ": " << v.message;
+      EXPECT_EQ(v.cost, compressed.cost) << name;
+    }
+  }
+}
+
+TEST(Navigation, KeepsTheCheaperDetourAndTheSeedsPlan) {
+  // One long road (10) or five short ones (1 each) from a to f.
+  auto roads = fixtures::parse_pair(fixtures::kRoadsDomain, R"(
+(define (problem detour) (:domain roads) (:objects a b c d e f - place)
+  (:init (at a) (road a f) (road a b) (road b c) (road c d) (road d e) (road e f) (= (length a f) 10)
+         (= (length a b) 1) (= (length b c) 1) (= (length c d) 1) (= (length d e) 1) (= (length e f) 1)
+         (= (total-cost) 0))
+  (:goal (at f)) (:metric minimize (total-cost))))");
+  PlannerResult detour = solve(roads.domain, roads.problem, {});
+  EXPECT_EQ(detour.search.navigation_variables, 1);
+  EXPECT_EQ(detour.cost, 5);
+  EXPECT_EQ(detour.plan.steps.size(), 5u);
+  EXPECT_TRUE(validate(roads.domain, roads.problem, detour.plan).valid);
+  auto sam = fixtures::sam();
+  PlannerResult seed = solve(sam.domain, sam.problem, {});
+  EXPECT_EQ(seed.plan.steps.size(), 14u);
+  EXPECT_TRUE(validate(sam.domain, sam.problem, seed.plan).valid);
+}
+
+TEST(RelaxedReachability, TellsWhetherTheGoalSurvivesLosingAFact) {
+  auto p = fixtures::parse_pair(fixtures::kTokenDomain, fixtures::kTokenProblem);
+  Task task = ground(p.domain, p.problem);
+  ASSERT_EQ(task.init.size(), 1u);
+  const FactId token = task.init[0];
+  std::vector<Word> state(1, 0);
+  set(state.data(), token);
+  std::vector<char> none(task.num_facts(), 0);
+  RelaxedReachability probe(task);
+  probe.reset(state.data(), none, {});
+  EXPECT_TRUE(probe.goal_reached());  // relaxed, one token serves both goals
+  probe.reset(state.data(), none, {token});
+  EXPECT_FALSE(probe.goal_reached());
+  EXPECT_TRUE(probe.goal_reached_with({token}));
+  EXPECT_FALSE(probe.goal_reached());  // the trial was undone
+}
