@@ -12,6 +12,7 @@
 
 #include "cli/broker_flags.hpp"
 #include "cli/command.hpp"
+#include "cli/network_commands.hpp"
 #include "common/diagnostic.hpp"
 #include "mqtt/broker.hpp"
 #include "mqtt/component_node.hpp"
@@ -79,7 +80,7 @@ int run(const Options& o) {
 }
 
 const cli::Registrar reg{
-    {"component", "Serve simulated robot components over MQTT, for `midas run --broker`",
+    {"component", cli::network_commands::kComponentSummary,
      [](CLI::App& app) {
        auto o = std::make_shared<Options>();
        app.add_option("name", o->name, "base, arm, gripper, camera, display, a list (base,arm) or all")->required();
@@ -90,6 +91,6 @@ const cli::Registrar reg{
        app.add_flag("-q,--quiet", o->quiet, "Do not print a line per command");
        return cli::Runner([o] { return run(*o); });
      },
-     16}};
+     cli::network_commands::kComponentOrder}};
 
 }  // namespace

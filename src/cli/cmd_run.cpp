@@ -179,7 +179,10 @@ const cli::Registrar reg{
                       "served by `midas component NAME --broker URL`");
        cli::add_broker_settings_flags(app, o->settings);
        app.add_option("--topic-prefix", o->prefix, "Root of the MQTT topics (default midas)");
-       return cli::Runner([o] { return run(*o); });
+       return cli::Runner([o] {
+         if (!o->broker.empty()) cli::hand_over_to_network_program();
+         return run(*o);
+       });
      },
      15}};
 

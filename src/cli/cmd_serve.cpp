@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "cli/command.hpp"
+#include "cli/network_commands.hpp"
 #include "server/server.hpp"
 
 namespace {
@@ -62,7 +63,7 @@ int serve(const ServeArgs& args) {
   return midas::cli::kOk;
 }
 
-const midas::cli::Registrar reg{{"serve", "Serve the web page: goals for the person, the live view for the engineer",
+const midas::cli::Registrar reg{{"serve", midas::cli::network_commands::kServeSummary,
                                  [](CLI::App& app) {
                                    auto args = std::make_shared<ServeArgs>();
                                    app.add_option("robot_dir", args->robot_dir,
@@ -86,6 +87,6 @@ const midas::cli::Registrar reg{{"serve", "Serve the web page: goals for the per
                                        ->capture_default_str();
                                    return midas::cli::Runner([args] { return serve(*args); });
                                  },
-                                 60}};
+                                 midas::cli::network_commands::kServeOrder}};
 
 }  // namespace

@@ -43,4 +43,17 @@ struct Exit {
 // Writes `text` to `path` atomically, or to stdout when path is empty or "-".
 void emit(const std::string& path, const std::string& text);
 
+// The command line as main received it.
+struct ProgramArgs {
+  int argc = 0;
+  char** argv = nullptr;
+};
+ProgramArgs& program_args();
+
+// The network commands (serve, component, run --broker) live in midas-net, a program of their own,
+// so that the others load no HTTP, MQTT or TLS library (docs/cli.md, "Where the commands live").
+// In `midas` this replaces the process with midas-net, given the same arguments (it returns only
+// by throwing); in midas-net it does nothing: the command runs there.
+void hand_over_to_network_program();
+
 }  // namespace midas::cli

@@ -13,6 +13,11 @@ std::vector<CommandSpec>& commands() {
   return all;
 }
 
+ProgramArgs& program_args() {
+  static ProgramArgs args;
+  return args;
+}
+
 void emit(const std::string& path, const std::string& text) {
   if (path.empty() || path == "-") {
     std::cout << text << std::flush;
@@ -25,6 +30,7 @@ void emit(const std::string& path, const std::string& text) {
 
 int main(int argc, char** argv) {
   using namespace midas::cli;
+  program_args() = {argc, argv};
   CLI::App app{"midas: an assistive robot that plans its own scenarios and runs them.\n"
                "Each subcommand has its own --help."};
   app.set_version_flag("--version", std::string("midas ") + MIDAS_VERSION);

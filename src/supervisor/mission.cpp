@@ -16,7 +16,6 @@
 #include "exec/executor.hpp"
 #include "exec/registry.hpp"
 #include "mqtt/broker.hpp"
-#include "mqtt/remote_robot.hpp"
 #include "pddl/parser.hpp"
 #include "planner/planner.hpp"
 #include "planner/validate.hpp"
@@ -24,6 +23,7 @@
 #include "robot/sam_handlers.hpp"
 #include "robot/sim_robot.hpp"
 #include "supervisor/belief.hpp"
+#include "supervisor/remote_link.hpp"
 #include "translate/handler_library.hpp"
 #include "translate/translator.hpp"
 #include "world/extract.hpp"
@@ -89,14 +89,6 @@ class ObserverBridge : public exec::ExecutionListener {
   Duration offset_{0};
   Duration now_{0};
 };
-
-// The remote robot's options from the mission's (issue 8).
-mqtt::RemoteOptions remote_options(const MissionOptions& o) {
-  mqtt::RemoteOptions r;
-  r.broker = mqtt::broker_options(o.broker, o.broker_settings);
-  r.prefix = o.broker_prefix;
-  return r;
-}
 
 }  // namespace
 
@@ -223,15 +215,14 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
 
   // The robot: simulated in this process, or (issue 8) its components behind the broker.
   std::unique_ptr<robot::SimRobot> sim;
-  std::unique_ptr<mqtt::RemoteRobot> remote;
+  std::unique_ptr<RemoteLink> remote;
   if (m.options.broker.empty()) {
     sim = std::make_unique<robot::SimRobot>(m.world, *m.routes);
     sim->add_faults(m.faults);
   } else {
-    remote = std::make_unique<mqtt::RemoteRobot>(m.world, remote_options(m.options));
-    remote->start();  // std::runtime_error naming the broker or the components missing
+    remote = open_remote_link(m.world, m.options);  // std::runtime_error naming the broker or the components missing
   }
-  robot::CommandPort& robot = sim ? static_cast<robot::CommandPort&>(*sim) : *remote;
+  robot::CommandPort& robot = sim ? static_cast<robot::CommandPort&>(*sim) : remote->port();
 
   exec::Executor* current = nullptr;
   std::optional<Clock::time_point> observed;  // wall time of the last observation that mattered
