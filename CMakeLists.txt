@@ -13,6 +13,10 @@ option(MIDAS_BUILD_TESTS "Build the tests" ON)
 option(MIDAS_BUILD_BENCH "Build the benchmark programs" ON)
 option(MIDAS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MIDAS_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(MIDAS_STATIC_CLI "Link the midas command fully statically: it starts in a third of the time (issue 2)" ON)
+if(MIDAS_SANITIZE OR MIDAS_FUZZ)
+  set(MIDAS_STATIC_CLI OFF)  # the sanitizers' runtimes are shared libraries
+endif()
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -22,6 +26,14 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(yaml-cpp REQUIRED)
+# The third-party libraries as the static archives Debian ships, so that `midas` can be linked
+# fully statically and start without the dynamic loader's work (issue 2, docs/cli.md).
+find_library(MIDAS_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a REQUIRED)
+find_library(MIDAS_PNG_ARCHIVE NAMES libpng16.a REQUIRED)
+find_library(MIDAS_Z_ARCHIVE NAMES libz.a REQUIRED)
+set(MIDAS_PUGIXML pugixml::static)
+set(MIDAS_YAML_CPP ${MIDAS_YAML_CPP_ARCHIVE})
+set(MIDAS_PNG ${MIDAS_PNG_ARCHIVE} ${MIDAS_Z_ARCHIVE} m)
 
 # Stages in dependency order: each may use only those listed before it.
 set(MIDAS_STAGES common plan pddl planner scenario translate exec world robot mqtt supervisor server)

@@ -33,6 +33,12 @@ set(local_stages ${MIDAS_STAGES})
 list(REMOVE_ITEM local_stages server)
 midas_add_cli(midas STAGES ${local_stages} SOURCES ${local_sources})
 target_compile_definitions(midas PRIVATE MIDAS_LIBEXEC_RELATIVE="${libexec_relative}")
+set_target_properties(midas PROPERTIES MIDAS_WITHOUT_MQTT ON)  # see src/mqtt/CMakeLists.txt
+if(MIDAS_STATIC_CLI)
+  # No shared library at all: no dynamic loader, no symbol lookups at start (docs/cli.md, "Start-up").
+  set_target_properties(midas PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_link_options(midas PRIVATE -static-pie)
+endif()
 midas_add_cli(midas-net STAGES ${MIDAS_STAGES} SOURCES ${network_sources})
 add_dependencies(midas midas-net)  # `ninja src/cli/midas` gives a midas whose serve works
 

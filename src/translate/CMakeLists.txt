@@ -1,4 +1,4 @@
 midas_add_library(translate
   SOURCES handler_library.cpp translator.cpp
   DEPS midas::scenario midas::plan
-  PRIVATE_DEPS yaml-cpp)
+  PRIVATE_DEPS ${MIDAS_YAML_CPP})
