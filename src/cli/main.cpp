@@ -37,10 +37,15 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   auto& specs = commands();
   std::stable_sort(specs.begin(), specs.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
+  // When the first argument names a subcommand, only that one declares its options: declaring
+  // every one's was most of `midas version`'s own time (issue 2). Otherwise (`midas --help`, a
+  // mistyped name) all do, as `midas --help` shows some of their descriptions.
+  std::string chosen = argc > 1 ? argv[1] : "";
+  bool known = std::any_of(specs.begin(), specs.end(), [&](const auto& s) { return s.name == chosen; });
   std::map<CLI::App*, Runner> runners;
   for (auto& spec : specs) {
     CLI::App* sub = app.add_subcommand(spec.name, spec.summary);
-    runners[sub] = spec.setup(*sub);
+    if (!known || spec.name == chosen) runners[sub] = spec.setup(*sub);
   }
   try {
     app.parse(argc, argv);
