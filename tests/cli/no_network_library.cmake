@@ -1,0 +1,12 @@
+# Fails when PROGRAM lists a network library among the shared libraries it needs (readelf -d).
+execute_process(COMMAND readelf -d ${PROGRAM} OUTPUT_VARIABLE dynamic RESULT_VARIABLE status)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "readelf -d ${PROGRAM} failed")
+endif()
+string(REGEX MATCHALL "\\(NEEDED\\)[^\n]*" needed "${dynamic}")
+foreach(line IN LISTS needed)
+  if(line MATCHES "ssl|crypto|mosquitto|httplib|brotli")
+    message(FATAL_ERROR "${PROGRAM} needs a network library: ${line}")
+  endif()
+endforeach()
+message(STATUS "${PROGRAM}: no network library among ${needed}")
