@@ -1,9 +1,14 @@
 #include "pddl/sexpr.hpp"
 
-#include <cctype>
-
 namespace midas::pddl {
 namespace {
+
+// ASCII only, without the C library's locale-aware calls: the reader is a good part of `midas
+// plan`'s own time on small problems (issue 2). The same sets as isspace and tolower in the "C"
+// locale, which midas never leaves.
+bool is_space(char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+bool ends_atom(char c) { return c == '(' || c == ')' || c == ';' || is_space(c); }
+char lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
 
 class Reader {
  public:
@@ -38,8 +43,11 @@ class Reader {
     while (!at_end()) {
       char c = peek();
       if (c == ';') {
-        while (!at_end() && peek() != '\n') advance();
-      } else if (std::isspace(static_cast<unsigned char>(c))) {
+        std::size_t end = text_.find('\n', pos_);  // the comment's end: no newline before it
+        if (end == std::string_view::npos) end = text_.size();
+        col_ += static_cast<int>(end - pos_);
+        pos_ = end;
+      } else if (is_space(c)) {
         advance();
       } else {
         break;
@@ -69,14 +77,14 @@ class Reader {
       }
     }
     if (c == ')') fail(line_, col_, "unexpected ')'");
-    while (!at_end()) {
-      c = peek();
-      if (c == '(' || c == ')' || c == ';' || std::isspace(static_cast<unsigned char>(c))) break;
-      unsigned char u = static_cast<unsigned char>(c);
+    // An atom holds no newline: its characters move the column only.
+    std::size_t start = pos_;
+    for (; !at_end() && !ends_atom(peek()); ++pos_, ++col_) {
+      unsigned char u = static_cast<unsigned char>(peek());
       if (u < 0x20 || u >= 0x7f) fail(line_, col_, "unexpected character in a name (PDDL names are ASCII)");
-      e.atom += static_cast<char>(std::tolower(u));
-      advance();
     }
+    e.atom.assign(text_.substr(start, pos_ - start));
+    for (char& ch : e.atom) ch = lower(ch);
     return e;
   }
 
