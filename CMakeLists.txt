@@ -13,7 +13,7 @@ option(MIDAS_BUILD_TESTS "Build the tests" ON)
 option(MIDAS_BUILD_BENCH "Build the benchmark programs" ON)
 option(MIDAS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MIDAS_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
-option(MIDAS_STATIC_CLI "Link the midas command fully statically: it starts in a third of the time (issue 2)" ON)
+option(MIDAS_STATIC_CLI "Link the midas command fully statically: no dynamic loader's work at each start (issue 2)" ON)
 if(MIDAS_SANITIZE OR MIDAS_FUZZ)
   set(MIDAS_STATIC_CLI OFF)  # the sanitizers' runtimes are shared libraries
 endif()

@@ -8,7 +8,7 @@ midas_add_library(mqtt
   SOURCES broker.cpp client.cpp protocol.cpp component_node.cpp remote_robot.cpp
   DEPS midas::robot midas::world midas::exec midas::common
   PRIVATE_DEPS nlohmann_json::nlohmann_json
-               # Left out of a program that sets MIDAS_WITHOUT_MQTT: the static `midas`, which takes
-               # only the broker settings' checks from here and hands MQTT work to midas-net (issue 2).
+               # Left out of a program that sets MIDAS_WITHOUT_MQTT: `midas`, which takes only the
+               # broker settings' checks from here and hands MQTT work to midas-net (issue 2).
                $<$<NOT:$<BOOL:$<TARGET_PROPERTY:MIDAS_WITHOUT_MQTT>>>:${MIDAS_MOSQUITTO_LIBRARY}>)
 target_include_directories(midas_mqtt PRIVATE ${MOSQUITTO_INCLUDE_DIRS})
