@@ -220,7 +220,7 @@ MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
     sim = std::make_unique<robot::SimRobot>(m.world, *m.routes);
     sim->add_faults(m.faults);
   } else {
-    remote = open_remote_link(m.world, m.options);  // std::runtime_error naming the broker or the components missing
+    remote = open_remote_link(m.world, m.options);  // runtime_error: the broker or the components missing
   }
   robot::CommandPort& robot = sim ? static_cast<robot::CommandPort&>(*sim) : remote->port();
 
