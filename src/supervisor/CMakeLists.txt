@@ -1,3 +1,3 @@
 midas_add_library(supervisor
-  SOURCES mission.cpp belief.cpp
+  SOURCES mission.cpp mission_run.cpp belief.cpp
   DEPS midas::mqtt midas::robot midas::world midas::translate midas::planner midas::pddl midas::exec midas::common)

@@ -126,6 +126,8 @@ class MissionObserver {
   virtual void finished(const MissionReport& /*report*/) {}
 };
 
+class MissionRun;
+
 class Mission {
  public:
   // Loads `robot_dir`/domain.pddl, handlers.yaml and world.yaml. Throws InputError for a bad file.
@@ -148,7 +150,8 @@ class Mission {
   void emergency_stop();
 
  private:
-  struct Impl;
+  friend class MissionRun;  // one run (mission_run.hpp) works on what the mission holds
+  struct Impl;              // mission_impl.hpp
   std::unique_ptr<Impl> impl_;
 };
 

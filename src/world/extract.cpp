@@ -238,6 +238,10 @@ Goal parse_goal(const World& world, std::string_view request) {
                           "or give a PDDL goal in parentheses");
 }
 
+std::string door_fact(const std::string& door, bool open) {
+  return (open ? "(door-open " : "(door-closed ") + door + ")";
+}
+
 bool observed_predicate(std::string_view name) {
   static const std::set<std::string, std::less<>> written = {
       "mobile-base", "path", "path-through", "door-open", "door-closed", "door-handle", "arm-pose",
@@ -330,7 +334,7 @@ std::string write_problem(const World& world, const Connectivity& c, const Goal&
   if (!world.person.waypoint.empty()) fact("(person-at " + world.person.waypoint + ")");
   for (const Door& d : world.doors) {
     bool closed = state ? state->closed_doors.count(d.name) > 0 : !d.open;
-    fact(std::string(closed ? "(door-closed " : "(door-open ") + d.name + ")");
+    fact(door_fact(d.name, !closed));
   }
   for (const Door& d : world.doors)
     for (const Waypoint& p : world.waypoints)

@@ -82,6 +82,10 @@ struct Goal {
 // listing the known items or scenes when a name is unknown.
 Goal parse_goal(const World& world, std::string_view request);
 
+// A door's state as the domain's fact: "(door-open kitchen-door)" or "(door-closed kitchen-door)".
+// The problem's init and the supervisor's observations of door sensors both say it this way.
+std::string door_fact(const std::string& door, bool open);
+
 // The predicates whose facts the world model writes (what the robot observes or knows of its
 // home). A domain's other predicates are the execution's own record (evt-selected-object: the
 // camera has recognised the chosen item), known only from the actions carried out.

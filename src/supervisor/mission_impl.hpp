@@ -1,0 +1,37 @@
+#pragma once
+// What a Mission holds between runs (private to src/supervisor): the robot's files as read, and
+// the waypoints' connectivity.
+#include <atomic>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pddl/ast.hpp"
+#include "robot/faults.hpp"
+#include "supervisor/mission.hpp"
+#include "translate/handler_library.hpp"
+#include "world/extract.hpp"
+#include "world/route.hpp"
+#include "world/world_model.hpp"
+
+namespace midas::supervisor {
+
+struct Mission::Impl {
+  std::string dir;
+  MissionOptions options;
+  std::string domain_file, domain_text;
+  pddl::Domain domain;
+  translate::HandlerLibrary library;
+  world::World world;
+  std::vector<robot::Fault> faults;
+  // Built once: the inflated grid, and the waypoints' connectivity with every door open (geometry
+  // only: which doors each route crosses; whether they are closed is the belief's business).
+  std::unique_ptr<world::RoutePlanner> routes;
+  world::Connectivity connectivity;
+
+  // Set by emergency_stop() from any thread or a signal handler; the run loop turns it into the
+  // User_EmergencyStop event at the next tick, so that the scenario's AllStates block stops the robot.
+  std::atomic<bool> stop_requested{false};
+};
+
+}  // namespace midas::supervisor

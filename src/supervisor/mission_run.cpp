@@ -1,0 +1,492 @@
+#include "supervisor/mission_run.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <ctime>
+#include <map>
+#include <thread>
+
+#include "exec/compiled.hpp"
+#include "exec/registry.hpp"
+#include "mqtt/broker.hpp"
+#include "pddl/parser.hpp"
+#include "planner/validate.hpp"
+#include "robot/sam_handlers.hpp"
+#include "translate/translator.hpp"
+
+namespace midas::supervisor {
+namespace {
+
+// The calling thread's CPU time, in seconds.
+double thread_cpu_seconds() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) / 1e9;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string seconds_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g s", s);
+  return buf;
+}
+
+// Passes the executor's news on to the mission's observer, with each state's description.
+class ObserverBridge : public exec::ExecutionListener {
+ public:
+  // `offset`: the mission's time when this scenario started (after earlier plans).
+  ObserverBridge(MissionObserver& observer, const scenario::Scenario& sc, std::vector<std::string>& messages,
+                 Duration offset)
+      : observer_(observer), scenario_(sc), messages_(messages), offset_(offset) {}
+
+  void state_entered(std::string_view, std::string_view state, std::uint64_t, Duration time) override {
+    std::string_view note;
+    for (const auto& seq : scenario_.sequences)
+      if (const scenario::State* s = seq.find(std::string(state))) note = s->note;
+    observer_.state_entered(state, note, offset_ + time);
+    now_ = offset_ + time;
+  }
+  void message(std::string_view, std::string_view kind, std::string_view, std::string_view text) override {
+    if (kind == "display") messages_.emplace_back(text);
+    observer_.message(kind, text, now_);
+  }
+
+ private:
+  MissionObserver& observer_;
+  const scenario::Scenario& scenario_;
+  std::vector<std::string>& messages_;
+  Duration offset_{0};
+  Duration now_{0};
+};
+
+// The remote robot's options from the mission's (issue 8).
+mqtt::RemoteOptions remote_options(const MissionOptions& o) {
+  mqtt::RemoteOptions r;
+  r.broker = mqtt::broker_options(o.broker, o.broker_settings);
+  r.prefix = o.broker_prefix;
+  return r;
+}
+
+// "kitchen-door" -> "kitchen door": names as the person reads them.
+std::string words(std::string name) {
+  std::replace(name.begin(), name.end(), '-', ' ');
+  return name;
+}
+
+std::string list_words(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + ("the " + words(names[i]));
+  return out;
+}
+
+// The trace of attempt `n` (0 the first plan): run.jsonl, run.replan-1.jsonl, ...
+std::string trace_of(const std::string& path, int n) {
+  if (path.empty() || n == 0) return path;
+  std::string suffix = ".replan-" + std::to_string(n);
+  std::size_t dot = path.rfind('.');
+  std::size_t slash = path.rfind('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + suffix;
+  return path.substr(0, dot) + suffix + path.substr(dot);
+}
+
+// The events that answer an action with a failure the world may explain.
+bool is_failure(const std::string& name) {
+  return name == "Base_MoveFailed" || name == "Camera_ObjectNotFound" || name == "Manus_ArmCommandFailed";
+}
+
+std::string field(const robot::Event& e, const char* key) {
+  auto it = e.fields.find(key);
+  if (it == e.fields.end()) return "";
+  const auto* text = std::get_if<std::string>(&it->second);
+  return text ? *text : "";
+}
+
+// Where the base was last sent: the connection it is on when it stops between waypoints.
+std::string last_move_target(const robot::CommandPort& robot) {
+  const auto& commands = robot.commands();
+  for (auto it = commands.rbegin(); it != commands.rend(); ++it)
+    if (it->command.component == "base" && it->command.verb == "move_to") {
+      auto t = it->command.args.find("target");
+      if (t != it->command.args.end())
+        if (const auto* s = std::get_if<std::string>(&t->second)) return *s;
+    }
+  return "";
+}
+
+}  // namespace
+
+// The plan as it is carried out: each action's preconditions are checked just before it starts,
+// in the state the actions done lead to, as corrected by what was observed since.
+struct MissionRun::Following {
+  Following(const pddl::Domain& domain, const Attempt& a) : progress(domain, a.problem, a.plan.plan) {
+    std::vector<std::string> names = translate::state_names(a.plan.plan);
+    for (std::size_t i = 0; i < names.size(); ++i) step_of.emplace(names[i], i);
+  }
+  planner::PlanProgress progress;
+  std::map<std::string, std::size_t, std::less<>> step_of;  // the plan's states, by name
+  std::size_t done = 0;     // progress holds the effects of steps [0, done)
+  std::size_t running = 0;  // the step being carried out
+  std::string changed;      // the last world change observed during this plan, in words
+  std::string broken;       // why the rest of the plan no longer holds; the next step is refused
+  std::string interrupted;  // a world change broke the plan while an action ran
+};
+
+MissionRun::MissionRun(Mission::Impl& mission, std::string_view goal, MissionObserver& observer)
+    : m_(mission), goal_text_(goal), observer_(observer), t0_(Clock::now()), belief_(mission.world) {
+  m_.stop_requested = false;  // a stop pressed before this mission began is not for it
+  goal_ = world::parse_goal(m_.world, goal);
+  report_.goal_pddl = goal_.pddl;
+  if (m_.options.broker.empty()) {
+    sim_ = std::make_unique<robot::SimRobot>(m_.world, *m_.routes);
+    sim_->add_faults(m_.faults);
+    robot_ = sim_.get();
+  } else {
+    remote_ = std::make_unique<mqtt::RemoteRobot>(m_.world, remote_options(m_.options));
+    remote_->start();  // std::runtime_error naming the broker or the components missing
+    robot_ = remote_.get();
+  }
+  robot_->connect([this](const robot::Event& e) {
+    if (is_failure(e.name)) mark_observed();
+    if (e.name == "Home_DoorClosed" || e.name == "Home_DoorOpened") home_news_.push_back(e);
+    if (current_) current_->post_event(e.name);
+  });
+  last_waypoint_ = robot_->world().robot_waypoint;
+}
+
+MissionReport MissionRun::run() {
+  for (int attempt = 0;; ++attempt) {
+    world::ProblemState st = next_state();
+    Attempt a = plan_from(st);
+    report_.planning_seconds += a.plan.planning_seconds;
+    if (a.solved.outcome != planner::SearchOutcome::PlanFound) {
+      report_no_plan(a, st, attempt);
+      return finish();
+    }
+    announce(a, attempt);
+    Execution x = execute(a, attempt);
+    AttemptEnd end = ending(a, x);
+    record(end, x);
+    if (end == AttemptEnd::GoalReached || end == AttemptEnd::Stopped) return finish();
+    // Did the world disagree in a way a new plan can answer? The observation says how.
+    std::optional<std::string> reason = lesson(end, x);
+    if (!reason) return finish();  // a failure no observation explains: the report says what and where
+    if (replan_limit_reached(*reason)) return finish();
+    arm_to_transport();
+    Replan r;
+    r.attempt = attempt + 1;
+    r.reason = *reason;
+    r.failed_state = report_.failed_state;
+    report_.replans.push_back(std::move(r));
+  }
+}
+
+// The state to plan from: the robot's actual situation, the belief, and what the actions done
+// taught it.
+world::ProblemState MissionRun::next_state() const {
+  world::ProblemState st = planning_state(m_.world, m_.connectivity, belief_, robot_->world(), last_waypoint_,
+                                          last_move_target(*robot_));
+  st.facts.insert(st.facts.end(), carried_.begin(), carried_.end());
+  return st;
+}
+
+MissionRun::Attempt MissionRun::plan_from(const world::ProblemState& st) const {
+  auto p0 = Clock::now();
+  Attempt a;
+  a.plan.goal_request = goal_text_;
+  a.plan.goal_pddl = goal_.pddl;
+  a.plan.problem_pddl = world::write_problem(m_.world, m_.connectivity, goal_, &st);
+  a.problem = pddl::parse_problem(m_.domain, a.plan.problem_pddl, "problem extracted from " + m_.world.file);
+  planner::PlannerOptions popts;
+  popts.heuristic = m_.options.heuristic;
+  popts.limits.time_seconds = m_.options.planner_time_limit_s;
+  a.solved = planner::solve(m_.domain, a.problem, popts);
+  a.plan.planning_seconds = seconds_since(p0);
+  if (a.solved.outcome == planner::SearchOutcome::PlanFound) {
+    a.plan.plan = a.solved.plan;
+    a.plan.cost = a.solved.cost;
+    a.plan.scenario = translate::translate(a.plan.plan, m_.library, "plan of " + goal_.pddl);
+  }
+  return a;
+}
+
+void MissionRun::report_no_plan(const Attempt& a, const world::ProblemState& st, int attempt) {
+  bool unsolvable = a.solved.outcome == planner::SearchOutcome::Unsolvable;
+  report_.outcome = unsolvable ? MissionOutcome::Unsolvable : MissionOutcome::PlannerLimit;
+  if (!unsolvable)
+    report_.cause = std::string("the planner stopped before an answer: ") + planner::to_string(a.solved.outcome) +
+                    " (limit " + seconds_text(m_.options.planner_time_limit_s) + ")";
+  else if (std::string why = explain(st); attempt == 0)
+    report_.cause = "no plan reaches " + goal_.pddl +
+                    (a.solved.unsolvable_reason.empty() ? "" : ": " + a.solved.unsolvable_reason) +
+                    (why.empty() ? "" : ": " + why);
+  else
+    report_.cause = why.empty() ? "no plan reaches " + goal_.pddl + " from here" : why;
+  if (attempt > 0) tell("I have stopped: " + report_.cause);
+}
+
+// Why no plan exists after the belief changed, in words: the closed door that, open, would let a
+// plan through, or the item looked for everywhere.
+std::string MissionRun::explain(const world::ProblemState& st) const {
+  for (const std::string& d : st.closed_doors) {
+    world::ProblemState open = st;
+    open.closed_doors.erase(d);
+    if (plan_from(open).solved.outcome == planner::SearchOutcome::PlanFound)
+      return "the " + words(d) + " is closed and I cannot open it";
+  }
+  for (const auto& [item, scenes] : belief_.not_in) {
+    auto believed = belief_.item_scene.find(item);
+    if ((believed == belief_.item_scene.end() || believed->second.empty()) && !scenes.empty())
+      return "I cannot find the " + words(item) + ": it is not on " + list_words(scenes);
+  }
+  return "";
+}
+
+void MissionRun::announce(const Attempt& a, int attempt) {
+  report_.plan_length = a.plan.plan.steps.size();
+  report_.plan_cost = a.plan.cost;
+  if (attempt == 0) {
+    observer_.planned(a.plan);
+    return;
+  }
+  Replan& r = report_.replans.back();
+  r.plan_length = report_.plan_length;
+  r.plan_cost = report_.plan_cost;
+  r.planning_seconds = a.plan.planning_seconds;
+  observer_.replanned(r.reason, attempt, a.plan);
+}
+
+// Runs the plan's scenario on the robot with a new executor, following the plan step by step.
+MissionRun::Execution MissionRun::execute(const Attempt& a, int attempt) {
+  Following f(m_.domain, a);
+  exec::HandlerRegistry handlers = exec::HandlerRegistry::with_builtins();
+  robot::register_sam_handlers(handlers, *robot_);
+  exec::CompiledScenario compiled = exec::compile(a.plan.scenario, handlers);
+  std::vector<std::string> messages;
+  ObserverBridge bridge(observer_, a.plan.scenario, messages, offset_);
+  robot::RunObserver run_observer(*robot_, &bridge);
+  exec::ExecOptions eopts;
+  // Real time at another speed (midas serve --speed): the simulated clock, paced by this loop.
+  const bool paced = m_.options.realtime && m_.options.time_scale != 1 && m_.options.time_scale > 0;
+  eopts.clock = m_.options.realtime && !paced ? exec::ClockKind::RealTime : exec::ClockKind::Simulated;
+  eopts.tick_period = m_.options.tick_period;
+  eopts.trace_path = trace_of(m_.options.trace_path, attempt);
+  eopts.listener = &run_observer;
+  eopts.entry_check = [&](std::string_view, std::string_view state) -> std::string {
+    auto it = f.step_of.find(state);
+    if (it == f.step_of.end()) return "";
+    for (; f.done < it->second; ++f.done) f.progress.apply(f.done);
+    f.running = it->second;
+    std::string why = f.broken.empty() ? f.progress.check(f.running) : f.broken;
+    if (why.empty()) return "";
+    mark_observed();  // the replan starts now: its latency counts from this refusal
+    return why;
+  };
+  exec::Executor executor(compiled, eopts);
+  current_ = &executor;
+  Execution x;
+  x.first_event = robot_->events().size();
+  bool stop_posted = false, first_tick = true;
+  executed_ = true;
+  const auto paced_from = std::chrono::steady_clock::now();
+  while (executor.step()) {
+    if (paced) {
+      std::this_thread::sleep_until(paced_from + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                     executor.now() / m_.options.time_scale));
+    }
+    if (first_tick && attempt > 0 && observed_) {
+      report_.replans.back().latency_seconds = std::chrono::duration<double>(Clock::now() - *observed_).count();
+      report_.replans.back().latency_cpu_seconds = thread_cpu_seconds() - observed_cpu_;
+    }
+    first_tick = false;
+    robot_->advance(offset_ + executor.now());
+    const robot::SimWorld& w = robot_->world();
+    if (!w.robot_waypoint.empty()) last_waypoint_ = w.robot_waypoint;
+    if (!w.held.empty()) belief_.handled.insert(w.held);
+    take_door_news(f, executor);
+    observer_.world_changed(w, offset_ + executor.now());
+    if (m_.stop_requested && !stop_posted) {
+      executor.post_event("User_EmergencyStop");
+      stop_posted = true;
+    }
+    if (link_lost()) executor.request_stop();
+    if (offset_ + executor.now() >= m_.options.max_duration) executor.request_stop();
+  }
+  current_ = nullptr;
+  offset_ += executor.now();
+  report_.messages.insert(report_.messages.end(), messages.begin(), messages.end());
+
+  x.result = executor.result();
+  x.interrupted = f.interrupted;
+  x.changed = f.changed;
+  x.facts = f.progress.facts();
+  x.failure_report = run_observer.failure_report();
+  const auto& visits = run_observer.visits();
+  for (auto it = visits.rbegin(); it != visits.rend(); ++it)
+    if (it->state != "PlanFailed" && it->state != "PlanCompleted") {
+      x.last_state = it->state;
+      break;
+    }
+  for (const exec::AgentOutcome& o : x.result.agents)
+    if (o.status == exec::AgentStatus::Refused) {
+      x.refused = true;
+      x.refused_state = o.refused;
+    }
+  return x;
+}
+
+// A door sensor's report: the belief and the plan's state follow it. When the rest of the plan
+// no longer holds, a drive in progress stops now (the plan from where it stands beats driving
+// on); any other action finishes, and the next is refused at its entry: the robot replans as
+// soon as it safely can.
+void MissionRun::take_door_news(Following& f, exec::Executor& executor) {
+  const robot::SimWorld& w = robot_->world();
+  for (const robot::Event& e : home_news_) {
+    std::string door = field(e, "door");
+    bool open = e.name == "Home_DoorOpened";
+    if (open) belief_.closed_doors.erase(door);
+    else belief_.closed_doors.insert(door);
+    f.progress.set(world::door_fact(door, true), open);
+    f.progress.set(world::door_fact(door, false), !open);
+    if (open) continue;
+    f.changed = "the " + door + " was reported closed";
+    mark_observed();
+    auto [blocked, why] = f.progress.first_blocked(f.running);
+    if (blocked < 0 || !f.broken.empty()) continue;
+    f.broken = f.changed + " (" + why + ")";
+    if (w.robot_waypoint.empty() || blocked == static_cast<int>(f.running)) {
+      robot_->send("base", "stop");
+      f.interrupted = f.changed;
+      executor.request_stop();
+    }
+  }
+  home_news_.clear();
+}
+
+// The goal is checked in the world, not in the plan.
+AttemptEnd MissionRun::ending(const Attempt& a, const Execution& x) const {
+  bool reached = true;
+  for (const pddl::Literal& l : a.problem.goal)
+    if (robot_->world().holds(pddl::to_string(m_.domain, a.problem, l.atom)) == l.negated) reached = false;
+  if (reached) return AttemptEnd::GoalReached;
+  if (m_.stop_requested || link_lost()) return AttemptEnd::Stopped;
+  if (x.result.reason == exec::EndReason::StopRequested && x.interrupted.empty()) return AttemptEnd::Stopped;
+  if (!x.interrupted.empty()) return AttemptEnd::WorldChanged;
+  if (x.refused) return AttemptEnd::Refused;
+  for (std::size_t i = x.first_event; i < robot_->events().size(); ++i)
+    if (is_failure(robot_->events()[i].event.name)) return AttemptEnd::ActionFailed;
+  return AttemptEnd::Unexplained;
+}
+
+// The report after an attempt: the outcome so far, where and why it went wrong.
+void MissionRun::record(AttemptEnd end, const Execution& x) {
+  if (!x.result.agents.empty()) report_.final_state = x.result.agents.front().state;
+  if (end == AttemptEnd::GoalReached) {
+    report_.outcome = MissionOutcome::GoalReached;
+    report_.cause.clear();
+    report_.failed_state.clear();
+    return;
+  }
+  report_.outcome = m_.stop_requested ? MissionOutcome::Stopped : MissionOutcome::GoalNotReached;
+  report_.cause = x.failure_report;
+  report_.failed_state = x.refused ? x.refused_state : x.last_state;
+  if (!x.interrupted.empty()) report_.cause = x.interrupted + "; the robot stopped in " + report_.failed_state;
+  if (link_lost()) report_.cause = remote_->link_error() + (report_.cause.empty() ? "" : "\n" + report_.cause);
+  if (report_.cause.empty() && x.result.reason == exec::EndReason::StopRequested && x.interrupted.empty())
+    report_.cause = "the mission took longer than its limit of " +
+                    std::to_string(std::chrono::duration_cast<std::chrono::seconds>(m_.options.max_duration).count()) +
+                    " s";
+}
+
+// What the end of an attempt teaches: the belief updated, and the reason to plan again in words;
+// nullopt when no new plan can answer it.
+std::optional<std::string> MissionRun::lesson(AttemptEnd end, const Execution& x) {
+  carried_.clear();
+  if (end == AttemptEnd::WorldChanged || end == AttemptEnd::Refused) {
+    for (const std::string& f : x.facts) {
+      std::string_view predicate = std::string_view(f).substr(1, f.find_first_of(" )") - 1);
+      if (!world::observed_predicate(predicate)) carried_.push_back(f);
+    }
+    return x.changed.empty() ? report_.cause : x.changed;
+  }
+  if (end != AttemptEnd::ActionFailed) return std::nullopt;
+  const robot::Event* cause = nullptr;
+  for (std::size_t i = x.first_event; i < robot_->events().size(); ++i)
+    if (is_failure(robot_->events()[i].event.name)) cause = &robot_->events()[i].event;
+  if (cause->name == "Base_MoveFailed" && !field(*cause, "door").empty()) {
+    std::string door = field(*cause, "door");
+    belief_.closed_doors.insert(door);
+    return "the " + door + " is closed";
+  }
+  if (cause->name == "Camera_ObjectNotFound" && !field(*cause, "object").empty()) {
+    std::string item = field(*cause, "object");
+    std::string was = belief_.item_scene[item];
+    std::string next = belief_.not_found(item, m_.world, m_.connectivity, robot_->world().nearest_waypoint());
+    std::string reason = "the " + item + " is not on the " + (was.empty() ? std::string("scene") : was);
+    if (!next.empty()) reason += "; looking on the " + next;
+    return reason;
+  }
+  if (cause->name == "Manus_ArmCommandFailed") {
+    // A grasp that missed or a pose not reached: try again from the arm's actual pose.
+    std::string why = field(*cause, "reason");
+    return "the arm failed" + (why.empty() ? std::string() : ": " + why);
+  }
+  return std::nullopt;
+}
+
+bool MissionRun::replan_limit_reached(const std::string& reason) {
+  if (static_cast<int>(report_.replans.size()) < m_.options.max_replans) return false;
+  std::string plans = std::to_string(report_.replans.size() + 1);
+  report_.cause = "I tried " + plans + " plan" + (report_.replans.empty() ? "" : "s") + " and stopped: " + reason +
+                  "\n" + report_.cause;
+  tell("I have stopped: I tried " + plans + (report_.replans.empty() ? " plan; " : " plans; ") + reason);
+  return true;
+}
+
+// The arm stopped between poses: back to the transport pose first (the planner needs a pose).
+void MissionRun::arm_to_transport() {
+  if (!robot_->world().arm_position.empty()) return;
+  const world::ArmPose& tp = m_.world.robot.arm.transport;
+  std::size_t from = robot_->events().size();
+  std::uint64_t id = robot_->send("arm", "move", {{"position", tp.position}, {"rotation", tp.rotation}});
+  auto answered = [&] {
+    for (std::size_t i = from; i < robot_->events().size(); ++i)
+      if (robot_->events()[i].event.request_id == id) return true;
+    return false;
+  };
+  for (int i = 0; i < 100000 && !answered(); ++i) {
+    offset_ += m_.options.tick_period;
+    robot_->advance(offset_);
+  }
+}
+
+void MissionRun::tell(const std::string& text) {
+  report_.messages.push_back(text);
+  try {
+    robot_->send("display", "show", {{"text", text}, {"type", std::string("HIGH")}});
+  } catch (const std::exception&) {
+  }
+  observer_.message("display", text, offset_);
+}
+
+void MissionRun::mark_observed() {
+  observed_ = Clock::now();
+  observed_cpu_ = thread_cpu_seconds();
+}
+
+bool MissionRun::link_lost() const { return remote_ && remote_->link_lost(); }
+
+MissionReport MissionRun::finish() {
+  if (remote_) remote_->publish_world();
+  report_.simulated = offset_;
+  report_.distance_driven_m = robot_->world().distance_driven_m;
+  if (executed_) report_.final_facts = robot_->world().init_facts();
+  report_.wall_seconds = seconds_since(t0_);
+  observer_.finished(report_);
+  return report_;
+}
+
+}  // namespace midas::supervisor

@@ -1,0 +1,101 @@
+#pragma once
+// One run of a mission (Mission::run): the loop of docs/supervisor.md. Plan from the robot's
+// actual situation and the belief, carry the plan out, tell why it ended, learn from that, plan
+// again. One object per run; it lives on the mission's thread.
+#include <chrono>
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "exec/executor.hpp"
+#include "mqtt/remote_robot.hpp"
+#include "planner/planner.hpp"
+#include "robot/sim_robot.hpp"
+#include "supervisor/belief.hpp"
+#include "supervisor/mission_impl.hpp"
+
+namespace midas::supervisor {
+
+// Why one attempt (one plan carried out) ended, in the order they are told apart.
+enum class AttemptEnd {
+  GoalReached,   // the goal holds in the world
+  Stopped,       // emergency stop, the broker lost, the time limit: no replan
+  WorldChanged,  // a door sensor's report broke the rest of the plan while a drive ran: it stopped
+  Refused,       // an action's preconditions no longer held when it was to start
+  ActionFailed,  // a component answered with a failure (Base_MoveFailed, Camera_ObjectNotFound, ...)
+  Unexplained,   // the run ended otherwise: a time-out, a silent component
+};
+
+class MissionRun {
+ public:
+  MissionRun(Mission::Impl& mission, std::string_view goal, MissionObserver& observer);
+  MissionRun(const MissionRun&) = delete;
+  MissionRun& operator=(const MissionRun&) = delete;
+  MissionReport run();
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  struct Attempt {
+    MissionPlan plan;
+    planner::PlannerResult solved;
+    pddl::Problem problem;
+  };
+  // How one attempt's execution went.
+  struct Execution {
+    exec::RunResult result;
+    std::string interrupted;   // a world change broke the plan while an action ran (the drive stopped)
+    std::string changed;       // the last world change observed during the plan, in words
+    bool refused = false;      // an action was refused at its entry
+    std::string refused_state;
+    std::vector<std::string> facts;  // the plan's state at the end, as followed (PlanProgress)
+    std::size_t first_event = 0;     // the robot's first event of this attempt
+    std::string failure_report;      // robot::RunObserver::failure_report()
+    std::string last_state;          // the last plan state visited (not PlanFailed/PlanCompleted)
+  };
+  struct Following;  // the plan as it is carried out (execute's)
+
+  Attempt plan_from(const world::ProblemState& st) const;
+  world::ProblemState next_state() const;
+  void report_no_plan(const Attempt& a, const world::ProblemState& st, int attempt);
+  void announce(const Attempt& a, int attempt);
+  Execution execute(const Attempt& a, int attempt);
+  void take_door_news(Following& f, exec::Executor& executor);
+  AttemptEnd ending(const Attempt& a, const Execution& x) const;
+  void record(AttemptEnd end, const Execution& x);
+  std::optional<std::string> lesson(AttemptEnd end, const Execution& x);
+  bool replan_limit_reached(const std::string& reason);
+  void arm_to_transport();
+  std::string explain(const world::ProblemState& st) const;
+  void tell(const std::string& text);
+  void mark_observed();
+  bool link_lost() const;
+  MissionReport finish();
+
+  Mission::Impl& m_;
+  std::string goal_text_;
+  MissionObserver& observer_;
+  Clock::time_point t0_;
+  MissionReport report_;
+  world::Goal goal_;
+  Belief belief_;
+  // The robot: simulated in this process, or (issue 8) its components behind the broker.
+  std::unique_ptr<robot::SimRobot> sim_;
+  std::unique_ptr<mqtt::RemoteRobot> remote_;
+  robot::CommandPort* robot_ = nullptr;
+
+  exec::Executor* current_ = nullptr;
+  std::optional<Clock::time_point> observed_;  // wall time of the last observation that mattered
+  double observed_cpu_ = 0;                     // and the thread's CPU time then
+  std::vector<robot::Event> home_news_;         // door sensors' reports, handled after the tick
+  Duration offset_{0};  // the simulated time before the current attempt
+  std::string last_waypoint_;
+  bool executed_ = false;
+  // What the actions done taught the robot that the world model does not record (the camera
+  // recognised the chosen item), kept across a replan that no failure caused.
+  std::vector<std::string> carried_;
+};
+
+}  // namespace midas::supervisor
