@@ -14,7 +14,8 @@ struct KindInfo {
 };
 
 constexpr KindInfo kKinds[] = {
-    {Fault::Kind::DoorClosed, "door-closed", "DOOR"},      {Fault::Kind::ArmFails, "arm-fails", nullptr},
+    {Fault::Kind::DoorClosed, "door-closed", "DOOR"},      {Fault::Kind::DoorOpened, "door-opened", "DOOR"},
+    {Fault::Kind::ArmFails, "arm-fails", nullptr},
     {Fault::Kind::ObjectMissing, "object-missing", "ITEM"}, {Fault::Kind::ObjectMoved, "object-moved", "ITEM:SCENE"},
     {Fault::Kind::Silent, "silent", "COMPONENT"},
     {Fault::Kind::Bumper, "bumper", nullptr},              {Fault::Kind::EmergencyStop, "emergency-stop", nullptr},
@@ -103,6 +104,7 @@ void check_fault(const Fault& f, const world::World& w, const SourceLocation& wh
   };
   switch (f.kind) {
     case Fault::Kind::DoorClosed:
+    case Fault::Kind::DoorOpened:
       if (!known(w.doors, f.arg)) fail(where, f.text, "unknown door '" + f.arg + "' (known: " + names_of(w.doors) + ")");
       break;
     case Fault::Kind::ObjectMoved:

@@ -3,6 +3,7 @@
 // world file's faults. docs/robot.md describes each fault's effect.
 //
 //   door-closed=DOOR      the door closes (a base on a route through it stops before it)
+//   door-opened=DOOR      the door opens (the robot learns it from the door's sensor only)
 //   arm-fails             the next arm command (move or barrier move, not the gripper) fails
 //   object-missing=ITEM   the item is not where the world says (camera and barrier miss it)
 //   object-moved=ITEM:SCENE  the item really lies in SCENE, not where the world file says
@@ -22,7 +23,7 @@
 namespace midas::robot {
 
 struct Fault {
-  enum class Kind { DoorClosed, ArmFails, ObjectMissing, ObjectMoved, Silent, Bumper, EmergencyStop };
+  enum class Kind { DoorClosed, DoorOpened, ArmFails, ObjectMissing, ObjectMoved, Silent, Bumper, EmergencyStop };
   Kind kind = Kind::ArmFails;
   std::string arg;   // the door, item or component (object-moved: the item)
   std::string scene; // object-moved: where the item really lies
@@ -31,7 +32,7 @@ struct Fault {
 };
 
 std::string_view fault_name(Fault::Kind k);  // "door-closed", ...
-// "door-closed=DOOR, arm-fails, object-missing=ITEM, object-moved=ITEM:SCENE, silent=COMPONENT, ..."
+// "door-closed=DOOR, door-opened=DOOR, arm-fails, object-missing=ITEM, object-moved=ITEM:SCENE, silent=COMPONENT, ..."
 std::string fault_usage();
 // The components a fault can silence, in the robot's order.
 const std::vector<std::string>& component_names();

@@ -90,6 +90,14 @@ void SimRobot::apply(const Fault& f) {
       if (const world::Door* d = world_.door(f.arg); d && d->sensor)
         on_event({"Home_DoorClosed", {{"door", f.arg}, {"source", std::string("sensor")}}, 0});
       break;
+    case Fault::Kind::DoorOpened:
+      world_.set_door(f.arg, true);
+      // Someone opened it: the robot knows only if the door's sensor tells it.
+      if (const world::Door* d = world_.door(f.arg); d && d->sensor) {
+        world_.doors_believed_closed.erase(f.arg);
+        on_event({"Home_DoorOpened", {{"door", f.arg}, {"source", std::string("sensor")}}, 0});
+      }
+      break;
     case Fault::Kind::ArmFails: arm_->fail_next("fault " + f.text + ": the arm failed"); break;
     case Fault::Kind::ObjectMissing:
       if (ItemState* i = world_.item(f.arg)) {

@@ -55,6 +55,11 @@ struct MissionOptions {
   // Replans per goal after the world disagreed with the plan (a door found closed, an item not
   // where it was believed); 0: the first failure ends the mission. docs/supervisor.md.
   int max_replans = 3;
+  // A door the plan was made without (believed closed) reported open by its sensor: the robot
+  // changes plan only if the new one is shorter by more than this (the domain's cost, seconds).
+  // Why a margin: drive times are rounded up to whole seconds per connection, turning round costs
+  // time no cost counts, and a door that swings back and forth must not turn the robot each time.
+  int reopen_saving_s = 10;
 };
 
 enum class MissionOutcome {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <ctime>
 #include <map>
+#include <set>
 #include <thread>
 
 #include "exec/compiled.hpp"
@@ -95,7 +96,8 @@ std::string trace_of(const std::string& path, int n) {
 
 // The events that answer an action with a failure the world may explain.
 bool is_failure(const std::string& name) {
-  return name == "Base_MoveFailed" || name == "Camera_ObjectNotFound" || name == "Manus_ArmCommandFailed";
+  return name == "Base_MoveFailed" || name == "Base_ApproachFailed" || name == "Camera_ObjectNotFound" ||
+         name == "Manus_ArmCommandFailed";
 }
 
 std::string field(const robot::Event& e, const char* key) {
@@ -122,7 +124,8 @@ std::string last_move_target(const robot::CommandPort& robot) {
 // The plan as it is carried out: each action's preconditions are checked just before it starts,
 // in the state the actions done lead to, as corrected by what was observed since.
 struct MissionRun::Following {
-  Following(const pddl::Domain& domain, const Attempt& a) : progress(domain, a.problem, a.plan.plan) {
+  Following(const pddl::Domain& domain, const Attempt& a, std::set<std::string> closed)
+      : progress(domain, a.problem, a.plan.plan), assumed_closed(std::move(closed)) {
     std::vector<std::string> names = translate::state_names(a.plan.plan);
     for (std::size_t i = 0; i < names.size(); ++i) step_of.emplace(names[i], i);
   }
@@ -133,6 +136,8 @@ struct MissionRun::Following {
   std::string changed;      // the last world change observed during this plan, in words
   std::string broken;       // why the rest of the plan no longer holds; the next step is refused
   std::string interrupted;  // a world change broke the plan while an action ran
+  std::set<std::string> assumed_closed;  // the doors believed closed when the plan was made
+  std::set<std::string> reopened;        // of those, the ones reported open since: weigh a new plan
 };
 
 MissionRun::MissionRun(Mission::Impl& mission, std::string_view goal, MissionObserver& observer)
@@ -261,7 +266,7 @@ void MissionRun::announce(const Attempt& a, int attempt) {
 
 // Runs the plan's scenario on the robot with a new executor, following the plan step by step.
 MissionRun::Execution MissionRun::execute(const Attempt& a, int attempt) {
-  Following f(m_.domain, a);
+  Following f(m_.domain, a, belief_.closed_doors);
   exec::HandlerRegistry handlers = exec::HandlerRegistry::with_builtins();
   robot::register_sam_handlers(handlers, *robot_);
   exec::CompiledScenario compiled = exec::compile(a.plan.scenario, handlers);
@@ -280,6 +285,7 @@ MissionRun::Execution MissionRun::execute(const Attempt& a, int attempt) {
     if (it == f.step_of.end()) return "";
     for (; f.done < it->second; ++f.done) f.progress.apply(f.done);
     f.running = it->second;
+    if (f.broken.empty() && !f.reopened.empty()) f.broken = shorter_plan(f);
     std::string why = f.broken.empty() ? f.progress.check(f.running) : f.broken;
     if (why.empty()) return "";
     mark_observed();  // the replan starts now: its latency counts from this refusal
@@ -351,6 +357,8 @@ void MissionRun::take_door_news(Following& f, exec::Executor& executor) {
     else belief_.closed_doors.insert(door);
     f.progress.set(world::door_fact(door, true), open);
     f.progress.set(world::door_fact(door, false), !open);
+    if (open && f.assumed_closed.count(door)) f.reopened.insert(door);
+    if (!open) f.reopened.erase(door);
     if (open) continue;
     f.changed = "the " + door + " was reported closed";
     mark_observed();
@@ -364,6 +372,43 @@ void MissionRun::take_door_news(Following& f, exec::Executor& executor) {
     }
   }
   home_news_.clear();
+  // A door reopened while the base drives (a detour, say): weigh a new plan from where it is now.
+  // Otherwise the weighing waits for the next action's start (an arm is not stopped halfway).
+  if (f.reopened.empty() || !f.broken.empty() || !w.robot_waypoint.empty()) return;
+  f.broken = shorter_plan(f);
+  if (f.broken.empty()) return;
+  mark_observed();
+  robot_->send("base", "stop");
+  f.interrupted = f.changed;
+  executor.request_stop();
+}
+
+// A door the plan was made without has been reported open: the plan from here with the belief
+// as it is now against the plan from here with those doors still closed (the rest of the running
+// plan, at best: the planner is optimal). Worth a change only when shorter by more than
+// reopen_saving_s; returns then the reason to refuse the rest, else "". Weighed once per report.
+std::string MissionRun::shorter_plan(Following& f) const {
+  std::set<std::string> doors = std::move(f.reopened);
+  f.reopened.clear();
+  world::ProblemState now = planning_state(m_.world, m_.connectivity, belief_, robot_->world(), last_waypoint_,
+                                           last_move_target(*robot_));
+  for (const std::string& fact : f.progress.facts()) {
+    std::string_view predicate = std::string_view(fact).substr(1, fact.find_first_of(" )") - 1);
+    if (!world::observed_predicate(predicate)) now.facts.push_back(fact);
+  }
+  world::ProblemState before = now;
+  before.closed_doors.insert(doors.begin(), doors.end());
+  Attempt open = plan_from(now), closed = plan_from(before);
+  if (open.solved.outcome != planner::SearchOutcome::PlanFound ||
+      closed.solved.outcome != planner::SearchOutcome::PlanFound)
+    return "";
+  std::int64_t saving = closed.plan.cost - open.plan.cost;
+  if (saving <= m_.options.reopen_saving_s) return "";
+  std::string names;
+  for (const std::string& d : doors) names += (names.empty() ? "the " : " and the ") + d;
+  f.changed = names + (doors.size() > 1 ? " were" : " was") + " reported open: a plan " + std::to_string(saving) +
+              " s shorter";
+  return f.changed;
 }
 
 // The goal is checked in the world, not in the plan.
@@ -416,7 +461,9 @@ std::optional<std::string> MissionRun::lesson(AttemptEnd end, const Execution& x
   const robot::Event* cause = nullptr;
   for (std::size_t i = x.first_event; i < robot_->events().size(); ++i)
     if (is_failure(robot_->events()[i].event.name)) cause = &robot_->events()[i].event;
-  if (cause->name == "Base_MoveFailed" && !field(*cause, "door").empty()) {
+  // A drive, or the approach stage of a grasp, that met a closed door: plan with it closed.
+  bool base = cause->name == "Base_MoveFailed" || cause->name == "Base_ApproachFailed";
+  if (base && !field(*cause, "door").empty()) {
     std::string door = field(*cause, "door");
     belief_.closed_doors.insert(door);
     return "the " + door + " is closed";

@@ -63,6 +63,7 @@ class MissionRun {
   void announce(const Attempt& a, int attempt);
   Execution execute(const Attempt& a, int attempt);
   void take_door_news(Following& f, exec::Executor& executor);
+  std::string shorter_plan(Following& f) const;
   AttemptEnd ending(const Attempt& a, const Execution& x) const;
   void record(AttemptEnd end, const Execution& x);
   std::optional<std::string> lesson(AttemptEnd end, const Execution& x);

@@ -33,12 +33,13 @@ TEST(Faults, ParseNameArgumentAndTime) {
   EXPECT_EQ(parse_fault("object-missing=migralgine", kWhere).arg, "migralgine");
   EXPECT_EQ(parse_fault("bumper@7", kWhere).kind, Fault::Kind::Bumper);
   EXPECT_EQ(parse_fault("emergency-stop@1", kWhere).kind, Fault::Kind::EmergencyStop);
+  EXPECT_EQ(parse_fault("door-opened=hall@9", kWhere).kind, Fault::Kind::DoorOpened);
 }
 
 TEST(Faults, RefuseWhatIsMalformed) {
-  std::string e = error_of("door-opened=hall");
-  EXPECT_NE(e.find("--fault: error: fault 'door-opened=hall': unknown fault 'door-opened'"), std::string::npos) << e;
-  EXPECT_NE(e.find("door-closed=DOOR, arm-fails, object-missing=ITEM, object-moved=ITEM:SCENE, silent=COMPONENT"), std::string::npos) << e;
+  std::string e = error_of("door-locked=hall");
+  EXPECT_NE(e.find("--fault: error: fault 'door-locked=hall': unknown fault 'door-locked'"), std::string::npos) << e;
+  EXPECT_NE(e.find("door-closed=DOOR, door-opened=DOOR, arm-fails, object-missing=ITEM, object-moved=ITEM:SCENE, silent=COMPONENT"), std::string::npos) << e;
   EXPECT_NE(error_of("door-closed").find("door-closed needs an argument: door-closed=DOOR"), std::string::npos);
   EXPECT_NE(error_of("door-closed=").find("needs an argument"), std::string::npos);
   EXPECT_NE(error_of("arm-fails=now").find("arm-fails takes no argument"), std::string::npos);

@@ -44,10 +44,12 @@ struct Recorder : supervisor::MissionObserver {
   void world_changed(const robot::SimWorld& w, supervisor::Duration) override {
     last_x = w.robot_pose.at.x;
     last_y = w.robot_pose.at.y;
+    closed_now.clear();
     for (const world::Door& d : w.world().doors)
-      if (!w.door_open(d.name)) closed_doors.insert(d.name);
+      if (!w.door_open(d.name)) closed_doors.insert(d.name), closed_now.insert(d.name);
   }
   std::set<std::string> closed_doors;  // seen closed at some tick
+  std::set<std::string> closed_now;    // closed at the last tick
   bool visited(const std::string& prefix) const {
     return std::any_of(states.begin(), states.end(), [&](const std::string& s) { return s.rfind(prefix, 0) == 0; });
   }
@@ -275,6 +277,76 @@ TEST(Replan, AnArmFailureIsPlannedAroundFromTheArmsActualState) {
   EXPECT_TRUE(contains(r.replans[0].reason, "the arm failed")) << r.replans[0].reason;
   EXPECT_EQ(r.replans[0].failed_state.rfind("arm-position-for-transportation", 0), 0u) << r.replans[0].failed_state;
   EXPECT_TRUE(has(r.final_facts, "(position migralgine pt5)"));
+}
+
+// The living-room door closes while the robot drives out of the kitchen (its sensor reports it:
+// the robot turns towards the hall), then opens again while the robot is on that detour. The way
+// through the living-door is now much shorter: the drive stops and the robot goes back to it.
+TEST(Replan, ADoorReopenedDuringADetourLeadsBackToTheShortWay) {
+  SamCopy sensed("living-door", "open: true, sensor: true, opening_time: 600");
+  Recorder rec, detour_rec;
+  MissionReport r = run(sensed.dir(), "bring migralgine to the person",
+                        {"door-closed=living-door@40", "door-opened=living-door@42"}, rec);
+  MissionReport detour = run(sensed.dir(), "bring migralgine to the person", {"door-closed=living-door@40"}, detour_rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  ASSERT_EQ(r.replans.size(), 2u);
+  EXPECT_EQ(r.replans[0].reason, "the living-door was reported closed");
+  EXPECT_EQ(r.replans[1].reason.rfind("the living-door was reported open: a plan ", 0), 0u) << r.replans[1].reason;
+  EXPECT_TRUE(rec.visited("move-through-door pt4 pt5 living-door"));
+  EXPECT_FALSE(rec.visited("move-through-door pt9 pt5 hall-living-door"));
+  EXPECT_TRUE(has(r.final_facts, "(position migralgine pt5)"));
+  EXPECT_TRUE(rec.closed_doors.count("living-door"));
+  EXPECT_FALSE(rec.closed_now.count("living-door"));
+  // Back to the short way: less driving and an earlier arrival than the detour.
+  ASSERT_EQ(detour.outcome, MissionOutcome::GoalReached) << detour.cause;
+  EXPECT_LT(r.distance_driven_m, detour.distance_driven_m);
+  EXPECT_LT(r.simulated, detour.simulated);
+}
+
+// A door reopened when the plan made without it is about as short as the way through it: no
+// replan. Here the living-door reopens when the robot, on its detour, is halfway to the hall:
+// going back would save less than MissionOptions::reopen_saving_s.
+TEST(Replan, ADoorReopenedWhenItSavesLittleIsNoReplan) {
+  SamCopy sensed("living-door", "open: true, sensor: true, opening_time: 600");
+  Recorder rec;
+  MissionReport r = run(sensed.dir(), "bring migralgine to the person",
+                        {"door-closed=living-door@40", "door-opened=living-door@50"}, rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  ASSERT_EQ(r.replans.size(), 1u);
+  EXPECT_EQ(r.replans[0].reason, "the living-door was reported closed");
+  EXPECT_TRUE(rec.visited("move-through-door pt9 pt5 hall-living-door"));
+  EXPECT_FALSE(rec.closed_now.count("living-door"));
+  EXPECT_TRUE(has(r.final_facts, "(position migralgine pt5)"));
+  EXPECT_TRUE(has(r.final_facts, "(mobile-base pt5 abm)"));
+}
+
+// A remote control lies in the living room, 3.5 m ahead of the hall's waypoint pt9 and across the
+// hall-living-door, which is closed (the robot does not know it): the base's approach, the first
+// stage of arm-position-in-front-of-object, stops in front of the door (Base_ApproachFailed with
+// the door). Replanned like a failed drive: the door is believed closed, the new plan's approach
+// goes round through the corridor and the living-door, and the remote reaches the person.
+TEST(Replan, AnApproachStoppedByAClosedDoorIsReplannedLikeAFailedDrive) {
+  SamCopy sam;
+  sam.replace("scenes:                # where things lie; the base works at a scene from its waypoint\n",
+              "scenes:\n"
+              "  - name: sideboard\n"
+              "    waypoint: pt9\n"
+              "    approach: {position: ptr8, rotation: rotr8, xyz: [0.45, 0.00, 0.55], rpy: [0, 1.2, 0]}\n");
+  sam.replace("items:\n", "items:\n"
+                          "  - name: remote\n"
+                          "    scene: sideboard\n"
+                          "    approach: {position: ptr9, rotation: rotr9, xyz: [0.60, 0.00, 0.60], rpy: [0, 1.571, 0]}\n"
+                          "    at: [3.5, -0.5, 0.6]\n");
+  Recorder rec;
+  MissionReport r = run(sam.dir(), "bring remote to the person", {"door-closed=hall-living-door"}, rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  ASSERT_EQ(r.replans.size(), 1u);
+  EXPECT_EQ(r.replans[0].reason, "the hall-living-door is closed");
+  EXPECT_EQ(r.replans[0].failed_state.rfind("arm-position-in-front-of-object remote", 0), 0u) << r.replans[0].failed_state;
+  EXPECT_TRUE(has(r.final_facts, "(position remote pt5)"));
+  EXPECT_TRUE(has(r.final_facts, "(mobile-base pt5 abm)"));
+  EXPECT_TRUE(rec.closed_doors.count("hall-living-door"));
+  EXPECT_FALSE(rec.visited("open-door"));
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #pragma once
-// examples/sam copied to a fresh temporary directory, with one door's entry of world.yaml changed,
-// for tests that need a variant of the apartment (a door closed in the file, one with a sensor).
-// Removed with the object.
+// examples/sam copied to a fresh temporary directory, with one door's entry of world.yaml changed
+// or any text of it replaced, for tests that need a variant of the apartment (a door closed in the
+// file, one with a sensor, another scene). Removed with the object.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -16,7 +16,9 @@ inline const std::string kSamDir = std::string(MIDAS_SOURCE_DIR) + "/examples/sa
 
 class SamCopy {
  public:
+  SamCopy() : SamCopy("", "") {}
   // `fields` replaces the door's "open: true": "open: false, openable: false", "open: true, sensor: true".
+  // No door: world.yaml as it is.
   SamCopy(const std::string& door, const std::string& fields) {
     namespace fs = std::filesystem;
     static int n = 0;
@@ -26,6 +28,10 @@ class SamCopy {
     for (const char* f : {"domain.pddl", "handlers.yaml", "map.yaml", "map.pgm"})
       fs::copy_file(kSamDir + "/" + f, fs::path(dir_) / f, fs::copy_options::overwrite_existing);
     std::string world = read_file(kSamDir + "/world.yaml");
+    if (door.empty()) {
+      write_file_atomically(dir_ + "/world.yaml", world);
+      return;
+    }
     std::size_t at = world.find("{name: " + door + ",");
     std::size_t open = at == std::string::npos ? at : world.find("open: true", at);
     EXPECT_NE(open, std::string::npos) << "no door " << door << " open in examples/sam/world.yaml";
@@ -36,6 +42,15 @@ class SamCopy {
   SamCopy(const SamCopy&) = delete;
   SamCopy& operator=(const SamCopy&) = delete;
   const std::string& dir() const { return dir_; }
+  // Replaces the first `text` of world.yaml by `by` (a test failure when it is not there).
+  void replace(const std::string& text, const std::string& by) {
+    std::string world = read_file(dir_ + "/world.yaml");
+    std::size_t at = world.find(text);
+    EXPECT_NE(at, std::string::npos) << "no '" << text << "' in examples/sam/world.yaml";
+    if (at == std::string::npos) return;
+    world.replace(at, text.size(), by);
+    write_file_atomically(dir_ + "/world.yaml", world);
+  }
 
  private:
   std::string dir_;
