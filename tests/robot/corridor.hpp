@@ -11,39 +11,24 @@
 #include "robot/sim_robot.hpp"
 #include "world/route.hpp"
 #include "world/world_model.hpp"
+#include "../support/table2_world.hpp"
 
 namespace midas::robot::testing {
 
 inline world::World corridor() {
-  world::World w;
-  w.file = "corridor.yaml";
-  w.map.resolution_m = 0.1;
-  w.map.width = 100;
-  w.map.height = 20;
-  for (int row = 0; row < w.map.height; ++row)
-    for (int col = 0; col < w.map.width; ++col)
-      w.map.occupied.push_back(row == 0 || col == 0 || row == w.map.height - 1 || col == w.map.width - 1);
-  w.robot.start = "pt1";
-  w.robot.radius_m = 0.3;
-  w.robot.speed_m_s = 0.2;
-  w.robot.arm_speed_m_s = 0.05;
-  w.robot.arm.rest = {"ptr3", "rotr3", {0.20, 0.0, 0.40}, {}};
-  w.robot.arm.transport = {"ptrt", "rotrt", {0.25, 0.0, 0.50}, {}};
-  w.robot.arm.drop = {"ptrd", "rotrd", {0.55, 0.0, 0.30}, {}};
-  w.robot.arm.hand_over = {"ptrh", "rotrh", {0.50, 0.10, 0.90}, {}};
-  for (int i = 1; i <= 5; ++i)
-    w.waypoints.push_back({"pt" + std::to_string(i), {{1.0 + 2.0 * (i - 1), 1.0}, 0.0}, "", {}});
-  w.person = {"Alice", "pt5"};
-  w.doors.push_back({"hall", {{{5.9, 0.0}, {6.1, 0.0}, {6.1, 2.0}, {5.9, 2.0}}}, true, {}, {}});
-  w.scenes.push_back({"table", "pt2", {"ptr1", "rotr1", {0.60, 0.0, 0.80}, {}}, "", {}});
-  world::Item pill;
-  pill.name = "migralgine";
-  pill.label = "migraine tablets";
-  pill.scene = "table";
-  pill.waypoint = "pt2";
-  pill.approach = {"ptr2", "rotr2", {0.70, 0.05, 0.75}, {}};
-  w.items.push_back(pill);
-  return w;
+  return ::midas::testing::table2_passage({.file = "corridor.yaml",
+                                           .width_cells = 100,
+                                           .height_cells = 20,
+                                           .height_m = 2.0,
+                                           .first_x_m = 1.0,
+                                           .spacing_m = 2.0,
+                                           .axis_y_m = 1.0,
+                                           .door_west_m = 5.9,
+                                           .door_east_m = 6.1,
+                                           .radius_m = 0.3,
+                                           .speed_m_s = 0.2,
+                                           .arm_speed_m_s = 0.05,
+                                           .pill_at = std::nullopt});
 }
 
 inline Duration ms(long long n) { return std::chrono::milliseconds(n); }

@@ -2,46 +2,18 @@
 // nothing is written when the input is refused.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 
 #include "common/files.hpp"
+#include "../support/cli_test.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status;
-  std::string out, err;
-};
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("midas-cli-test-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  Result midas(const std::string& args) {
-    std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
-    std::string cmd = std::string("cd ") + MIDAS_SOURCE_DIR + " && " + MIDAS_BINARY + " " + args + " >" + out + " 2>" + err;
-    int raw = std::system(cmd.c_str());
-    return Result{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, midas::read_file(out), midas::read_file(err)};
-  }
-  std::string file(const std::string& name, const std::string& text = "") {
-    std::string path = (dir_ / name).string();
-    if (!text.empty()) midas::write_file_atomically(path, text);
-    return path;
-  }
-
-  fs::path dir_;
-};
+using Result = midas::testing::CliResult;
+class Cli : public midas::testing::CliTest {};
 
 const std::string kPlan = "examples/sam/plan-table2.txt";
 const std::string kLibrary = "examples/sam/handlers.yaml";

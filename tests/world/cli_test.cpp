@@ -2,43 +2,18 @@
 // problem on stdout or in a file, exit 2 with a located diagnostic for bad input.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 
 #include "common/files.hpp"
+#include "../support/cli_test.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status;
-  std::string out, err;
-};
-
-class WorldCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("midas-world-cli-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  Result midas(const std::string& args) {
-    std::string out = (dir_ / "stdout").string(), err = (dir_ / "stderr").string();
-    std::string cmd = std::string("cd ") + MIDAS_SOURCE_DIR + " && " + MIDAS_BINARY + " " + args + " >" + out + " 2>" + err;
-    int raw = std::system(cmd.c_str());
-    return Result{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, midas::read_file(out), midas::read_file(err)};
-  }
-  std::string path(const std::string& name) { return (dir_ / name).string(); }
-
-  fs::path dir_;
-};
+using Result = midas::testing::CliResult;
+class WorldCli : public midas::testing::CliTest {};
 
 const std::string kWorld = "examples/sam/world.yaml";
 
@@ -49,10 +24,10 @@ std::uint32_t big_endian(const std::string& s, std::size_t at) {
 }
 
 TEST_F(WorldCli, ShowWritesAnSvg) {
-  Result r = midas("world show " + kWorld + " -o " + path("map.svg") + " --route pt1,pt5");
+  Result r = midas("world show " + kWorld + " -o " + file("map.svg") + " --route pt1,pt5");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("route pt1 -> pt5"), std::string::npos) << r.err;
-  std::string svg = midas::read_file(path("map.svg"));
+  std::string svg = midas::read_file(file("map.svg"));
   EXPECT_EQ(svg.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"780\" height=\"540\"", 0), 0u);
   EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
   for (const char* text : {">pt1</text>", ">pt5</text>", ">kitchen</text>", ">table</text>", "migralgine</text>"})
@@ -61,12 +36,12 @@ TEST_F(WorldCli, ShowWritesAnSvg) {
   EXPECT_NE(svg.find("fill=\"#28aa3c\""), std::string::npos);    // open doors
   EXPECT_EQ(svg.find("fill=\"#8c501e\""), std::string::npos);    // and no closed one
   // The robot drawn where it is told (a circle of its radius, 0.35 m = 21 px, at (5, 4)).
-  ASSERT_EQ(midas("world show " + kWorld + " -o " + path("moved.svg") + " --robot 5,4,0").status, 0);
-  EXPECT_NE(midas::read_file(path("moved.svg")).find("<circle cx=\"330.0\" cy=\"270.0\" r=\"21.0\" fill=\"#008c8c\"/>"),
+  ASSERT_EQ(midas("world show " + kWorld + " -o " + file("moved.svg") + " --robot 5,4,0").status, 0);
+  EXPECT_NE(midas::read_file(file("moved.svg")).find("<circle cx=\"330.0\" cy=\"270.0\" r=\"21.0\" fill=\"#008c8c\"/>"),
             std::string::npos);
   // Closing a door turns it brown. xmllint, if installed, would be the judge; count tags here.
-  ASSERT_EQ(midas("world show " + kWorld + " -o " + path("shut.svg") + " --close living-door").status, 0);
-  std::string shut = midas::read_file(path("shut.svg"));
+  ASSERT_EQ(midas("world show " + kWorld + " -o " + file("shut.svg") + " --close living-door").status, 0);
+  std::string shut = midas::read_file(file("shut.svg"));
   EXPECT_NE(shut.find("fill=\"#8c501e\""), std::string::npos);
   std::size_t opened = 0, closed = 0;
   for (std::size_t at = 0; (at = shut.find('<', at)) != std::string::npos; ++at)
@@ -76,9 +51,9 @@ TEST_F(WorldCli, ShowWritesAnSvg) {
 }
 
 TEST_F(WorldCli, ShowWritesAPng) {
-  Result r = midas("world show " + kWorld + " -o " + path("map.png"));
+  Result r = midas("world show " + kWorld + " -o " + file("map.png"));
   ASSERT_EQ(r.status, 0) << r.err;
-  std::string png = midas::read_file(path("map.png"));
+  std::string png = midas::read_file(file("map.png"));
   ASSERT_GT(png.size(), 33u);
   EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   EXPECT_EQ(big_endian(png, 8), 13u);  // the IHDR chunk comes first
@@ -89,19 +64,19 @@ TEST_F(WorldCli, ShowWritesAPng) {
 }
 
 TEST_F(WorldCli, ShowRefusesBadOptions) {
-  Result r = midas("world show " + kWorld + " -o " + path("map.gif"));
+  Result r = midas("world show " + kWorld + " -o " + file("map.gif"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--output: error: the picture's file name should end in .svg or .png"), std::string::npos) << r.err;
-  r = midas("world show " + kWorld + " -o " + path("map.svg") + " --route pt1,pt42");
+  r = midas("world show " + kWorld + " -o " + file("map.svg") + " --route pt1,pt42");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--route: error: unknown waypoint 'pt42' (known waypoints: pt1, pt2"), std::string::npos) << r.err;
-  r = midas("world show " + kWorld + " -o " + path("map.svg") + " --robot 1,2");
+  r = midas("world show " + kWorld + " -o " + file("map.svg") + " --robot 1,2");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--robot: error: give the robot's pose as X,Y,THETA"), std::string::npos) << r.err;
-  r = midas("world show " + kWorld + " -o " + path("map.svg") + " --route pt1,pt8 --close bathroom-door");
+  r = midas("world show " + kWorld + " -o " + file("map.svg") + " --route pt1,pt8 --close bathroom-door");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("no route from pt1 to pt8"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(path("map.svg")));
+  EXPECT_FALSE(fs::exists(file("map.svg")));
 }
 
 TEST_F(WorldCli, ProblemPrintsOrWritesAProblemThatPlans) {
@@ -109,27 +84,27 @@ TEST_F(WorldCli, ProblemPrintsOrWritesAProblemThatPlans) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("(define (problem bring-migralgine-to-the-person)"), std::string::npos);
   EXPECT_NE(r.out.find("(:goal (position migralgine pt5))"), std::string::npos);
-  ASSERT_EQ(midas("world problem " + kWorld + " --goal 'bring migralgine to the person' -o " + path("p.pddl")).status, 0);
-  EXPECT_EQ(midas::read_file(path("p.pddl")), r.out);
-  Result plan = midas("plan examples/sam/domain.pddl " + path("p.pddl"));
+  ASSERT_EQ(midas("world problem " + kWorld + " --goal 'bring migralgine to the person' -o " + file("p.pddl")).status, 0);
+  EXPECT_EQ(midas::read_file(file("p.pddl")), r.out);
+  Result plan = midas("plan examples/sam/domain.pddl " + file("p.pddl"));
   EXPECT_EQ(plan.status, 0) << plan.err;
   EXPECT_NE(plan.out.find("(move-mobile-base pt3 pt4 ptrt rotrt abm)"), std::string::npos) << plan.out;
   EXPECT_NE(plan.err.find("14 actions"), std::string::npos) << plan.err;
 }
 
 TEST_F(WorldCli, ProblemRefusesABadGoalWithExit2) {
-  Result r = midas("world problem " + kWorld + " --goal 'bring aspirin to me' -o " + path("p.pddl"));
+  Result r = midas("world problem " + kWorld + " --goal 'bring aspirin to me' -o " + file("p.pddl"));
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "goal:1:7: error: unknown item 'aspirin' (known items: migralgine, glass, book)\n"
                    "  bring aspirin to me\n        ^\n");
-  EXPECT_FALSE(fs::exists(path("p.pddl")));
+  EXPECT_FALSE(fs::exists(file("p.pddl")));
   r = midas("world problem " + kWorld + " --goal 'bring migralgine to me' --close front-door");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--close: error: unknown door 'front-door' (known doors: kitchen-door"), std::string::npos) << r.err;
 }
 
 TEST_F(WorldCli, WorldFileErrorsShowTheLine) {
-  std::string bad = path("world.yaml");
+  std::string bad = file("world.yaml");
   std::string text = midas::read_file(std::string(MIDAS_SOURCE_DIR) + "/" + kWorld);
   text.replace(text.find("  start: pt1"), 12, "  start: pt0");
   text.replace(text.find("map: map.yaml"), 13, "map: " + std::string(MIDAS_SOURCE_DIR) + "/examples/sam/map.yaml");
@@ -164,18 +139,18 @@ TEST_F(WorldCli, CheckReportsItemsOutOfTheArmsReach) {
 
 // The world file's faults: listed by check, and a bad one named at its line and column.
 TEST_F(WorldCli, CheckReportsTheWorldFilesFaults) {
-  std::string file = path("world.yaml");
+  std::string world = file("world.yaml");
   std::string text = midas::read_file(std::string(MIDAS_SOURCE_DIR) + "/" + kWorld);
   text.replace(text.find("map: map.yaml"), 13, "map: " + std::string(MIDAS_SOURCE_DIR) + "/examples/sam/map.yaml");
   int line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1;
-  midas::write_file_atomically(file, text + "faults:\n  - door-closed=hall-door@12\n  - arm-fails\n");
-  Result r = midas("world check " + file);
+  midas::write_file_atomically(world, text + "faults:\n  - door-closed=hall-door@12\n  - arm-fails\n");
+  Result r = midas("world check " + world);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("faults injected in every run (2): door-closed=hall-door@12, arm-fails"), std::string::npos) << r.out;
-  midas::write_file_atomically(file, text + "faults:\n  - arm-fails\n  - door-closed=garage@12\n");
-  r = midas("world check " + file);
+  midas::write_file_atomically(world, text + "faults:\n  - arm-fails\n  - door-closed=garage@12\n");
+  r = midas("world check " + world);
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find(file + ":" + std::to_string(line + 2) + ":5: error: fault 'door-closed=garage@12': unknown door "
+  EXPECT_NE(r.err.find(world + ":" + std::to_string(line + 2) + ":5: error: fault 'door-closed=garage@12': unknown door "
                                                                 "'garage' (known: kitchen-door, "),
             std::string::npos)
       << r.err;
