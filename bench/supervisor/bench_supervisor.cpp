@@ -3,11 +3,14 @@
 // the failed run, updating the belief, building the state (with a virtual waypoint when the base
 // stopped between waypoints), extraction, planning, translation and compiling. Target: < 10 ms.
 // Median and p99 over RUNS missions per case, as a table, in wall-clock time and in the mission
-// thread's CPU time (the wall clock also counts the time other processes had the core).
+// thread's CPU time (the wall clock also counts the time other processes had the core). A second
+// table: building a Mission (loading the files, the route planner, the waypoints' connectivity
+// when it is not left to the first run) and its first mission, in CPU time.
 //
 //   build/bench/supervisor/bench_supervisor [RUNS]      (default 20)
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -20,6 +23,12 @@
 namespace {
 
 using namespace midas;
+
+double thread_cpu_ms() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
+}
 
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
@@ -65,6 +74,8 @@ int main(int argc, char** argv) {
        {"door-closed=living-door@40"}, true},
       {"living-door sensor reports closed during the grasp (next action refused)", "bring migralgine to the person",
        {"door-closed=living-door@20"}, true},
+      {"living-door reported open again on the detour (drive stopped, back the short way)",
+       "bring migralgine to the person", {"door-closed=living-door@40", "door-opened=living-door@42"}, true},
   };
   const std::string sensed = sam_with_door_sensor(sam);
   std::printf("Replanning latency, observation -> new scenario's first tick (wall clock), %d runs each\n\n", runs);
@@ -93,6 +104,21 @@ int main(int argc, char** argv) {
                 percentile(latency, 0.99), percentile(cpu, 0.5), percentile(cpu, 0.99), percentile(planning, 0.5),
                 outcome.c_str());
   }
+  std::printf("\nBuilding a Mission and its first mission (no fault), CPU time of this thread, %d runs\n\n", runs);
+  std::printf("| step | CPU median ms | CPU p99 ms |\n|---|---:|---:|\n");
+  std::vector<double> build, first;
+  for (int i = 0; i < runs; ++i) {
+    double t0 = thread_cpu_ms();
+    supervisor::Mission mission(sam, supervisor::MissionOptions{});
+    double t1 = thread_cpu_ms();
+    supervisor::MissionObserver quiet;
+    mission.run("bring migralgine to the person", quiet);
+    double t2 = thread_cpu_ms();
+    build.push_back(t1 - t0);
+    first.push_back(t2 - t1);
+  }
+  std::printf("| Mission constructor | %.2f | %.2f |\n", percentile(build, 0.5), percentile(build, 0.99));
+  std::printf("| first run() | %.2f | %.2f |\n", percentile(first, 0.5), percentile(first, 0.99));
   std::filesystem::remove_all(sensed);
   return 0;
 }

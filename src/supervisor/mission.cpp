@@ -35,7 +35,6 @@ Mission::Mission(const std::string& robot_dir, MissionOptions options) : impl_(s
   m.world = world::load_world(robot_dir + "/world.yaml");
   m.faults = robot::run_faults(m.world, m.options.faults);  // the world file's and --fault's
   m.routes = std::make_unique<world::RoutePlanner>(m.world);
-  m.connectivity = world::connect_waypoints(m.world, *m.routes, std::set<std::string>{});
   if (!m.options.broker.empty()) {
     // InputError now rather than at the run: the URL, the login, the TLS files.
     mqtt::broker_options(m.options.broker, m.options.broker_settings);

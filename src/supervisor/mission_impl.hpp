@@ -3,6 +3,8 @@
 // the waypoints' connectivity.
 #include <atomic>
 #include <memory>
+#include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -27,11 +29,21 @@ struct Mission::Impl {
   // Built once: the inflated grid, and the waypoints' connectivity with every door open (geometry
   // only: which doors each route crosses; whether they are closed is the belief's business).
   std::unique_ptr<world::RoutePlanner> routes;
-  world::Connectivity connectivity;
+  // The connectivity routes every pair of waypoints (36 A* searches in examples/sam, most of the
+  // constructor's time before): it is left to the first run that plans, so that a Mission built to
+  // show the world, list goals or refuse a goal does not pay for it.
+  const world::Connectivity& connectivity() {
+    std::call_once(connected_, [this] { connectivity_ = world::connect_waypoints(world, *routes, std::set<std::string>{}); });
+    return connectivity_;
+  }
 
   // Set by emergency_stop() from any thread or a signal handler; the run loop turns it into the
   // User_EmergencyStop event at the next tick, so that the scenario's AllStates block stops the robot.
   std::atomic<bool> stop_requested{false};
+
+ private:
+  std::once_flag connected_;
+  world::Connectivity connectivity_;
 };
 
 }  // namespace midas::supervisor

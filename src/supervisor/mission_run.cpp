@@ -119,6 +119,17 @@ std::string last_move_target(const robot::CommandPort& robot) {
   return "";
 }
 
+// The facts of the plan's state that the world model does not write (the camera recognised the
+// chosen item): known only from the actions carried out, so kept for the next plan.
+std::vector<std::string> unobserved(const std::vector<std::string>& facts) {
+  std::vector<std::string> out;
+  for (const std::string& f : facts) {
+    std::string_view predicate = std::string_view(f).substr(1, f.find_first_of(" )") - 1);
+    if (!world::observed_predicate(predicate)) out.push_back(f);
+  }
+  return out;
+}
+
 }  // namespace
 
 // The plan as it is carried out: each action's preconditions are checked just before it starts,
@@ -192,7 +203,7 @@ MissionReport MissionRun::run() {
 // The state to plan from: the robot's actual situation, the belief, and what the actions done
 // taught it.
 world::ProblemState MissionRun::next_state() const {
-  world::ProblemState st = planning_state(m_.world, m_.connectivity, belief_, robot_->world(), last_waypoint_,
+  world::ProblemState st = planning_state(m_.world, m_.connectivity(), belief_, robot_->world(), last_waypoint_,
                                           last_move_target(*robot_));
   st.facts.insert(st.facts.end(), carried_.begin(), carried_.end());
   return st;
@@ -203,7 +214,7 @@ MissionRun::Attempt MissionRun::plan_from(const world::ProblemState& st) const {
   Attempt a;
   a.plan.goal_request = goal_text_;
   a.plan.goal_pddl = goal_.pddl;
-  a.plan.problem_pddl = world::write_problem(m_.world, m_.connectivity, goal_, &st);
+  a.plan.problem_pddl = world::write_problem(m_.world, m_.connectivity(), goal_, &st);
   a.problem = pddl::parse_problem(m_.domain, a.plan.problem_pddl, "problem extracted from " + m_.world.file);
   planner::PlannerOptions popts;
   popts.heuristic = m_.options.heuristic;
@@ -390,12 +401,9 @@ void MissionRun::take_door_news(Following& f, exec::Executor& executor) {
 std::string MissionRun::shorter_plan(Following& f) const {
   std::set<std::string> doors = std::move(f.reopened);
   f.reopened.clear();
-  world::ProblemState now = planning_state(m_.world, m_.connectivity, belief_, robot_->world(), last_waypoint_,
+  world::ProblemState now = planning_state(m_.world, m_.connectivity(), belief_, robot_->world(), last_waypoint_,
                                            last_move_target(*robot_));
-  for (const std::string& fact : f.progress.facts()) {
-    std::string_view predicate = std::string_view(fact).substr(1, fact.find_first_of(" )") - 1);
-    if (!world::observed_predicate(predicate)) now.facts.push_back(fact);
-  }
+  for (std::string& fact : unobserved(f.progress.facts())) now.facts.push_back(std::move(fact));
   world::ProblemState before = now;
   before.closed_doors.insert(doors.begin(), doors.end());
   Attempt open = plan_from(now), closed = plan_from(before);
@@ -451,10 +459,7 @@ void MissionRun::record(AttemptEnd end, const Execution& x) {
 std::optional<std::string> MissionRun::lesson(AttemptEnd end, const Execution& x) {
   carried_.clear();
   if (end == AttemptEnd::WorldChanged || end == AttemptEnd::Refused) {
-    for (const std::string& f : x.facts) {
-      std::string_view predicate = std::string_view(f).substr(1, f.find_first_of(" )") - 1);
-      if (!world::observed_predicate(predicate)) carried_.push_back(f);
-    }
+    carried_ = unobserved(x.facts);
     return x.changed.empty() ? report_.cause : x.changed;
   }
   if (end != AttemptEnd::ActionFailed) return std::nullopt;
@@ -471,7 +476,7 @@ std::optional<std::string> MissionRun::lesson(AttemptEnd end, const Execution& x
   if (cause->name == "Camera_ObjectNotFound" && !field(*cause, "object").empty()) {
     std::string item = field(*cause, "object");
     std::string was = belief_.item_scene[item];
-    std::string next = belief_.not_found(item, m_.world, m_.connectivity, robot_->world().nearest_waypoint());
+    std::string next = belief_.not_found(item, m_.world, m_.connectivity(), robot_->world().nearest_waypoint());
     std::string reason = "the " + item + " is not on the " + (was.empty() ? std::string("scene") : was);
     if (!next.empty()) reason += "; looking on the " + next;
     return reason;
