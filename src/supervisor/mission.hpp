@@ -60,6 +60,10 @@ struct MissionOptions {
   // Why a margin: drive times are rounded up to whole seconds per connection, turning round costs
   // time no cost counts, and a door that swings back and forth must not turn the robot each time.
   int reopen_saving_s = 10;
+  // No plan after a door was found closed, and that door has a sensor (`sensor: true`): the robot
+  // waits where it stopped, this long at most (simulated time), for the door to be reported open,
+  // and then plans again. 0: it stops at once, as for a door without a sensor.
+  Duration door_wait = std::chrono::minutes(5);
 };
 
 enum class MissionOutcome {

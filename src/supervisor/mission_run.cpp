@@ -179,8 +179,19 @@ MissionReport MissionRun::run() {
     Attempt a = plan_from(st);
     report_.planning_seconds += a.plan.planning_seconds;
     if (a.solved.outcome != planner::SearchOutcome::PlanFound) {
-      report_no_plan(a, st, attempt);
-      return finish();
+      std::string door = report_no_plan(a, st, attempt);
+      std::optional<std::string> reopened = door.empty() ? std::nullopt : wait_for_door(door);
+      if (!reopened) {
+        if (attempt > 0) tell("I have stopped: " + report_.cause);
+        return finish();
+      }
+      if (replan_limit_reached(*reopened)) return finish();
+      Replan r;
+      r.attempt = attempt + 1;
+      r.reason = *reopened;
+      r.failed_state = report_.failed_state;
+      report_.replans.push_back(std::move(r));
+      continue;
     }
     announce(a, attempt);
     Execution x = execute(a, attempt);
@@ -229,36 +240,75 @@ MissionRun::Attempt MissionRun::plan_from(const world::ProblemState& st) const {
   return a;
 }
 
-void MissionRun::report_no_plan(const Attempt& a, const world::ProblemState& st, int attempt) {
+std::string MissionRun::report_no_plan(const Attempt& a, const world::ProblemState& st, int attempt) {
   bool unsolvable = a.solved.outcome == planner::SearchOutcome::Unsolvable;
   report_.outcome = unsolvable ? MissionOutcome::Unsolvable : MissionOutcome::PlannerLimit;
-  if (!unsolvable)
+  if (!unsolvable) {
     report_.cause = std::string("the planner stopped before an answer: ") + planner::to_string(a.solved.outcome) +
                     " (limit " + seconds_text(m_.options.planner_time_limit_s) + ")";
-  else if (std::string why = explain(st); attempt == 0)
+    return "";
+  }
+  Explanation why = explain(st);
+  if (attempt == 0) {
     report_.cause = "no plan reaches " + goal_.pddl +
                     (a.solved.unsolvable_reason.empty() ? "" : ": " + a.solved.unsolvable_reason) +
-                    (why.empty() ? "" : ": " + why);
-  else
-    report_.cause = why.empty() ? "no plan reaches " + goal_.pddl + " from here" : why;
-  if (attempt > 0) tell("I have stopped: " + report_.cause);
+                    (why.text.empty() ? "" : ": " + why.text);
+    return "";  // nothing was tried yet: the goal is refused as it stands
+  }
+  report_.cause = why.text.empty() ? "no plan reaches " + goal_.pddl + " from here" : why.text;
+  const world::Door* door = why.door.empty() ? nullptr : m_.world.door(why.door);
+  return door && door->sensor && m_.options.door_wait > Duration{0} ? why.door : "";
+}
+
+// The robot stopped in front of a closed door it cannot open, and the door has a sensor: it waits
+// there for someone to open it (up to door_wait), telling the person. Returns the reason to plan
+// again when the door is reported open; nullopt when the wait ends otherwise (its limit, the
+// mission's, an emergency stop, the broker lost). Other doors' reports update the belief meanwhile.
+std::optional<std::string> MissionRun::wait_for_door(const std::string& door) {
+  tell("I am waiting for the " + words(door) + " to be opened: I cannot open it myself");
+  const Duration until = std::min(offset_ + m_.options.door_wait, m_.options.max_duration);
+  const bool paced = m_.options.realtime;
+  const double scale = m_.options.time_scale > 0 ? m_.options.time_scale : 1;
+  while (offset_ < until && !m_.stop_requested && !link_lost()) {
+    if (paced)
+      std::this_thread::sleep_for(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          m_.options.tick_period / scale));
+    offset_ += m_.options.tick_period;
+    robot_->advance(offset_);
+    bool opened = false;
+    for (const robot::Event& e : home_news_) {
+      std::string d = field(e, "door");
+      bool open = e.name == "Home_DoorOpened";
+      if (open) belief_.closed_doors.erase(d);
+      else belief_.closed_doors.insert(d);
+      opened = opened || (open && d == door);
+    }
+    home_news_.clear();
+    observer_.world_changed(robot_->world(), offset_);
+    if (opened) {
+      mark_observed();
+      return "the " + door + " was reported open";
+    }
+  }
+  if (m_.stop_requested) report_.outcome = MissionOutcome::Stopped;
+  return std::nullopt;
 }
 
 // Why no plan exists after the belief changed, in words: the closed door that, open, would let a
 // plan through, or the item looked for everywhere.
-std::string MissionRun::explain(const world::ProblemState& st) const {
+MissionRun::Explanation MissionRun::explain(const world::ProblemState& st) const {
   for (const std::string& d : st.closed_doors) {
     world::ProblemState open = st;
     open.closed_doors.erase(d);
     if (plan_from(open).solved.outcome == planner::SearchOutcome::PlanFound)
-      return "the " + words(d) + " is closed and I cannot open it";
+      return {"the " + words(d) + " is closed and I cannot open it", d};
   }
   for (const auto& [item, scenes] : belief_.not_in) {
     auto believed = belief_.item_scene.find(item);
     if ((believed == belief_.item_scene.end() || believed->second.empty()) && !scenes.empty())
-      return "I cannot find the " + words(item) + ": it is not on " + list_words(scenes);
+      return {"I cannot find the " + words(item) + ": it is not on " + list_words(scenes), ""};
   }
-  return "";
+  return {};
 }
 
 void MissionRun::announce(const Attempt& a, int attempt) {

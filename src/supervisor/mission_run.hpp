@@ -59,7 +59,8 @@ class MissionRun {
 
   Attempt plan_from(const world::ProblemState& st) const;
   world::ProblemState next_state() const;
-  void report_no_plan(const Attempt& a, const world::ProblemState& st, int attempt);
+  // Fills the report's outcome and cause; returns the door worth waiting for ("" for none).
+  std::string report_no_plan(const Attempt& a, const world::ProblemState& st, int attempt);
   void announce(const Attempt& a, int attempt);
   Execution execute(const Attempt& a, int attempt);
   void take_door_news(Following& f, exec::Executor& executor);
@@ -69,7 +70,12 @@ class MissionRun {
   std::optional<std::string> lesson(AttemptEnd end, const Execution& x);
   bool replan_limit_reached(const std::string& reason);
   void arm_to_transport();
-  std::string explain(const world::ProblemState& st) const;
+  struct Explanation {
+    std::string text;  // "the kitchen door is closed and I cannot open it"; "" when none is found
+    std::string door;  // the closed door that, open, would let a plan through
+  };
+  Explanation explain(const world::ProblemState& st) const;
+  std::optional<std::string> wait_for_door(const std::string& door);
   void tell(const std::string& text);
   void mark_observed();
   bool link_lost() const;

@@ -162,6 +162,44 @@ TEST(Replan, AnImpossibleGoalStopsSafelyWithTheReason) {
   EXPECT_FALSE(rec.visited("open-door"));
 }
 
+// The same door with a sensor: the robot learns at once that it closed, stops before it sets off
+// for the table, and waits for someone to open it; reported open at 100 s, it plans again and
+// brings the migralgine.
+TEST(Replan, StoppedByAClosedSensedDoorItWaitsForItToBeOpened) {
+  SamCopy sam("kitchen-door", "open: true, openable: false, sensor: true");
+  Recorder rec;
+  MissionReport r = run(sam.dir(), "bring migralgine to the person",
+                        {"door-closed=kitchen-door", "door-opened=kitchen-door@100"}, rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  ASSERT_EQ(r.replans.size(), 2u);
+  EXPECT_EQ(r.replans[0].reason, "the kitchen-door was reported closed");
+  EXPECT_EQ(r.replans[1].reason, "the kitchen-door was reported open");
+  EXPECT_TRUE(std::find(r.messages.begin(), r.messages.end(),
+                        "I am waiting for the kitchen door to be opened: I cannot open it myself") != r.messages.end());
+  EXPECT_GT(r.simulated, std::chrono::seconds(100));
+  EXPECT_TRUE(has(r.final_facts, "(position migralgine pt5)"));
+  EXPECT_FALSE(rec.closed_now.count("kitchen-door"));
+}
+
+// Nobody opens it: after MissionOptions::door_wait the robot stops and says why, where it waited.
+TEST(Replan, AWaitForADoorThatStaysClosedEndsWithTheReason) {
+  SamCopy sam("kitchen-door", "open: true, openable: false, sensor: true");
+  Recorder rec;
+  MissionOptions o;
+  o.faults = {"door-closed=kitchen-door"};
+  o.door_wait = std::chrono::seconds(30);
+  Mission mission(sam.dir(), o);
+  MissionReport r = mission.run("bring migralgine to the person", rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::Unsolvable);
+  EXPECT_EQ(r.cause, "the kitchen door is closed and I cannot open it");
+  ASSERT_FALSE(r.messages.empty());
+  EXPECT_EQ(r.messages.back(), "I have stopped: the kitchen door is closed and I cannot open it");
+  EXPECT_GE(r.simulated, std::chrono::seconds(30));
+  EXPECT_LT(r.simulated, std::chrono::seconds(40));
+  EXPECT_TRUE(has(r.final_facts, "(mobile-base pt1 abm)"));  // it never set off
+  EXPECT_TRUE(has(r.final_facts, "(position migralgine pt2)"));
+}
+
 // Missing everywhere: each scene is looked in once, then the robot says so.
 TEST(Replan, AnItemFoundNowhereStopsWithTheScenesLookedIn) {
   Recorder rec;
