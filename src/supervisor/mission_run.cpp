@@ -346,7 +346,11 @@ MissionRun::Execution MissionRun::execute(const Attempt& a, int attempt) {
     if (it == f.step_of.end()) return "";
     for (; f.done < it->second; ++f.done) f.progress.apply(f.done);
     f.running = it->second;
-    if (f.broken.empty() && !f.reopened.empty()) f.broken = shorter_plan(f);
+    if (f.broken.empty() && !f.reopened.empty()) {
+      mark_observed();  // the weighing counts in the replan's latency
+      f.broken = shorter_plan(f);
+      if (!f.broken.empty()) return f.broken;
+    }
     std::string why = f.broken.empty() ? f.progress.check(f.running) : f.broken;
     if (why.empty()) return "";
     mark_observed();  // the replan starts now: its latency counts from this refusal
@@ -436,9 +440,9 @@ void MissionRun::take_door_news(Following& f, exec::Executor& executor) {
   // A door reopened while the base drives (a detour, say): weigh a new plan from where it is now.
   // Otherwise the weighing waits for the next action's start (an arm is not stopped halfway).
   if (f.reopened.empty() || !f.broken.empty() || !w.robot_waypoint.empty()) return;
+  mark_observed();  // the weighing counts in the replan's latency
   f.broken = shorter_plan(f);
   if (f.broken.empty()) return;
-  mark_observed();
   robot_->send("base", "stop");
   f.interrupted = f.changed;
   executor.request_stop();
