@@ -185,12 +185,9 @@ MissionReport MissionRun::run() {
         if (attempt > 0) tell("I have stopped: " + report_.cause);
         return finish();
       }
+      report_.outcome = MissionOutcome::GoalNotReached;  // a plan may exist now
       if (replan_limit_reached(*reopened)) return finish();
-      Replan r;
-      r.attempt = attempt + 1;
-      r.reason = *reopened;
-      r.failed_state = report_.failed_state;
-      report_.replans.push_back(std::move(r));
+      start_replan(attempt + 1, *reopened);
       continue;
     }
     announce(a, attempt);
@@ -203,12 +200,16 @@ MissionReport MissionRun::run() {
     if (!reason) return finish();  // a failure no observation explains: the report says what and where
     if (replan_limit_reached(*reason)) return finish();
     arm_to_transport();
-    Replan r;
-    r.attempt = attempt + 1;
-    r.reason = *reason;
-    r.failed_state = report_.failed_state;
-    report_.replans.push_back(std::move(r));
+    start_replan(attempt + 1, *reason);
   }
+}
+
+void MissionRun::start_replan(int attempt, const std::string& reason) {
+  Replan r;
+  r.attempt = attempt;
+  r.reason = reason;
+  r.failed_state = report_.failed_state;
+  report_.replans.push_back(std::move(r));
 }
 
 // The state to plan from: the robot's actual situation, the belief, and what the actions done

@@ -69,6 +69,7 @@ class MissionRun {
   void record(AttemptEnd end, const Execution& x);
   std::optional<std::string> lesson(AttemptEnd end, const Execution& x);
   bool replan_limit_reached(const std::string& reason);
+  void start_replan(int attempt, const std::string& reason);  // the report's next Replan
   void arm_to_transport();
   struct Explanation {
     std::string text;  // "the kitchen door is closed and I cannot open it"; "" when none is found
