@@ -40,8 +40,9 @@ const std::vector<std::string> kVerbs = {"move_to", "approach", "stop", "move", 
                                          "close", "recognize", "show", "fly"};
 const std::vector<std::string> kArgs = {"target", "heading", "position", "rotation", "object", "max_distance_mm",
                                         "action", "scene", "text", "type"};
-const std::vector<std::string> kFaults = {"door-closed=hall", "arm-fails", "object-missing=migralgine", "silent=base",
-                                          "silent=arm", "silent=gripper", "silent=camera", "bumper", "emergency-stop"};
+const std::vector<std::string> kFaults = {"door-closed=hall", "door-opened=hall", "arm-fails",
+                                          "object-missing=migralgine", "silent=base", "silent=arm",
+                                          "silent=gripper", "silent=camera", "bumper", "emergency-stop"};
 
 }  // namespace
 
