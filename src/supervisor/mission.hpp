@@ -55,6 +55,15 @@ struct MissionOptions {
   // Replans per goal after the world disagreed with the plan (a door found closed, an item not
   // where it was believed); 0: the first failure ends the mission. docs/supervisor.md.
   int max_replans = 3;
+  // A door the plan was made without (believed closed) reported open by its sensor: the robot
+  // changes plan only if the new one is shorter by more than this (the domain's cost, seconds).
+  // Why a margin: drive times are rounded up to whole seconds per connection, turning round costs
+  // time no cost counts, and a door that swings back and forth must not turn the robot each time.
+  int reopen_saving_s = 10;
+  // No plan after a door was found closed, and that door has a sensor (`sensor: true`): the robot
+  // waits where it stopped, this long at most (simulated time), for the door to be reported open,
+  // and then plans again. 0: it stops at once, as for a door without a sensor.
+  Duration door_wait = std::chrono::minutes(5);
 };
 
 enum class MissionOutcome {
@@ -126,6 +135,8 @@ class MissionObserver {
   virtual void finished(const MissionReport& /*report*/) {}
 };
 
+class MissionRun;
+
 class Mission {
  public:
   // Loads `robot_dir`/domain.pddl, handlers.yaml and world.yaml. Throws InputError for a bad file.
@@ -148,7 +159,8 @@ class Mission {
   void emergency_stop();
 
  private:
-  struct Impl;
+  friend class MissionRun;  // one run (mission_run.hpp) works on what the mission holds
+  struct Impl;              // mission_impl.hpp
   std::unique_ptr<Impl> impl_;
 };
 

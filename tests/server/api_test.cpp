@@ -312,7 +312,9 @@ TEST(ServerApi, TheEventStreamCarriesTheMissionAsItHappens) {
   std::thread reader([&] {
     events.Get("/api/events?after=0", [&](const char* data, std::size_t n) {
       stream.append(data, n);
-      return stream.find("event: finished") == std::string::npos;
+      // Read on until the finished event's data is whole: it may come in more than one chunk.
+      auto finished = stream.find("event: finished");
+      return finished == std::string::npos || stream.find("\n\n", finished) == std::string::npos;
     });
   });
   // The stream is open once the reader waits; submitting before it opens is fine too (after=0).
