@@ -57,6 +57,7 @@ nlohmann::json statistics(const PddlInput& in, const planner::PlannerResult& r) 
           {"symmetric_objects", r.symmetric_objects},
           {"navigation_variables", r.search.navigation_variables},
           {"macro_moves", r.search.macro_moves},
+          {"route_bound", r.route_bound},
           {"initial_h", r.search.initial_h},
           {"peak_memory_mb", peak_memory_mb()}};
 }
@@ -99,8 +100,8 @@ int run(const PlanArgs& a) {
                  static_cast<long long>(r.search.initial_h), r.search.expanded, r.search.generated,
                  r.search.evaluated, peak_memory_mb());
     if (r.search.navigation_variables > 0)
-      std::fprintf(stderr, "  navigation: %d variable(s) compressed, %zu macro moves generated\n",
-                   r.search.navigation_variables, r.search.macro_moves);
+      std::fprintf(stderr, "  navigation: %d variable(s) compressed, %zu macro moves generated%s\n",
+                   r.search.navigation_variables, r.search.macro_moves, r.route_bound ? ", route bound" : "");
   }
   return status_of(r.outcome);
 }

@@ -34,10 +34,20 @@ PlannerResult solve(const pddl::Domain& domain, const pddl::Problem& problem, co
     navigation = std::make_unique<Navigation>(task);
     if (navigation->empty()) navigation.reset();
   }
-  // Blind search stays blind; the others count the robot's travel apart (route_bound.hpp).
-  std::unique_ptr<Heuristic> heuristic = navigation && options.heuristic != "blind"
-                                             ? std::make_unique<RouteBound>(task, *navigation, options.heuristic)
-                                             : make_heuristic(options.heuristic, task);
+  std::unique_ptr<Heuristic> heuristic = make_heuristic(options.heuristic, task);
+  // Blind search stays blind; the others may count the robot's travel apart (route_bound.hpp).
+  // That pays where the places to visit are landmarks, as for one robot; where several vehicles
+  // could serve, moves that cost nothing to the inner heuristic and visits that nobody must make
+  // give less. Whichever says more of the initial state is kept.
+  if (navigation && options.heuristic != "blind") {
+    auto route = std::make_unique<RouteBound>(task, *navigation, options.heuristic);
+    std::vector<Word> init(static_cast<std::size_t>((task.num_facts() + 63) / 64), 0);
+    for (FactId f : task.init) set(init.data(), f);
+    if (route->evaluate(init.data()) >= heuristic->evaluate(init.data())) {
+      heuristic = std::move(route);
+      result.route_bound = true;
+    }
+  }
   SearchLimits limits = options.limits;
   if (limits.time_seconds > 0) {
     limits.time_seconds -= result.ground_seconds;

@@ -25,6 +25,7 @@ struct PlannerResult {
   double ground_seconds = 0, search_seconds = 0;
   int facts = 0, operators = 0;
   int symmetric_objects = 0;       // objects in classes of interchangeable objects
+  bool route_bound = false;        // the heuristic counts the travel apart (route_bound.hpp)
   GroundStats ground;
   SearchStats search;
 };

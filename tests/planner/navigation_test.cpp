@@ -80,6 +80,26 @@ const char* kModesProblem = R"(
   (:goal (done e)))
 )";
 
+// Two trucks on a line of six places, one package: either truck may carry it.
+const char* kTrucksDomain = R"(
+(define (domain trucks) (:requirements :strips :typing)
+  (:types place truck package)
+  (:predicates (at ?t - truck ?p - place) (link ?a ?b - place) (in ?o - package ?t - truck) (lies ?o - package ?p - place))
+  (:action drive :parameters (?t - truck ?a ?b - place) :precondition (and (at ?t ?a) (link ?a ?b))
+    :effect (and (not (at ?t ?a)) (at ?t ?b)))
+  (:action load :parameters (?o - package ?t - truck ?p - place) :precondition (and (at ?t ?p) (lies ?o ?p))
+    :effect (and (not (lies ?o ?p)) (in ?o ?t)))
+  (:action unload :parameters (?o - package ?t - truck ?p - place) :precondition (and (at ?t ?p) (in ?o ?t))
+    :effect (and (not (in ?o ?t)) (lies ?o ?p))))
+)";
+const char* kTrucksProblem = R"(
+(define (problem two) (:domain trucks) (:objects p0 p1 p2 p3 p4 p5 - place t1 t2 - truck box - package)
+  (:init (at t1 p0) (at t2 p5) (lies box p2)
+         (link p0 p1) (link p1 p2) (link p2 p3) (link p3 p4) (link p4 p5)
+         (link p1 p0) (link p2 p1) (link p3 p2) (link p4 p3) (link p5 p4))
+  (:goal (lies box p4)))
+)";
+
 }  // namespace
 
 TEST(Navigation, FindsTheBaseOfSamAndNotTheArm) {
@@ -148,6 +168,22 @@ TEST(Navigation, KeepsTheCheaperDetourAndTheSeedsPlan) {
   PlannerResult seed = solve(sam.domain, sam.problem, {});
   EXPECT_EQ(seed.plan.steps.size(), 14u);
   EXPECT_TRUE(validate(sam.domain, sam.problem, seed.plan).valid);
+}
+
+TEST(Navigation, CountsTheTravelApartOnlyWhereThatSaysMore) {
+  // One robot: its visits are landmarks, and the route bound is kept.
+  auto grid = sam_grid(4, 3, {{{3, 0}, {0, 2}}, {{1, 2}, {3, 2}}});
+  PlannerResult one = solve(grid.domain, grid.problem, {});
+  EXPECT_TRUE(one.route_bound);
+  // Two trucks that could both fetch the box: no place is a landmark of either, so the plain
+  // heuristic says more and is kept; the plan is the same either way.
+  auto trucks = fixtures::parse_pair(kTrucksDomain, kTrucksProblem);
+  PlannerResult two = solve(trucks.domain, trucks.problem, {});
+  EXPECT_EQ(two.search.navigation_variables, 2);
+  EXPECT_FALSE(two.route_bound);
+  EXPECT_EQ(two.cost, 6);  // t1 drives p0 -> p2, loads, drives to p4, unloads (or t2 the other way)
+  EXPECT_EQ(solve_with(trucks, "lmcut", false).cost, 6);
+  EXPECT_TRUE(validate(trucks.domain, trucks.problem, two.plan).valid);
 }
 
 TEST(RelaxedReachability, TellsWhetherTheGoalSurvivesLosingAFact) {
