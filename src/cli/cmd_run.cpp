@@ -46,6 +46,7 @@ struct Options {
   std::string heuristic = "lmcut";
   bool quiet = false;
   std::string broker, prefix = "midas";
+  double answer_timeout = 5;
   mqtt::BrokerSettings settings;
 };
 
@@ -118,6 +119,7 @@ int run(const Options& o) {
   mo.broker = o.broker;
   mo.broker_settings = o.settings;
   mo.broker_prefix = o.prefix;
+  mo.answer_timeout_s = o.answer_timeout;
   if (o.max_replans < 0) throw InputError(Diagnostic{{"--max-replans", 0, 0}, "must be 0 or more"});
   mo.max_replans = o.max_replans;
   supervisor::Mission mission(o.dir, mo);
@@ -179,6 +181,10 @@ const cli::Registrar reg{
                       "served by `midas component NAME --broker URL`");
        cli::add_broker_settings_flags(app, o->settings);
        app.add_option("--topic-prefix", o->prefix, "Root of the MQTT topics (default midas)");
+       app.add_option("--answer-timeout", o->answer_timeout,
+                      "With --broker: a component that does not answer a command within SECONDS is taken "
+                      "for dead, and the action fails (default 5)")
+           ->check(CLI::PositiveNumber);
        return cli::Runner([o] {
          if (!o->broker.empty()) cli::hand_over_to_network_program();
          return run(*o);

@@ -52,6 +52,8 @@ struct MissionOptions {
   std::string broker;
   mqtt::BrokerSettings broker_settings;  // login, TLS files, MQTT version (docs/mqtt.md, "Security")
   std::string broker_prefix = "midas";    // the topics' root
+  // A component that does not answer a command within this (wall clock, broker reachable) is dead.
+  double answer_timeout_s = 5;
   // Replans per goal after the world disagreed with the plan (a door found closed, an item not
   // where it was believed); 0: the first failure ends the mission. docs/supervisor.md.
   int max_replans = 3;

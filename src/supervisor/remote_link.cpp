@@ -26,6 +26,7 @@ std::unique_ptr<RemoteLink> open_remote_link(const world::World& world, const Mi
   mqtt::RemoteOptions r;
   r.broker = mqtt::broker_options(o.broker, o.broker_settings);
   r.prefix = o.broker_prefix;
+  r.answer_timeout_s = o.answer_timeout_s;
   auto link = std::make_unique<MqttLink>(world, std::move(r));
   link->start();
   return link;

@@ -28,7 +28,9 @@ TEST(ComponentCli, RunThroughTheBrokerPrintsWhatTheInProcessRunPrints) {
                                    broker.dir().file("component.out"));
   CliRun local = midas("run --goal 'bring migralgine to the person'");
   ASSERT_EQ(local.status, 0) << local.out;
-  CliRun remote = midas("run --goal 'bring migralgine to the person' --topic-prefix cli --broker " + broker.url());
+  // A generous answer time-out: under the sanitizers on a busy machine a component may answer late.
+  CliRun remote = midas("run --goal 'bring migralgine to the person' --topic-prefix cli --answer-timeout 30 --broker " +
+                        broker.url());
   ASSERT_EQ(remote.status, 0) << remote.out;
   EXPECT_EQ(progress(remote.out), progress(local.out));
   EXPECT_NE(remote.out.find("goal reached: (position migralgine pt5)"), std::string::npos);

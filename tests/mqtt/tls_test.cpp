@@ -323,7 +323,9 @@ const std::string kGoal = " examples/sam --goal 'bring migralgine to the person'
 TEST_F(TlsCli, ComponentAndRunReachTheGoalThroughTlsWithThePassword) {
   start_components();
   // The password from the environment, out of the process list.
-  CliRun r = midas("run" + kGoal + login_flags("", broker_->pki().ca()), std::string("MIDAS_BROKER_PASSWORD=") + kPassword);
+  // A generous answer time-out: under the sanitizers on a busy machine a component may answer late.
+  CliRun r = midas("run" + kGoal + " --answer-timeout 30" + login_flags("", broker_->pki().ca()),
+                   std::string("MIDAS_BROKER_PASSWORD=") + kPassword);
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("goal reached: (position migralgine pt5)"), std::string::npos) << r.out;
 }
