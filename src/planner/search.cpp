@@ -200,6 +200,10 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
     if (options.stubborn_sets) stubborn = std::make_unique<StubbornSets>(task);
     std::vector<MacroMove> macros, generated_macros;
     std::vector<OperatorId> all_applicable;
+    auto out_of_time = [&] {
+      return limits.time_seconds > 0 && std::chrono::duration<double>(Clock::now() - start).count() > limits.time_seconds;
+    };
+    bool timed_out = false;
     std::vector<OperatorId> applicable;
     StateRegistry registry(task.num_facts());
     std::vector<Node> nodes;
@@ -235,6 +239,7 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
         node.evaluated = true;
         Cost h = heuristic.evaluate(state);
         ++stats.evaluated;
+        if (out_of_time()) return finish(SearchOutcome::TimeLimit);
         if (h == kDeadEnd) {
           ++stats.dead_ends;
           node.h = kDeadEnd;
@@ -256,11 +261,9 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
         return finish(SearchOutcome::PlanFound);
       }
       ++stats.expanded;
-      // The clock often (an expansion with macro moves or a costly heuristic may take milliseconds),
-      // the resident size, read from /proc, seldom.
-      if ((stats.expanded & 15) == 0 && limits.time_seconds > 0 &&
-          std::chrono::duration<double>(Clock::now() - start).count() > limits.time_seconds)
-        return finish(SearchOutcome::TimeLimit);
+      // The clock at every expansion and evaluation (one may take milliseconds on a large task;
+      // reading the clock costs nanoseconds), the resident size, read from /proc, seldom.
+      if (out_of_time()) return finish(SearchOutcome::TimeLimit);
       if ((stats.expanded & 1023) == 0 && limits.memory_bytes > 0 && resident_bytes() > limits.memory_bytes)
         return finish(SearchOutcome::MemoryLimit);
       const Cost g = node.g;
@@ -298,6 +301,7 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
           if (lazy_h < 0) {
             h = heuristic.evaluate(registry.get(id));
             ++stats.evaluated;
+            timed_out = out_of_time();
           }
           nodes.push_back(Node{new_g, h, top.id, step, false, lazy_h < 0});
           if (h == kDeadEnd) {
@@ -327,6 +331,7 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
         for (int f : op.del) clear(buffer.data(), f);
         for (int f : op.add) set(buffer.data(), f);
         reach(o, g + op.cost, -1);
+        if (timed_out) return finish(SearchOutcome::TimeLimit);
       }
       if (with_macros) {
         macros.clear();
