@@ -3,17 +3,25 @@
 //
 //   build/bench/exec/bench_exec [STATES] [RUNS]      (defaults: 100000 states, 5 runs)
 //
+// The first load in a process is the one a user waits for (`midas exec big.xml`), and it costs
+// more than later ones, which reuse the memory the previous load freed: the bench times it in
+// RUNS fresh processes, re-executing itself as `bench_exec --load-once FILE`, besides the loads
+// repeated in this process.
 // Each state of the chain has one ON_ENTRY handler reading one INTEGER argument, and leaves on
 // the condition True() for the next; the last is final. Figures are medians of RUNS runs.
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <thread>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
 
@@ -70,6 +78,68 @@ exec::HandlerRegistry chain_handlers() {
   exec::HandlerRegistry r = exec::HandlerRegistry::with_builtins();
   r.add("Work", {"n"}, [](std::int64_t n) { g_sink.fetch_add(n, std::memory_order_relaxed); });
   return r;
+}
+
+long minor_faults() {
+  rusage r{};
+  ::getrusage(RUSAGE_SELF, &r);
+  return r.ru_minflt;
+}
+
+// One load, as `midas exec` does it, in a process that loaded nothing before: prints the wall
+// and CPU seconds of read + check + compile, the CPU seconds of each part and the page faults.
+int load_once(const std::string& path) {
+  exec::HandlerRegistry handlers = chain_handlers();
+  long f0 = minor_faults();
+  auto t0 = Clock::now();
+  double c0 = cpu_seconds();
+  std::string text = read_file(path);
+  scenario::Scenario sc = scenario::read_isen_xml(text, path);
+  double c1 = cpu_seconds();
+  exec::CompiledScenario compiled = exec::compile(sc, handlers);
+  double c2 = cpu_seconds();
+  double wall = seconds_since(t0);
+  std::printf("%.6f %.6f %.6f %.6f %ld\n", wall, c2 - c0, c1 - c0, c2 - c1, minor_faults() - f0);
+  return compiled.sequences.empty() ? 1 : 0;
+}
+
+struct FreshLoad {
+  double wall = 0, cpu = 0, read_cpu = 0, compile_cpu = 0, faults = 0;
+  double process_cpu = 0;  // the child's whole CPU time: start, load, freeing, exit
+};
+
+// Runs `self --load-once path` and reads the figures it prints.
+FreshLoad fresh_load(const std::string& self, const std::string& path) {
+  int fds[2];
+  if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
+  pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    ::dup2(fds[1], 1);
+    ::close(fds[0]);
+    ::close(fds[1]);
+    ::execl(self.c_str(), self.c_str(), "--load-once", path.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::close(fds[1]);
+  std::string out;
+  char buf[256];
+  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) != 0;) {
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) break;
+    out.append(buf, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  int status = 0;
+  rusage usage{};
+  ::wait4(pid, &status, 0, &usage);
+  FreshLoad f;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 ||
+      std::sscanf(out.c_str(), "%lf %lf %lf %lf %lf", &f.wall, &f.cpu, &f.read_cpu, &f.compile_cpu, &f.faults) != 5)
+    throw std::runtime_error("bench_exec --load-once failed: " + out);
+  f.process_cpu = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                  static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e6;
+  return f;
 }
 
 struct Latency {
@@ -130,6 +200,7 @@ Latency event_latency(std::chrono::milliseconds tick, bool wake_on_event, int sa
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "--load-once") return load_once(argv[2]);
   int states = argc > 1 ? std::atoi(argv[1]) : 100000;
   int runs = argc > 2 ? std::atoi(argv[2]) : 5;
   if (states < 2 || runs < 1) {
@@ -140,6 +211,15 @@ int main(int argc, char** argv) {
   std::string trace_path = path + ".trace.jsonl";
   write_file_atomically(path, chain_xml(states));
   exec::HandlerRegistry handlers = chain_handlers();
+
+  // The first load in fresh processes, before this one has loaded anything.
+  std::vector<FreshLoad> fresh;
+  for (int i = 0; i < runs; ++i) fresh.push_back(fresh_load("/proc/self/exe", path));
+  auto fresh_median = [&](double FreshLoad::*field) {
+    std::vector<double> v;
+    for (const auto& f : fresh) v.push_back(f.*field);
+    return median(v);
+  };
 
   // Wall time and CPU time of this process: on a shared machine the CPU time is the steadier.
   std::vector<double> read_s, compile_s, load_s, read_cpu, compile_cpu, load_cpu, run_rate, run_rate_cpu, trace_rate;
@@ -220,8 +300,17 @@ int main(int argc, char** argv) {
   row("measure", "wall", "CPU", "BT.CPP 4.10", "target");
   std::printf("|%s|%s|%s|%s|%s|\n", std::string(64, '-').c_str(), std::string(14, '-').c_str(),
               std::string(14, '-').c_str(), std::string(14, '-').c_str(), std::string(11, '-').c_str());
-  row("load the XML: read, parse, check, compile", fmt("%.3f s", median(load_s)), fmt("%.3f s", median(load_cpu)),
-      "0.34 s", "< 0.17 s");
+  row("first load in a fresh process: read, parse, check, compile", fmt("%.3f s", fresh_median(&FreshLoad::wall)),
+      fmt("%.3f s", fresh_median(&FreshLoad::cpu)), "0.34 s", "< 0.17 s");
+  row("  of which ISEN XML read and model check (src/scenario)", "", fmt("%.3f s", fresh_median(&FreshLoad::read_cpu)),
+      "", "");
+  row("  of which check and compile against the registry (src/exec)", "",
+      fmt("%.3f s", fresh_median(&FreshLoad::compile_cpu)), "", "");
+  row("  page faults during the load", "", fmt("%.0f", fresh_median(&FreshLoad::faults)), "", "");
+  row("  the whole fresh process (start, load, free, exit)", "", fmt("%.3f s", fresh_median(&FreshLoad::process_cpu)),
+      "", "");
+  row("load again in the same process: read, parse, check, compile", fmt("%.3f s", median(load_s)),
+      fmt("%.3f s", median(load_cpu)), "", "");
   row("  of which ISEN XML read and model check (src/scenario)", fmt("%.3f s", median(read_s)),
       fmt("%.3f s", median(read_cpu)), "", "");
   row("  of which check and compile against the registry (src/exec)", fmt("%.3f s", median(compile_s)),

@@ -3,13 +3,17 @@
 #include <array>
 #include <cstring>
 #include <optional>
+#include <span>
 
 #include <pugixml.hpp>
 
 #include "scenario/check.hpp"
+#include "scenario/dom_events.hpp"
 #include "scenario/handler_call.hpp"
 #include "scenario/source_text.hpp"
 #include "scenario/values.hpp"
+#include "scenario/xml_events.hpp"
+#include "scenario/xml_tokens.hpp"
 
 namespace midas::scenario {
 namespace {
@@ -73,62 +77,48 @@ std::size_t raw_offset(std::string_view raw, std::size_t decoded, bool entities)
   return r;
 }
 
+// What the reader keeps of an element: its name, where its '<' stands and its depth, and its
+// attributes, which last only while its start is the last event read.
+struct Element {
+  std::string_view name;
+  std::size_t at = 0;
+  int depth = 0;
+  std::span<const XmlAttribute> attributes;
+};
+
+Element element_of(const XmlEvent& e) { return {e.name, e.at, e.depth, e.attributes}; }
+
+// Builds the Scenario from a stream of XML events (xml_events.hpp), reporting every problem at
+// its place. `Events` is XmlTokens (the text read directly) or DomEvents (pugixml's tree).
+template <class Events>
 class IsenReader {
  public:
-  IsenReader(std::string_view text, const std::string& file)
-      : source_(text), lines_(text, FileName(file)), buffer_(text) {}
+  IsenReader(Events& events, std::string_view source, const LineIndex& lines, std::vector<Diagnostic> problems)
+      : events_(events), source_(source), lines_(lines), problems_(std::move(problems)) {}
 
   Scenario read() {
-    // Parse in place so that every name and value points into buffer_ at its source offset. An
-    // element's first text is kept in the element instead of a child node (parse_embed_pcdata): a
-    // quarter fewer nodes in a plan's scenario, whose every <action> and <condition> holds a text.
-    pugi::xml_parse_result parsed = doc_.load_buffer_inplace(
-        buffer_.data(), buffer_.size(), pugi::parse_default | pugi::parse_embed_pcdata, pugi::encoding_utf8);
-    if (!parsed) {
-      auto off = static_cast<std::size_t>(parsed.offset);
-      std::string message = syntax_message(parsed);
-      if (parsed.status == pugi::status_end_element_mismatch) {
-        std::size_t end = off;
-        while (end < source_.size() && source_[end] != '>' && source_[end] != ' ' && source_[end] != '\n') ++end;
-        message = "XML: closing tag </" + std::string(source_.substr(off, end - off)) +
-                  "> does not match the element it closes";
-      }
-      throw InputError(Diagnostic{lines_.at(off), message});
-    }
-
-    pugi::xml_node root;
-    for (pugi::xml_node n : doc_.children()) {
-      if (n.type() == pugi::node_element) {
-        if (root) report(at(n), "a second root element <" + std::string(n.name()) + ">; a file holds one <Model_Xml>");
-        else root = n;
-      } else if (n.type() == pugi::node_pcdata || n.type() == pugi::node_cdata) {
-        report(at(n), "text outside the root element");
-      }
-    }
-    if (!root) fail(lines_.at(0), "no root element: expected <Model_Xml>");
-    if (std::strcmp(root.name(), "Model_Xml") != 0)
-      fail(at(root), "the root element is <" + std::string(root.name()) + ">, expected <Model_Xml>");
-    no_attributes(root);
-    no_text(root);
     Scenario scenario;
-    pugi::xml_node set;
-    for (pugi::xml_node n : root.children()) {
-      if (!element(n, "Model_Xml")) continue;
-      if (is(n, "IsenPropertiesSet")) {
-        if (set) report(at(n), "a second <IsenPropertiesSet>; <Model_Xml> holds one");
-        else set = n;
-      } else {
-        unknown(n, "Model_Xml", "IsenPropertiesSet");
-      }
+    bool stopped = false;
+    try {
+      root(scenario);
+    } catch (const Stop&) {
+      stopped = true;
     }
-    if (!set) fail(at(root), "<Model_Xml> has no <IsenPropertiesSet>");
-    properties(set, scenario);
+    // The rest of the text is read even after a problem that stops the reading: an XML syntax
+    // error anywhere comes first (XmlTokens leaves it to pugixml, which reports it alone).
+    XmlEvent e;
+    do events_.next(e);
+    while (e.kind != XmlEvent::Kind::EndOfDocument);
+    if (stopped) {
+      sort_diagnostics(problems_);
+      throw InputError(std::move(problems_));
+    }
 
     // The model's rules; those without a place in the file are put on <IsenPropertiesSet>. One
     // problem per place: a missing name already reported is not reported again as an empty one.
     std::size_t found = problems_.size();
     for (auto& d : check_scenario(scenario)) {
-      if (d.where.line == 0) d.where = at(set);
+      if (d.where.line == 0) d.where = lines_.at(set_at_);
       bool seen = false;
       for (std::size_t i = 0; i < found && !seen; ++i)
         seen = problems_[i].where.line == d.where.line && problems_[i].where.column == d.where.column;
@@ -142,207 +132,209 @@ class IsenReader {
   }
 
  private:
-  static std::string syntax_message(const pugi::xml_parse_result& r) {
-    switch (r.status) {
-      case pugi::status_end_element_mismatch: return "XML: closing tag does not match the element it closes";
-      case pugi::status_bad_end_element: return "XML: malformed closing tag";
-      case pugi::status_bad_start_element: return "XML: malformed start tag";
-      case pugi::status_bad_attribute: return "XML: malformed attribute (expected name=\"value\")";
-      case pugi::status_unrecognized_tag: return "XML: unrecognised tag";
-      case pugi::status_no_document_element: return "no root element: expected <Model_Xml>";
-      default: return std::string("XML: ") + r.description();
+  struct Stop {};  // a problem after which the file cannot be read on
+
+  void root(Scenario& scenario) {
+    XmlEvent e;
+    events_.next(e);
+    if (e.kind != XmlEvent::Kind::Start) fail(lines_.at(0), "no root element: expected <Model_Xml>");
+    Element root = element_of(e);
+    if (root.name != "Model_Xml")
+      fail(at(root), "the root element is <" + std::string(root.name) + ">, expected <Model_Xml>");
+    no_attributes(root);
+    bool has_set = false;
+    while (child(root, e)) {
+      if (e.kind == XmlEvent::Kind::Text) {
+        stray_text(e, "Model_Xml");
+      } else if (e.name == "IsenPropertiesSet") {
+        if (has_set) {
+          report(at(e), "a second <IsenPropertiesSet>; <Model_Xml> holds one");
+        } else {
+          has_set = true;
+          set_at_ = e.at;
+          properties(element_of(e), scenario);
+        }
+      } else {
+        unknown(e, "Model_Xml", "IsenPropertiesSet");
+      }
+    }
+    if (!has_set) fail(at(root), "<Model_Xml> has no <IsenPropertiesSet>");
+  }
+
+  // The next child of `parent`, an element or a text: false at the parent's end. What is left of
+  // a child element that was not read (an unknown one, say) is skipped.
+  bool child(const Element& parent, XmlEvent& e) {
+    for (;;) {
+      events_.next(e);
+      if (e.kind == XmlEvent::Kind::EndOfDocument || (e.kind == XmlEvent::Kind::End && e.depth == parent.depth))
+        return false;
+      if (e.depth == parent.depth + 1 && e.kind != XmlEvent::Kind::End) return true;
     }
   }
 
   [[noreturn]] void fail(const SourceLocation& where, std::string message) {
     report(where, std::move(message));
-    sort_diagnostics(problems_);
-    throw InputError(std::move(problems_));
+    throw Stop{};
   }
   void report(const SourceLocation& where, std::string message) { problems_.push_back({where, std::move(message)}); }
 
-  SourceLocation at_ptr(const char* p, std::size_t back = 0) const {
-    const char* begin = buffer_.data();
-    if (!p || p < begin || p > begin + buffer_.size()) return SourceLocation{lines_.file(), 0, 0};
-    std::size_t off = static_cast<std::size_t>(p - begin);
-    return lines_.at(off >= back ? off - back : off);
-  }
-  SourceLocation at(pugi::xml_node n) const {
-    if (n.type() == pugi::node_element) return at_ptr(n.name(), 1);  // the '<'
-    return at_ptr(n.value());
-  }
-  SourceLocation at(pugi::xml_attribute a) const { return at_ptr(a.name()); }
-  SourceLocation value_at(pugi::xml_attribute a) const { return at_ptr(a.value()); }
+  SourceLocation at(const Element& n) const { return lines_.at(n.at); }
+  SourceLocation at(const XmlEvent& n) const { return lines_.at(n.at); }
+  SourceLocation at(const XmlAttribute& a) const { return lines_.at(a.name_at); }
+  SourceLocation value_at(const XmlAttribute& a) const { return lines_.at(a.value_at); }
 
-  // Element and attribute names are short: comparing inline beats a call to strcmp per test.
-  static bool same(const char* a, const char* b) {
-    while (*a && *a == *b) ++a, ++b;
-    return *a == *b;
-  }
-  static bool is(pugi::xml_node n, const char* name) { return same(n.name(), name); }
-
-  // True for an element child; reports stray text, skips comments and processing instructions.
-  bool element(pugi::xml_node n, const char* parent) {
-    pugi::xml_node_type type = n.type();
-    if (type == pugi::node_element) return true;
-    if (type == pugi::node_pcdata || type == pugi::node_cdata) stray_text(n.value(), parent);
-    return false;
-  }
-  // Reports the text an element holds before its first child (see parse_embed_pcdata above),
-  // where only elements belong.
-  void no_text(pugi::xml_node n) {
-    const char* text = n.value();
-    if (*text) stray_text(text, n.name());
-  }
-  void stray_text(const char* value, const char* parent) {
-    std::string_view text = value;
+  // Text where only elements belong.
+  void stray_text(const XmlEvent& e, std::string_view parent) {
+    std::string_view text = e.text;
     std::size_t first = text.find_first_not_of(" \t\r\n");
     std::size_t last = text.find_last_not_of(" \t\r\n");
     text = first == std::string_view::npos ? std::string_view{} : text.substr(first, last - first + 1);
     std::string shown = text.size() > 30 ? std::string(text.substr(0, 27)) + "..." : std::string(text);
-    report(at_ptr(value + (first == std::string_view::npos ? 0 : first)),
+    report(lines_.at(e.at + (first == std::string_view::npos ? 0 : first)),
            "unexpected text " + quoted(shown) + " in " + tag(parent));
   }
 
-  void unknown(pugi::xml_node n, const char* parent, const char* expected) {
-    report(at(n), "unknown element <" + std::string(n.name()) + "> in <" + parent + "> (expected " + expected + ")");
+  void unknown(const XmlEvent& n, std::string_view parent, const char* expected) {
+    report(at(n), "unknown element <" + std::string(n.name) + "> in " + tag(parent) + " (expected " + expected + ")");
   }
 
-  void no_children(pugi::xml_node n) {
-    no_text(n);
-    for (pugi::xml_node c : n.children())
-      if (element(c, n.name())) report(at(c), tag(n.name()) + " holds no elements, found " + tag(c.name()));
+  void no_children(const Element& n) {
+    XmlEvent c;
+    while (child(n, c)) {
+      if (c.kind == XmlEvent::Kind::Text) stray_text(c, n.name);
+      else report(at(c), tag(n.name) + " holds no elements, found " + tag(c.name));
+    }
   }
 
   // Reports every attribute of `n` not in `names`, and returns those found in the order of
-  // `names` (a null attribute when absent): one walk over the attributes instead of one look-up
-  // per name. The first of repeated attributes counts, as with pugixml's attribute().
+  // `names` (null when absent): one walk over the attributes instead of one look-up per name.
+  // The first of repeated attributes counts, as with pugixml's attribute().
   template <std::size_t N>
-  std::array<pugi::xml_attribute, N> allow_attributes(pugi::xml_node n, const char* const (&names)[N]) {
-    std::array<pugi::xml_attribute, N> found;
-    for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute()) {
-      const char* raw = a.name();
+  std::array<const XmlAttribute*, N> allow_attributes(const Element& n, const char* const (&names)[N]) {
+    std::array<const XmlAttribute*, N> found{};
+    for (const XmlAttribute& a : n.attributes) {
       std::size_t k = 0;
-      while (k < N && !same(raw, names[k])) ++k;
+      while (k < N && a.name != names[k]) ++k;
       if (k < N) {
-        if (!found[k]) found[k] = a;
+        if (!found[k]) found[k] = &a;
         continue;
       }
       unknown_attribute(n, a, names, N);
     }
     return found;
   }
-  void no_attributes(pugi::xml_node n) {
-    for (pugi::xml_attribute a = n.first_attribute(); a; a = a.next_attribute()) unknown_attribute(n, a, nullptr, 0);
+  void no_attributes(const Element& n) {
+    for (const XmlAttribute& a : n.attributes) unknown_attribute(n, a, nullptr, 0);
   }
-  void unknown_attribute(pugi::xml_node n, pugi::xml_attribute a, const char* const* names, std::size_t count) {
-    std::string_view name = a.name();
+  void unknown_attribute(const Element& n, const XmlAttribute& a, const char* const* names, std::size_t count) {
+    std::string_view name = a.name;
     if (name == "xmlns" || name.substr(0, 6) == "xmlns:") return;
     std::string list;
     for (std::size_t k = 0; k < count; ++k) list += std::string(list.empty() ? "" : ", ") + names[k];
-    report(at(a), "unknown attribute " + std::string(name) + " on <" + n.name() + ">" +
+    report(at(a), "unknown attribute " + std::string(name) + " on " + tag(n.name) +
                       (list.empty() ? std::string(" (it takes none)") : " (expected " + list + ")"));
   }
 
   // Sets `out` to the attribute's value, or reports it missing. `context` names the owner in the
   // message ("of state 'x'"); built only when the attribute is missing.
-  void required(pugi::xml_node n, pugi::xml_attribute a, const char* attr, std::string& out,
+  void required(const Element& n, const XmlAttribute* a, const char* attr, std::string& out,
                 const std::string* context = nullptr, const char* context_kind = nullptr) {
     if (a) {
-      out = a.value();
+      out = a->value;
       return;
     }
     std::string what = context ? std::string(" ") + context_kind + " " + quoted(*context) : std::string();
-    report(at(n), tag(n.name()) + what + " needs a " + attr + " attribute");
+    report(at(n), tag(n.name) + what + " needs a " + attr + " attribute");
   }
 
-  void properties(pugi::xml_node set, Scenario& scenario) {
+  void properties(const Element& set, Scenario& scenario) {
     auto [name] = allow_attributes(set, {"name"});
-    scenario.name = name.value();
-    no_text(set);
-    for (pugi::xml_node n : set.children()) {
-      if (!element(n, "IsenPropertiesSet")) continue;
-      if (is(n, "constant") || is(n, "variable")) scenario.variables.push_back(variable(n));
-      else if (is(n, "sequence")) sequence(n, scenario.sequences.emplace_back());
-      else if (is(n, "agent")) scenario.agents.push_back(agent(n));
-      else unknown(n, "IsenPropertiesSet", "constant, variable, sequence or agent");
+    if (name) scenario.name = name->value;
+    XmlEvent c;
+    while (child(set, c)) {
+      if (c.kind == XmlEvent::Kind::Text) stray_text(c, "IsenPropertiesSet");
+      else if (c.name == "constant" || c.name == "variable") scenario.variables.push_back(variable(element_of(c)));
+      else if (c.name == "sequence") sequence(element_of(c), scenario.sequences.emplace_back());
+      else if (c.name == "agent") scenario.agents.push_back(agent(element_of(c)));
+      else unknown(c, "IsenPropertiesSet", "constant, variable, sequence or agent");
     }
   }
 
-  Variable variable(pugi::xml_node n) {
+  Variable variable(const Element& n) {
     Variable v;
-    v.constant = is(n, "constant");
+    v.constant = n.name == "constant";
     v.where = at(n);
+    variable_attributes(n, v);
+    no_children(n);  // after the attributes, which last only until the next event
+    return v;
+  }
+  void variable_attributes(const Element& n, Variable& v) {
     const char* what = v.constant ? "constant" : "variable";
     auto [name, type, contents] = allow_attributes(n, {"name", "type", "contents"});
-    no_children(n);
     required(n, name, "name", v.name);
     std::string label = std::string(what) + " " + quoted(v.name);
     if (!type) {
       report(at(n), label + " needs a type attribute (integer, boolean, string or vector)");
       v.initial = default_value(v.type);
-      return v;
+      return;
     }
-    auto t = parse_type_name(type.value());
+    auto t = parse_type_name(type->value);
     if (!t) {
-      report(value_at(type), "unknown type " + quoted(type.value()) + " of " + label +
-                                 " (expected integer, boolean, string or vector)");
+      report(value_at(*type), "unknown type " + quoted(type->value) + " of " + label +
+                                  " (expected integer, boolean, string or vector)");
       v.initial = default_value(v.type);
-      return v;
+      return;
     }
     v.type = *t;
     v.initial = default_value(v.type);
     if (!contents) {
       if (v.constant) report(at(n), label + " needs a contents attribute");
-      return v;
+      return;
     }
     std::string why;
-    auto value = parse_contents(contents.value(), v.type, why);
+    auto value = parse_contents(contents->value, v.type, why);
     if (!value) {
-      report(value_at(contents), "the contents of " + label + " do not fit its type " + std::string(type_name(v.type)) +
-                                     ": " + why);
-      return v;
+      report(value_at(*contents), "the contents of " + label + " do not fit its type " +
+                                      std::string(type_name(v.type)) + ": " + why);
+      return;
     }
     v.initial = std::move(*value);
-    return v;
   }
 
   // Reads the handler call held as text by <action> or <condition> into `out`, which is left as it
   // was when there is none (reported).
-  bool call(pugi::xml_node n, HandlerCall& out) {
+  bool call(const Element& n, HandlerCall& out) {
     no_attributes(n);
-    // The text is the element's own (parse_embed_pcdata) unless it starts with a CDATA section;
-    // more text after it (split by a CDATA section or an element) is refused.
-    const char* p = n.value();
-    bool entities = true;  // PCDATA: pugixml decoded its entities
-    int pieces = *p ? 1 : 0;
-    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
-      pugi::xml_node_type type = c.type();
-      if (type == pugi::node_pcdata || type == pugi::node_cdata) {
+    // One text, PCDATA or CDATA; more text after it (split by a CDATA section, a comment or an
+    // element) is refused.
+    int pieces = 0;
+    bool entities = true;  // PCDATA: its entities were decoded
+    std::size_t text_at = 0;
+    XmlEvent c;
+    while (child(n, c)) {
+      if (c.kind == XmlEvent::Kind::Text) {
         if (pieces++ == 0) {
-          p = c.value();
-          entities = type == pugi::node_pcdata;
+          call_text_.assign(c.text);
+          text_at = c.at;
+          entities = !c.cdata;
         }
-      } else if (type == pugi::node_element) {
-        report(at(c), "<" + std::string(n.name()) + "> holds a handler call as text, not an element <" + c.name() + ">");
-        return false;
+        continue;
       }
+      report(at(c), "<" + std::string(n.name) + "> holds a handler call as text, not an element <" +
+                        std::string(c.name) + ">");
+      return false;
     }
     if (pieces == 0) {
-      report(at(n), "empty <" + std::string(n.name()) + ">: expected a handler call such as Name(arg=value)");
+      report(at(n), "empty <" + std::string(n.name) + ">: expected a handler call such as Name(arg=value)");
       return false;
     }
     if (pieces > 1) {
-      report(at(n), "<" + std::string(n.name()) + "> is split in pieces; write the handler call as one text");
+      report(at(n), "<" + std::string(n.name) + "> is split in pieces; write the handler call as one text");
       return false;
     }
-    std::string_view value = p;
-    std::size_t off = static_cast<std::size_t>(p - buffer_.data());
-    bool in_buffer = p >= buffer_.data() && off <= buffer_.size();
-    std::string_view raw = in_buffer ? source_.substr(off) : std::string_view{};
-    auto locate = [&](std::size_t decoded) {
-      return in_buffer ? lines_.at(off + raw_offset(raw, decoded, entities)) : at(n);
-    };
+    std::string_view value = call_text_;
+    std::string_view raw = source_.substr(text_at);
+    auto locate = [&](std::size_t decoded) { return lines_.at(text_at + raw_offset(raw, decoded, entities)); };
     try {
       out = parse_handler_call(value);
       std::size_t first = value.find_first_not_of(" \t\r\n");
@@ -354,112 +346,112 @@ class IsenReader {
     }
   }
 
-  void calls(pugi::xml_node block, std::vector<HandlerCall>& out) {
+  void calls(const Element& block, std::vector<HandlerCall>& out) {
     no_attributes(block);
-    no_text(block);
-    for (pugi::xml_node n = block.first_child(); n; n = n.next_sibling()) {
-      if (!element(n, block.name())) continue;
-      if (is(n, "action")) {
-        if (!call(n, out.emplace_back())) out.pop_back();
+    XmlEvent c;
+    while (child(block, c)) {
+      if (c.kind == XmlEvent::Kind::Text) {
+        stray_text(c, block.name);
+      } else if (c.name == "action") {
+        if (!call(element_of(c), out.emplace_back())) out.pop_back();
       } else {
-        unknown(n, block.name(), "action");
+        unknown(c, block.name, "action");
       }
     }
   }
 
-  void trigger(pugi::xml_node n, const std::string& state, Trigger& t) {
+  void trigger(const Element& n, const std::string& state, Trigger& t) {
     t.where = at(n);
-    bool event = is(n, "on_event");
+    bool event = n.name == "on_event";
     t.kind = event ? Trigger::Kind::Event : Trigger::Kind::Condition;
     if (event) {
       auto [name, note] = allow_attributes(n, {"name", "note"});
       required(n, name, "name", t.event, &state, "of state");
-      if (note) t.note = note.value();
+      if (note) t.note = note->value;
     } else {
       auto [note] = allow_attributes(n, {"note"});
-      if (note) t.note = note.value();
+      if (note) t.note = note->value;
     }
-    no_text(n);
     bool has_condition = false, has_transition = false;
-    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
-      if (!element(c, n.name())) continue;
-      const char* child = c.name();
-      if (same(child, "action")) {
-        if (!call(c, t.actions.emplace_back())) t.actions.pop_back();
-      } else if (same(child, "transition")) {
+    XmlEvent c;
+    while (child(n, c)) {
+      if (c.kind == XmlEvent::Kind::Text) {
+        stray_text(c, n.name);
+      } else if (c.name == "action") {
+        if (!call(element_of(c), t.actions.emplace_back())) t.actions.pop_back();
+      } else if (c.name == "transition") {
         if (has_transition) {
-          report(at(c), "a second <transition> in one <" + std::string(n.name()) + ">; a trigger leads to one state");
+          report(at(c), "a second <transition> in one " + tag(n.name) + "; a trigger leads to one state");
           continue;
         }
         has_transition = true;
-        auto [next, note] = allow_attributes(c, {"next_state", "note"});
-        no_children(c);
+        Element tr = element_of(c);
+        auto [next, note] = allow_attributes(tr, {"next_state", "note"});
         if (!next) {
-          report(at(c), "<transition> needs a next_state attribute");
+          report(at(tr), "<transition> needs a next_state attribute");
         } else {
-          t.next_state = next.value();
-          t.next_state_where = value_at(next);
+          t.next_state = next->value;
+          t.next_state_where = value_at(*next);
         }
-        if (note) t.note = note.value();
-      } else if (!event && same(child, "condition")) {
+        if (note) t.note = note->value;
+        no_children(tr);
+      } else if (!event && c.name == "condition") {
         if (has_condition) {
           report(at(c), "a second <condition> in one <on_condition>; write one condition per on_condition");
           continue;
         }
         has_condition = true;
-        if (!call(c, t.condition)) t.condition.handler = "Unreadable";  // reported already; keeps the checker quiet
+        if (!call(element_of(c), t.condition)) t.condition.handler = "Unreadable";  // reported already; keeps the checker quiet
       } else {
-        unknown(c, n.name(), event ? "action or transition" : "condition, action or transition");
+        unknown(c, n.name, event ? "action or transition" : "condition, action or transition");
       }
     }
     if (!event && !has_condition)
       report(at(n), "<on_condition> of state " + quoted(state) + " needs a <condition> (a handler call returning BOOLEAN)");
   }
 
-  void state(pugi::xml_node n, State& st) {
+  void state(const Element& n, State& st) {
     st.where = at(n);
     auto [name, type, note] = allow_attributes(n, {"name", "type", "note"});
     required(n, name, "name", st.name);
-    if (note) st.note = note.value();
+    if (note) st.note = note->value;
     if (type) {
-      if (auto k = parse_kind(type.value())) st.kind = *k;
+      if (auto k = parse_kind(type->value)) st.kind = *k;
       else
-        report(value_at(type), "unknown state type " + quoted(type.value()) + " of state " + quoted(st.name) +
-                                   " (expected INITIAL_STATE, NORMAL_STATE or FINAL_STATE)");
+        report(value_at(*type), "unknown state type " + quoted(type->value) + " of state " + quoted(st.name) +
+                                    " (expected INITIAL_STATE, NORMAL_STATE or FINAL_STATE)");
     }
-    no_text(n);
-    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
-      if (!element(c, "state")) continue;
-      const char* child = c.name();
-      if (same(child, "on_entry")) calls(c, st.on_entry);
-      else if (same(child, "on_do")) calls(c, st.on_do);
-      else if (same(child, "on_exit")) calls(c, st.on_exit);
-      else if (same(child, "on_event") || same(child, "on_condition")) trigger(c, st.name, st.triggers.emplace_back());
+    XmlEvent c;
+    while (child(n, c)) {
+      if (c.kind == XmlEvent::Kind::Text) stray_text(c, "state");
+      else if (c.name == "on_entry") calls(element_of(c), st.on_entry);
+      else if (c.name == "on_do") calls(element_of(c), st.on_do);
+      else if (c.name == "on_exit") calls(element_of(c), st.on_exit);
+      else if (c.name == "on_event" || c.name == "on_condition") trigger(element_of(c), st.name, st.triggers.emplace_back());
       else unknown(c, "state", "on_entry, on_do, on_exit, on_event or on_condition");
     }
   }
 
-  void sequence(pugi::xml_node n, Sequence& seq) {
+  void sequence(const Element& n, Sequence& seq) {
     seq.where = at(n);
     auto [name] = allow_attributes(n, {"name"});
     required(n, name, "name", seq.name);
-    // A plan's sequence may hold 100,000 states: size the vector once instead of moving them all
-    // each time it grows.
-    // Each state is read in its place in the vector, and moved out again if it is AllStates. The
-    // children are counted by their nodes' type, not their names: the names lie in the text, and
-    // reading 100,000 of them scattered over it was a cache miss each.
-    no_text(n);
-    std::size_t states = 0;
-    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) states += c.type() == pugi::node_element;
-    seq.states.reserve(states);
-    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
-      if (!element(c, "sequence")) continue;
-      if (!is(c, "state")) {
+    // A plan's sequence may hold 100,000 states: the vector is sized once instead of moving them
+    // all each time it grows, and each state is read in its place (and moved out again if it is
+    // AllStates).
+    seq.states.reserve(events_.count_children("state"));
+    XmlEvent c;
+    while (child(n, c)) {
+      if (c.kind == XmlEvent::Kind::Text) {
+        stray_text(c, "sequence");
+        continue;
+      }
+      if (c.name != "state") {
         unknown(c, "sequence", "state");
         continue;
       }
       State& st = seq.states.emplace_back();
-      state(c, st);
+      state(element_of(c), st);
       if (st.name != kAllStates) continue;
       if (seq.all_states)
         report(st.where, "a second AllStates in sequence " + quoted(seq.name) + " (the first is at line " +
@@ -470,29 +462,43 @@ class IsenReader {
     }
   }
 
-  Agent agent(pugi::xml_node n) {
+  Agent agent(const Element& n) {
     Agent a;
     a.where = at(n);
     auto [name, start_sequence, p] = allow_attributes(n, {"name", "start_sequence", "start_priority"});
-    no_children(n);
     required(n, name, "name", a.name);
     required(n, start_sequence, "start_sequence", a.start_sequence, &a.name, "of agent");
     if (p) {
-      auto v = parse_integer(p.value());
+      auto v = parse_integer(p->value);
       if (!v || *v < -1000000 || *v > 1000000)
-        report(value_at(p), "start_priority " + quoted(p.value()) + " of agent " + quoted(a.name) + " is not an integer");
+        report(value_at(*p), "start_priority " + quoted(p->value) + " of agent " + quoted(a.name) + " is not an integer");
       else
         a.start_priority = static_cast<int>(*v);
     }
+    no_children(n);  // after the attributes, which last only until the next event
     return a;
   }
 
+  Events& events_;
   std::string_view source_;
-  LineIndex lines_;
-  std::string buffer_;  // parsed in place by doc_, which points into it
-  pugi::xml_document doc_;
+  const LineIndex& lines_;
   std::vector<Diagnostic> problems_;
+  std::size_t set_at_ = 0;  // where <IsenPropertiesSet> starts
+  std::string call_text_;   // the text of the call being read
 };
+
+std::string syntax_message(const pugi::xml_parse_result& r) {
+  switch (r.status) {
+    case pugi::status_end_element_mismatch: return "XML: closing tag does not match the element it closes";
+    case pugi::status_bad_end_element: return "XML: malformed closing tag";
+    case pugi::status_bad_start_element: return "XML: malformed start tag";
+    case pugi::status_bad_attribute: return "XML: malformed attribute (expected name=\"value\")";
+    case pugi::status_unrecognized_tag: return "XML: unrecognised tag";
+    case pugi::status_no_document_element: return "no root element: expected <Model_Xml>";
+    default: return std::string("XML: ") + r.description();
+  }
+}
+
 
 // Writes XML straight into one string (no DOM): a 1,000-state scenario is about 1 MB, and
 // building pugixml nodes for it cost more than the rest of the translation. The layout is
@@ -606,7 +612,62 @@ void write_state(XmlOut& x, const State& st) {
 
 }  // namespace
 
-Scenario read_isen_xml(std::string_view text, const std::string& filename) { return IsenReader(text, filename).read(); }
+Scenario read_isen_xml_tokens(std::string_view text, const std::string& filename) {
+  LineIndex lines(text, FileName(filename));
+  XmlTokens tokens(text);
+  return IsenReader<XmlTokens>(tokens, text, lines, {}).read();
+}
+
+Scenario read_isen_xml_dom(std::string_view text, const std::string& filename) {
+  LineIndex lines(text, FileName(filename));
+  // Parsed in place so that every name and value points into the buffer at its source offset. An
+  // element's first text is kept in the element instead of a child node (parse_embed_pcdata).
+  std::string buffer(text);
+  pugi::xml_document doc;
+  pugi::xml_parse_result parsed = doc.load_buffer_inplace(buffer.data(), buffer.size(),
+                                                          pugi::parse_default | pugi::parse_embed_pcdata,
+                                                          pugi::encoding_utf8);
+  if (!parsed) {
+    auto off = static_cast<std::size_t>(parsed.offset);
+    std::string message = syntax_message(parsed);
+    if (parsed.status == pugi::status_end_element_mismatch) {
+      std::size_t end = off;
+      while (end < text.size() && text[end] != '>' && text[end] != ' ' && text[end] != '\n') ++end;
+      message = "XML: closing tag </" + std::string(text.substr(off, end - off)) +
+                "> does not match the element it closes";
+    }
+    throw InputError(Diagnostic{lines.at(off), message});
+  }
+  auto offset = [&](const char* p) { return static_cast<std::size_t>(p - buffer.data()); };
+  std::vector<Diagnostic> problems;
+  pugi::xml_node root;
+  for (pugi::xml_node n : doc.children()) {
+    if (n.type() == pugi::node_element) {
+      if (root)
+        problems.push_back({lines.at(offset(n.name()) - 1),
+                            "a second root element <" + std::string(n.name()) + ">; a file holds one <Model_Xml>"});
+      else
+        root = n;
+    } else if (n.type() == pugi::node_pcdata || n.type() == pugi::node_cdata) {
+      problems.push_back({lines.at(offset(n.value())), "text outside the root element"});
+    }
+  }
+  if (!root) {
+    problems.push_back({lines.at(0), "no root element: expected <Model_Xml>"});
+    sort_diagnostics(problems);
+    throw InputError(std::move(problems));
+  }
+  DomEvents events(root, buffer.data());
+  return IsenReader<DomEvents>(events, text, lines, std::move(problems)).read();
+}
+
+Scenario read_isen_xml(std::string_view text, const std::string& filename) {
+  try {
+    return read_isen_xml_tokens(text, filename);
+  } catch (const NeedsDom&) {
+    return read_isen_xml_dom(text, filename);
+  }
+}
 
 std::string write_isen_xml(const Scenario& s) {
   std::size_t states = 0;

@@ -1,5 +1,5 @@
 #pragma once
-// The ISEN scenario file of the seed (Table 3), read and written with pugixml:
+// The ISEN scenario file of the seed (Table 3), read and written:
 //
 //   <Model_Xml xmlns="http://www.Root.com/schema">
 //    <IsenPropertiesSet xmlns="" [name="..."]>
@@ -39,6 +39,13 @@ inline constexpr const char* kIsenNamespace = "http://www.Root.com/schema";
 // unknown types, contents that do not fit their type, handler-call syntax, duplicate names,
 // missing initial states, transitions to unknown states...
 Scenario read_isen_xml(std::string_view text, const std::string& filename);
+
+// The two ways read_isen_xml goes, for the tests and the fuzzer, which compare them:
+// read_isen_xml_tokens reads the text directly (xml_tokens.hpp) and throws NeedsDom
+// (xml_events.hpp) for what it leaves to pugixml; read_isen_xml_dom reads pugixml's DOM of it.
+// read_isen_xml tries the first, then the second.
+Scenario read_isen_xml_tokens(std::string_view text, const std::string& filename);
+Scenario read_isen_xml_dom(std::string_view text, const std::string& filename);
 
 // The scenario as ISEN XML, indented by two spaces, UTF-8, ending with a line break.
 std::string write_isen_xml(const Scenario& scenario);

@@ -1,0 +1,291 @@
+#include "scenario/xml_tokens.hpp"
+
+#include <cstring>
+
+namespace midas::scenario {
+namespace {
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+bool is_name_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c == ':'; }
+bool is_name_char(char c) { return is_name_start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.'; }
+
+bool starts_at(std::string_view t, std::size_t at, std::string_view s) { return t.substr(at, s.size()) == s; }
+
+void append_utf8(std::string& out, unsigned long cp) {
+  if (cp < 0x80) {
+    out += static_cast<char>(cp);
+  } else if (cp < 0x800) {
+    out += static_cast<char>(0xC0 | (cp >> 6));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else if (cp < 0x10000) {
+    out += static_cast<char>(0xE0 | (cp >> 12));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (cp >> 18));
+    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  }
+}
+
+// Decodes the entity at s[i] (an '&') onto `out` and returns the index after it. A form that is
+// not an entity keeps its '&', as pugixml does; a character reference pugixml would turn into
+// a NUL byte or an overflowed number is left to pugixml.
+std::size_t entity(std::string_view s, std::size_t i, std::string& out) {
+  static constexpr struct {
+    std::string_view name;
+    char c;
+  } kNamed[] = {{"lt;", '<'}, {"gt;", '>'}, {"amp;", '&'}, {"quot;", '"'}, {"apos;", '\''}};
+  for (const auto& n : kNamed)
+    if (starts_at(s, i + 1, n.name)) {
+      out += n.c;
+      return i + 1 + n.name.size();
+    }
+  if (i + 1 < s.size() && s[i + 1] == '#') {
+    bool hex = i + 2 < s.size() && s[i + 2] == 'x';
+    std::size_t j = i + (hex ? 3 : 2), first = j;
+    unsigned long cp = 0;
+    for (; j < s.size(); ++j) {
+      char c = s[j];
+      int digit = c >= '0' && c <= '9' ? c - '0'
+                  : hex && c >= 'a' && c <= 'f' ? c - 'a' + 10
+                  : hex && c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                                : -1;
+      if (digit < 0) break;
+      if (j - first >= 7) throw NeedsDom{};
+      cp = cp * (hex ? 16 : 10) + static_cast<unsigned long>(digit);
+    }
+    if (j > first && j < s.size() && s[j] == ';') {
+      if (cp == 0 || cp > 0x10FFFF) throw NeedsDom{};
+      append_utf8(out, cp);
+      return j + 1;
+    }
+  }
+  out += '&';
+  return i + 1;
+}
+
+}  // namespace
+
+XmlTokens::XmlTokens(std::string_view text) : t_(text) {
+  if (std::memchr(t_.data(), '\0', t_.size()) || starts_at(t_, 0, "\xEF\xBB\xBF")) throw NeedsDom{};
+}
+
+std::size_t XmlTokens::name_end(std::size_t from) const {
+  if (from >= t_.size() || !is_name_start(t_[from])) throw NeedsDom{};
+  std::size_t end = from + 1;
+  while (end < t_.size() && is_name_char(t_[end])) ++end;
+  if (end < t_.size() && static_cast<unsigned char>(t_[end]) >= 0x80) throw NeedsDom{};  // pugixml's names go on
+  return end;
+}
+
+void XmlTokens::next(XmlEvent& e) {
+  if (pending_end_) {
+    pending_end_ = false;
+    e.kind = XmlEvent::Kind::End;
+    e.depth = static_cast<int>(open_.size()) + 1;
+    e.name = last_start_;
+    if (open_.empty()) root_done_ = true;
+    return;
+  }
+  for (;;) {
+    if (pos_ >= t_.size()) {
+      if (!root_done_) throw NeedsDom{};  // no root, or elements left open
+      e.kind = XmlEvent::Kind::EndOfDocument;
+      return;
+    }
+    if (t_[pos_] != '<') {
+      if (text_event(e)) return;
+      continue;
+    }
+    if (starts_at(t_, pos_, "<!--")) {
+      std::size_t end = t_.find("-->", pos_ + 4);
+      if (end == std::string_view::npos) throw NeedsDom{};
+      pos_ = end + 3;
+      continue;
+    }
+    if (starts_at(t_, pos_, "<![CDATA[")) {
+      std::size_t end = t_.find("]]>", pos_ + 9);
+      if (end == std::string_view::npos || open_.empty()) throw NeedsDom{};
+      e.kind = XmlEvent::Kind::Text;
+      e.depth = static_cast<int>(open_.size()) + 1;
+      e.at = pos_ + 9;
+      e.cdata = true;
+      e.text = decode_text(pos_ + 9, end, false);
+      pos_ = end + 3;
+      return;
+    }
+    if (starts_at(t_, pos_, "<?")) {
+      // The XML declaration, only at the very start; other processing instructions go to pugixml.
+      std::size_t end = t_.find("?>", 5);
+      if (pos_ != 0 || !starts_at(t_, 0, "<?xml") || t_.size() < 6 || !is_space(t_[5]) || end == std::string_view::npos)
+        throw NeedsDom{};
+      pos_ = end + 2;
+      continue;
+    }
+    if (starts_at(t_, pos_, "</")) {
+      end_tag(e);
+      return;
+    }
+    start_tag(e);
+    return;
+  }
+}
+
+bool XmlTokens::text_event(XmlEvent& e) {
+  std::size_t from = pos_;
+  const void* lt = std::memchr(t_.data() + from, '<', t_.size() - from);
+  std::size_t to = lt ? static_cast<std::size_t>(static_cast<const char*>(lt) - t_.data()) : t_.size();
+  pos_ = to;
+  std::size_t k = from;
+  while (k < to && is_space(t_[k])) ++k;
+  if (k == to) return false;            // blank text is not kept (pugixml without parse_ws_pcdata)
+  if (open_.empty()) throw NeedsDom{};  // text outside the root element
+  e.kind = XmlEvent::Kind::Text;
+  e.depth = static_cast<int>(open_.size()) + 1;
+  e.at = from;
+  e.cdata = false;
+  e.text = decode_text(from, to, true);
+  return true;
+}
+
+std::string_view XmlTokens::decode_text(std::size_t from, std::size_t to, bool entities) {
+  std::string_view raw = t_.substr(from, to - from);
+  std::size_t k = raw.find_first_of(entities ? "&\r" : "\r");
+  if (k == std::string_view::npos) return raw;
+  text_.assign(raw.substr(0, k));
+  while (k < raw.size()) {
+    char c = raw[k];
+    if (c == '\r') {  // "\r\n" and a lone "\r" become "\n"
+      text_ += '\n';
+      k += k + 1 < raw.size() && raw[k + 1] == '\n' ? 2 : 1;
+    } else if (c == '&' && entities) {
+      k = entity(raw, k, text_);
+    } else {
+      text_ += c;
+      ++k;
+    }
+  }
+  return text_;
+}
+
+void XmlTokens::start_tag(XmlEvent& e) {
+  if (root_done_) throw NeedsDom{};  // a second root element
+  std::size_t lt = pos_;
+  std::size_t p = name_end(lt + 1);
+  std::string_view name = t_.substr(lt + 1, p - lt - 1);
+  attributes_.clear();
+  attribute_text_.clear();
+  // First the attributes as they stand in the source; values that need decoding are decoded
+  // afterwards into attribute_text_, which then no longer moves.
+  struct Decode {
+    std::size_t attribute, from, to;
+  };
+  Decode decode[16];
+  std::size_t decodes = 0, decoded_size = 0;
+  bool closes_itself = false;
+  for (;;) {
+    if (p >= t_.size()) throw NeedsDom{};
+    char c = t_[p];
+    if (c == '>') {
+      ++p;
+      break;
+    }
+    if (c == '/') {
+      if (p + 1 >= t_.size() || t_[p + 1] != '>') throw NeedsDom{};
+      p += 2;
+      closes_itself = true;
+      break;
+    }
+    if (!is_space(c)) throw NeedsDom{};
+    while (p < t_.size() && is_space(t_[p])) ++p;
+    if (p < t_.size() && (t_[p] == '>' || t_[p] == '/')) continue;
+    std::size_t name_at = p;
+    p = name_end(p);
+    if (p + 1 >= t_.size() || t_[p] != '=' || (t_[p + 1] != '"' && t_[p + 1] != '\'')) throw NeedsDom{};
+    std::size_t value_at = p + 2;
+    const void* q = std::memchr(t_.data() + value_at, t_[p + 1], t_.size() - value_at);
+    if (!q) throw NeedsDom{};
+    std::size_t value_end = static_cast<std::size_t>(static_cast<const char*>(q) - t_.data());
+    std::string_view raw = t_.substr(value_at, value_end - value_at);
+    if (raw.find('<') != std::string_view::npos) throw NeedsDom{};
+    if (raw.find_first_of("&\t\n\r") != std::string_view::npos) {
+      if (decodes == std::size(decode)) throw NeedsDom{};
+      decode[decodes++] = {attributes_.size(), value_at, value_end};
+      decoded_size += raw.size();
+    }
+    attributes_.push_back({t_.substr(name_at, p - name_at), raw, name_at, value_at});
+    p = value_end + 1;
+  }
+  if (decodes) {
+    attribute_text_.reserve(decoded_size);
+    std::size_t starts[std::size(decode)];
+    for (std::size_t d = 0; d < decodes; ++d) {
+      starts[d] = attribute_text_.size();
+      std::string_view raw = t_.substr(decode[d].from, decode[d].to - decode[d].from);
+      for (std::size_t k = 0; k < raw.size();) {
+        char c = raw[k];
+        if (c == '&') {
+          k = entity(raw, k, attribute_text_);
+        } else if (c == '\r') {  // attribute values: "\r\n" and each tab or line break become one space
+          attribute_text_ += ' ';
+          k += k + 1 < raw.size() && raw[k + 1] == '\n' ? 2 : 1;
+        } else {
+          attribute_text_ += c == '\t' || c == '\n' ? ' ' : c;
+          ++k;
+        }
+      }
+    }
+    for (std::size_t d = 0; d < decodes; ++d) {
+      std::size_t end = d + 1 < decodes ? starts[d + 1] : attribute_text_.size();
+      attributes_[decode[d].attribute].value = std::string_view(attribute_text_).substr(starts[d], end - starts[d]);
+    }
+  }
+  last_start_ = name;
+  pos_ = p;
+  e.kind = XmlEvent::Kind::Start;
+  e.name = name;
+  e.at = lt;
+  e.attributes = attributes_;
+  if (closes_itself) {
+    pending_end_ = true;
+    e.depth = static_cast<int>(open_.size()) + 1;
+  } else {
+    open_.push_back(name);
+    e.depth = static_cast<int>(open_.size());
+  }
+}
+
+void XmlTokens::end_tag(XmlEvent& e) {
+  std::size_t p = name_end(pos_ + 2);
+  std::string_view name = t_.substr(pos_ + 2, p - pos_ - 2);
+  if (open_.empty() || open_.back() != name || p >= t_.size() || t_[p] != '>') throw NeedsDom{};
+  e.kind = XmlEvent::Kind::End;
+  e.depth = static_cast<int>(open_.size());
+  e.name = name;
+  open_.pop_back();
+  if (open_.empty()) root_done_ = true;
+  pos_ = p + 1;
+}
+
+std::size_t XmlTokens::count_children(std::string_view child) const {
+  std::size_t n = 0;
+  const char* p = t_.data() + pos_;
+  const char* end = t_.data() + t_.size();
+  auto word_at = [&](const char* at, std::string_view word) {
+    return static_cast<std::size_t>(end - at) > word.size() && std::memcmp(at, word.data(), word.size()) == 0 &&
+           !is_name_char(at[word.size()]);
+  };
+  while (p < end && (p = static_cast<const char*>(std::memchr(p, '<', static_cast<std::size_t>(end - p))))) {
+    ++p;
+    if (p < end && *p == '/') {
+      if (word_at(p + 1, last_start_)) break;
+    } else if (word_at(p, child)) {
+      ++n;
+    }
+  }
+  return n;
+}
+
+}  // namespace midas::scenario
