@@ -1,36 +1,114 @@
 // Fuzzes the ISEN XML reader: any input is either refused with located diagnostics or read; a
 // scenario that is read writes back to XML that reads as the same scenario, and its DOT and SCXML
-// views can be written.
+// views can be written. The reader's two ways agree: what the direct reading (XmlTokens) does not
+// leave to pugixml, it reads as pugixml's DOM does, to the same scenario at the same places or to
+// the same diagnostics.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <optional>
 #include <string_view>
+#include <vector>
 
 #include "common/diagnostic.hpp"
 #include "scenario/dot.hpp"
 #include "scenario/isen_xml.hpp"
 #include "scenario/scxml.hpp"
+#include "scenario/xml_events.hpp"
+
+namespace {
+
+using namespace midas;
+using namespace midas::scenario;
+
+void add(std::vector<int>& out, const SourceLocation& l) {
+  out.push_back(l.line);
+  out.push_back(l.column);
+}
+void add_calls(std::vector<int>& out, const std::vector<HandlerCall>& calls) {
+  for (const auto& c : calls) add(out, c.where);
+}
+void add_state(std::vector<int>& out, const State& st) {
+  add(out, st.where);
+  add_calls(out, st.on_entry);
+  add_calls(out, st.on_do);
+  add_calls(out, st.on_exit);
+  for (const auto& t : st.triggers) {
+    add(out, t.where);
+    add(out, t.next_state_where);
+    add(out, t.condition.where);
+    add_calls(out, t.actions);
+  }
+}
+// Every location of a scenario, which operator== leaves aside.
+std::vector<int> locations(const Scenario& s) {
+  std::vector<int> out;
+  for (const auto& v : s.variables) add(out, v.where);
+  for (const auto& seq : s.sequences) {
+    add(out, seq.where);
+    if (seq.all_states) add_state(out, *seq.all_states);
+    for (const auto& st : seq.states) add_state(out, st);
+  }
+  for (const auto& a : s.agents) add(out, a.where);
+  return out;
+}
+
+struct Outcome {
+  std::optional<Scenario> scenario;
+  std::vector<Diagnostic> problems;
+};
+
+bool same(const Outcome& a, const Outcome& b) {
+  if (a.scenario.has_value() != b.scenario.has_value()) return false;
+  if (a.scenario) return *a.scenario == *b.scenario && locations(*a.scenario) == locations(*b.scenario);
+  if (a.problems.size() != b.problems.size()) return false;
+  for (std::size_t i = 0; i < a.problems.size(); ++i) {
+    const Diagnostic &x = a.problems[i], &y = b.problems[i];
+    if (x.where.line != y.where.line || x.where.column != y.where.column || x.message != y.message) return false;
+  }
+  return true;
+}
+
+template <class Read>
+Outcome outcome(Read read, std::string_view text) {
+  Outcome o;
+  try {
+    o.scenario = read(text, "fuzz.xml");
+  } catch (const InputError& e) {
+    o.problems = e.diagnostics();
+  }
+  return o;
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string_view text(reinterpret_cast<const char*>(data), size);
-  midas::scenario::Scenario s;
   try {
-    s = midas::scenario::read_isen_xml(text, "fuzz.xml");
-  } catch (const midas::InputError& e) {
+    Outcome direct = outcome(read_isen_xml_tokens, text);
+    if (!same(direct, outcome(read_isen_xml_dom, text))) std::abort();
+  } catch (const NeedsDom&) {
+    // left to pugixml, as read_isen_xml does
+  }
+
+  Scenario s;
+  try {
+    s = read_isen_xml(text, "fuzz.xml");
+  } catch (const InputError& e) {
     for (const auto& d : e.diagnostics())
       if (d.where.file != "fuzz.xml" || d.where.line < 1 || d.where.column < 1 || d.message.empty()) std::abort();
     (void)e.format(text);
     return 0;
   }
-  std::string xml = midas::scenario::write_isen_xml(s);
-  midas::scenario::Scenario again;
+  std::string xml = write_isen_xml(s);
+  Scenario again;
   try {
-    again = midas::scenario::read_isen_xml(xml, "again.xml");
-  } catch (const midas::InputError&) {
+    again = read_isen_xml(xml, "again.xml");
+  } catch (const InputError&) {
     std::abort();  // what the writer wrote must read back
   }
   if (!(again == s)) std::abort();
-  (void)midas::scenario::write_dot(s);
-  (void)midas::scenario::write_scxml(s);
+  (void)write_dot(s);
+  (void)write_scxml(s);
   return 0;
 }
