@@ -93,8 +93,8 @@ int load_once(const std::string& path) {
   long f0 = minor_faults();
   auto t0 = Clock::now();
   double c0 = cpu_seconds();
-  std::string text = read_file(path);
-  scenario::Scenario sc = scenario::read_isen_xml(text, path);
+  FileText file(path);  // as `midas exec` reads it
+  scenario::Scenario sc = scenario::read_isen_xml(file.text(), path);
   double c1 = cpu_seconds();
   exec::CompiledScenario compiled = exec::compile(sc, handlers);
   double c2 = cpu_seconds();
@@ -227,8 +227,8 @@ int main(int argc, char** argv) {
   for (int i = 0; i < runs; ++i) {
     auto t0 = Clock::now();
     double c0 = cpu_seconds();
-    std::string text = read_file(path);
-    scenario::Scenario sc = scenario::read_isen_xml(text, path);
+    FileText file(path);
+    scenario::Scenario sc = scenario::read_isen_xml(file.text(), path);
     double read = seconds_since(t0), read_c = cpu_seconds() - c0;
     auto t1 = Clock::now();
     double c1 = cpu_seconds();

@@ -104,7 +104,8 @@ int run(const Options& o) {
     std::cerr << "midas exec: error: --tick-ms must be a positive number of milliseconds (at most an hour)\n";
     return cli::kInputError;
   }
-  std::string text = read_file(o.scenario);
+  FileText file(o.scenario);  // mapped, not copied: a plan's scenario may be tens of MB
+  std::string_view text = file.text();
   exec::CompiledScenario compiled;
   try {
     scenario::Scenario sc = scenario::read_isen_xml(text, o.scenario);

@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <utility>
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -56,6 +58,38 @@ std::string read_file(const std::string& path) {
   }
   ::close(fd);
   return text;
+}
+
+FileText::FileText(const std::string& path) {
+  std::error_code ec;
+  int fd = std::filesystem::is_directory(path, ec) ? -1 : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  struct stat st {};
+  if (fd >= 0 && ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+    void* p = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+    if (p != MAP_FAILED) {
+      mapped_ = static_cast<const char*>(p);
+      size_ = static_cast<std::size_t>(st.st_size);
+    }
+  }
+  if (fd >= 0) ::close(fd);
+  if (!mapped_) read_ = read_file(path);  // and its errors
+}
+
+FileText::~FileText() {
+  if (mapped_) ::munmap(const_cast<char*>(mapped_), size_);
+}
+
+FileText::FileText(FileText&& other) noexcept
+    : mapped_(std::exchange(other.mapped_, nullptr)), size_(std::exchange(other.size_, 0)), read_(std::move(other.read_)) {}
+
+FileText& FileText::operator=(FileText&& other) noexcept {
+  if (this != &other) {
+    if (mapped_) ::munmap(const_cast<char*>(mapped_), size_);
+    mapped_ = std::exchange(other.mapped_, nullptr);
+    size_ = std::exchange(other.size_, 0);
+    read_ = std::move(other.read_);
+  }
+  return *this;
 }
 
 void write_file_atomically(const std::string& path, std::string_view contents) {

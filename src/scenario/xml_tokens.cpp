@@ -1,13 +1,34 @@
 #include "scenario/xml_tokens.hpp"
 
+#include <array>
 #include <cstring>
 
 namespace midas::scenario {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
-bool is_name_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c == ':'; }
-bool is_name_char(char c) { return is_name_start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.'; }
+// Character classes, looked up in one table: the tokenizer tests every byte of the file.
+enum : unsigned char {
+  kSpace = 1,       // blanks as XML counts them
+  kNameStart = 2,   // may start a name (ASCII only: pugixml's names go on beyond it)
+  kName = 4,        // may follow in a name
+  kValueStop = 8,   // ends a plain run in an attribute value: quotes, '&', '<', tab, line breaks
+  kTextStop = 16,   // ends a plain run in text: '&', '\r'
+};
+constexpr auto kClasses = [] {
+  std::array<unsigned char, 256> t{};
+  for (unsigned char c : {' ', '\t', '\n', '\r'}) t[c] |= kSpace;
+  for (int c = 'a'; c <= 'z'; ++c) t[c] |= kNameStart | kName;
+  for (int c = 'A'; c <= 'Z'; ++c) t[c] |= kNameStart | kName;
+  for (int c = '0'; c <= '9'; ++c) t[c] |= kName;
+  for (unsigned char c : {'_', ':'}) t[c] |= kNameStart | kName;
+  for (unsigned char c : {'-', '.'}) t[c] |= kName;
+  for (unsigned char c : {'"', '\'', '&', '<', '\t', '\n', '\r'}) t[c] |= kValueStop;
+  for (unsigned char c : {'&', '\r'}) t[c] |= kTextStop;
+  return t;
+}();
+bool has(char c, unsigned char cls) { return (kClasses[static_cast<unsigned char>(c)] & cls) != 0; }
+bool is_space(char c) { return has(c, kSpace); }
+bool is_name_char(char c) { return has(c, kName); }
 
 bool starts_at(std::string_view t, std::size_t at, std::string_view s) { return t.substr(at, s.size()) == s; }
 
@@ -73,7 +94,7 @@ XmlTokens::XmlTokens(std::string_view text) : t_(text) {
 }
 
 std::size_t XmlTokens::name_end(std::size_t from) const {
-  if (from >= t_.size() || !is_name_start(t_[from])) throw NeedsDom{};
+  if (from >= t_.size() || !has(t_[from], kNameStart)) throw NeedsDom{};
   std::size_t end = from + 1;
   while (end < t_.size() && is_name_char(t_[end])) ++end;
   if (end < t_.size() && static_cast<unsigned char>(t_[end]) >= 0x80) throw NeedsDom{};  // pugixml's names go on
@@ -99,13 +120,19 @@ void XmlTokens::next(XmlEvent& e) {
       if (text_event(e)) return;
       continue;
     }
-    if (starts_at(t_, pos_, "<!--")) {
-      std::size_t end = t_.find("-->", pos_ + 4);
-      if (end == std::string_view::npos) throw NeedsDom{};
-      pos_ = end + 3;
-      continue;
+    char second = pos_ + 1 < t_.size() ? t_[pos_ + 1] : '\0';
+    if (second == '/') {
+      end_tag(e);
+      return;
     }
-    if (starts_at(t_, pos_, "<![CDATA[")) {
+    if (second == '!') {
+      if (starts_at(t_, pos_, "<!--")) {
+        std::size_t end = t_.find("-->", pos_ + 4);
+        if (end == std::string_view::npos) throw NeedsDom{};
+        pos_ = end + 3;
+        continue;
+      }
+      if (!starts_at(t_, pos_, "<![CDATA[")) throw NeedsDom{};  // a DOCTYPE, or no markup pugixml knows
       std::size_t end = t_.find("]]>", pos_ + 9);
       if (end == std::string_view::npos || open_.empty()) throw NeedsDom{};
       e.kind = XmlEvent::Kind::Text;
@@ -116,7 +143,7 @@ void XmlTokens::next(XmlEvent& e) {
       pos_ = end + 3;
       return;
     }
-    if (starts_at(t_, pos_, "<?")) {
+    if (second == '?') {
       // The XML declaration, only at the very start; other processing instructions go to pugixml.
       std::size_t end = t_.find("?>", 5);
       if (pos_ != 0 || !starts_at(t_, 0, "<?xml") || t_.size() < 6 || !is_space(t_[5]) || end == std::string_view::npos)
@@ -124,24 +151,22 @@ void XmlTokens::next(XmlEvent& e) {
       pos_ = end + 2;
       continue;
     }
-    if (starts_at(t_, pos_, "</")) {
-      end_tag(e);
-      return;
-    }
     start_tag(e);
     return;
   }
 }
 
 bool XmlTokens::text_event(XmlEvent& e) {
-  std::size_t from = pos_;
-  const void* lt = std::memchr(t_.data() + from, '<', t_.size() - from);
+  std::size_t from = pos_, k = pos_;
+  while (k < t_.size() && is_space(t_[k])) ++k;
+  if (k == t_.size() || t_[k] == '<') {  // blank text is not kept (pugixml without parse_ws_pcdata)
+    pos_ = k;
+    return false;
+  }
+  if (open_.empty()) throw NeedsDom{};  // text outside the root element
+  const void* lt = std::memchr(t_.data() + k, '<', t_.size() - k);
   std::size_t to = lt ? static_cast<std::size_t>(static_cast<const char*>(lt) - t_.data()) : t_.size();
   pos_ = to;
-  std::size_t k = from;
-  while (k < to && is_space(t_[k])) ++k;
-  if (k == to) return false;            // blank text is not kept (pugixml without parse_ws_pcdata)
-  if (open_.empty()) throw NeedsDom{};  // text outside the root element
   e.kind = XmlEvent::Kind::Text;
   e.depth = static_cast<int>(open_.size()) + 1;
   e.at = from;
@@ -152,8 +177,9 @@ bool XmlTokens::text_event(XmlEvent& e) {
 
 std::string_view XmlTokens::decode_text(std::size_t from, std::size_t to, bool entities) {
   std::string_view raw = t_.substr(from, to - from);
-  std::size_t k = raw.find_first_of(entities ? "&\r" : "\r");
-  if (k == std::string_view::npos) return raw;
+  std::size_t k = 0;
+  while (k < raw.size() && !(has(raw[k], kTextStop) && (entities || raw[k] == '\r'))) ++k;
+  if (k == raw.size()) return raw;
   text_.assign(raw.substr(0, k));
   while (k < raw.size()) {
     char c = raw[k];
@@ -204,13 +230,19 @@ void XmlTokens::start_tag(XmlEvent& e) {
     std::size_t name_at = p;
     p = name_end(p);
     if (p + 1 >= t_.size() || t_[p] != '=' || (t_[p + 1] != '"' && t_[p + 1] != '\'')) throw NeedsDom{};
-    std::size_t value_at = p + 2;
-    const void* q = std::memchr(t_.data() + value_at, t_[p + 1], t_.size() - value_at);
-    if (!q) throw NeedsDom{};
-    std::size_t value_end = static_cast<std::size_t>(static_cast<const char*>(q) - t_.data());
+    const char quote = t_[p + 1];
+    std::size_t value_at = p + 2, value_end = value_at;
+    bool plain = true;  // nothing to decode
+    for (;; ++value_end) {
+      if (value_end >= t_.size()) throw NeedsDom{};
+      char c = t_[value_end];
+      if (!has(c, kValueStop)) continue;
+      if (c == quote) break;
+      if (c == '<') throw NeedsDom{};
+      if (c != '"' && c != '\'') plain = false;
+    }
     std::string_view raw = t_.substr(value_at, value_end - value_at);
-    if (raw.find('<') != std::string_view::npos) throw NeedsDom{};
-    if (raw.find_first_of("&\t\n\r") != std::string_view::npos) {
+    if (!plain) {
       if (decodes == std::size(decode)) throw NeedsDom{};
       decode[decodes++] = {attributes_.size(), value_at, value_end};
       decoded_size += raw.size();
@@ -270,20 +302,17 @@ void XmlTokens::end_tag(XmlEvent& e) {
 }
 
 std::size_t XmlTokens::count_children(std::string_view child) const {
-  std::size_t n = 0;
+  // memmem skips ahead on the longer pattern: some three times faster than stopping at every '<'.
   const char* p = t_.data() + pos_;
   const char* end = t_.data() + t_.size();
-  auto word_at = [&](const char* at, std::string_view word) {
-    return static_cast<std::size_t>(end - at) > word.size() && std::memcmp(at, word.data(), word.size()) == 0 &&
-           !is_name_char(at[word.size()]);
-  };
-  while (p < end && (p = static_cast<const char*>(std::memchr(p, '<', static_cast<std::size_t>(end - p))))) {
-    ++p;
-    if (p < end && *p == '/') {
-      if (word_at(p + 1, last_start_)) break;
-    } else if (word_at(p, child)) {
-      ++n;
-    }
+  std::string close = "</" + std::string(last_start_);
+  if (const void* at = ::memmem(p, static_cast<std::size_t>(end - p), close.data(), close.size()))
+    end = static_cast<const char*>(at);
+  std::string open = "<" + std::string(child);
+  std::size_t n = 0;
+  while (const void* at = ::memmem(p, static_cast<std::size_t>(end - p), open.data(), open.size())) {
+    p = static_cast<const char*>(at) + open.size();
+    n += p == end || !is_name_char(*p);
   }
   return n;
 }

@@ -1,0 +1,1 @@
+midas_add_test(common_files_test SOURCES files_test.cpp DEPS midas::common)
