@@ -1,15 +1,24 @@
 #include "common/diagnostic.hpp"
 
+#include <mutex>
 #include <ostream>
+#include <set>
 
 namespace midas {
 namespace {
 
-// The name given last on this thread: a reader makes a location per node from one file's name,
-// and they all share it.
-std::shared_ptr<const std::string> shared_name(std::string_view name) {
-  thread_local std::shared_ptr<const std::string> last;
-  if (!last || *last != name) last = std::make_shared<const std::string>(name);
+// The one copy of `name`, kept until the process ends (and never destroyed, so that no static
+// destructor can leave a location pointing nowhere). The name given last on this thread is found
+// without the lock: a reader names one file many times.
+const std::string* interned_name(std::string_view name) {
+  thread_local const std::string* last = nullptr;
+  if (last && *last == name) return last;
+  static std::mutex lock;
+  static auto* names = new std::set<std::string, std::less<>>();
+  std::lock_guard<std::mutex> hold(lock);
+  auto it = names->find(name);
+  if (it == names->end()) it = names->emplace(name).first;
+  last = &*it;
   return last;
 }
 
@@ -43,7 +52,7 @@ std::string join_messages(const std::vector<Diagnostic>& ds) {
 FileName::FileName(const std::string& name) : FileName(std::string_view(name)) {}
 FileName::FileName(const char* name) : FileName(std::string_view(name ? name : "")) {}
 FileName::FileName(std::string_view name) {
-  if (!name.empty()) name_ = shared_name(name);
+  if (!name.empty()) name_ = interned_name(name);
 }
 
 const std::string& FileName::str() const {

@@ -4,7 +4,7 @@
 // followed by the source line and a caret under the column.
 #include <compare>
 #include <iosfwd>
-#include <memory>
+#include <memory>  // for the files that include it through this header
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -14,7 +14,9 @@ namespace midas {
 
 // The name of a source file, shared by every location in that file instead of copied into each:
 // a 100,000-state scenario holds half a million locations, and copying the name into each cost
-// more than parsing its XML. Reads like a const std::string.
+// more than parsing its XML. Reads like a const std::string. Each distinct name is kept once for
+// the life of the process (a program reads few files), so that a location is 16 bytes and copying
+// one copies a pointer, with no reference count to update.
 class FileName {
  public:
   FileName() = default;
@@ -39,7 +41,7 @@ class FileName {
   friend std::ostream& operator<<(std::ostream& out, const FileName& f);
 
  private:
-  std::shared_ptr<const std::string> name_;  // null: no file
+  const std::string* name_ = nullptr;  // null: no file
 };
 
 struct SourceLocation {

@@ -88,6 +88,13 @@ struct Element {
 
 Element element_of(const XmlEvent& e) { return {e.name, e.at, e.depth, e.attributes}; }
 
+// Element and attribute names are short: comparing inline beats a call to memcmp per test.
+bool same(std::string_view a, const char* b) {
+  for (char c : a)
+    if (*b++ != c) return false;
+  return *b == '\0';
+}
+
 // Builds the Scenario from a stream of XML events (xml_events.hpp), reporting every problem at
 // its place. `Events` is XmlTokens (the text read directly) or DomEvents (pugixml's tree).
 template <class Events>
@@ -139,14 +146,14 @@ class IsenReader {
     events_.next(e);
     if (e.kind != XmlEvent::Kind::Start) fail(lines_.at(0), "no root element: expected <Model_Xml>");
     Element root = element_of(e);
-    if (root.name != "Model_Xml")
+    if (!same(root.name, "Model_Xml"))
       fail(at(root), "the root element is <" + std::string(root.name) + ">, expected <Model_Xml>");
     no_attributes(root);
     bool has_set = false;
     while (child(root, e)) {
       if (e.kind == XmlEvent::Kind::Text) {
         stray_text(e, "Model_Xml");
-      } else if (e.name == "IsenPropertiesSet") {
+      } else if (same(e.name, "IsenPropertiesSet")) {
         if (has_set) {
           report(at(e), "a second <IsenPropertiesSet>; <Model_Xml> holds one");
         } else {
@@ -214,7 +221,7 @@ class IsenReader {
     std::array<const XmlAttribute*, N> found{};
     for (const XmlAttribute& a : n.attributes) {
       std::size_t k = 0;
-      while (k < N && a.name != names[k]) ++k;
+      while (k < N && !same(a.name, names[k])) ++k;
       if (k < N) {
         if (!found[k]) found[k] = &a;
         continue;
@@ -253,16 +260,16 @@ class IsenReader {
     XmlEvent c;
     while (child(set, c)) {
       if (c.kind == XmlEvent::Kind::Text) stray_text(c, "IsenPropertiesSet");
-      else if (c.name == "constant" || c.name == "variable") scenario.variables.push_back(variable(element_of(c)));
-      else if (c.name == "sequence") sequence(element_of(c), scenario.sequences.emplace_back());
-      else if (c.name == "agent") scenario.agents.push_back(agent(element_of(c)));
+      else if (same(c.name, "constant") || same(c.name, "variable")) scenario.variables.push_back(variable(element_of(c)));
+      else if (same(c.name, "sequence")) sequence(element_of(c), scenario.sequences.emplace_back());
+      else if (same(c.name, "agent")) scenario.agents.push_back(agent(element_of(c)));
       else unknown(c, "IsenPropertiesSet", "constant, variable, sequence or agent");
     }
   }
 
   Variable variable(const Element& n) {
     Variable v;
-    v.constant = n.name == "constant";
+    v.constant = same(n.name, "constant");
     v.where = at(n);
     variable_attributes(n, v);
     no_children(n);  // after the attributes, which last only until the next event
@@ -352,7 +359,7 @@ class IsenReader {
     while (child(block, c)) {
       if (c.kind == XmlEvent::Kind::Text) {
         stray_text(c, block.name);
-      } else if (c.name == "action") {
+      } else if (same(c.name, "action")) {
         if (!call(element_of(c), out.emplace_back())) out.pop_back();
       } else {
         unknown(c, block.name, "action");
@@ -362,7 +369,7 @@ class IsenReader {
 
   void trigger(const Element& n, const std::string& state, Trigger& t) {
     t.where = at(n);
-    bool event = n.name == "on_event";
+    bool event = same(n.name, "on_event");
     t.kind = event ? Trigger::Kind::Event : Trigger::Kind::Condition;
     if (event) {
       auto [name, note] = allow_attributes(n, {"name", "note"});
@@ -377,9 +384,9 @@ class IsenReader {
     while (child(n, c)) {
       if (c.kind == XmlEvent::Kind::Text) {
         stray_text(c, n.name);
-      } else if (c.name == "action") {
+      } else if (same(c.name, "action")) {
         if (!call(element_of(c), t.actions.emplace_back())) t.actions.pop_back();
-      } else if (c.name == "transition") {
+      } else if (same(c.name, "transition")) {
         if (has_transition) {
           report(at(c), "a second <transition> in one " + tag(n.name) + "; a trigger leads to one state");
           continue;
@@ -395,7 +402,7 @@ class IsenReader {
         }
         if (note) t.note = note->value;
         no_children(tr);
-      } else if (!event && c.name == "condition") {
+      } else if (!event && same(c.name, "condition")) {
         if (has_condition) {
           report(at(c), "a second <condition> in one <on_condition>; write one condition per on_condition");
           continue;
@@ -424,10 +431,10 @@ class IsenReader {
     XmlEvent c;
     while (child(n, c)) {
       if (c.kind == XmlEvent::Kind::Text) stray_text(c, "state");
-      else if (c.name == "on_entry") calls(element_of(c), st.on_entry);
-      else if (c.name == "on_do") calls(element_of(c), st.on_do);
-      else if (c.name == "on_exit") calls(element_of(c), st.on_exit);
-      else if (c.name == "on_event" || c.name == "on_condition") trigger(element_of(c), st.name, st.triggers.emplace_back());
+      else if (same(c.name, "on_entry")) calls(element_of(c), st.on_entry);
+      else if (same(c.name, "on_do")) calls(element_of(c), st.on_do);
+      else if (same(c.name, "on_exit")) calls(element_of(c), st.on_exit);
+      else if (same(c.name, "on_event") || same(c.name, "on_condition")) trigger(element_of(c), st.name, st.triggers.emplace_back());
       else unknown(c, "state", "on_entry, on_do, on_exit, on_event or on_condition");
     }
   }
@@ -446,7 +453,7 @@ class IsenReader {
         stray_text(c, "sequence");
         continue;
       }
-      if (c.name != "state") {
+      if (!same(c.name, "state")) {
         unknown(c, "sequence", "state");
         continue;
       }

@@ -2,6 +2,9 @@
 
 #include <array>
 #include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace midas::scenario {
 namespace {
@@ -292,7 +295,11 @@ void XmlTokens::start_tag(XmlEvent& e) {
 void XmlTokens::end_tag(XmlEvent& e) {
   std::size_t p = name_end(pos_ + 2);
   std::string_view name = t_.substr(pos_ + 2, p - pos_ - 2);
-  if (open_.empty() || open_.back() != name || p >= t_.size() || t_[p] != '>') throw NeedsDom{};
+  if (open_.empty() || p >= t_.size() || t_[p] != '>') throw NeedsDom{};
+  std::string_view open = open_.back();
+  if (open.size() != name.size()) throw NeedsDom{};
+  for (std::size_t k = 0; k < name.size(); ++k)  // short names: inline beats a call to memcmp
+    if (open[k] != name[k]) throw NeedsDom{};
   e.kind = XmlEvent::Kind::End;
   e.depth = static_cast<int>(open_.size());
   e.name = name;
@@ -302,17 +309,42 @@ void XmlTokens::end_tag(XmlEvent& e) {
 }
 
 std::size_t XmlTokens::count_children(std::string_view child) const {
-  // memmem skips ahead on the longer pattern: some three times faster than stopping at every '<'.
+  // One pass over the element's text, 16 bytes at a time: a byte is looked at more closely only
+  // where '<' stands before the first two letters of "<child" or of "</name" (the element's
+  // end). Stopping at every '<' (one in 17 bytes of a plan's scenario) cost three times as much.
   const char* p = t_.data() + pos_;
-  const char* end = t_.data() + t_.size();
-  std::string close = "</" + std::string(last_start_);
-  if (const void* at = ::memmem(p, static_cast<std::size_t>(end - p), close.data(), close.size()))
-    end = static_cast<const char*>(at);
-  std::string open = "<" + std::string(child);
+  const char* const end = t_.data() + t_.size();
+  std::string open = "<" + std::string(child), close = "</" + std::string(last_start_);
+  auto word_at = [&](const char* at, const std::string& word) {
+    return static_cast<std::size_t>(end - at) > word.size() && std::memcmp(at, word.data(), word.size()) == 0 &&
+           !is_name_char(at[word.size()]);
+  };
   std::size_t n = 0;
-  while (const void* at = ::memmem(p, static_cast<std::size_t>(end - p), open.data(), open.size())) {
-    p = static_cast<const char*>(at) + open.size();
-    n += p == end || !is_name_char(*p);
+#if defined(__SSE2__)
+  const __m128i lt = _mm_set1_epi8('<'), open1 = _mm_set1_epi8(open[1]), open2 = _mm_set1_epi8(open[2]),
+                slash = _mm_set1_epi8('/'), close2 = _mm_set1_epi8(close[2]);
+  auto eq = [](const char* at, __m128i c) {
+    return static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(at)), c)));
+  };
+  for (; end - p >= 18; p += 16) {
+    unsigned first = eq(p, lt);
+    if (!first) continue;
+    unsigned opens = first & eq(p + 1, open1) & eq(p + 2, open2);
+    unsigned closes = first & eq(p + 1, slash) & eq(p + 2, close2);
+    for (unsigned m = opens | closes; m; m &= m - 1) {
+      const char* at = p + __builtin_ctz(m);
+      if (at[1] == '/') {
+        if (word_at(at, close)) return n;
+      } else {
+        n += word_at(at, open);
+      }
+    }
+  }
+#endif
+  for (; p < end; ++p) {
+    if (*p != '<') continue;
+    if (word_at(p, close)) return n;
+    n += word_at(p, open);
   }
   return n;
 }
