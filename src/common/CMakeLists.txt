@@ -1,1 +1,1 @@
-midas_add_library(common SOURCES diagnostic.cpp files.cpp yaml_depth.cpp)
+midas_add_library(common SOURCES diagnostic.cpp files.cpp huge_pages.cpp yaml_depth.cpp)

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "common/huge_pages.hpp"
 #include "exec/compiled.hpp"
 #include "scenario/name_index.hpp"
 
@@ -66,6 +67,11 @@ class Compiler {
     out_.args.reserve(2 * states);
     out_.literals.reserve(2 * states);
     out_.triggers.reserve(states);
+    advise_huge_pages(out_.states);
+    advise_huge_pages(out_.calls);
+    advise_huge_pages(out_.args);
+    advise_huge_pages(out_.literals);
+    advise_huge_pages(out_.triggers);
   }
 
   void compile_variables() {

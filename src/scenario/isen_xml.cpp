@@ -7,6 +7,7 @@
 
 #include <pugixml.hpp>
 
+#include "common/huge_pages.hpp"
 #include "scenario/check.hpp"
 #include "scenario/dom_events.hpp"
 #include "scenario/handler_call.hpp"
@@ -447,6 +448,7 @@ class IsenReader {
     // all each time it grows, and each state is read in its place (and moved out again if it is
     // AllStates).
     seq.states.reserve(events_.count_children("state"));
+    advise_huge_pages(seq.states);
     XmlEvent c;
     while (child(n, c)) {
       if (c.kind == XmlEvent::Kind::Text) {

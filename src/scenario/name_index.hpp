@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "common/huge_pages.hpp"
+
 namespace midas::scenario {
 
 class NameIndex {
@@ -20,9 +22,13 @@ class NameIndex {
   void reset(std::size_t count) {
     std::size_t capacity = 16;
     while (capacity < count * 2) capacity *= 2;
+    slots_.clear();
+    slots_.reserve(capacity);
+    advise_huge_pages(slots_);
     slots_.assign(capacity, Slot{});
     names_.clear();
     names_.reserve(count);
+    advise_huge_pages(names_);
     mask_ = capacity - 1;
   }
   // Adds `name` with `id`; when the name is there already, leaves the table as is and returns the

@@ -170,5 +170,20 @@ TEST(XmlTokens, EventsInDocumentOrder) {
             "1 </a\n");
 }
 
+// The hint a sequence reserves its states by: "<state" up to the sequence's end tag, past the
+// 16-byte blocks the count goes by, and not "<states" nor what follows the end.
+TEST(XmlTokens, CountsTheChildrenAheadForReserving) {
+  std::string states;
+  for (int i = 0; i < 40; ++i) states += i % 3 ? "<state name=\"s\"/>" : "\n  <state\tname=\"t\"></state>";
+  std::string xml = "<a><sequence name=\"x\">" + states + "<states/><!-- <state --></sequence><state/></a>";
+  XmlTokens tokens(xml);
+  XmlEvent e;
+  do tokens.next(e);
+  while (!(e.kind == XmlEvent::Kind::Start && e.name == "sequence"));
+  EXPECT_EQ(tokens.count_children("state"), 41u);  // the one in the comment counts: a hint
+  tokens.next(e);
+  EXPECT_EQ(tokens.count_children("state"), 0u);  // inside the first <state>: up to its "</state", none
+}
+
 }  // namespace
 }  // namespace midas::scenario
