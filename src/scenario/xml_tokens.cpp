@@ -97,11 +97,14 @@ XmlTokens::XmlTokens(std::string_view text) : t_(text) {
 }
 
 std::size_t XmlTokens::name_end(std::size_t from) const {
-  if (from >= t_.size() || !has(t_[from], kNameStart)) throw NeedsDom{};
-  std::size_t end = from + 1;
-  while (end < t_.size() && is_name_char(t_[end])) ++end;
-  if (end < t_.size() && static_cast<unsigned char>(t_[end]) >= 0x80) throw NeedsDom{};  // pugixml's names go on
-  return end;
+  const char* const begin = t_.data();
+  const char* const stop = begin + t_.size();
+  const char* p = begin + from;
+  if (p >= stop || !has(*p, kNameStart)) throw NeedsDom{};
+  do ++p;
+  while (p < stop && is_name_char(*p));
+  if (p < stop && static_cast<unsigned char>(*p) >= 0x80) throw NeedsDom{};  // pugixml's names go on
+  return static_cast<std::size_t>(p - begin);
 }
 
 void XmlTokens::next(XmlEvent& e) {
@@ -293,19 +296,20 @@ void XmlTokens::start_tag(XmlEvent& e) {
 }
 
 void XmlTokens::end_tag(XmlEvent& e) {
-  std::size_t p = name_end(pos_ + 2);
-  std::string_view name = t_.substr(pos_ + 2, p - pos_ - 2);
-  if (open_.empty() || p >= t_.size() || t_[p] != '>') throw NeedsDom{};
-  std::string_view open = open_.back();
-  if (open.size() != name.size()) throw NeedsDom{};
+  // Well formed, it names the open element and closes at once: compared as it stands, without
+  // scanning a name. Anything else (a blank before '>', a mismatch) goes to pugixml.
+  if (open_.empty()) throw NeedsDom{};
+  std::string_view name = open_.back();
+  std::size_t at = pos_ + 2, close = at + name.size();
+  if (close >= t_.size() || t_[close] != '>') throw NeedsDom{};
   for (std::size_t k = 0; k < name.size(); ++k)  // short names: inline beats a call to memcmp
-    if (open[k] != name[k]) throw NeedsDom{};
+    if (t_[at + k] != name[k]) throw NeedsDom{};
   e.kind = XmlEvent::Kind::End;
   e.depth = static_cast<int>(open_.size());
   e.name = name;
   open_.pop_back();
   if (open_.empty()) root_done_ = true;
-  pos_ = p + 1;
+  pos_ = close + 1;
 }
 
 std::size_t XmlTokens::count_children(std::string_view child) const {
