@@ -15,8 +15,9 @@ namespace midas {
 // The name of a source file, shared by every location in that file instead of copied into each:
 // a 100,000-state scenario holds half a million locations, and copying the name into each cost
 // more than parsing its XML. Reads like a const std::string. Each distinct name is kept once for
-// the life of the process (a program reads few files), so that a location is 16 bytes and copying
-// one copies a pointer, with no reference count to update.
+// the life of the process, so that a location is 16 bytes and copying one copies a pointer, with
+// no reference count to update: a program names few sources (the supervisor, which names each
+// plan's scenario after its goal, keeps one string per distinct goal).
 class FileName {
  public:
   FileName() = default;
