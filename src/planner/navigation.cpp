@@ -212,28 +212,37 @@ void Navigation::reachable_without_moving(const Variable& v, const Word* state) 
   }
 }
 
-void Navigation::dijkstra(const Variable& v, const Word* state, int source) {
+// Cheapest routes from `source` over the edges `usable` accepts: distance[p] and the edge that
+// reached p (via, when given).
+template <typename Usable>
+void Navigation::cheapest_routes(const Variable& v, int source, Usable usable, Cost* distance, int* via) const {
   const int n = static_cast<int>(v.places.size());
-  std::fill(distance_.begin(), distance_.begin() + n, kDeadEnd);
-  std::fill(via_.begin(), via_.begin() + n, -1);
+  std::fill(distance, distance + n, kDeadEnd);
+  if (via) std::fill(via, via + n, -1);
   using Item = std::pair<Cost, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  distance_[source] = 0;
+  distance[source] = 0;
   open.push({0, source});
   while (!open.empty()) {
     auto [d, p] = open.top();
     open.pop();
-    if (d > distance_[p]) continue;
+    if (d > distance[p]) continue;
     for (int e = v.edges_begin[p]; e < v.edges_begin[p + 1]; ++e) {
       const Edge& edge = v.edges[e];
       const Operator& op = task_.operators[edge.op];
       Cost next = d + op.cost;
-      if (next >= distance_[edge.to] || !enabled(state, op, v.places[p])) continue;
-      distance_[edge.to] = next;
-      via_[edge.to] = e;
+      if (next >= distance[edge.to] || !usable(op, v.places[p])) continue;
+      distance[edge.to] = next;
+      if (via) via[edge.to] = e;
       open.push({next, edge.to});
     }
   }
+}
+
+void Navigation::dijkstra(const Variable& v, const Word* state, int source) {
+  cheapest_routes(
+      v, source, [&](const Operator& op, FactId from) { return enabled(state, op, from); }, distance_.data(),
+      via_.data());
 }
 
 void Navigation::macros(const Word* state, std::vector<MacroMove>& out) {
@@ -285,22 +294,7 @@ Cost Navigation::static_distance(int variable, int from, int to) {
   std::vector<Cost>& row = v.static_rows[from];
   if (row.empty()) {
     row.assign(v.places.size(), kDeadEnd);
-    using Item = std::pair<Cost, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-    row[from] = 0;
-    open.push({0, from});
-    while (!open.empty()) {
-      auto [d, p] = open.top();
-      open.pop();
-      if (d > row[p]) continue;
-      for (int e = v.edges_begin[p]; e < v.edges_begin[p + 1]; ++e) {
-        Cost next = d + task_.operators[v.edges[e].op].cost;
-        if (next < row[v.edges[e].to]) {
-          row[v.edges[e].to] = next;
-          open.push({next, v.edges[e].to});
-        }
-      }
-    }
+    cheapest_routes(v, from, [](const Operator&, FactId) { return true; }, row.data(), nullptr);
   }
   return row[to];
 }

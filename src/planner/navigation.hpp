@@ -80,6 +80,8 @@ class Navigation {
   bool enabled(const Word* state, const Operator& move, FactId from) const;
   void reachable_without_moving(const Variable& v, const Word* state);
   void dijkstra(const Variable& v, const Word* state, int source);
+  template <typename Usable>
+  void cheapest_routes(const Variable& v, int source, Usable usable, Cost* distance, int* via) const;
 
   const Task& task_;
   std::vector<Variable> variables_;
