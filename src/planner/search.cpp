@@ -99,7 +99,7 @@ struct Node {
   Cost g = kDeadEnd;
   Cost h = 0;
   StateId parent = -1;
-  OperatorId op = -1;  // the operator that led here, or macro_step(i) for macros_[i]
+  OperatorId op = -1;  // the operator that led here, or macro_step(i) for the i-th macro move generated
   bool closed = false;
   // A macro move's successor is first queued with the bound h(parent) - cost, which is admissible
   // (h(parent) <= h*(parent) <= cost + h*(child)); most are never evaluated, as their f is too high.
