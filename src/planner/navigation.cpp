@@ -171,7 +171,7 @@ Navigation::Navigation(const Task& task)
   }
 
   reached_.assign(facts, 0);
-  unsatisfied_.assign(ops, 0);
+  not_fired_.assign(ops, 0);
   std::size_t most = 0;
   for (const auto& v : variables_) most = std::max(most, v.places.size());
   distance_.assign(most, 0);
@@ -191,21 +191,17 @@ bool Navigation::enabled(const Word* state, const Operator& move, FactId from) c
 // ignoring deletions and negative preconditions (so it never misses one).
 void Navigation::reachable_without_moving(const Variable& v, const Word* state) {
   const int facts = task_.num_facts();
-  queue_.clear();
-  for (FactId f = 0; f < facts; ++f) {
-    reached_[f] = test(state, f) ? 1 : 0;
-    if (reached_[f]) queue_.push_back(f);
-  }
+  for (FactId f = 0; f < facts; ++f) reached_[f] = test(state, f) ? 1 : 0;
   // Few place-free operators in the domains that have navigation: a fixpoint over them is cheap.
   bool grew = true;
-  for (OperatorId o : v.place_free) unsatisfied_[o] = 1;
+  for (OperatorId o : v.place_free) not_fired_[o] = 1;
   while (grew) {
     grew = false;
     for (OperatorId o : v.place_free) {
-      if (!unsatisfied_[o]) continue;
+      if (!not_fired_[o]) continue;
       const Operator& op = task_.operators[o];
       if (!std::all_of(op.pre.begin(), op.pre.end(), [&](FactId f) { return reached_[f]; })) continue;
-      unsatisfied_[o] = 0;
+      not_fired_[o] = 0;
       for (FactId f : op.add)
         if (!reached_[f]) reached_[f] = 1, grew = true;
     }

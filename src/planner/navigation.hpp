@@ -93,7 +93,7 @@ class Navigation {
   RelaxedReachability probe_;
   // Scratch space for one state.
   std::vector<char> reached_;
-  std::vector<int> unsatisfied_, queue_;
+  std::vector<char> not_fired_;  // per place-free operator, in reachable_without_moving
   std::vector<Cost> distance_;
   std::vector<int> via_;         // place -> edge index that reached it
   std::vector<char> target_;
