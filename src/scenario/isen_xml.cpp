@@ -619,6 +619,9 @@ void write_state(XmlOut& x, const State& st) {
   x.close();
 }
 
+// From this size on (some 20,000 states) the model is built on huge pages.
+constexpr std::size_t kLargeText = std::size_t{4} << 20;
+
 }  // namespace
 
 Scenario read_isen_xml_tokens(std::string_view text, const std::string& filename) {
@@ -671,6 +674,8 @@ Scenario read_isen_xml_dom(std::string_view text, const std::string& filename) {
 }
 
 Scenario read_isen_xml(std::string_view text, const std::string& filename) {
+  // The model takes some 3.5 bytes per byte of XML, in small blocks (a state is four).
+  HugePageHeap heap(text.size() >= kLargeText ? 4 * text.size() : 0);
   try {
     return read_isen_xml_tokens(text, filename);
   } catch (const NeedsDom&) {
