@@ -89,11 +89,10 @@ struct Element {
 
 Element element_of(const XmlEvent& e) { return {e.name, e.at, e.depth, e.attributes}; }
 
-// Element and attribute names are short: comparing inline beats a call to memcmp per test.
-bool same(std::string_view a, const char* b) {
-  for (char c : a)
-    if (*b++ != c) return false;
-  return *b == '\0';
+// Element and attribute names are tested against several in turn: lengths first, which tells
+// most apart (on_entry, on_do, on_exit, on_event, on_condition) without looking at a letter.
+bool same(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size()) == 0;
 }
 
 // Builds the Scenario from a stream of XML events (xml_events.hpp), reporting every problem at
@@ -218,7 +217,7 @@ class IsenReader {
   // `names` (null when absent): one walk over the attributes instead of one look-up per name.
   // The first of repeated attributes counts, as with pugixml's attribute().
   template <std::size_t N>
-  std::array<const XmlAttribute*, N> allow_attributes(const Element& n, const char* const (&names)[N]) {
+  std::array<const XmlAttribute*, N> allow_attributes(const Element& n, const std::string_view (&names)[N]) {
     std::array<const XmlAttribute*, N> found{};
     for (const XmlAttribute& a : n.attributes) {
       std::size_t k = 0;
@@ -234,11 +233,11 @@ class IsenReader {
   void no_attributes(const Element& n) {
     for (const XmlAttribute& a : n.attributes) unknown_attribute(n, a, nullptr, 0);
   }
-  void unknown_attribute(const Element& n, const XmlAttribute& a, const char* const* names, std::size_t count) {
+  void unknown_attribute(const Element& n, const XmlAttribute& a, const std::string_view* names, std::size_t count) {
     std::string_view name = a.name;
     if (name == "xmlns" || name.substr(0, 6) == "xmlns:") return;
     std::string list;
-    for (std::size_t k = 0; k < count; ++k) list += std::string(list.empty() ? "" : ", ") + names[k];
+    for (std::size_t k = 0; k < count; ++k) list.append(list.empty() ? "" : ", ").append(names[k]);
     report(at(a), "unknown attribute " + std::string(name) + " on " + tag(n.name) +
                       (list.empty() ? std::string(" (it takes none)") : " (expected " + list + ")"));
   }
