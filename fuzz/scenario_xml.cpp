@@ -15,43 +15,14 @@
 #include "scenario/isen_xml.hpp"
 #include "scenario/scxml.hpp"
 #include "scenario/xml_events.hpp"
+#include "../tests/support/scenario_locations.hpp"
 
 namespace {
 
 using namespace midas;
 using namespace midas::scenario;
 
-void add(std::vector<int>& out, const SourceLocation& l) {
-  out.push_back(l.line);
-  out.push_back(l.column);
-}
-void add_calls(std::vector<int>& out, const std::vector<HandlerCall>& calls) {
-  for (const auto& c : calls) add(out, c.where);
-}
-void add_state(std::vector<int>& out, const State& st) {
-  add(out, st.where);
-  add_calls(out, st.on_entry);
-  add_calls(out, st.on_do);
-  add_calls(out, st.on_exit);
-  for (const auto& t : st.triggers) {
-    add(out, t.where);
-    add(out, t.next_state_where);
-    add(out, t.condition.where);
-    add_calls(out, t.actions);
-  }
-}
-// Every location of a scenario, which operator== leaves aside.
-std::vector<int> locations(const Scenario& s) {
-  std::vector<int> out;
-  for (const auto& v : s.variables) add(out, v.where);
-  for (const auto& seq : s.sequences) {
-    add(out, seq.where);
-    if (seq.all_states) add_state(out, *seq.all_states);
-    for (const auto& st : seq.states) add_state(out, st);
-  }
-  for (const auto& a : s.agents) add(out, a.where);
-  return out;
-}
+using midas::testing::locations;
 
 struct Outcome {
   std::optional<Scenario> scenario;

@@ -12,36 +12,12 @@
 #include "scenario/isen_xml.hpp"
 #include "scenario/xml_events.hpp"
 #include "scenario/xml_tokens.hpp"
+#include "../support/scenario_locations.hpp"
 
 namespace midas::scenario {
 namespace {
 
-void add(std::vector<int>& out, const SourceLocation& l) {
-  out.push_back(l.line);
-  out.push_back(l.column);
-}
-void add_state(std::vector<int>& out, const State& st) {
-  add(out, st.where);
-  for (const auto* calls : {&st.on_entry, &st.on_do, &st.on_exit})
-    for (const auto& c : *calls) add(out, c.where);
-  for (const auto& t : st.triggers) {
-    add(out, t.where);
-    add(out, t.next_state_where);
-    add(out, t.condition.where);
-    for (const auto& c : t.actions) add(out, c.where);
-  }
-}
-std::vector<int> locations(const Scenario& s) {
-  std::vector<int> out;
-  for (const auto& v : s.variables) add(out, v.where);
-  for (const auto& seq : s.sequences) {
-    add(out, seq.where);
-    if (seq.all_states) add_state(out, *seq.all_states);
-    for (const auto& st : seq.states) add_state(out, st);
-  }
-  for (const auto& a : s.agents) add(out, a.where);
-  return out;
-}
+using midas::testing::locations;
 
 // "read" or every diagnostic, each as line:col: message.
 std::string outcome(Scenario (*read)(std::string_view, const std::string&), const std::string& xml,
