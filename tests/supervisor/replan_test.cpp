@@ -73,6 +73,20 @@ MissionReport run(const std::string& dir, const std::string& goal, std::vector<s
   return mission.run(goal, rec);
 }
 
+// The living-door slow to open (10 minutes): the robot drives round rather than open it.
+const std::string kSlowToOpen = "open: true, opening_time: 600";
+const std::string kSensedSlowToOpen = "open: true, sensor: true, opening_time: 600";
+
+// The migralgine brought in a copy of the SAM flat where `door` has `fields` in place of its
+// "open: true" (a sensor, a door the arm cannot open, one slow to open), under `faults`.
+MissionReport bring_with_door(const std::string& door, const std::string& fields, std::vector<std::string> faults,
+                              Recorder& rec, MissionOptions o = {}) {
+  SamCopy sam(door, fields);
+  o.faults = std::move(faults);
+  Mission mission(sam.dir(), o);
+  return mission.run("bring migralgine to the person", rec);
+}
+
 TEST(Replan, NoReplanWhenTheWorldAgrees) {
   Recorder rec;
   MissionReport r = run(kSam, "bring migralgine to the person", {}, rec);
@@ -87,9 +101,8 @@ TEST(Replan, NoReplanWhenTheWorldAgrees) {
 // The living-room door closes while the robot drives along the corridor; opening it would take
 // longer (here) than the way round through the hall, so the new plan drives round.
 TEST(Replan, ADoorClosedMidRouteLeadsToADetour) {
-  SamCopy sam("living-door", "open: true, opening_time: 600");
   Recorder rec;
-  MissionReport r = run(sam.dir(), "bring migralgine to the person", {"door-closed=living-door@40"}, rec);
+  MissionReport r = bring_with_door("living-door", kSlowToOpen, {"door-closed=living-door@40"}, rec);
   EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
   ASSERT_EQ(r.replans.size(), 1u);
   EXPECT_EQ(r.replans[0].reason, "the living-door is closed");
@@ -148,9 +161,8 @@ TEST(Replan, TheOtherScenesAreSearchedNearestFirst) {
 // The kitchen door closed and one the arm cannot open: the robot stops in front of it, holding the
 // migralgine, and says why.
 TEST(Replan, AnImpossibleGoalStopsSafelyWithTheReason) {
-  SamCopy sam("kitchen-door", "open: true, openable: false");
   Recorder rec;
-  MissionReport r = run(sam.dir(), "bring migralgine to the person", {"door-closed=kitchen-door"}, rec);
+  MissionReport r = bring_with_door("kitchen-door", "open: true, openable: false", {"door-closed=kitchen-door"}, rec);
   EXPECT_EQ(r.outcome, MissionOutcome::Unsolvable);
   EXPECT_EQ(r.cause, "the kitchen door is closed and I cannot open it");
   ASSERT_FALSE(r.messages.empty());
@@ -166,10 +178,9 @@ TEST(Replan, AnImpossibleGoalStopsSafelyWithTheReason) {
 // for the table, and waits for someone to open it; reported open at 100 s, it plans again and
 // brings the migralgine.
 TEST(Replan, StoppedByAClosedSensedDoorItWaitsForItToBeOpened) {
-  SamCopy sam("kitchen-door", "open: true, openable: false, sensor: true");
   Recorder rec;
-  MissionReport r = run(sam.dir(), "bring migralgine to the person",
-                        {"door-closed=kitchen-door", "door-opened=kitchen-door@100"}, rec);
+  MissionReport r = bring_with_door("kitchen-door", "open: true, openable: false, sensor: true",
+                                    {"door-closed=kitchen-door", "door-opened=kitchen-door@100"}, rec);
   EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
   ASSERT_EQ(r.replans.size(), 2u);
   EXPECT_EQ(r.replans[0].reason, "the kitchen-door was reported closed");
@@ -183,13 +194,11 @@ TEST(Replan, StoppedByAClosedSensedDoorItWaitsForItToBeOpened) {
 
 // Nobody opens it: after MissionOptions::door_wait the robot stops and says why, where it waited.
 TEST(Replan, AWaitForADoorThatStaysClosedEndsWithTheReason) {
-  SamCopy sam("kitchen-door", "open: true, openable: false, sensor: true");
   Recorder rec;
   MissionOptions o;
-  o.faults = {"door-closed=kitchen-door"};
   o.door_wait = std::chrono::seconds(30);
-  Mission mission(sam.dir(), o);
-  MissionReport r = mission.run("bring migralgine to the person", rec);
+  MissionReport r =
+      bring_with_door("kitchen-door", "open: true, openable: false, sensor: true", {"door-closed=kitchen-door"}, rec, o);
   EXPECT_EQ(r.outcome, MissionOutcome::Unsolvable);
   EXPECT_EQ(r.cause, "the kitchen door is closed and I cannot open it");
   ASSERT_FALSE(r.messages.empty());
@@ -251,11 +260,9 @@ TEST(Replan, EachPlanHasItsTraceFile) {
 // new plan goes round through the hall from where the robot stands; it never drives to the
 // closed door. Without the sensor the same fault is found at the door, later and farther.
 TEST(Replan, ADoorSensorsReportStopsTheDriveAndReplansFromWhereItStands) {
-  SamCopy sensed("living-door", "open: true, sensor: true, opening_time: 600");
-  SamCopy blind("living-door", "open: true, opening_time: 600");
   Recorder rec, blind_rec;
-  MissionReport r = run(sensed.dir(), "bring migralgine to the person", {"door-closed=living-door@40"}, rec);
-  MissionReport b = run(blind.dir(), "bring migralgine to the person", {"door-closed=living-door@40"}, blind_rec);
+  MissionReport r = bring_with_door("living-door", kSensedSlowToOpen, {"door-closed=living-door@40"}, rec);
+  MissionReport b = bring_with_door("living-door", kSlowToOpen, {"door-closed=living-door@40"}, blind_rec);
   EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
   ASSERT_EQ(r.replans.size(), 1u);
   EXPECT_EQ(r.replans[0].reason, "the living-door was reported closed");
@@ -276,9 +283,8 @@ TEST(Replan, ADoorSensorsReportStopsTheDriveAndReplansFromWhereItStands) {
 // is not stopped halfway for a door across the flat); the next action is refused at its entry,
 // and the robot replans from the table before it moves.
 TEST(Replan, AWorldChangeDuringAnArmActionRefusesTheNextActionAndReplans) {
-  SamCopy sensed("living-door", "open: true, sensor: true, opening_time: 600");
   Recorder rec;
-  MissionReport r = run(sensed.dir(), "bring migralgine to the person", {"door-closed=living-door@20"}, rec);
+  MissionReport r = bring_with_door("living-door", kSensedSlowToOpen, {"door-closed=living-door@20"}, rec);
   EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
   ASSERT_EQ(r.replans.size(), 1u);
   EXPECT_EQ(r.replans[0].reason, "the living-door was reported closed");
@@ -295,9 +301,8 @@ TEST(Replan, AWorldChangeDuringAnArmActionRefusesTheNextActionAndReplans) {
 
 // A door the plan does not cross closes: the sensor's report changes nothing.
 TEST(Replan, AWorldChangeThatTheRestOfThePlanDoesNotMindIsNoReplan) {
-  SamCopy sensed("bedroom-door", "open: true, sensor: true");
   Recorder rec;
-  MissionReport r = run(sensed.dir(), "bring migralgine to the person", {"door-closed=bedroom-door@20"}, rec);
+  MissionReport r = bring_with_door("bedroom-door", "open: true, sensor: true", {"door-closed=bedroom-door@20"}, rec);
   EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
   EXPECT_TRUE(r.replans.empty());
   EXPECT_EQ(r.plan_length, 14u);
@@ -321,11 +326,10 @@ TEST(Replan, AnArmFailureIsPlannedAroundFromTheArmsActualState) {
 // the robot turns towards the hall), then opens again while the robot is on that detour. The way
 // through the living-door is now much shorter: the drive stops and the robot goes back to it.
 TEST(Replan, ADoorReopenedDuringADetourLeadsBackToTheShortWay) {
-  SamCopy sensed("living-door", "open: true, sensor: true, opening_time: 600");
   Recorder rec, detour_rec;
-  MissionReport r = run(sensed.dir(), "bring migralgine to the person",
-                        {"door-closed=living-door@40", "door-opened=living-door@42"}, rec);
-  MissionReport detour = run(sensed.dir(), "bring migralgine to the person", {"door-closed=living-door@40"}, detour_rec);
+  MissionReport r = bring_with_door("living-door", kSensedSlowToOpen,
+                                    {"door-closed=living-door@40", "door-opened=living-door@42"}, rec);
+  MissionReport detour = bring_with_door("living-door", kSensedSlowToOpen, {"door-closed=living-door@40"}, detour_rec);
   EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
   ASSERT_EQ(r.replans.size(), 2u);
   EXPECT_EQ(r.replans[0].reason, "the living-door was reported closed");
@@ -345,10 +349,9 @@ TEST(Replan, ADoorReopenedDuringADetourLeadsBackToTheShortWay) {
 // replan. Here the living-door reopens when the robot, on its detour, is halfway to the hall:
 // going back would save less than MissionOptions::reopen_saving_s.
 TEST(Replan, ADoorReopenedWhenItSavesLittleIsNoReplan) {
-  SamCopy sensed("living-door", "open: true, sensor: true, opening_time: 600");
   Recorder rec;
-  MissionReport r = run(sensed.dir(), "bring migralgine to the person",
-                        {"door-closed=living-door@40", "door-opened=living-door@50"}, rec);
+  MissionReport r = bring_with_door("living-door", kSensedSlowToOpen,
+                                    {"door-closed=living-door@40", "door-opened=living-door@50"}, rec);
   EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
   ASSERT_EQ(r.replans.size(), 1u);
   EXPECT_EQ(r.replans[0].reason, "the living-door was reported closed");
