@@ -1,6 +1,7 @@
 // `midas run ROBOT_DIR --goal "bring migralgine to the person"`: the whole job. Extracts the
 // initial state from the world model, plans, translates, executes on the simulated robot, prints
 // one line per state with the simulated time, checks the goal in the world and prints a summary.
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -43,6 +44,8 @@ struct Options {
   double time_limit = 30;
   double max_minutes = 60;
   int max_replans = 3;
+  double door_wait_s = seconds(supervisor::MissionOptions{}.door_wait);
+  int reopen_saving_s = supervisor::MissionOptions{}.reopen_saving_s;
   std::string heuristic = "lmcut";
   bool quiet = false;
   std::string broker, prefix = "midas";
@@ -64,9 +67,20 @@ class ProgressPrinter : public supervisor::MissionObserver {
     flush();
   }
   void replanned(std::string_view reason, int attempt, const supervisor::MissionPlan& p) override {
-    if (!o_.quiet)
-      std::printf("replanning (%d/%d): %.*s\n", attempt, o_.max_replans, static_cast<int>(reason.size()), reason.data());
+    attempting(reason, attempt);
     planned(p);
+  }
+  // Said at once, so that the person is not left guessing between the attempt and the outcome.
+  void replan_failed(std::string_view reason, int attempt, std::string_view why, std::string_view door) override {
+    attempting(reason, attempt);
+    if (o_.quiet) return;
+    std::printf("replan %d found no plan: %.*s; ", attempt, static_cast<int>(why.size()), why.data());
+    if (door.empty())
+      std::printf("the mission ends\n");
+    else
+      std::printf("waiting up to %g s for the %.*s to be reported open\n", o_.door_wait_s, static_cast<int>(door.size()),
+                  door.data());
+    flush();
   }
   void state_entered(std::string_view state, std::string_view note, supervisor::Duration time) override {
     if (o_.quiet) return;
@@ -84,6 +98,10 @@ class ProgressPrinter : public supervisor::MissionObserver {
  private:
   void flush() {
     if (o_.realtime) std::fflush(stdout);
+  }
+  void attempting(std::string_view reason, int attempt) {
+    if (!o_.quiet)
+      std::printf("replanning (%d/%d): %.*s\n", attempt, o_.max_replans, static_cast<int>(reason.size()), reason.data());
   }
   void save(const supervisor::MissionPlan& p) {
     cli::emit(o_.save + "/problem.pddl", p.problem_pddl);
@@ -122,6 +140,12 @@ int run(const Options& o) {
   mo.answer_timeout_s = o.answer_timeout;
   if (o.max_replans < 0) throw InputError(Diagnostic{{"--max-replans", 0, 0}, "must be 0 or more"});
   mo.max_replans = o.max_replans;
+  if (!(o.door_wait_s >= 0)) throw InputError(Diagnostic{{"--door-wait", 0, 0}, "must be 0 or more seconds"});
+  // Longer than the mission may last is as long as it lasts (and a huge number no overflow).
+  double door_wait_s = std::min(o.door_wait_s, o.max_minutes * 60);
+  mo.door_wait = std::chrono::duration_cast<supervisor::Duration>(std::chrono::duration<double>(door_wait_s));
+  if (o.reopen_saving_s < 0) throw InputError(Diagnostic{{"--reopen-saving", 0, 0}, "must be 0 or more seconds"});
+  mo.reopen_saving_s = o.reopen_saving_s;
   supervisor::Mission mission(o.dir, mo);
 
   ProgressPrinter printer(o);
@@ -174,6 +198,12 @@ const cli::Registrar reg{
        app.add_option("--max-minutes", o->max_minutes, "Abandon the mission after this much run time (default 60)");
        app.add_option("--max-replans", o->max_replans,
                       "Replans allowed when the world disagrees with the plan (default 3; 0: none)");
+       app.add_option("--door-wait", o->door_wait_s,
+                      "No plan past a closed door that has a sensor: wait this long (simulated seconds) for it to "
+                      "be reported open, then plan again (default 300; 0: stop at once)");
+       app.add_option("--reopen-saving", o->reopen_saving_s,
+                      "A door reported open that the plan goes round: turn back only if the new plan is shorter "
+                      "by more than SECONDS of the domain's cost (default 10)");
        app.add_flag("-q,--quiet", o->quiet, "Print only the outcome and the summary");
        // Issue 8: the components as services over MQTT (docs/mqtt.md).
        app.add_option("--broker", o->broker,

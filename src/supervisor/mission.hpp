@@ -127,6 +127,11 @@ class MissionObserver {
   // A new plan after the world disagreed (attempt 1, 2, ...), before it runs. By default it is
   // passed on to planned().
   virtual void replanned(std::string_view /*reason*/, int /*attempt*/, const MissionPlan& plan) { planned(plan); }
+  // A replan (attempt 1, 2, ...) that found no plan: `why` in words (the report's cause). The robot
+  // then waits for `awaited_door` to be reported open (up to MissionOptions::door_wait) and plans
+  // again; empty, the mission ends.
+  virtual void replan_failed(std::string_view /*reason*/, int /*attempt*/, std::string_view /*why*/,
+                             std::string_view /*awaited_door*/) {}
   // A state of the scenario was entered; `note` is the translator's description of the action.
   virtual void state_entered(std::string_view /*state*/, std::string_view /*note*/, Duration /*time*/) {}
   // What the display shows the person, and the executor's log lines (kind "display" or "log").

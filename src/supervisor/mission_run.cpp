@@ -170,6 +170,7 @@ MissionReport MissionRun::run() {
     report_.planning_seconds += a.plan.planning_seconds;
     if (a.solved.outcome != planner::SearchOutcome::PlanFound) {
       std::string door = report_no_plan(a, st, attempt);
+      if (attempt > 0) observer_.replan_failed(report_.replans.back().reason, attempt, report_.cause, door);
       std::optional<std::string> reopened = door.empty() ? std::nullopt : wait_for_door(door);
       if (!reopened) {
         if (attempt > 0) tell("I have stopped: " + report_.cause);

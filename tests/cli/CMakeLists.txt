@@ -1,3 +1,5 @@
 # Issue 2: `midas` must load no HTTP, MQTT or TLS library (they are midas-net's, docs/cli.md).
 add_test(NAME cli.midas_needs_no_network_library
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:midas> -P ${CMAKE_CURRENT_SOURCE_DIR}/no_network_library.cmake)
+
+midas_add_test(cli_run_test SOURCES run_test.cpp DEPS midas::common)

@@ -29,6 +29,7 @@ const std::string& kSam = midas::testing::kSamDir;
 struct Recorder : supervisor::MissionObserver {
   std::vector<std::string> states;
   std::vector<std::string> replans;  // "attempt: reason"
+  std::vector<std::string> failed_replans;  // "attempt: reason: why [awaited door]"
   int plans = 0;
   double last_x = 0, last_y = 0;
   bool base_moving = false;
@@ -37,6 +38,10 @@ struct Recorder : supervisor::MissionObserver {
   void replanned(std::string_view reason, int attempt, const supervisor::MissionPlan& p) override {
     replans.push_back(std::to_string(attempt) + ": " + std::string(reason));
     planned(p);
+  }
+  void replan_failed(std::string_view reason, int attempt, std::string_view why, std::string_view door) override {
+    failed_replans.push_back(std::to_string(attempt) + ": " + std::string(reason) + ": " + std::string(why) + " [" +
+                             std::string(door) + "]");
   }
   void state_entered(std::string_view state, std::string_view, supervisor::Duration) override {
     states.emplace_back(state);
@@ -168,6 +173,8 @@ TEST(Replan, AnImpossibleGoalStopsSafelyWithTheReason) {
   ASSERT_FALSE(r.messages.empty());
   EXPECT_EQ(r.messages.back(), "I have stopped: the kitchen door is closed and I cannot open it");
   EXPECT_EQ(r.replans.size(), 1u);
+  ASSERT_EQ(rec.failed_replans.size(), 1u);  // told as it happens, before the mission ends
+  EXPECT_EQ(rec.failed_replans[0], "1: the kitchen-door is closed: the kitchen door is closed and I cannot open it []");
   EXPECT_TRUE(has(r.final_facts, "(clamp-holds migralgine)"));
   EXPECT_FALSE(has(r.final_facts, "(position migralgine pt5)"));
   EXPECT_GT(rec.last_y, 4.65);  // still in the kitchen, in front of the door
@@ -203,6 +210,9 @@ TEST(Replan, AWaitForADoorThatStaysClosedEndsWithTheReason) {
   EXPECT_EQ(r.cause, "the kitchen door is closed and I cannot open it");
   ASSERT_FALSE(r.messages.empty());
   EXPECT_EQ(r.messages.back(), "I have stopped: the kitchen door is closed and I cannot open it");
+  ASSERT_EQ(rec.failed_replans.size(), 1u);
+  EXPECT_EQ(rec.failed_replans[0],
+            "1: the kitchen-door was reported closed: the kitchen door is closed and I cannot open it [kitchen-door]");
   EXPECT_GE(r.simulated, std::chrono::seconds(30));
   EXPECT_LT(r.simulated, std::chrono::seconds(40));
   EXPECT_TRUE(has(r.final_facts, "(mobile-base pt1 abm)"));  // it never set off
