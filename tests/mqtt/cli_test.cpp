@@ -46,6 +46,10 @@ TEST(ComponentCli, ErrorsNameTheOption) {
   CliRun faults = midas("run --goal 'bring migralgine to the person' --broker mqtt://127.0.0.1:1 --fault arm-fails");
   EXPECT_EQ(faults.status, 2);
   EXPECT_NE(faults.out.find("--fault"), std::string::npos) << faults.out;
+  // The run options reach midas-net with the rest of the command line, which checks them there.
+  CliRun wait = midas("run --goal 'bring migralgine to the person' --broker mqtt://127.0.0.1:1 --door-wait -1");
+  EXPECT_EQ(wait.status, 2);
+  EXPECT_NE(wait.out.find("--door-wait: error: must be 0 or more seconds"), std::string::npos) << wait.out;
 }
 
 TEST(ComponentCli, NoBrokerIsAFailureThatSaysSo) {
