@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "broker.hpp"
 #include "cli.hpp"
@@ -37,19 +39,20 @@ TEST(ComponentCli, RunThroughTheBrokerPrintsWhatTheInProcessRunPrints) {
 }
 
 TEST(ComponentCli, ErrorsNameTheOption) {
-  CliRun bad = midas("component base --broker http://127.0.0.1:1");
-  EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.out.find("--broker"), std::string::npos) << bad.out;
-  CliRun unknown = midas("component wheel --broker mqtt://127.0.0.1:1");
-  EXPECT_EQ(unknown.status, 2);
-  EXPECT_NE(unknown.out.find("unknown component 'wheel'"), std::string::npos) << unknown.out;
-  CliRun faults = midas("run --goal 'bring migralgine to the person' --broker mqtt://127.0.0.1:1 --fault arm-fails");
-  EXPECT_EQ(faults.status, 2);
-  EXPECT_NE(faults.out.find("--fault"), std::string::npos) << faults.out;
-  // The run options reach midas-net with the rest of the command line, which checks them there.
-  CliRun wait = midas("run --goal 'bring migralgine to the person' --broker mqtt://127.0.0.1:1 --door-wait -1");
-  EXPECT_EQ(wait.status, 2);
-  EXPECT_NE(wait.out.find("--door-wait: error: must be 0 or more seconds"), std::string::npos) << wait.out;
+  const std::string run = "run --goal 'bring migralgine to the person' --broker mqtt://127.0.0.1:1";
+  // Each command line, and what its error says. The run options reach midas-net with the rest of
+  // the command line, which checks them there (--door-wait).
+  const std::pair<std::string, std::string> refused[] = {
+      {"component base --broker http://127.0.0.1:1", "--broker"},
+      {"component wheel --broker mqtt://127.0.0.1:1", "unknown component 'wheel'"},
+      {run + " --fault arm-fails", "--fault"},
+      {run + " --door-wait -1", "--door-wait: error: must be 0 or more seconds"},
+  };
+  for (const auto& [args, error] : refused) {
+    CliRun r = midas(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.out.find(error), std::string::npos) << args << ": " << r.out;
+  }
 }
 
 TEST(ComponentCli, NoBrokerIsAFailureThatSaysSo) {
