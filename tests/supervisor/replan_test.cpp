@@ -29,6 +29,7 @@ const std::string& kSam = midas::testing::kSamDir;
 struct Recorder : supervisor::MissionObserver {
   std::vector<std::string> states;
   std::vector<std::string> replans;  // "attempt: reason"
+  std::vector<std::string> failed_replans;  // "attempt: reason: why [awaited door]"
   int plans = 0;
   double last_x = 0, last_y = 0;
   bool base_moving = false;
@@ -37,6 +38,10 @@ struct Recorder : supervisor::MissionObserver {
   void replanned(std::string_view reason, int attempt, const supervisor::MissionPlan& p) override {
     replans.push_back(std::to_string(attempt) + ": " + std::string(reason));
     planned(p);
+  }
+  void replan_failed(std::string_view reason, int attempt, std::string_view why, std::string_view door) override {
+    failed_replans.push_back(std::to_string(attempt) + ": " + std::string(reason) + ": " + std::string(why) + " [" +
+                             std::string(door) + "]");
   }
   void state_entered(std::string_view state, std::string_view, supervisor::Duration) override {
     states.emplace_back(state);
@@ -73,6 +78,20 @@ MissionReport run(const std::string& dir, const std::string& goal, std::vector<s
   return mission.run(goal, rec);
 }
 
+// The living-door slow to open (10 minutes): the robot drives round rather than open it.
+const std::string kSlowToOpen = "open: true, opening_time: 600";
+const std::string kSensedSlowToOpen = "open: true, sensor: true, opening_time: 600";
+
+// The migralgine brought in a copy of the SAM flat where `door` has `fields` in place of its
+// "open: true" (a sensor, a door the arm cannot open, one slow to open), under `faults`.
+MissionReport bring_with_door(const std::string& door, const std::string& fields, std::vector<std::string> faults,
+                              Recorder& rec, MissionOptions o = {}) {
+  SamCopy sam(door, fields);
+  o.faults = std::move(faults);
+  Mission mission(sam.dir(), o);
+  return mission.run("bring migralgine to the person", rec);
+}
+
 TEST(Replan, NoReplanWhenTheWorldAgrees) {
   Recorder rec;
   MissionReport r = run(kSam, "bring migralgine to the person", {}, rec);
@@ -87,9 +106,8 @@ TEST(Replan, NoReplanWhenTheWorldAgrees) {
 // The living-room door closes while the robot drives along the corridor; opening it would take
 // longer (here) than the way round through the hall, so the new plan drives round.
 TEST(Replan, ADoorClosedMidRouteLeadsToADetour) {
-  SamCopy sam("living-door", "open: true, opening_time: 600");
   Recorder rec;
-  MissionReport r = run(sam.dir(), "bring migralgine to the person", {"door-closed=living-door@40"}, rec);
+  MissionReport r = bring_with_door("living-door", kSlowToOpen, {"door-closed=living-door@40"}, rec);
   EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
   ASSERT_EQ(r.replans.size(), 1u);
   EXPECT_EQ(r.replans[0].reason, "the living-door is closed");
@@ -148,14 +166,15 @@ TEST(Replan, TheOtherScenesAreSearchedNearestFirst) {
 // The kitchen door closed and one the arm cannot open: the robot stops in front of it, holding the
 // migralgine, and says why.
 TEST(Replan, AnImpossibleGoalStopsSafelyWithTheReason) {
-  SamCopy sam("kitchen-door", "open: true, openable: false");
   Recorder rec;
-  MissionReport r = run(sam.dir(), "bring migralgine to the person", {"door-closed=kitchen-door"}, rec);
+  MissionReport r = bring_with_door("kitchen-door", "open: true, openable: false", {"door-closed=kitchen-door"}, rec);
   EXPECT_EQ(r.outcome, MissionOutcome::Unsolvable);
   EXPECT_EQ(r.cause, "the kitchen door is closed and I cannot open it");
   ASSERT_FALSE(r.messages.empty());
   EXPECT_EQ(r.messages.back(), "I have stopped: the kitchen door is closed and I cannot open it");
   EXPECT_EQ(r.replans.size(), 1u);
+  ASSERT_EQ(rec.failed_replans.size(), 1u);  // told as it happens, before the mission ends
+  EXPECT_EQ(rec.failed_replans[0], "1: the kitchen-door is closed: the kitchen door is closed and I cannot open it []");
   EXPECT_TRUE(has(r.final_facts, "(clamp-holds migralgine)"));
   EXPECT_FALSE(has(r.final_facts, "(position migralgine pt5)"));
   EXPECT_GT(rec.last_y, 4.65);  // still in the kitchen, in front of the door
@@ -166,10 +185,9 @@ TEST(Replan, AnImpossibleGoalStopsSafelyWithTheReason) {
 // for the table, and waits for someone to open it; reported open at 100 s, it plans again and
 // brings the migralgine.
 TEST(Replan, StoppedByAClosedSensedDoorItWaitsForItToBeOpened) {
-  SamCopy sam("kitchen-door", "open: true, openable: false, sensor: true");
   Recorder rec;
-  MissionReport r = run(sam.dir(), "bring migralgine to the person",
-                        {"door-closed=kitchen-door", "door-opened=kitchen-door@100"}, rec);
+  MissionReport r = bring_with_door("kitchen-door", "open: true, openable: false, sensor: true",
+                                    {"door-closed=kitchen-door", "door-opened=kitchen-door@100"}, rec);
   EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
   ASSERT_EQ(r.replans.size(), 2u);
   EXPECT_EQ(r.replans[0].reason, "the kitchen-door was reported closed");
@@ -183,17 +201,18 @@ TEST(Replan, StoppedByAClosedSensedDoorItWaitsForItToBeOpened) {
 
 // Nobody opens it: after MissionOptions::door_wait the robot stops and says why, where it waited.
 TEST(Replan, AWaitForADoorThatStaysClosedEndsWithTheReason) {
-  SamCopy sam("kitchen-door", "open: true, openable: false, sensor: true");
   Recorder rec;
   MissionOptions o;
-  o.faults = {"door-closed=kitchen-door"};
   o.door_wait = std::chrono::seconds(30);
-  Mission mission(sam.dir(), o);
-  MissionReport r = mission.run("bring migralgine to the person", rec);
+  MissionReport r =
+      bring_with_door("kitchen-door", "open: true, openable: false, sensor: true", {"door-closed=kitchen-door"}, rec, o);
   EXPECT_EQ(r.outcome, MissionOutcome::Unsolvable);
   EXPECT_EQ(r.cause, "the kitchen door is closed and I cannot open it");
   ASSERT_FALSE(r.messages.empty());
   EXPECT_EQ(r.messages.back(), "I have stopped: the kitchen door is closed and I cannot open it");
+  ASSERT_EQ(rec.failed_replans.size(), 1u);
+  EXPECT_EQ(rec.failed_replans[0],
+            "1: the kitchen-door was reported closed: the kitchen door is closed and I cannot open it [kitchen-door]");
   EXPECT_GE(r.simulated, std::chrono::seconds(30));
   EXPECT_LT(r.simulated, std::chrono::seconds(40));
   EXPECT_TRUE(has(r.final_facts, "(mobile-base pt1 abm)"));  // it never set off
@@ -251,11 +270,9 @@ TEST(Replan, EachPlanHasItsTraceFile) {
 // new plan goes round through the hall from where the robot stands; it never drives to the
 // closed door. Without the sensor the same fault is found at the door, later and farther.
 TEST(Replan, ADoorSensorsReportStopsTheDriveAndReplansFromWhereItStands) {
-  SamCopy sensed("living-door", "open: true, sensor: true, opening_time: 600");
-  SamCopy blind("living-door", "open: true, opening_time: 600");
   Recorder rec, blind_rec;
-  MissionReport r = run(sensed.dir(), "bring migralgine to the person", {"door-closed=living-door@40"}, rec);
-  MissionReport b = run(blind.dir(), "bring migralgine to the person", {"door-closed=living-door@40"}, blind_rec);
+  MissionReport r = bring_with_door("living-door", kSensedSlowToOpen, {"door-closed=living-door@40"}, rec);
+  MissionReport b = bring_with_door("living-door", kSlowToOpen, {"door-closed=living-door@40"}, blind_rec);
   EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
   ASSERT_EQ(r.replans.size(), 1u);
   EXPECT_EQ(r.replans[0].reason, "the living-door was reported closed");
@@ -276,9 +293,8 @@ TEST(Replan, ADoorSensorsReportStopsTheDriveAndReplansFromWhereItStands) {
 // is not stopped halfway for a door across the flat); the next action is refused at its entry,
 // and the robot replans from the table before it moves.
 TEST(Replan, AWorldChangeDuringAnArmActionRefusesTheNextActionAndReplans) {
-  SamCopy sensed("living-door", "open: true, sensor: true, opening_time: 600");
   Recorder rec;
-  MissionReport r = run(sensed.dir(), "bring migralgine to the person", {"door-closed=living-door@20"}, rec);
+  MissionReport r = bring_with_door("living-door", kSensedSlowToOpen, {"door-closed=living-door@20"}, rec);
   EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
   ASSERT_EQ(r.replans.size(), 1u);
   EXPECT_EQ(r.replans[0].reason, "the living-door was reported closed");
@@ -295,9 +311,8 @@ TEST(Replan, AWorldChangeDuringAnArmActionRefusesTheNextActionAndReplans) {
 
 // A door the plan does not cross closes: the sensor's report changes nothing.
 TEST(Replan, AWorldChangeThatTheRestOfThePlanDoesNotMindIsNoReplan) {
-  SamCopy sensed("bedroom-door", "open: true, sensor: true");
   Recorder rec;
-  MissionReport r = run(sensed.dir(), "bring migralgine to the person", {"door-closed=bedroom-door@20"}, rec);
+  MissionReport r = bring_with_door("bedroom-door", "open: true, sensor: true", {"door-closed=bedroom-door@20"}, rec);
   EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
   EXPECT_TRUE(r.replans.empty());
   EXPECT_EQ(r.plan_length, 14u);
@@ -321,11 +336,10 @@ TEST(Replan, AnArmFailureIsPlannedAroundFromTheArmsActualState) {
 // the robot turns towards the hall), then opens again while the robot is on that detour. The way
 // through the living-door is now much shorter: the drive stops and the robot goes back to it.
 TEST(Replan, ADoorReopenedDuringADetourLeadsBackToTheShortWay) {
-  SamCopy sensed("living-door", "open: true, sensor: true, opening_time: 600");
   Recorder rec, detour_rec;
-  MissionReport r = run(sensed.dir(), "bring migralgine to the person",
-                        {"door-closed=living-door@40", "door-opened=living-door@42"}, rec);
-  MissionReport detour = run(sensed.dir(), "bring migralgine to the person", {"door-closed=living-door@40"}, detour_rec);
+  MissionReport r = bring_with_door("living-door", kSensedSlowToOpen,
+                                    {"door-closed=living-door@40", "door-opened=living-door@42"}, rec);
+  MissionReport detour = bring_with_door("living-door", kSensedSlowToOpen, {"door-closed=living-door@40"}, detour_rec);
   EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
   ASSERT_EQ(r.replans.size(), 2u);
   EXPECT_EQ(r.replans[0].reason, "the living-door was reported closed");
@@ -345,10 +359,9 @@ TEST(Replan, ADoorReopenedDuringADetourLeadsBackToTheShortWay) {
 // replan. Here the living-door reopens when the robot, on its detour, is halfway to the hall:
 // going back would save less than MissionOptions::reopen_saving_s.
 TEST(Replan, ADoorReopenedWhenItSavesLittleIsNoReplan) {
-  SamCopy sensed("living-door", "open: true, sensor: true, opening_time: 600");
   Recorder rec;
-  MissionReport r = run(sensed.dir(), "bring migralgine to the person",
-                        {"door-closed=living-door@40", "door-opened=living-door@50"}, rec);
+  MissionReport r = bring_with_door("living-door", kSensedSlowToOpen,
+                                    {"door-closed=living-door@40", "door-opened=living-door@50"}, rec);
   EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
   ASSERT_EQ(r.replans.size(), 1u);
   EXPECT_EQ(r.replans[0].reason, "the living-door was reported closed");
