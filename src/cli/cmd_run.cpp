@@ -125,7 +125,9 @@ int status_of(supervisor::MissionOutcome o) {
 int run(const Options& o) {
   if (!(o.tick_ms > 0) || o.tick_ms > 60e3)
     throw InputError(Diagnostic{{"--tick-ms", 0, 0}, "must be a positive number of milliseconds, at most 60000"});
-  if (!(o.max_minutes > 0)) throw InputError(Diagnostic{{"--max-minutes", 0, 0}, "must be a positive number"});
+  // At most a year: the limit becomes a count of the clock's ticks, which a huge number (or inf) overflows.
+  if (!(o.max_minutes > 0 && o.max_minutes <= 525600))
+    throw InputError(Diagnostic{{"--max-minutes", 0, 0}, "must be a positive number of minutes, at most 525600 (a year)"});
   supervisor::MissionOptions mo;
   mo.heuristic = o.heuristic;
   mo.planner_time_limit_s = o.time_limit;

@@ -77,6 +77,15 @@ TEST_F(RunCli, NegativeWaitsAndSavingsAreRefusedNamingTheFlag) {
   EXPECT_EQ(saving.out, "");
 }
 
+TEST_F(RunCli, AMissionLimitPastAYearIsRefusedRatherThanOverflowed) {
+  for (const char* minutes : {"inf", "1e300", "0"}) {
+    CliResult r = midas("run" + kBring + " --max-minutes " + minutes);
+    EXPECT_EQ(r.status, 2) << minutes;
+    EXPECT_TRUE(contains(r.err, "--max-minutes: error: must be a positive number of minutes")) << r.err;
+    EXPECT_EQ(r.out, "");
+  }
+}
+
 // The kitchen door closed, the arm cannot open it and it has no sensor: the replan finds no plan,
 // and the person reads so at once, with why the mission ends, under the attempt's line.
 TEST_F(RunCli, AReplanThatFindsNoPlanIsToldWithWhyTheMissionEnds) {
