@@ -317,11 +317,14 @@ class IsenReader {
     int pieces = 0;
     bool entities = true;  // PCDATA: its entities were decoded
     std::size_t text_at = 0;
+    // The text as the events give it, not copied: it lasts until the next text event, and the
+    // call holds one (a second is refused below without reading either).
+    std::string_view value;
     XmlEvent c;
     while (child(n, c)) {
       if (c.kind == XmlEvent::Kind::Text) {
         if (pieces++ == 0) {
-          call_text_.assign(c.text);
+          value = c.text;
           text_at = c.at;
           entities = !c.cdata;
         }
@@ -339,7 +342,6 @@ class IsenReader {
       report(at(n), "<" + std::string(n.name) + "> is split in pieces; write the handler call as one text");
       return false;
     }
-    std::string_view value = call_text_;
     std::string_view raw = source_.substr(text_at);
     auto locate = [&](std::size_t decoded) { return lines_.at(text_at + raw_offset(raw, decoded, entities)); };
     try {
@@ -492,7 +494,6 @@ class IsenReader {
   const LineIndex& lines_;
   std::vector<Diagnostic> problems_;
   std::size_t set_at_ = 0;  // where <IsenPropertiesSet> starts
-  std::string call_text_;   // the text of the call being read
 };
 
 std::string syntax_message(const pugi::xml_parse_result& r) {
