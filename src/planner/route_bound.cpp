@@ -1,6 +1,7 @@
 #include "planner/route_bound.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <limits>
 
 namespace midas::planner {
@@ -24,18 +25,11 @@ Task without_move_costs(const Task& task, const Navigation& navigation) {
 
 }  // namespace
 
-RouteBound::RouteBound(const Task& task, Navigation& navigation, const std::string& inner)
-    : task_(task),
-      navigation_(navigation),
-      free_moves_(without_move_costs(task, navigation)),
-      inner_(make_heuristic(inner, free_moves_)),
-      r_(task),
-      index_(task.num_facts(), -1),
-      reached_(r_.num_facts, 0),
-      unsatisfied_(r_.num_operators(), 0) {}
-
 // Relaxed reachability from `state` with the operators that add `fact` left out.
-void RouteBound::reach_without(const Word* state, int fact) {
+#ifdef MIDAS_ROUTE_CHECK
+void RouteBound::check_reach(const Word* state, int fact) {
+  std::vector<char> reached_(r_.num_facts, 0);
+  std::vector<int> unsatisfied_(r_.num_operators()), queue_;
   std::fill(reached_.begin(), reached_.end(), 0);
   for (int o = 0; o < r_.num_operators(); ++o) unsatisfied_[o] = r_.pre_begin[o + 1] - r_.pre_begin[o];
   for (int i = r_.achievers_begin[fact]; i < r_.achievers_begin[fact + 1]; ++i) unsatisfied_[r_.achievers[i]] = kBlocked;
@@ -55,7 +49,20 @@ void RouteBound::reach_without(const Word* state, int fact) {
       for (int j = r_.eff_begin[o]; j < r_.eff_begin[o + 1]; ++j) reach(r_.eff[j]);
     }
   }
+  for (int f = 0; f < r_.num_facts; ++f)
+    if (bool(reached_[f]) != reach_.reached(f)) std::abort();
 }
+#endif
+
+
+RouteBound::RouteBound(const Task& task, Navigation& navigation, const std::string& inner)
+    : task_(task),
+      navigation_(navigation),
+      free_moves_(without_move_costs(task, navigation)),
+      inner_(make_heuristic(inner, free_moves_)),
+      r_(task),
+      reach_(r_, task.num_facts()),
+      index_(task.num_facts(), -1) {}
 
 // A fact not true now that every plan makes true: the goal's, and then the preconditions shared by
 // every operator that could add a landmark first (its preconditions reachable without it). Such a
@@ -76,15 +83,20 @@ bool RouteBound::find_landmarks(const Word* state) {
   };
   for (FactId g : task_.goal)
     if (!test(state, g)) add(g);
+  if (!landmarks_.empty()) reach_.explore(state);
+  std::vector<FactId>& shared = shared_;
   for (std::size_t i = 0; i < landmarks_.size(); ++i) {
     const FactId fact = landmarks_[i];
-    reach_without(state, fact);
+    reach_.block(fact);
+#ifdef MIDAS_ROUTE_CHECK
+    check_reach(state, fact);
+#endif
     int first_achievers = 0;
-    std::vector<FactId> shared;
+    shared.clear();
     for (int a = r_.achievers_begin[fact]; a < r_.achievers_begin[fact + 1]; ++a) {
       int o = r_.achievers[a];
       bool possible = true;
-      for (int j = r_.pre_begin[o]; j < r_.pre_begin[o + 1] && possible; ++j) possible = reached_[r_.pre[j]];
+      for (int j = r_.pre_begin[o]; j < r_.pre_begin[o + 1] && possible; ++j) possible = reach_.reached(r_.pre[j]);
       if (!possible) continue;
       const auto& pre = task_.operators[o].pre;
       if (first_achievers++ == 0) {

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/blocked_reach.hpp"
 #include "planner/heuristic.hpp"
 #include "planner/navigation.hpp"
 #include "planner/relaxed.hpp"
@@ -35,7 +36,9 @@ class RouteBound final : public Heuristic {
   };
   // Finds the landmarks of `state` and their orderings; false when even the relaxation fails.
   bool find_landmarks(const Word* state);
-  void reach_without(const Word* state, int fact);
+#ifdef MIDAS_ROUTE_CHECK
+  void check_reach(const Word* state, int fact);  // aborts where the repaired exploration differs
+#endif
   Cost shortest_tour(int variable, int here, const std::vector<Visit>& visits);
 
   const Task& task_;
@@ -43,9 +46,10 @@ class RouteBound final : public Heuristic {
   Task free_moves_;                 // the task with moves at no cost, for the inner heuristic
   std::unique_ptr<Heuristic> inner_;
   RelaxedTask r_;
-  std::vector<char> reached_;
+  BlockedReach reach_;              // the state's exploration, and without each landmark's achievers
   std::vector<int> index_;          // fact -> its index in landmarks_, or -1
-  std::vector<int> unsatisfied_, queue_, landmarks_;
+  std::vector<int> landmarks_;
+  std::vector<FactId> shared_;      // scratch: the preconditions every first achiever shares
   std::vector<std::uint64_t> before_;  // per landmark: the landmarks first achieved before it (bits)
   std::vector<FactId> needs_place_;    // per landmark: the place where it is first achieved, or -1
   std::vector<Visit> visits_;

@@ -1,0 +1,52 @@
+#pragma once
+// Relaxed reachability from a state, and then the same with the operators that add one fact left
+// out, for many facts in turn (the route bound's back-chaining asks this once per landmark).
+//
+// The second answer is repaired from the first instead of explored anew. The whole exploration
+// records what first reached each fact (its support). A fact whose support chain does not pass
+// through the blocked fact, nor through an operator that adds it, stays reachable without them;
+// only the others (the lost facts) can change, and they are explored again from the rest, which
+// gives exactly the facts reachable without the blocked operators: the rest is reachable, and a
+// fixpoint grown from reachable facts reaches all that the blocked exploration reaches and no more.
+// The exploration is breadth-first, which keeps support chains short and so the lost sets small.
+#include <vector>
+
+#include "planner/relaxed.hpp"
+#include "planner/state.hpp"
+
+namespace midas::planner {
+
+class BlockedReach {
+ public:
+  // `task_facts`: the facts a state's bits stand for (the relaxed task's facts before truth).
+  BlockedReach(const RelaxedTask& r, int task_facts);
+
+  // The relaxed exploration of `state` with every operator.
+  void explore(const Word* state);
+  // After explore(): the exploration of the same state without the operators that add `fact`.
+  void block(int fact);
+  // Reached in the last exploration asked for (explore, or the last block since).
+  bool reached(int f) const { return reached_[f] && !lost_[f]; }
+
+ private:
+  bool fired(int o) const { return unsatisfied_[o] == 0; }
+  void unblock();
+  void lose_supported(int o);
+
+  static constexpr char kTouched = 1, kBlocked = 2, kCut = 4;
+
+  const RelaxedTask& r_;
+  int task_facts_;
+  std::vector<int> pre_count_;        // per operator: its preconditions, the counters' start
+  // The whole exploration.
+  std::vector<char> reached_;
+  std::vector<int> unsatisfied_;      // 0: the operator fired
+  std::vector<int> order_;            // the facts in the order reached
+  std::vector<int> support_begin_, support_end_;  // per fired operator: the facts it first reached, in order_
+  // The blocked one, undone by the next block().
+  std::vector<char> lost_, mark_;     // per fact: lost; per operator: kTouched | kBlocked | kCut
+  std::vector<int> missing_;          // per operator: its preconditions that are lost
+  std::vector<int> lost_list_, touched_, regained_;
+};
+
+}  // namespace midas::planner
