@@ -13,9 +13,11 @@ BlockedReach::BlockedReach(const RelaxedTask& r, int task_facts)
       unsatisfied_(r.num_operators(), 0),
       support_begin_(r.num_operators(), 0),
       support_end_(r.num_operators(), 0),
+      first_dependent_(r.num_facts, -1),
       lost_(r.num_facts, 0),
       mark_(r.num_operators(), 0),
-      missing_(r.num_operators(), 0) {
+      first_waiter_(r.num_facts, -1),
+      waiting_at_(r.num_operators(), 0) {
   for (int o = 0; o < r.num_operators(); ++o) pre_count_[o] = r.pre_begin[o + 1] - r.pre_begin[o];
   order_.reserve(r.num_facts);
 }
@@ -23,8 +25,10 @@ BlockedReach::BlockedReach(const RelaxedTask& r, int task_facts)
 void BlockedReach::explore(const Word* state) {
   unblock();
   std::fill(reached_.begin(), reached_.end(), 0);
+  std::fill(first_dependent_.begin(), first_dependent_.end(), -1);
   std::copy(pre_count_.begin(), pre_count_.end(), unsatisfied_.begin());
   order_.clear();
+  dependents_.clear();
   auto reach = [&](int f) {
     if (!reached_[f]) reached_[f] = 1, order_.push_back(f);
   };
@@ -44,73 +48,85 @@ void BlockedReach::explore(const Word* state) {
       support_begin_[o] = static_cast<int>(order_.size());
       for (int j = r_.eff_begin[o]; j < r_.eff_begin[o + 1]; ++j) reach(r_.eff[j]);
       support_end_[o] = static_cast<int>(order_.size());
+      if (support_begin_[o] == support_end_[o]) continue;
+      for (int j = r_.pre_begin[o]; j < r_.pre_begin[o + 1]; ++j) {
+        int p = r_.pre[j];
+        dependents_.push_back({o, first_dependent_[p]});
+        first_dependent_[p] = static_cast<int>(dependents_.size()) - 1;
+      }
     }
   }
 }
 
 void BlockedReach::unblock() {
-  for (int f : lost_list_) lost_[f] = 0;
-  for (int o : touched_) mark_[o] = 0, missing_[o] = 0;
+  for (int f : lost_list_) lost_[f] = 0, first_waiter_[f] = -1;
+  for (int o : touched_) mark_[o] = 0;
+  waiters_.clear();
   lost_list_.clear();
   touched_.clear();
-}
-
-// The facts `o` reached first may be lost with it.
-void BlockedReach::lose_supported(int o) {
-  if (mark_[o] & kCut) return;
-  mark_[o] |= kCut;
-  for (int k = support_begin_[o]; k < support_end_[o]; ++k) {
-    int f = order_[k];
-    if (!lost_[f]) lost_[f] = 1, lost_list_.push_back(f);
-  }
 }
 
 void BlockedReach::block(int fact) {
   unblock();
   if (!reached_[fact]) return;  // none of its achievers fired: nothing changes
-  auto touch = [&](int o) {
+  auto mark = [&](int o, char bit) {
     if (!mark_[o]) touched_.push_back(o);
-    mark_[o] |= kTouched;
+    mark_[o] |= bit;
+  };
+  // The facts `o` reached first may be lost with it.
+  auto cut = [&](int o) {
+    if (mark_[o] & kCut) return;
+    mark(o, kCut);
+    for (int k = support_begin_[o]; k < support_end_[o]; ++k) {
+      int f = order_[k];
+      if (!lost_[f]) lost_[f] = 1, lost_list_.push_back(f);
+    }
   };
   lost_[fact] = 1;
   lost_list_.push_back(fact);
   for (int a = r_.achievers_begin[fact]; a < r_.achievers_begin[fact + 1]; ++a) {
     int o = r_.achievers[a];
-    touch(o);
-    mark_[o] |= kBlocked;
-    if (fired(o)) lose_supported(o);
+    mark(o, kBlocked);
+    if (fired(o)) cut(o);
   }
-  // Everything whose support needs a lost fact, transitively; missing_ counts the lost
-  // preconditions of each operator that fired.
-  for (std::size_t i = 0; i < lost_list_.size(); ++i) {
-    int f = lost_list_[i];
-    for (int p = r_.pre_of_begin[f]; p < r_.pre_of_begin[f + 1]; ++p) {
-      int o = r_.pre_of[p];
-      if (!fired(o)) continue;
-      touch(o);
-      ++missing_[o];
-      lose_supported(o);
-    }
-  }
-  // Explore again from the rest: first the lost facts an unblocked operator adds from the rest
-  // alone, then what they enable.
+  // Everything whose support needs a lost fact, transitively.
+  for (std::size_t i = 0; i < lost_list_.size(); ++i)
+    for (int d = first_dependent_[lost_list_[i]]; d >= 0; d = dependents_[d].next) cut(dependents_[d].op);
+  // Explore again from the rest. Only the operators that add a lost fact can change anything;
+  // each waits on one lost precondition at a time (the ones before it are not lost, and a lost
+  // fact only ever comes back), so its preconditions are read once in all.
   regained_.clear();
-  auto regain = [&](int f) {
-    if (lost_[f] && f != fact) lost_[f] = 0, regained_.push_back(f);
-  };
-  for (int f : lost_list_)
-    for (int a = r_.achievers_begin[f]; a < r_.achievers_begin[f + 1] && lost_[f]; ++a) {
-      int o = r_.achievers[a];
-      if (fired(o) && !(mark_[o] & kBlocked) && missing_[o] == 0) regain(f);
+  auto fire = [&](int o) {
+    for (int j = r_.eff_begin[o]; j < r_.eff_begin[o + 1]; ++j) {
+      int f = r_.eff[j];
+      if (lost_[f] && f != fact) lost_[f] = 0, regained_.push_back(f);
     }
-  for (std::size_t i = 0; i < regained_.size(); ++i) {
-    int f = regained_[i];
-    for (int p = r_.pre_of_begin[f]; p < r_.pre_of_begin[f + 1]; ++p) {
-      int o = r_.pre_of[p];
-      if (!fired(o) || --missing_[o] != 0 || (mark_[o] & kBlocked)) continue;
-      for (int j = r_.eff_begin[o]; j < r_.eff_begin[o + 1]; ++j) regain(r_.eff[j]);
+  };
+  auto wait_or_fire = [&](int o, int j) {
+    for (; j < r_.pre_begin[o + 1]; ++j) {
+      int p = r_.pre[j];
+      if (!lost_[p]) continue;
+      waiting_at_[o] = j;
+      waiters_.push_back({o, first_waiter_[p]});
+      first_waiter_[p] = static_cast<int>(waiters_.size()) - 1;
+      return;
+    }
+    fire(o);
+  };
+  for (int f : lost_list_) {
+    if (!lost_[f]) continue;
+    for (int a = r_.achievers_begin[f]; a < r_.achievers_begin[f + 1]; ++a) {
+      int o = r_.achievers[a];
+      if (!fired(o) || (mark_[o] & (kBlocked | kCandidate))) continue;
+      mark(o, kCandidate);
+      wait_or_fire(o, r_.pre_begin[o]);
     }
   }
+  for (std::size_t i = 0; i < regained_.size(); ++i)
+    for (int w = first_waiter_[regained_[i]]; w >= 0; w = waiters_[w].next) {
+      int o = waiters_[w].op;
+      wait_or_fire(o, waiting_at_[o] + 1);
+    }
 }
 
 }  // namespace midas::planner

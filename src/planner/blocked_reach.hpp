@@ -31,9 +31,12 @@ class BlockedReach {
  private:
   bool fired(int o) const { return unsatisfied_[o] == 0; }
   void unblock();
-  void lose_supported(int o);
 
-  static constexpr char kTouched = 1, kBlocked = 2, kCut = 4;
+  static constexpr char kBlocked = 1, kCut = 2, kCandidate = 4;
+  struct Link {  // an entry of a per-fact list of operators
+    int op;
+    int next;    // the next entry of the same fact, or -1
+  };
 
   const RelaxedTask& r_;
   int task_facts_;
@@ -43,9 +46,15 @@ class BlockedReach {
   std::vector<int> unsatisfied_;      // 0: the operator fired
   std::vector<int> order_;            // the facts in the order reached
   std::vector<int> support_begin_, support_end_;  // per fired operator: the facts it first reached, in order_
+  // Per fact: the fired operators with it as a precondition that first reached something.
+  std::vector<int> first_dependent_;  // the fact's first entry in dependents_, or -1
+  std::vector<Link> dependents_;
   // The blocked one, undone by the next block().
-  std::vector<char> lost_, mark_;     // per fact: lost; per operator: kTouched | kBlocked | kCut
-  std::vector<int> missing_;          // per operator: its preconditions that are lost
+  std::vector<char> lost_, mark_;     // per fact: lost; per operator: kBlocked | kCut | kCandidate
+  // Per lost fact: the candidate operators waiting for it to come back.
+  std::vector<int> first_waiter_;
+  std::vector<Link> waiters_;
+  std::vector<int> waiting_at_;       // per waiting operator: the index in pre of what it waits for
   std::vector<int> lost_list_, touched_, regained_;
 };
 
