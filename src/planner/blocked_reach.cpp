@@ -29,6 +29,7 @@ void BlockedReach::explore(const Word* state) {
   std::copy(pre_count_.begin(), pre_count_.end(), unsatisfied_.begin());
   order_.clear();
   dependents_.clear();
+  state_.assign(state, state + (task_facts_ + 63) / 64);
   auto reach = [&](int f) {
     if (!reached_[f]) reached_[f] = 1, order_.push_back(f);
   };
@@ -69,6 +70,8 @@ void BlockedReach::unblock() {
 void BlockedReach::block(int fact) {
   unblock();
   if (!reached_[fact]) return;  // none of its achievers fired: nothing changes
+  // A fact true in the state stays reached; what its achievers first reached may not.
+  const bool in_state = fact == r_.truth || (fact < task_facts_ && test(state_.data(), fact));
   auto mark = [&](int o, char bit) {
     if (!mark_[o]) touched_.push_back(o);
     mark_[o] |= bit;
@@ -82,8 +85,7 @@ void BlockedReach::block(int fact) {
       if (!lost_[f]) lost_[f] = 1, lost_list_.push_back(f);
     }
   };
-  lost_[fact] = 1;
-  lost_list_.push_back(fact);
+  if (!in_state) lost_[fact] = 1, lost_list_.push_back(fact);
   for (int a = r_.achievers_begin[fact]; a < r_.achievers_begin[fact + 1]; ++a) {
     int o = r_.achievers[a];
     mark(o, kBlocked);

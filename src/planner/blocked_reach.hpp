@@ -42,6 +42,7 @@ class BlockedReach {
   int task_facts_;
   std::vector<int> pre_count_;        // per operator: its preconditions, the counters' start
   // The whole exploration.
+  std::vector<Word> state_;
   std::vector<char> reached_;
   std::vector<int> unsatisfied_;      // 0: the operator fired
   std::vector<int> order_;            // the facts in the order reached

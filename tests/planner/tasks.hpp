@@ -1,6 +1,8 @@
 #pragma once
 // Small planning tasks whose optimal costs are known by hand, for the planner's tests.
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "common/files.hpp"
 #include "pddl/parser.hpp"
@@ -80,5 +82,46 @@ inline const char* kLampDomain = R"(
 )";
 inline const char* kLampProblem = "(define (problem t) (:domain lamp) (:init) (:goal (and (done) (not (was-off))))) ";
 inline const char* kLampProblem2 = "(define (problem t) (:domain lamp) (:init) (:goal (done)))";
+
+struct Cell {
+  int x, y;
+};
+struct Carry {
+  Cell from, to;
+};
+
+// A SAM problem on a W x H grid, as bench/planner/sam_grid.py writes it: the robot in a corner,
+// each item on a scene of its own at `from`, to be carried to `to`.
+inline PddlPair sam_grid(int w, int h, const std::vector<Carry>& items) {
+  auto wp = [](Cell c) { return "w" + std::to_string(c.x) + "-" + std::to_string(c.y); };
+  std::string points, poses = "ptrest ptrt ptrd", rots = "rotrest rotrt rotrd", scenes, names;
+  std::string init = "(mobile-base w0-0 abm) (arm-pose ptrest rotrest) (not-clamp-open) (arm-transport ptrt rotrt) "
+                     "(arm-drop ptrd rotrd) (= (total-cost) 0)";
+  std::string goal;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      points += " " + wp({x, y});
+      for (Cell n : {Cell{x + 1, y}, Cell{x, y + 1}})
+        if (n.x < w && n.y < h)
+          for (auto [p, q] : {std::pair{wp({x, y}), wp(n)}, std::pair{wp(n), wp({x, y})}})
+            init += " (path " + p + " " + q + ") (= (drive-time " + p + " " + q + ") 1)";
+    }
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    std::string n = std::to_string(i), s = "scene" + n, o = "item" + n;
+    poses += " pts" + n + " pto" + n;
+    rots += " rots" + n + " roto" + n;
+    scenes += " " + s;
+    names += " " + o;
+    init += " (approach-x-y-z " + s + " pts" + n + ") (approach-rx-ry-rz " + s + " rots" + n + ") (approach-x-y-z " +
+            o + " pto" + n + ") (approach-rx-ry-rz " + o + " roto" + n + ") (position " + o + " " + wp(items[i].from) +
+            ") (usr-selected-zone " + s + " " + o + ") (scene-at " + s + " " + wp(items[i].from) + ") (in-scene " + o +
+            " " + s + ")";
+    goal += " (position " + o + " " + wp(items[i].to) + ")";
+  }
+  std::string problem = "(define (problem grid) (:domain sam) (:objects" + points + " - point2D " + poses +
+                        " - point3D " + rots + " - rotation3D abm - angle" + scenes + " - scene" + names +
+                        " - item) (:init " + init + ") (:goal (and" + goal + ")) (:metric minimize (total-cost)))";
+  return parse_pair(read_file(std::string(MIDAS_SOURCE_DIR) + "/examples/sam/domain.pddl"), problem);
+}
 
 }  // namespace midas::fixtures
