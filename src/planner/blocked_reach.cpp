@@ -10,10 +10,13 @@ BlockedReach::BlockedReach(const RelaxedTask& r, int task_facts)
       task_facts_(task_facts),
       pre_count_(r.num_operators()),
       reached_(r.num_facts, 0),
+      support_(r.num_facts, -1),
       unsatisfied_(r.num_operators(), 0),
       support_begin_(r.num_operators(), 0),
       support_end_(r.num_operators(), 0),
       first_dependent_(r.num_facts, -1),
+      seen_(r.num_facts, 0),
+      depends_(r.num_facts, 0),
       lost_(r.num_facts, 0),
       mark_(r.num_operators(), 0),
       first_waiter_(r.num_facts, -1),
@@ -29,17 +32,16 @@ void BlockedReach::explore(const Word* state) {
   std::copy(pre_count_.begin(), pre_count_.end(), unsatisfied_.begin());
   order_.clear();
   dependents_.clear();
-  state_.assign(state, state + (task_facts_ + 63) / 64);
-  auto reach = [&](int f) {
-    if (!reached_[f]) reached_[f] = 1, order_.push_back(f);
+  auto reach = [&](int f, int by) {
+    if (!reached_[f]) reached_[f] = 1, support_[f] = by, order_.push_back(f);
   };
-  reach(r_.truth);
+  reach(r_.truth, -1);
   // The state's true facts, word by word.
   const int words = (task_facts_ + 63) / 64;
   for (int w = 0; w < words; ++w)
     for (Word bits = state[w]; bits != 0; bits &= bits - 1) {
       int f = w * 64 + std::countr_zero(bits);
-      if (f < task_facts_) reach(f);
+      if (f < task_facts_) reach(f, -1);
     }
   for (std::size_t next = 0; next < order_.size(); ++next) {
     int f = order_[next];
@@ -47,7 +49,7 @@ void BlockedReach::explore(const Word* state) {
       int o = r_.pre_of[i];
       if (--unsatisfied_[o] != 0) continue;
       support_begin_[o] = static_cast<int>(order_.size());
-      for (int j = r_.eff_begin[o]; j < r_.eff_begin[o + 1]; ++j) reach(r_.eff[j]);
+      for (int j = r_.eff_begin[o]; j < r_.eff_begin[o + 1]; ++j) reach(r_.eff[j], o);
       support_end_[o] = static_cast<int>(order_.size());
       if (support_begin_[o] == support_end_[o]) continue;
       for (int j = r_.pre_begin[o]; j < r_.pre_begin[o + 1]; ++j) {
@@ -65,17 +67,56 @@ void BlockedReach::unblock() {
   waiters_.clear();
   lost_list_.clear();
   touched_.clear();
+  blocked_ = -1;
+  repaired_ = true;
 }
 
 void BlockedReach::block(int fact) {
   unblock();
   if (!reached_[fact]) return;  // none of its achievers fired: nothing changes
-  // A fact true in the state stays reached; what its achievers first reached may not.
-  const bool in_state = fact == r_.truth || (fact < task_facts_ && test(state_.data(), fact));
-  auto mark = [&](int o, char bit) {
-    if (!mark_[o]) touched_.push_back(o);
-    mark_[o] |= bit;
-  };
+  blocked_ = fact;
+  repaired_ = false;
+  for (int a = r_.achievers_begin[fact]; a < r_.achievers_begin[fact + 1]; ++a) mark(r_.achievers[a], kBlocked);
+  if (++stamp_ == 0) {  // the stamps wrapped around: forget them all
+    std::fill(seen_.begin(), seen_.end(), 0);
+    stamp_ = 1;
+  }
+}
+
+bool BlockedReach::reached(int f) {
+  if (!reached_[f]) return false;
+  if (repaired_) return !lost_[f];
+  if (!depends(f)) return true;
+  // Another operator that reaches it from facts that do not depend on the blocked ones.
+  for (int a = r_.achievers_begin[f]; a < r_.achievers_begin[f + 1]; ++a) {
+    int o = r_.achievers[a];
+    if (!fired(o) || (mark_[o] & kBlocked)) continue;
+    bool independent = true;
+    for (int j = r_.pre_begin[o]; j < r_.pre_begin[o + 1] && independent; ++j) independent = !depends(r_.pre[j]);
+    if (independent) return true;
+  }
+  repair();
+  return !lost_[f];
+}
+
+// Whether f's support chain passes through a blocked operator (so it may be lost). Support chains
+// are acyclic (an operator's preconditions were reached before what it first reached).
+bool BlockedReach::depends(int f) {
+  if (seen_[f] == stamp_) return depends_[f];
+  const int o = support_[f];
+  bool d = false;
+  if (o >= 0) {
+    d = (mark_[o] & kBlocked) != 0;
+    for (int j = r_.pre_begin[o]; j < r_.pre_begin[o + 1] && !d; ++j) d = depends(r_.pre[j]);
+  }
+  seen_[f] = stamp_;
+  depends_[f] = d;
+  return d;
+}
+
+void BlockedReach::repair() {
+  repaired_ = true;
+  const int fact = blocked_;
   // The facts `o` reached first may be lost with it.
   auto cut = [&](int o) {
     if (mark_[o] & kCut) return;
@@ -85,10 +126,10 @@ void BlockedReach::block(int fact) {
       if (!lost_[f]) lost_[f] = 1, lost_list_.push_back(f);
     }
   };
-  if (!in_state) lost_[fact] = 1, lost_list_.push_back(fact);
+  // A fact true in the state stays reached; what its achievers first reached may not.
+  if (support_[fact] >= 0) lost_[fact] = 1, lost_list_.push_back(fact);
   for (int a = r_.achievers_begin[fact]; a < r_.achievers_begin[fact + 1]; ++a) {
     int o = r_.achievers[a];
-    mark(o, kBlocked);
     if (fired(o)) cut(o);
   }
   // Everything whose support needs a lost fact, transitively.

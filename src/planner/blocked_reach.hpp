@@ -9,6 +9,8 @@
 // gives exactly the facts reachable without the blocked operators: the rest is reachable, and a
 // fixpoint grown from reachable facts reaches all that the blocked exploration reaches and no more.
 // The exploration is breadth-first, which keeps support chains short and so the lost sets small.
+// The repair is lazy: a fact asked about whose support chain avoids the blocked operators is
+// reached without it, so the lost facts are only worked out when a fact asked about may be one.
 #include <vector>
 
 #include "planner/relaxed.hpp"
@@ -26,11 +28,17 @@ class BlockedReach {
   // After explore(): the exploration of the same state without the operators that add `fact`.
   void block(int fact);
   // Reached in the last exploration asked for (explore, or the last block since).
-  bool reached(int f) const { return reached_[f] && !lost_[f]; }
+  bool reached(int f);
 
  private:
   bool fired(int o) const { return unsatisfied_[o] == 0; }
   void unblock();
+  void mark(int o, char bit) {
+    if (!mark_[o]) touched_.push_back(o);
+    mark_[o] |= bit;
+  }
+  bool depends(int f);
+  void repair();
 
   static constexpr char kBlocked = 1, kCut = 2, kCandidate = 4;
   struct Link {  // an entry of a per-fact list of operators
@@ -42,8 +50,8 @@ class BlockedReach {
   int task_facts_;
   std::vector<int> pre_count_;        // per operator: its preconditions, the counters' start
   // The whole exploration.
-  std::vector<Word> state_;
   std::vector<char> reached_;
+  std::vector<int> support_;          // per reached fact: the operator that first reached it, or -1
   std::vector<int> unsatisfied_;      // 0: the operator fired
   std::vector<int> order_;            // the facts in the order reached
   std::vector<int> support_begin_, support_end_;  // per fired operator: the facts it first reached, in order_
@@ -51,6 +59,11 @@ class BlockedReach {
   std::vector<int> first_dependent_;  // the fact's first entry in dependents_, or -1
   std::vector<Link> dependents_;
   // The blocked one, undone by the next block().
+  int blocked_ = -1;
+  bool repaired_ = true;              // lost_ is complete (else only depends() answers)
+  unsigned stamp_ = 0;                // per block(): seen_ equal to it marks depends_ as known
+  std::vector<unsigned> seen_;
+  std::vector<char> depends_;         // per fact: its support chain has a blocked operator
   std::vector<char> lost_, mark_;     // per fact: lost; per operator: kBlocked | kCut | kCandidate
   // Per lost fact: the candidate operators waiting for it to come back.
   std::vector<int> first_waiter_;

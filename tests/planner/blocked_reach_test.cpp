@@ -37,10 +37,13 @@ void expect_same(const RelaxedTask& r, BlockedReach& reach, const std::vector<Wo
   reach.explore(state.data());
   std::vector<char> all = reference(r, state, task_facts, -1);
   for (int f = 0; f < r.num_facts; ++f) differences += reach.reached(f) != (all[f] != 0);
+  // Asked in both orders: the answers before and after the lost facts are worked out agree.
   for (int blocked = 0; blocked < r.num_facts; ++blocked) {
-    reach.block(blocked);
     std::vector<char> want = reference(r, state, task_facts, blocked);
+    reach.block(blocked);
     for (int f = 0; f < r.num_facts; ++f) differences += reach.reached(f) != (want[f] != 0);
+    reach.block(blocked);
+    for (int f = r.num_facts - 1; f >= 0; --f) differences += reach.reached(f) != (want[f] != 0);
   }
 }
 
