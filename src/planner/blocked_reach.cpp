@@ -83,9 +83,7 @@ void BlockedReach::block(int fact) {
   }
 }
 
-bool BlockedReach::reached(int f) {
-  if (!reached_[f]) return false;
-  if (repaired_) return !lost_[f];
+bool BlockedReach::reached_without_repair(int f) {
   if (!depends(f)) return true;
   // Another operator that reaches it from facts that do not depend on the blocked ones.
   for (int a = r_.achievers_begin[f]; a < r_.achievers_begin[f + 1]; ++a) {

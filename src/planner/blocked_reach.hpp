@@ -28,11 +28,15 @@ class BlockedReach {
   // After explore(): the exploration of the same state without the operators that add `fact`.
   void block(int fact);
   // Reached in the last exploration asked for (explore, or the last block since).
-  bool reached(int f);
+  bool reached(int f) {
+    if (!reached_[f]) return false;
+    return repaired_ ? !lost_[f] : reached_without_repair(f);
+  }
 
  private:
   bool fired(int o) const { return unsatisfied_[o] == 0; }
   void unblock();
+  bool reached_without_repair(int f);  // repairs when it cannot tell
   void mark(int o, char bit) {
     if (!mark_[o]) touched_.push_back(o);
     mark_[o] |= bit;
