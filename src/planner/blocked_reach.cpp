@@ -97,19 +97,42 @@ bool BlockedReach::reached_without_repair(int f) {
   return !lost_[f];
 }
 
-// Whether f's support chain passes through a blocked operator (so it may be lost). Support chains
-// are acyclic (an operator's preconditions were reached before what it first reached).
+// Whether f's support chain passes through a blocked operator (so it may be lost): depth first
+// with a stack of its own, as chains can be long. Support chains are acyclic (an operator's
+// preconditions were reached before what it first reached).
 bool BlockedReach::depends(int f) {
   if (seen_[f] == stamp_) return depends_[f];
-  const int o = support_[f];
-  bool d = false;
-  if (o >= 0) {
-    d = (mark_[o] & kBlocked) != 0;
-    for (int j = r_.pre_begin[o]; j < r_.pre_begin[o + 1] && !d; ++j) d = depends(r_.pre[j]);
+  frames_.assign(1, {f, -1});
+  while (!frames_.empty()) {
+    Frame& frame = frames_.back();
+    const int o = support_[frame.fact];
+    bool d = false, done = true;
+    if (frame.next < 0) {
+      if (o >= 0 && !(mark_[o] & kBlocked)) frame.next = r_.pre_begin[o];
+      else d = o >= 0;  // in the state, or reached by a blocked operator
+    }
+    if (frame.next >= 0)
+      for (; frame.next < r_.pre_begin[o + 1]; ++frame.next) {
+        int p = r_.pre[frame.next];
+        if (seen_[p] != stamp_) {
+          done = false;
+          break;
+        }
+        if (depends_[p]) {
+          d = true;
+          break;
+        }
+      }
+    if (done) {
+      seen_[frame.fact] = stamp_;
+      depends_[frame.fact] = d;
+      frames_.pop_back();
+    } else {
+      int p = r_.pre[frame.next];
+      frames_.push_back({p, -1});
+    }
   }
-  seen_[f] = stamp_;
-  depends_[f] = d;
-  return d;
+  return depends_[f];
 }
 
 void BlockedReach::repair() {

@@ -9,8 +9,9 @@
 // gives exactly the facts reachable without the blocked operators: the rest is reachable, and a
 // fixpoint grown from reachable facts reaches all that the blocked exploration reaches and no more.
 // The exploration is breadth-first, which keeps support chains short and so the lost sets small.
-// The repair is lazy: a fact asked about whose support chain avoids the blocked operators is
-// reached without it, so the lost facts are only worked out when a fact asked about may be one.
+// The repair is lazy: a fact asked about whose support chain avoids the blocked operators, or that
+// an unblocked operator reaches from such facts, is reached without them, so the lost facts are
+// only worked out when a fact asked about may be one.
 #include <vector>
 
 #include "planner/relaxed.hpp"
@@ -45,6 +46,10 @@ class BlockedReach {
   void repair();
 
   static constexpr char kBlocked = 1, kCut = 2, kCandidate = 4;
+  struct Frame {  // of depends()
+    int fact;
+    int next;     // the index in pre of the support's next precondition to look at, or -1
+  };
   struct Link {  // an entry of a per-fact list of operators
     int op;
     int next;    // the next entry of the same fact, or -1
@@ -68,6 +73,7 @@ class BlockedReach {
   unsigned stamp_ = 0;                // per block(): seen_ equal to it marks depends_ as known
   std::vector<unsigned> seen_;
   std::vector<char> depends_;         // per fact: its support chain has a blocked operator
+  std::vector<Frame> frames_;
   std::vector<char> lost_, mark_;     // per fact: lost; per operator: kBlocked | kCut | kCandidate
   // Per lost fact: the candidate operators waiting for it to come back.
   std::vector<int> first_waiter_;

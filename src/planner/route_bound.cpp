@@ -1,8 +1,6 @@
 #include "planner/route_bound.hpp"
 
 #include <algorithm>
-#include <cstdlib>
-#include <limits>
 
 namespace midas::planner {
 namespace {
@@ -13,7 +11,6 @@ constexpr std::size_t kMaxLandmarks = 64;
 // Beyond this many places the tour is bounded by the farthest place alone (the exact shortest
 // path through k places takes 2^k * k^2 steps).
 constexpr std::size_t kMaxTourPlaces = 12;
-constexpr int kBlocked = std::numeric_limits<int>::max() / 2;
 
 Task without_move_costs(const Task& task, const Navigation& navigation) {
   Task t = task;
@@ -24,36 +21,6 @@ Task without_move_costs(const Task& task, const Navigation& navigation) {
 }
 
 }  // namespace
-
-// Relaxed reachability from `state` with the operators that add `fact` left out.
-#ifdef MIDAS_ROUTE_CHECK
-void RouteBound::check_reach(const Word* state, int fact) {
-  std::vector<char> reached_(r_.num_facts, 0);
-  std::vector<int> unsatisfied_(r_.num_operators()), queue_;
-  std::fill(reached_.begin(), reached_.end(), 0);
-  for (int o = 0; o < r_.num_operators(); ++o) unsatisfied_[o] = r_.pre_begin[o + 1] - r_.pre_begin[o];
-  for (int i = r_.achievers_begin[fact]; i < r_.achievers_begin[fact + 1]; ++i) unsatisfied_[r_.achievers[i]] = kBlocked;
-  queue_.clear();
-  auto reach = [&](int f) {
-    if (!reached_[f]) reached_[f] = 1, queue_.push_back(f);
-  };
-  reach(r_.truth);
-  for (FactId f = 0; f < task_.num_facts(); ++f)
-    if (test(state, f)) reach(f);
-  while (!queue_.empty()) {
-    int f = queue_.back();
-    queue_.pop_back();
-    for (int i = r_.pre_of_begin[f]; i < r_.pre_of_begin[f + 1]; ++i) {
-      int o = r_.pre_of[i];
-      if (--unsatisfied_[o] != 0) continue;
-      for (int j = r_.eff_begin[o]; j < r_.eff_begin[o + 1]; ++j) reach(r_.eff[j]);
-    }
-  }
-  for (int f = 0; f < r_.num_facts; ++f)
-    if (bool(reached_[f]) != reach_.reached(f)) std::abort();
-}
-#endif
-
 
 RouteBound::RouteBound(const Task& task, Navigation& navigation, const std::string& inner)
     : task_(task),
@@ -83,16 +50,13 @@ bool RouteBound::find_landmarks(const Word* state) {
   };
   for (FactId g : task_.goal)
     if (!test(state, g)) add(g);
+  // One exploration of the state serves every landmark (blocked_reach.hpp).
   if (!landmarks_.empty()) reach_.explore(state);
-  std::vector<FactId>& shared = shared_;
   for (std::size_t i = 0; i < landmarks_.size(); ++i) {
     const FactId fact = landmarks_[i];
     reach_.block(fact);
-#ifdef MIDAS_ROUTE_CHECK
-    check_reach(state, fact);
-#endif
     int first_achievers = 0;
-    shared.clear();
+    shared_.clear();
     for (int a = r_.achievers_begin[fact]; a < r_.achievers_begin[fact + 1]; ++a) {
       int o = r_.achievers[a];
       bool possible = true;
@@ -100,15 +64,15 @@ bool RouteBound::find_landmarks(const Word* state) {
       if (!possible) continue;
       const auto& pre = task_.operators[o].pre;
       if (first_achievers++ == 0) {
-        shared = pre;
+        shared_ = pre;
       } else {
-        shared.erase(std::remove_if(shared.begin(), shared.end(),
-                                    [&](FactId f) { return std::find(pre.begin(), pre.end(), f) == pre.end(); }),
-                     shared.end());
+        shared_.erase(std::remove_if(shared_.begin(), shared_.end(),
+                                     [&](FactId f) { return std::find(pre.begin(), pre.end(), f) == pre.end(); }),
+                      shared_.end());
       }
     }
     if (first_achievers == 0) return false;  // not even the relaxation reaches it
-    for (FactId f : shared) {
+    for (FactId f : shared_) {
       // A place shared by every first achiever: the robot stands there when `fact` is first achieved.
       if (navigation_.variable_of(f) >= 0) needs_place_[i] = f;
       if (test(state, f)) continue;

@@ -36,9 +36,6 @@ class RouteBound final : public Heuristic {
   };
   // Finds the landmarks of `state` and their orderings; false when even the relaxation fails.
   bool find_landmarks(const Word* state);
-#ifdef MIDAS_ROUTE_CHECK
-  void check_reach(const Word* state, int fact);  // aborts where the repaired exploration differs
-#endif
   Cost shortest_tour(int variable, int here, const std::vector<Visit>& visits);
 
   const Task& task_;
