@@ -372,18 +372,25 @@ function drawMap() {
   if (person) {
     root.append(svg("text", { class: "person", x: f.x(person.x), y: f.y(person.y) + 6 * px, "text-anchor": "middle", "font-size": 5 * px }, "🧑"));
   }
-  // Items where they are now (the snapshot), else where the world file puts them.
+  // Items where they are now (the snapshot), else where the world file puts them: on the floor
+  // plan where they lie (x, y), or, not known, beside the waypoint they are grasped from.
   const liveItems = new Map(((view.live && view.live.items) || []).map((i) => [i.name, i]));
   const r = view.live ? view.live.robot : null;
+  const lies = (i) => (i && typeof i.x === "number" ? { x: i.x, y: i.y } : null);
   view.world.items.forEach((item, k) => {
     const now = liveItems.get(item.name);
-    let at = null;
-    if (now && (now.place === "held") && r) at = { x: r.x, y: r.y };
+    let at = null, beside = false;
+    if (now && now.place === "held" && r) at = { x: r.x, y: r.y };
     else if (now && now.place === "person" && person) at = person;
-    else at = waypoint((now && now.waypoint) || item.waypoint);
+    else at = now ? lies(now) : lies(item);
+    if (!at) {
+      at = waypoint((now && now.waypoint) || item.waypoint);
+      beside = true;
+    }
     if (!at) return;
-    const t = svg("text", { class: "item", "data-item": item.name, x: f.x(at.x) + (k % 3 - 1) * 3 * px, y: f.y(at.y) - 3 * px,
-      "text-anchor": "middle", "font-size": 4 * px }, item.icon || "◆");
+    const dx = beside ? (k % 3 - 1) * 3 * px : 0, dy = beside ? -3 * px : 0;
+    const t = svg("text", { class: "item", "data-item": item.name, x: f.x(at.x) + dx, y: f.y(at.y) + dy,
+      "text-anchor": "middle", "dominant-baseline": "central", "font-size": 4 * px }, item.icon || "◆");
     t.append(svg("title", {}, `${item.label}: ${now ? now.place : "in " + item.scene}`));
     root.append(t);
   });

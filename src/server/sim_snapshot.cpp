@@ -13,7 +13,7 @@ WorldSnapshot snapshot_of(const robot::SimWorld& world) {
   s.gripper_open = world.gripper_open;
   s.held = world.held;
   for (const auto& [name, item] : world.items()) {
-    s.items.push_back({name, std::string(robot::place_name(item.place)), item.scene, item.waypoint, item.missing});
+    s.items.push_back({name, std::string(robot::place_name(item.place)), item.scene, item.waypoint, item.at, item.missing});
   }
   for (const auto& door : world.world().doors) s.doors.push_back({door.name, world.door_open(door.name)});
   return s;

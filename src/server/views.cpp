@@ -204,11 +204,14 @@ json world_json(const world::World& w) {
   }
   json items = json::array();
   for (const auto& i : w.items) {
-    items.push_back({{"name", i.name},
-                     {"label", i.label.empty() ? i.name : i.label},
-                     {"icon", i.icon},
-                     {"scene", i.scene},
-                     {"waypoint", i.waypoint}});
+    json item = {{"name", i.name},
+                 {"label", i.label.empty() ? i.name : i.label},
+                 {"icon", i.icon},
+                 {"scene", i.scene},
+                 {"waypoint", i.waypoint}};
+    // Where it lies on the floor plan (its `at`, else its approach pose's), not its waypoint's.
+    if (auto at = world::item_point(w, i)) item["x"] = at->x, item["y"] = at->y;
+    items.push_back(std::move(item));
   }
   return {{"map",
            {{"width", w.map.width},
@@ -228,7 +231,9 @@ json world_json(const world::World& w) {
 json snapshot_json(const WorldSnapshot& s, double time_s) {
   json items = json::array();
   for (const auto& i : s.items) {
-    items.push_back({{"name", i.name}, {"place", i.place}, {"scene", i.scene}, {"waypoint", i.waypoint}, {"missing", i.missing}});
+    json item = {{"name", i.name}, {"place", i.place}, {"scene", i.scene}, {"waypoint", i.waypoint}, {"missing", i.missing}};
+    if (i.at) item["x"] = i.at->x, item["y"] = i.at->y;
+    items.push_back(std::move(item));
   }
   json doors = json::array();
   for (const auto& d : s.doors) doors.push_back({{"name", d.name}, {"open", d.open}});

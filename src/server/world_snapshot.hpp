@@ -1,6 +1,7 @@
 #pragma once
 // The moving parts of the world as the page draws them: the robot, the items, the doors. A plain
 // copy taken on the mission's thread, so that HTTP threads never touch the simulation.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct ItemSnapshot {
   std::string place;  // "scene", "waypoint", "held", "person"
   std::string scene;
   std::string waypoint;
+  std::optional<world::Point2> at;  // where it lies on the floor plan (scene or waypoint)
   bool missing = false;
 };
 

@@ -244,7 +244,8 @@ void draw(const World& w, const RenderOptions& o, Canvas& canvas, double cell_px
     canvas.polyline({at, tip}, kWaypoint, std::max(1.0, 0.03 * metre));
     canvas.text(Point2{at.x + 0.12 * metre, at.y - 0.12 * metre}, p.name, 0.22 * metre, kWaypoint, false);
   }
-  // A scene is drawn in front of its waypoint (where the base faces on arrival), its items in it.
+  // A scene is drawn in front of its waypoint (where the base faces on arrival), its items where
+  // they lie (item_point: their `at`, else their approach pose's), which may be deeper in it.
   for (const Scene& s : w.scenes) {
     const Waypoint* p = w.waypoint(s.waypoint);
     if (!p) continue;
@@ -255,9 +256,9 @@ void draw(const World& w, const RenderOptions& o, Canvas& canvas, double cell_px
     int k = 0;
     for (const Item& it : w.items)
       if (it.scene == s.name) {
-        Point2 ic{c.x - 0.08 + 0.16 * (k % 2), c.y + 0.06 - 0.12 * (k / 2)};
+        Point2 ic = item_point(w, it).value_or(Point2{c.x - 0.08 + 0.16 * (k % 2), c.y + 0.06 - 0.12 * (k / 2)});
         canvas.circle(px(ic), 0.05 * metre, kItem);
-        canvas.text(px(Point2{c.x + 0.2, c.y + 0.1 - 0.22 * k}), (it.icon.empty() ? "" : it.icon + " ") + it.name,
+        canvas.text(px(Point2{ic.x + 0.1, ic.y + 0.04 - 0.22 * k}), (it.icon.empty() ? "" : it.icon + " ") + it.name,
                     0.18 * metre, kItem, false);
         ++k;
       }
@@ -265,8 +266,9 @@ void draw(const World& w, const RenderOptions& o, Canvas& canvas, double cell_px
   for (const Item& it : w.items)
     if (it.scene.empty())
       if (const Waypoint* p = w.waypoint(it.waypoint)) {
-        canvas.circle(px(Point2{p->pose.at.x, p->pose.at.y - 0.2}), 0.05 * metre, kItem);
-        canvas.text(px(Point2{p->pose.at.x + 0.1, p->pose.at.y - 0.25}), it.name, 0.18 * metre, kItem, false);
+        Point2 ic = item_point(w, it).value_or(Point2{p->pose.at.x, p->pose.at.y - 0.2});
+        canvas.circle(px(ic), 0.05 * metre, kItem);
+        canvas.text(px(Point2{ic.x + 0.1, ic.y - 0.05}), it.name, 0.18 * metre, kItem, false);
       }
   if (o.route && o.route->points.size() >= 2) canvas.polyline(pxs(o.route->points), kRoute, std::max(2.0, 0.06 * metre));
   std::optional<Pose2> robot = o.robot;

@@ -114,7 +114,7 @@ supervisor::MissionReport MissionDouble::run(std::string_view goal, supervisor::
   const auto* start = find_waypoint(world_, world_.robot.start);
   snap.robot = start->pose;
   snap.robot_waypoint = start->name;
-  for (const auto& i : world_.items) snap.items.push_back({i.name, "scene", i.scene, i.waypoint, false});
+  for (const auto& i : world_.items) snap.items.push_back({i.name, "scene", i.scene, i.waypoint, midas::world::item_point(world_, i), false});
   for (const auto& d : world_.doors) snap.doors.push_back({d.name, d.open});
   auto* live = dynamic_cast<LiveMission*>(&observer);
   auto show = [&](supervisor::Duration t) {
@@ -188,8 +188,8 @@ supervisor::MissionReport MissionDouble::run(std::string_view goal, supervisor::
         }
       }
       auto& it = snap.items.at(item == &world_.items[0] ? 0 : 1);
-      if (step.action == "close-clamp-on-object") it = {item->name, "held", "", "", false}, snap.held = item->name;
-      if (step.action == "drop-object") it = {item->name, "waypoint", "", step.args.at(1), false}, snap.held.clear();
+      if (step.action == "close-clamp-on-object") it = {item->name, "held", "", "", std::nullopt, false}, snap.held = item->name;
+      if (step.action == "drop-object") it = {item->name, "waypoint", "", step.args.at(1), std::nullopt, false}, snap.held.clear();
       if (step.action == "open-clamp") snap.gripper_open = true;
       show(now);
     }

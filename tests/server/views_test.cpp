@@ -1,6 +1,8 @@
 // The JSON views: goal choices from the suggestions, the world, the embedded assets.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "mission_double.hpp"
 #include "server/assets.hpp"
 #include "server/views.hpp"
@@ -39,6 +41,28 @@ TEST(WorldView, MapRowsTopFirstAndItemsWithLabels) {
   EXPECT_EQ(w["items"][0]["label"], "migraine tablets");
   EXPECT_EQ(w["person"]["waypoint"], "pt5");
   EXPECT_EQ(w["doors"][0]["rooms"][1], "kitchen");
+}
+
+// The page draws an item where it lies on the floor plan, as the world file says (its `at`, else
+// its approach pose's xyz, from its waypoint), and during a run where the simulation has it.
+TEST(WorldView, ItemsCarryWhereTheyLie) {
+  auto world = doubles::double_world();
+  world.items[0].approach.xyz = {0.6, 0.1, 0.5};  // ahead of pt2 (facing +y) and to its left
+  world.items[1].at = midas::world::Point3{1.0, 0.0, 0.8};
+  auto w = world_json(world);
+  const double theta = 1.57;
+  EXPECT_NEAR(w["items"][0]["x"].get<double>(), 2 + 0.6 * std::cos(theta) - 0.1 * std::sin(theta), 1e-9);
+  EXPECT_NEAR(w["items"][0]["y"].get<double>(), 4.5 + 0.6 * std::sin(theta) + 0.1 * std::cos(theta), 1e-9);
+  EXPECT_NEAR(w["items"][1]["x"].get<double>(), 7.0, 1e-9);  // pt4 at (6, 3) facing +x
+  EXPECT_NEAR(w["items"][1]["y"].get<double>(), 3.0, 1e-9);
+
+  WorldSnapshot snap;
+  snap.items.push_back({"migralgine", "scene", "table", "pt2", midas::world::Point2{1.5, 4.0}, false});
+  snap.items.push_back({"water", "held", "", "", std::nullopt, false});
+  auto live = snapshot_json(snap, 3.0);
+  EXPECT_EQ(live["items"][0]["x"], 1.5);
+  EXPECT_EQ(live["items"][0]["y"], 4.0);
+  EXPECT_FALSE(live["items"][1].contains("x"));  // held: the page draws it with the robot
 }
 
 TEST(Assets, ThePageIsEmbeddedWithContentTypes) {

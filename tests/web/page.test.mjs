@@ -12,6 +12,22 @@ test("bring migralgine to me, by keyboard only, and watch it done", async () => 
   try {
     await idle(page);
     await b.shot("01-start");
+    // The book is drawn where it lies, deep on the shelf (0.95 m ahead of pt6), not on pt6: its
+    // distance from pt6 on the map, against pt6's from pt5, is the world's ratio.
+    const ratio = await page.evaluate(async () => {
+      const world = await (await fetch("/api/world")).json();
+      const model = world.world || world;
+      const names = model.waypoints.map((w) => w.name);
+      const circles = [...document.querySelectorAll("#map circle.waypoint")];
+      const at = (e, x, y) => ({ x: Number(e.getAttribute(x)), y: Number(e.getAttribute(y)) });
+      const pt6 = at(circles[names.indexOf("pt6")], "cx", "cy");
+      const pt5 = at(circles[names.indexOf("pt5")], "cx", "cy");
+      const book = at(document.querySelector('#map text.item[data-item="book"]'), "x", "y");
+      const m = (a, b) => Math.hypot(a.x - b.x, a.y - b.y);
+      const w6 = model.waypoints[names.indexOf("pt6")], w5 = model.waypoints[names.indexOf("pt5")];
+      return { drawn: m(book, pt6) / m(pt6, pt5), world: 0.95 / Math.hypot(w6.x - w5.x, w6.y - w5.y) };
+    });
+    assert.ok(Math.abs(ratio.drawn - ratio.world) < 0.02, JSON.stringify(ratio));
     // The emergency stop comes first in the Tab order.
     await page.keyboard.press("Tab");
     assert.equal(await page.evaluate(() => document.activeElement.id), "stop");

@@ -1,4 +1,5 @@
 midas_add_test(world_route_test SOURCES route_test.cpp DEPS midas::world)
+midas_add_test(world_render_test SOURCES render_test.cpp DEPS midas::world)
 midas_add_test(world_test SOURCES map_test.cpp world_file_test.cpp DEPS midas::world)
 # Extraction is checked against midas's own PDDL parser and planner: linked in the test only.
 midas_add_test(world_extract_test SOURCES extract_test.cpp DEPS midas::world midas::pddl midas::planner)
