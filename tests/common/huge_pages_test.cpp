@@ -23,6 +23,7 @@
 namespace midas {
 namespace {
 
+#if defined(__GLIBC__) && !defined(MIDAS_OWN_MALLOC)
 // The VmFlags line of the mapping of /proc/self/smaps that holds `address`.
 std::string vm_flags_at(const void* address) {
   std::ifstream smaps("/proc/self/smaps");
@@ -47,6 +48,7 @@ bool transparent_huge_pages_off() {
   std::string setting((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   return setting.empty() || setting.find("[never]") != std::string::npos;
 }
+#endif
 
 TEST(HugePageHeap, GrowsTheHeapOnceAndTheSmallBlocksFillIt) {
 #if !defined(__GLIBC__) || defined(MIDAS_OWN_MALLOC)
