@@ -36,7 +36,7 @@ set(MIDAS_YAML_CPP ${MIDAS_YAML_CPP_ARCHIVE})
 set(MIDAS_PNG ${MIDAS_PNG_ARCHIVE} ${MIDAS_Z_ARCHIVE} m)
 
 # Stages in dependency order: each may use only those listed before it.
-set(MIDAS_STAGES common plan pddl planner scenario translate exec world robot mqtt supervisor server)
+set(MIDAS_STAGES common plan pddl planner scenario translate exec world robot package mqtt supervisor server)
 add_subdirectory(src)
 
 if(MIDAS_BUILD_TESTS)

@@ -14,7 +14,9 @@ const view = {
   plan: null,
   scenario: null,
   state: "",        // the current state
+  step: null,       // the plan step it carries out (the server's step map), null for none
   entered: new Set(),
+  stepsEntered: new Set(),
   trail: [],        // where the robot has been, this mission
   mission: 0,
   phase: "idle",
@@ -119,7 +121,9 @@ function applyStatus(s) {
   view.mission = s.mission;
   view.phase = s.phase;
   view.state = s.state;
+  view.step = s.step ?? null;
   view.entered = new Set(s.states_entered.map((e) => e.state));
+  view.stepsEntered = new Set(s.steps_entered || []);
   $("doing").textContent = s.phase === "idle" ? "The robot is waiting for a task." : sentence(s.doing);
   const said = s.messages.filter((m) => forThePerson(m.text));
   const last = said.length ? said[said.length - 1].text : "";
@@ -158,24 +162,20 @@ function drawPlan() {
   $("plan-summary").textContent = `${p.steps.length} steps, cost ${p.cost}, for ${p.goal_pddl} ` +
     `(planned in ${p.planning_seconds.toFixed(2)} s)`;
   for (const s of p.steps) {
-    const tr = el("tr", { "data-state": s.state });
+    const tr = el("tr", { "data-state": s.state, "data-step": String(s.index) });
     tr.append(el("td", {}, String(s.index)), el("td", {}, s.action), el("td", {}, s.args.join(" ")));
     body.append(tr);
   }
   markPlan();
 }
 
-// A later stage of a step is a state of its own, "<step's state> [NAME]" (docs/scenarios.md):
-// in the plan's table it is its step.
-function stepOf(state) {
-  return (state || "").replace(/ \[[^\]]*\]$/, "");
-}
-
+// The server says which plan step each state carries out (a later stage of a step, or a step
+// that repeats an earlier action, is told apart there): the row is found by the step's index.
 function markPlan() {
-  const current = stepOf(view.state);
+  const current = view.step == null ? null : String(view.step);
   for (const tr of $("plan").tBodies[0].rows) {
-    tr.classList.toggle("current", tr.dataset.state === current);
-    tr.classList.toggle("done", view.entered.has(tr.dataset.state) && tr.dataset.state !== current);
+    tr.classList.toggle("current", tr.dataset.step === current);
+    tr.classList.toggle("done", view.stepsEntered.has(Number(tr.dataset.step)) && tr.dataset.step !== current);
   }
 }
 
@@ -465,6 +465,8 @@ function listen(after) {
     const d = JSON.parse(e.data);
     view.plan = d.plan;
     view.scenario = d.scenario;
+    view.step = null;
+    view.stepsEntered = new Set();  // a new plan (or a replan): its table starts afresh
     drawPlan();
     refreshStatus();
     drawMap();
@@ -473,7 +475,9 @@ function listen(after) {
     seen(e);
     const d = JSON.parse(e.data);
     view.state = d.state;
+    view.step = d.step ?? null;
     view.entered.add(d.state);
+    if (d.step != null) view.stepsEntered.add(d.step);
     addTrace({ time_s: d.time_s, kind: "state", text: d.state });
     $("doing").textContent = sentence(d.note || d.state);
     drawAutomaton();

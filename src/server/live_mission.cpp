@@ -26,7 +26,10 @@ int LiveMission::begin(const std::string& goal) {
   goal_ = goal;
   plan_ = nullptr;
   scenario_ = nullptr;
+  steps_ = {};
+  steps_entered_ = json::array();
   current_state_.clear();
+  current_step_ = nullptr;
   doing_ = "Planning how to " + goal + ".";
   time_s_ = 0;
   states_entered_ = json::array();
@@ -62,6 +65,8 @@ void LiveMission::planned(const supervisor::MissionPlan& plan) {
   std::lock_guard lock(mutex_);
   plan_ = std::move(p);
   scenario_ = std::move(s);
+  steps_ = plan.steps;
+  steps_entered_ = json::array();  // of this plan: a replan starts its table afresh
   phase_ = Phase::Running;
   doing_ = "Starting.";
   trace_line_locked(time_s_, "plan",
@@ -76,7 +81,11 @@ void LiveMission::state_entered(std::string_view state, std::string_view note, s
   time_s_ = seconds(time);
   current_state_ = state;
   doing_ = note.empty() ? std::string(state) : std::string(note);
-  json e = {{"state", state}, {"note", note}, {"time_s", time_s_}};
+  std::optional<std::size_t> step = steps_.step_of(state);
+  current_step_ = step ? json(*step) : json(nullptr);
+  // A step's later stages are the same step: listed once.
+  if (step && (steps_entered_.empty() || steps_entered_.back() != *step)) steps_entered_.push_back(*step);
+  json e = {{"state", state}, {"step", current_step_}, {"note", note}, {"time_s", time_s_}};
   states_entered_.push_back(e);
   trace_line_locked(time_s_, "state", std::string(state));
   push_event_locked("state", std::move(e));
@@ -136,6 +145,8 @@ json LiveMission::status() const {
           {"goal_pddl", plan_.is_null() ? json("") : plan_["goal_pddl"]},
           {"has_plan", !plan_.is_null()},
           {"state", current_state_},
+          {"step", current_step_},
+          {"steps_entered", steps_entered_},
           {"doing", doing_},
           {"time_s", time_s_},
           {"states_entered", states_entered_},

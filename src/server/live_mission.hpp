@@ -90,8 +90,11 @@ class LiveMission : public supervisor::MissionObserver {
   int mission_ = 0;
   std::string goal_;
   nlohmann::json plan_;
+  translate::StepMap steps_;  // of the plan running: the step of each state entered
   nlohmann::json scenario_;
   std::string current_state_;
+  nlohmann::json current_step_;   // the plan step of current_state_, or null
+  nlohmann::json steps_entered_ = nlohmann::json::array();  // the steps of the current plan entered so far
   std::string doing_;  // what the robot is doing, in words
   double time_s_ = 0;
   nlohmann::json states_entered_ = nlohmann::json::array();

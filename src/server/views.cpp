@@ -122,7 +122,7 @@ json plan_json(const supervisor::MissionPlan& plan, const world::World& world, c
                      {"start", s.start},
                      {"duration", s.duration},
                      {"cost", s.cost},
-                     {"state", s.ground_name()}});
+                     {"state", i < plan.steps.size() ? plan.steps.first_state(i) : s.ground_name()}});
     // A drive names its start and its destination waypoint, in that order.
     if (s.action.find("move") == std::string::npos) continue;
     std::vector<const world::Waypoint*> wps;

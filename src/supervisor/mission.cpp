@@ -9,6 +9,7 @@
 #include "supervisor/mission_run.hpp"
 #include "translate/handler_library.hpp"
 #include "world/world_file.hpp"
+#include "package/robot_package.hpp"
 
 namespace midas::supervisor {
 
@@ -27,12 +28,9 @@ Mission::Mission(const std::string& robot_dir, MissionOptions options) : impl_(s
   Impl& m = *impl_;
   m.dir = robot_dir;
   m.options = std::move(options);
-  m.domain_file = robot_dir + "/domain.pddl";
-  m.domain_text = read_file(m.domain_file);
-  m.domain = pddl::parse_domain(m.domain_text, m.domain_file);
-  std::string handlers_file = robot_dir + "/handlers.yaml";
-  m.library = translate::read_handler_library(read_file(handlers_file), handlers_file);
-  m.world = world::load_world(robot_dir + "/world.yaml");
+  m.pkg = package::load_robot_package(robot_dir);
+  m.slot_values = package::slot_values(m.pkg, package::home_problem(m.pkg, "(and)"));
+  m.home_values = package::home_values(m.pkg);
   m.faults = robot::run_faults(m.world, m.options.faults);  // the world file's and --fault's
   m.routes = std::make_unique<world::RoutePlanner>(m.world);
   if (!m.options.broker.empty()) {
@@ -50,15 +48,23 @@ Mission::~Mission() = default;
 const world::World& Mission::world() const { return impl_->world; }
 
 std::vector<std::string> Mission::suggested_goals() const {
-  const world::World& w = impl_->world;
-  std::vector<std::string> goals;
-  for (const world::Item& item : w.items) {
-    goals.push_back("bring " + item.name + " to the person");
-    goals.push_back("hand " + item.name + " to the person");
-    for (const world::Scene& scene : w.scenes)
-      if (scene.name != item.scene) goals.push_back("put " + item.name + " on " + scene.name);
-  }
-  return goals;
+  const Impl& m = *impl_;
+  // A request whose goal already holds at the start (the book put on the shelf it lies on) is
+  // no suggestion.
+  std::set<std::string> init;
+  pddl::Problem home = package::home_problem(m.pkg, "(and)");
+  for (const pddl::Atom& a : home.init) init.insert(pddl::to_string(m.domain, home, a));
+  auto open = [&](const std::string& goal) {
+    try {
+      pddl::Problem p = package::home_problem(m.pkg, goal);
+      return std::any_of(p.goal.begin(), p.goal.end(), [&](const pddl::Literal& l) {
+        return init.count(pddl::to_string(m.domain, p, l.atom)) == static_cast<std::size_t>(l.negated);
+      });
+    } catch (const InputError&) {
+      return false;
+    }
+  };
+  return package::example_requests(m.requests, m.slot_values, m.home_values, open);
 }
 
 void Mission::emergency_stop() { impl_->stop_requested = true; }

@@ -27,6 +27,7 @@
 #include "mqtt/broker.hpp"
 #include "plan/plan.hpp"
 #include "scenario/scenario.hpp"
+#include "translate/translator.hpp"
 #include "world/world_model.hpp"
 
 namespace midas::robot {
@@ -86,6 +87,7 @@ struct MissionPlan {
   std::int64_t cost = 0;
   double planning_seconds = 0;  // extraction + planning, wall clock
   scenario::Scenario scenario;
+  translate::StepMap steps;  // which states carry out which step of `plan`
 };
 
 // One replan of a mission: why, and how long from the observation to the new scenario running.

@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "package/robot_package.hpp"
 #include "pddl/ast.hpp"
+#include "robot/description.hpp"
 #include "robot/faults.hpp"
 #include "supervisor/mission.hpp"
 #include "translate/handler_library.hpp"
@@ -21,10 +23,17 @@ namespace midas::supervisor {
 struct Mission::Impl {
   std::string dir;
   MissionOptions options;
-  std::string domain_file, domain_text;
-  pddl::Domain domain;
-  translate::HandlerLibrary library;
-  world::World world;
+  // The robot package as read (package/robot_package.hpp), and its parts by name.
+  package::RobotPackage pkg;
+  const std::string& domain_file = pkg.domain_file;
+  const pddl::Domain& domain = pkg.domain;
+  const translate::HandlerLibrary& library = pkg.library;
+  const robot::RobotDescription& robot = pkg.robot;  // robot.yaml: components, commands, events
+  const package::Requests& requests = pkg.requests;  // requests.yaml: what the person can ask
+  const world::World& world = pkg.world;
+  // The names the person may use for the home's objects, and the home's values ({person}).
+  package::SlotValues slot_values;
+  package::HomeValues home_values;
   std::vector<robot::Fault> faults;
   // Built once: the inflated grid, and the waypoints' connectivity with every door open (geometry
   // only: which doors each route crosses; whether they are closed is the belief's business).

@@ -11,7 +11,8 @@
 #include "exec/registry.hpp"
 #include "pddl/parser.hpp"
 #include "planner/validate.hpp"
-#include "robot/sam_handlers.hpp"
+#include "package/robot_package.hpp"
+#include "robot/command_handlers.hpp"
 #include "translate/translator.hpp"
 
 namespace midas::supervisor {
@@ -85,10 +86,17 @@ std::string trace_of(const std::string& path, int n) {
   return path.substr(0, dot) + suffix + path.substr(dot);
 }
 
-// The events that answer an action with a failure the world may explain.
-bool is_failure(const std::string& name) {
-  return name == "Base_MoveFailed" || name == "Base_ApproachFailed" || name == "Camera_ObjectNotFound" ||
-         name == "Manus_ArmCommandFailed";
+// An event that answers an action with a failure (robot.yaml's `failure: true`).
+bool is_failure(const robot::RobotDescription& robot, const std::string& name) {
+  const robot::EventSpec* e = robot.event(name);
+  return e && e->failure;
+}
+
+// A report of the home's own (a door sensor's): an observation of a door that answers no action.
+bool is_home_news(const robot::RobotDescription& robot, const std::string& name) {
+  const robot::EventSpec* e = robot.event(name);
+  using K = robot::Observation::Kind;
+  return e && !e->failure && (e->observes.kind == K::DoorClosed || e->observes.kind == K::DoorOpen);
 }
 
 std::string field(const robot::Event& e, const char* key) {
@@ -98,15 +106,18 @@ std::string field(const robot::Event& e, const char* key) {
   return text ? *text : "";
 }
 
-// Where the base was last sent: the connection it is on when it stops between waypoints.
-std::string last_move_target(const robot::CommandPort& robot) {
+// Where the base was last sent (a command with `drives_to` in robot.yaml): the connection it is
+// on when it stops between waypoints.
+std::string last_move_target(const robot::RobotDescription& description, const robot::CommandPort& robot) {
   const auto& commands = robot.commands();
-  for (auto it = commands.rbegin(); it != commands.rend(); ++it)
-    if (it->command.component == "base" && it->command.verb == "move_to") {
-      auto t = it->command.args.find("target");
-      if (t != it->command.args.end())
-        if (const auto* s = std::get_if<std::string>(&t->second)) return *s;
-    }
+  for (auto it = commands.rbegin(); it != commands.rend(); ++it) {
+    const robot::ComponentSpec* c = description.component(it->command.component);
+    const robot::CommandSpec* cmd = c ? c->command(it->command.verb) : nullptr;
+    if (!cmd || cmd->drives_to.empty()) continue;
+    auto t = it->command.args.find(cmd->drives_to);
+    if (t != it->command.args.end())
+      if (const auto* s = std::get_if<std::string>(&t->second)) return *s;
+  }
   return "";
 }
 
@@ -127,12 +138,16 @@ std::vector<std::string> unobserved(const std::vector<std::string>& facts) {
 // in the state the actions done lead to, as corrected by what was observed since.
 struct MissionRun::Following {
   Following(const pddl::Domain& domain, const Attempt& a, std::set<std::string> closed)
-      : progress(domain, a.problem, a.plan.plan), assumed_closed(std::move(closed)) {
-    std::vector<std::string> names = translate::state_names(a.plan.plan);
-    for (std::size_t i = 0; i < names.size(); ++i) step_of.emplace(names[i], i);
-  }
+      : progress(domain, a.problem, a.plan.plan), steps(a.plan.steps), assumed_closed(std::move(closed)) {}
   planner::PlanProgress progress;
-  std::map<std::string, std::size_t, std::less<>> step_of;  // the plan's states, by name
+  const translate::StepMap& steps;
+  // The step whose action starts when `state` is entered: its first state (a later stage of a
+  // multi-stage operator goes on with the same action).
+  std::optional<std::size_t> starting(std::string_view state) const {
+    std::optional<std::size_t> step = steps.step_of(state);
+    if (step && steps.first_state(*step) != state) return std::nullopt;
+    return step;
+  }
   std::size_t done = 0;     // progress holds the effects of steps [0, done)
   std::size_t running = 0;  // the step being carried out
   std::string changed;      // the last world change observed during this plan, in words
@@ -145,7 +160,8 @@ struct MissionRun::Following {
 MissionRun::MissionRun(Mission::Impl& mission, std::string_view goal, MissionObserver& observer)
     : m_(mission), goal_text_(goal), observer_(observer), t0_(Clock::now()), belief_(mission.world) {
   m_.stop_requested = false;  // a stop pressed before this mission began is not for it
-  goal_ = world::parse_goal(m_.world, goal);
+  package::Understood understood = package::understand(m_.requests, goal, m_.slot_values, m_.home_values);
+  goal_ = world::Goal{understood.goal, understood.problem_name, understood.request};
   report_.goal_pddl = goal_.pddl;
   if (m_.options.broker.empty()) {
     sim_ = std::make_unique<robot::SimRobot>(m_.world, *m_.routes);
@@ -156,8 +172,8 @@ MissionRun::MissionRun(Mission::Impl& mission, std::string_view goal, MissionObs
     robot_ = &remote_->port();
   }
   robot_->connect([this](const robot::Event& e) {
-    if (is_failure(e.name)) mark_observed();
-    if (e.name == "Home_DoorClosed" || e.name == "Home_DoorOpened") home_news_.push_back(e);
+    if (is_failure(m_.robot, e.name)) mark_observed();
+    if (is_home_news(m_.robot, e.name)) home_news_.push_back(e);
     if (current_) current_->post_event(e.name);
   });
   last_waypoint_ = robot_->world().robot_waypoint;
@@ -207,7 +223,7 @@ void MissionRun::start_replan(int attempt, const std::string& reason) {
 // taught it.
 world::ProblemState MissionRun::next_state() const {
   world::ProblemState st = planning_state(m_.world, m_.connectivity(), belief_, robot_->world(), last_waypoint_,
-                                          last_move_target(*robot_));
+                                          last_move_target(m_.robot, *robot_));
   st.facts.insert(st.facts.end(), carried_.begin(), carried_.end());
   return st;
 }
@@ -227,7 +243,9 @@ MissionRun::Attempt MissionRun::plan_from(const world::ProblemState& st) const {
   if (a.solved.outcome == planner::SearchOutcome::PlanFound) {
     a.plan.plan = a.solved.plan;
     a.plan.cost = a.solved.cost;
-    a.plan.scenario = translate::translate(a.plan.plan, m_.library, "plan of " + goal_.pddl);
+    translate::Translation t = translate::translate_plan(a.plan.plan, m_.library, "plan of " + goal_.pddl);
+    a.plan.scenario = std::move(t.scenario);
+    a.plan.steps = std::move(t.steps);
   }
   return a;
 }
@@ -321,7 +339,7 @@ void MissionRun::announce(const Attempt& a, int attempt) {
 MissionRun::Execution MissionRun::execute(const Attempt& a, int attempt) {
   Following f(m_.domain, a, belief_.closed_doors);
   exec::HandlerRegistry handlers = exec::HandlerRegistry::with_builtins();
-  robot::register_sam_handlers(handlers, *robot_);
+  robot::register_command_handlers(handlers, m_.robot, *robot_, package::objects_by_type(m_.domain, a.problem));
   exec::CompiledScenario compiled = exec::compile(a.plan.scenario, handlers);
   std::vector<std::string> messages;
   ObserverBridge bridge(observer_, a.plan.scenario, messages, offset_);
@@ -334,10 +352,10 @@ MissionRun::Execution MissionRun::execute(const Attempt& a, int attempt) {
   eopts.trace_path = trace_of(m_.options.trace_path, attempt);
   eopts.listener = &run_observer;
   eopts.entry_check = [&](std::string_view, std::string_view state) -> std::string {
-    auto it = f.step_of.find(state);
-    if (it == f.step_of.end()) return "";
-    for (; f.done < it->second; ++f.done) f.progress.apply(f.done);
-    f.running = it->second;
+    std::optional<std::size_t> step = f.starting(state);
+    if (!step) return "";
+    for (; f.done < *step; ++f.done) f.progress.apply(f.done);
+    f.running = *step;
     if (f.broken.empty() && !f.reopened.empty()) {
       mark_observed();  // the weighing counts in the replan's latency
       f.broken = shorter_plan(f);
@@ -372,7 +390,10 @@ MissionRun::Execution MissionRun::execute(const Attempt& a, int attempt) {
     take_door_news(f, executor);
     observer_.world_changed(w, offset_ + executor.now());
     if (m_.stop_requested && !stop_posted) {
-      executor.post_event("User_EmergencyStop");
+      // The package's stop event, which its AllStates block catches; a package without one is
+      // stopped by the executor itself, so that no package can swallow the stop.
+      if (m_.robot.emergency_event.empty()) executor.request_stop();
+      else executor.post_event(m_.robot.emergency_event);
       stop_posted = true;
     }
     if (link_lost()) executor.request_stop();
@@ -448,7 +469,7 @@ std::string MissionRun::shorter_plan(Following& f) const {
   std::set<std::string> doors = std::move(f.reopened);
   f.reopened.clear();
   world::ProblemState now = planning_state(m_.world, m_.connectivity(), belief_, robot_->world(), last_waypoint_,
-                                           last_move_target(*robot_));
+                                           last_move_target(m_.robot, *robot_));
   for (std::string& fact : unobserved(f.progress.facts())) now.facts.push_back(std::move(fact));
   world::ProblemState before = now;
   before.closed_doors.insert(doors.begin(), doors.end());
@@ -476,7 +497,7 @@ AttemptEnd MissionRun::ending(const Attempt& a, const Execution& x) const {
   if (!x.interrupted.empty()) return AttemptEnd::WorldChanged;
   if (x.refused) return AttemptEnd::Refused;
   for (std::size_t i = x.first_event; i < robot_->events().size(); ++i)
-    if (is_failure(robot_->events()[i].event.name)) return AttemptEnd::ActionFailed;
+    if (is_failure(m_.robot, robot_->events()[i].event.name)) return AttemptEnd::ActionFailed;
   return AttemptEnd::Unexplained;
 }
 
@@ -511,26 +532,31 @@ std::optional<std::string> MissionRun::lesson(AttemptEnd end, const Execution& x
   if (end != AttemptEnd::ActionFailed) return std::nullopt;
   const robot::Event* cause = nullptr;
   for (std::size_t i = x.first_event; i < robot_->events().size(); ++i)
-    if (is_failure(robot_->events()[i].event.name)) cause = &robot_->events()[i].event;
+    if (is_failure(m_.robot, robot_->events()[i].event.name)) cause = &robot_->events()[i].event;
+  // What the failure tells of the home (robot.yaml's `observes`), and so what a new plan can do.
+  const robot::Observation& seen = m_.robot.event(cause->name)->observes;
+  const std::string named = seen.field.empty() ? std::string() : field(*cause, seen.field.c_str());
+  using Seen = robot::Observation::Kind;
   // A drive, or the approach stage of a grasp, that met a closed door: plan with it closed.
-  bool base = cause->name == "Base_MoveFailed" || cause->name == "Base_ApproachFailed";
-  if (base && !field(*cause, "door").empty()) {
-    std::string door = field(*cause, "door");
-    belief_.closed_doors.insert(door);
-    return "the " + door + " is closed";
+  if (seen.kind == Seen::DoorClosed && !named.empty()) {
+    belief_.closed_doors.insert(named);
+    return "the " + named + " is closed";
   }
-  if (cause->name == "Camera_ObjectNotFound" && !field(*cause, "object").empty()) {
-    std::string item = field(*cause, "object");
+  if (seen.kind == Seen::ItemNotFound && !named.empty()) {
+    const std::string& item = named;
     std::string was = belief_.item_scene[item];
     std::string next = belief_.not_found(item, m_.world, m_.connectivity(), robot_->world().nearest_waypoint());
     std::string reason = "the " + item + " is not on the " + (was.empty() ? std::string("scene") : was);
     if (!next.empty()) reason += "; looking on the " + next;
     return reason;
   }
-  if (cause->name == "Manus_ArmCommandFailed") {
-    // A grasp that missed or a pose not reached: try again from the arm's actual pose.
+  if (seen.kind == Seen::Retry) {
+    // A grasp that missed or a pose not reached: try again from the robot's actual state.
     std::string why = field(*cause, "reason");
-    return "the arm failed" + (why.empty() ? std::string() : ": " + why);
+    std::string who;  // the component whose command it answers
+    for (const robot::LoggedCommand& c : robot_->commands())
+      if (cause->request_id != 0 && c.command.request_id == cause->request_id) who = c.command.component;
+    return "the " + (who.empty() ? std::string("action") : who) + " failed" + (why.empty() ? std::string() : ": " + why);
   }
   return std::nullopt;
 }

@@ -158,12 +158,6 @@ std::string stage_state_name(const std::string& step_state, const Stage& stage, 
   return step_state + " [" + (stage.name.empty() ? "stage " + std::to_string(index + 1) : stage.name) + "]";
 }
 
-std::string_view step_state(std::string_view state) {
-  if (state.empty() || state.back() != ']') return state;
-  std::size_t open = state.rfind(" [");
-  return open == std::string_view::npos ? state : state.substr(0, open);
-}
-
 std::vector<std::string> state_names(const plan::Plan& plan) {
   std::vector<std::string> names;
   names.reserve(plan.steps.size());
@@ -177,10 +171,27 @@ std::vector<std::string> state_names(const plan::Plan& plan) {
   return names;
 }
 
+void StepMap::add(std::size_t step, std::string state) {
+  if (step == states_.size()) states_.emplace_back();
+  step_.emplace(state, step);
+  states_.at(step).push_back(std::move(state));
+}
+
+std::optional<std::size_t> StepMap::step_of(std::string_view state) const {
+  auto it = step_.find(state);
+  if (it == step_.end()) return std::nullopt;
+  return it->second;
+}
+
 scenario::Scenario translate(const plan::Plan& plan, const HandlerLibrary& lib, const std::string& plan_file) {
+  return translate_plan(plan, lib, plan_file).scenario;
+}
+
+Translation translate_plan(const plan::Plan& plan, const HandlerLibrary& lib, const std::string& plan_file) {
   check_plan_against(plan, lib, plan_file);
 
-  scenario::Scenario out;
+  Translation result;
+  scenario::Scenario& out = result.scenario;
   out.name = !lib.scenario_name.empty() ? lib.scenario_name : (lib.domain.empty() ? "" : lib.domain + " scenario");
   out.variables = lib.variables;
 
@@ -204,6 +215,7 @@ scenario::Scenario translate(const plan::Plan& plan, const HandlerLibrary& lib, 
       std::string next = k + 1 < op.stages.size() ? stage_state_name(names[i], op.stages[k + 1], k + 1) : after;
       State st;
       st.name = stage_state_name(names[i], stage, k);
+      result.steps.add(i, st.name);
       st.kind = i == 0 && k == 0 ? StateKind::Initial : StateKind::Normal;
       st.note = fill_text(stage.note.empty() ? op.note : stage.note, b);
       st.on_entry = fill(stage.on_entry, b);
@@ -244,7 +256,7 @@ scenario::Scenario translate(const plan::Plan& plan, const HandlerLibrary& lib, 
   // What the library wrote may still break a rule of the scenario ($reference to an undeclared
   // constant, a result stored into a constant...): those come out here, at their library line.
   scenario::require_valid(out);
-  return out;
+  return result;
 }
 
 }  // namespace midas::translate

@@ -107,7 +107,10 @@ supervisor::MissionReport MissionDouble::run(std::string_view goal, supervisor::
   mp.cost = mp.plan.cost();
   mp.planning_seconds = 0.01;
   const std::string lib_file = sam_dir_ + "/handlers.yaml";
-  mp.scenario = translate::translate(mp.plan, translate::read_handler_library(read_file(lib_file), lib_file), plan_file);
+  translate::Translation t =
+      translate::translate_plan(mp.plan, translate::read_handler_library(read_file(lib_file), lib_file), plan_file);
+  mp.scenario = std::move(t.scenario);
+  mp.steps = std::move(t.steps);
   observer.planned(mp);
 
   WorldSnapshot snap;
@@ -150,14 +153,17 @@ supervisor::MissionReport MissionDouble::run(std::string_view goal, supervisor::
   observer.message("display", "I am going to bring you " + item->label + ".", now);
   report.messages.push_back("I am going to bring you " + item->label + ".");
   const auto& states = mp.scenario.sequences.at(0).states;
-  const std::vector<std::string> step_states = translate::state_names(mp.plan);
-  std::size_t next_state = 0;
+  auto note_of = [&](const std::string& name) {
+    for (const auto& st : states)
+      if (st.name == name) return st.note;
+    return std::string();
+  };
   for (std::size_t k = 0; k < mp.plan.steps.size(); ++k) {
     const auto& step = mp.plan.steps[k];
     // The step's state, then those of its later stages ("<step> [NAME]"), one after the other.
-    for (; next_state < states.size() && translate::step_state(states[next_state].name) == step_states[k]; ++next_state) {
-      observer.state_entered(states[next_state].name, states[next_state].note, now);
-      observer.message("log", "enter " + states[next_state].name, now);
+    for (const std::string& state : mp.steps.states(k)) {
+      observer.state_entered(state, note_of(state), now);
+      observer.message("log", "enter " + state, now);
     }
     if (step.action == "move-mobile-base") {
       const auto* from = find_waypoint(world_, step.args.at(0));
@@ -169,7 +175,7 @@ supervisor::MissionReport MissionDouble::run(std::string_view goal, supervisor::
       for (int t = 1; t <= ticks; ++t) {
         if (!advance()) {
           observer.message("display", "Emergency stop", now);
-          report.failed_state = step_states[k];
+          report.failed_state = mp.steps.first_state(k);
           return end(supervisor::MissionOutcome::Stopped, "PlanFailed", "User_EmergencyStop: the person pressed the emergency stop");
         }
         snap.distance_driven_m += length / ticks;
@@ -183,7 +189,7 @@ supervisor::MissionReport MissionDouble::run(std::string_view goal, supervisor::
       for (int t = 0; t < 10; ++t) {
         if (!advance()) {
           observer.message("display", "Emergency stop", now);
-          report.failed_state = step_states[k];
+          report.failed_state = mp.steps.first_state(k);
           return end(supervisor::MissionOutcome::Stopped, "PlanFailed", "User_EmergencyStop: the person pressed the emergency stop");
         }
       }

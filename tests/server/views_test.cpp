@@ -4,8 +4,11 @@
 #include <cmath>
 
 #include "mission_double.hpp"
+#include "plan/plan_io.hpp"
 #include "server/assets.hpp"
+#include "server/live_mission.hpp"
 #include "server/views.hpp"
+#include "translate/translator.hpp"
 
 namespace {
 
@@ -63,6 +66,58 @@ TEST(WorldView, ItemsCarryWhereTheyLie) {
   EXPECT_EQ(live["items"][0]["x"], 1.5);
   EXPECT_EQ(live["items"][0]["y"], 4.0);
   EXPECT_FALSE(live["items"][1].contains("x"));  // held: the page draws it with the robot
+}
+
+// A plan that repeats an action: the page lights the step the server names, not the first row
+// whose action looks the same. The step map of the translation is what says which step a state is.
+TEST(LiveView, StateEventsNameTheirPlanStep) {
+  using namespace midas;
+  const auto world = doubles::double_world();
+  const std::string lib_text = R"(domain: d
+operators:
+  go:
+    parameters: ?to
+    note: go to ?to
+    on_entry:
+      - Go(To=?to)
+    completion_event: Arrived
+  look:
+    stages:
+      - on_entry:
+          - Look()
+        completion_event: Seen
+      - name: again
+        on_entry:
+          - Look()
+        completion_event: Seen
+)";
+  supervisor::MissionPlan mp;
+  mp.plan = plan::read_plan("(go pt2)\n(look)\n(go pt2)\n", "p.txt");
+  translate::Translation t = translate::translate_plan(mp.plan, translate::read_handler_library(lib_text, "l.yaml"), "p.txt");
+  mp.scenario = t.scenario;
+  mp.steps = t.steps;
+  LiveMission live(world);
+  live.begin("go twice");
+  live.planned(mp);
+  live.state_entered("go pt2", "go to pt2", std::chrono::seconds(1));
+  EXPECT_EQ(live.status()["step"], 0);
+  live.state_entered("look", "", std::chrono::seconds(2));
+  EXPECT_EQ(live.status()["step"], 1);
+  live.state_entered("look [again]", "", std::chrono::seconds(2));
+  EXPECT_EQ(live.status()["step"], 1);  // a later stage is its step's
+  live.state_entered("go pt2 #2", "go to pt2", std::chrono::seconds(3));
+  EXPECT_EQ(live.status()["step"], 2);  // not 0, though the action is the same
+  EXPECT_EQ(live.status()["steps_entered"], nlohmann::json({0, 1, 2}));
+  live.state_entered("PlanCompleted", "", std::chrono::seconds(4));
+  EXPECT_TRUE(live.status()["step"].is_null());
+  // The plan's rows carry the state that starts each step.
+  auto rows = plan_json(mp, world, nullptr)["steps"];
+  EXPECT_EQ(rows[0]["state"], "go pt2");
+  EXPECT_EQ(rows[2]["state"], "go pt2 #2");
+  EXPECT_EQ(rows[2]["index"], 2);
+  // A replan starts the table afresh.
+  live.planned(mp);
+  EXPECT_EQ(live.status()["steps_entered"], nlohmann::json::array());
 }
 
 TEST(Assets, ThePageIsEmbeddedWithContentTypes) {

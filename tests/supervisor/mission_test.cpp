@@ -204,8 +204,8 @@ class WorldFileFaults : public ::testing::Test {
            ("midas-world-faults-" + std::to_string(::getpid()) + "-" +
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(dir_);
-    for (const char* f : {"domain.pddl", "handlers.yaml", "map.yaml", "map.pgm", "world.yaml"})
-      std::filesystem::copy_file(kSam + "/" + f, dir_ / f);
+    for (const auto& f : std::filesystem::directory_iterator(kSam))  // every file of the package
+      if (f.is_regular_file()) std::filesystem::copy_file(f.path(), dir_ / f.path().filename());
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   // Appends to the world file; returns the line of its first appended line.

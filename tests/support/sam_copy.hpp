@@ -25,8 +25,9 @@ class SamCopy {
     dir_ = (fs::temp_directory_path() / ("midas-sam-copy-" + std::to_string(::getpid()) + "-" + std::to_string(++n)))
                .string();
     fs::create_directories(dir_);
-    for (const char* f : {"domain.pddl", "handlers.yaml", "map.yaml", "map.pgm"})
-      fs::copy_file(kSamDir + "/" + f, fs::path(dir_) / f, fs::copy_options::overwrite_existing);
+    for (const auto& f : fs::directory_iterator(kSamDir))  // every file of the package
+      if (f.is_regular_file())
+        fs::copy_file(f.path(), fs::path(dir_) / f.path().filename(), fs::copy_options::overwrite_existing);
     std::string world = read_file(kSamDir + "/world.yaml");
     if (door.empty()) {
       write_file_atomically(dir_ + "/world.yaml", world);
@@ -43,13 +44,15 @@ class SamCopy {
   SamCopy& operator=(const SamCopy&) = delete;
   const std::string& dir() const { return dir_; }
   // Replaces the first `text` of world.yaml by `by` (a test failure when it is not there).
-  void replace(const std::string& text, const std::string& by) {
-    std::string world = read_file(dir_ + "/world.yaml");
+  void replace(const std::string& text, const std::string& by) { replace_in("world.yaml", text, by); }
+  // The same in another file of the package.
+  void replace_in(const std::string& file, const std::string& text, const std::string& by) {
+    std::string world = read_file(dir_ + "/" + file);
     std::size_t at = world.find(text);
-    EXPECT_NE(at, std::string::npos) << "no '" << text << "' in examples/sam/world.yaml";
+    EXPECT_NE(at, std::string::npos) << "no '" << text << "' in examples/sam/" << file;
     if (at == std::string::npos) return;
     world.replace(at, text.size(), by);
-    write_file_atomically(dir_ + "/world.yaml", world);
+    write_file_atomically(dir_ + "/" + file, world);
   }
 
  private:

@@ -33,9 +33,11 @@ TEST(Translator, SamPlanGivesTheGoldenScenario) {
 TEST(Translator, OneStatePerActionChainedInPlanOrder) {
   plan::Plan plan = table2();
   HandlerLibrary lib = sam_library();
-  scenario::Scenario s = translate(plan, lib, "plan-table2.txt");
+  Translation t = translate_plan(plan, lib, "plan-table2.txt");
+  const scenario::Scenario& s = t.scenario;
   EXPECT_TRUE(scenario::check_scenario(s).empty());
   EXPECT_EQ(s.name, "sam scenario");
+  ASSERT_EQ(t.steps.size(), plan.steps.size());
   ASSERT_EQ(s.sequences.size(), 1u);
   const auto& seq = s.sequences[0];
   EXPECT_EQ(seq.name, "Collection1");
@@ -51,7 +53,8 @@ TEST(Translator, OneStatePerActionChainedInPlanOrder) {
     for (std::size_t k = 0; k < stages; ++k, ++at) {
       const auto& st = seq.states[at];
       EXPECT_EQ(st.name, k == 0 ? names[i] : names[i] + " [" + lib.find(plan.steps[i].action)->stages[k].name + "]");
-      EXPECT_EQ(step_state(st.name), names[i]);
+      EXPECT_EQ(t.steps.step_of(st.name), i);
+      EXPECT_EQ(t.steps.states(i).at(k), st.name);
       EXPECT_EQ(st.kind, at == 0 ? StateKind::Initial : StateKind::Normal);
       ASSERT_FALSE(st.triggers.empty());
       // The completion event leads to the next stage, the next action, or PlanCompleted after the last.
@@ -196,7 +199,8 @@ operators:
 TEST(Translator, AnOperatorOfSeveralStagesGivesConsecutiveStates) {
   HandlerLibrary lib = read_handler_library(kStagedLibrary, "staged.yaml");
   plan::Plan plan = plan::read_plan("(fetch book p7)\n(wait)\n(fetch book p7)\n", "p.txt");
-  scenario::Scenario s = translate(plan, lib, "p.txt");
+  Translation t = translate_plan(plan, lib, "p.txt");
+  const scenario::Scenario& s = t.scenario;
   EXPECT_TRUE(scenario::check_scenario(s).empty());
   const auto& st = s.sequences[0].states;
   ASSERT_EQ(st.size(), 3u + 1u + 3u + 2u);
@@ -209,8 +213,17 @@ TEST(Translator, AnOperatorOfSeveralStagesGivesConsecutiveStates) {
   EXPECT_EQ(st[4].name, "fetch book p7 #2");
   EXPECT_EQ(st[5].name, "fetch book p7 #2 [stage 2]");
   EXPECT_EQ(st[6].name, "fetch book p7 #2 [lift]");
-  EXPECT_EQ(step_state(st[6].name), "fetch book p7 #2");
-  EXPECT_EQ(step_state("wait"), "wait");
+  // The step map tells the repeated action's states from the first occurrence's: each state
+  // belongs to its own step, whatever the names look like.
+  ASSERT_EQ(t.steps.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(t.steps.step_of(st[i].name), 0u) << st[i].name;
+  EXPECT_EQ(t.steps.step_of("wait"), 1u);
+  for (std::size_t i = 4; i < 7; ++i) EXPECT_EQ(t.steps.step_of(st[i].name), 2u) << st[i].name;
+  EXPECT_EQ(t.steps.first_state(2), "fetch book p7 #2");
+  EXPECT_EQ(t.steps.states(2).size(), 3u);
+  EXPECT_EQ(t.steps.step_of(kCompletedState), std::nullopt);
+  EXPECT_EQ(t.steps.step_of(kFailedState), std::nullopt);
+  EXPECT_EQ(t.steps.step_of(scenario::kAllStates), std::nullopt);
   EXPECT_EQ(st[0].kind, StateKind::Initial);
   EXPECT_EQ(st[1].kind, StateKind::Normal);
   // Notes: the stage's own, else the operator's.

@@ -1,0 +1,127 @@
+# The SAM robot (the seed paper's): a mobile base, a MANUS arm with its gripper and optical
+# barrier, the arm's cameras and the person's screen, plus what the home and the person send.
+# For each component: the commands it accepts (with typed arguments, and the scenario's handler
+# that sends each), the events it sends and what they tell the supervisor. Format:
+# docs/robot-package.md. The simulated components that stand in for them: docs/robot.md.
+name: sam
+emergency_event: User_EmergencyStop   # what the person's stop button sends; AllStates catches it
+display: display                      # where the executor's messages are shown to the person
+
+components:
+  base:
+    simulation: base
+    commands:
+      move_to:
+        handler: CommandBaseMoveTo
+        summary: drives the base to a waypoint
+        args:
+          - {param: Target, field: target, type: point2D}
+          - {param: Heading, field: heading, type: angle}
+        answers: [Base_MoveFulfilled, Base_MoveFailed]
+        drives_to: target
+      approach:
+        handler: CommandBaseApproach
+        summary: drives the base closer until the object lies within the arm's reach (0 m if it does)
+        args:
+          - {param: Object, field: object, type: item}
+        answers: [Base_ApproachFulfilled, Base_ApproachFailed]
+      stop:
+        handler: CommandBaseStop
+        summary: stops the base at once
+        stop: true
+    events:
+      Base_MoveFulfilled: {summary: the base stands at the target}
+      Base_MoveFailed: {summary: no route or a closed door on it, failure: true, observes: {door_closed: door}}
+      Base_ApproachFulfilled: {summary: the object lies within the arm's reach}
+      Base_ApproachFailed: {summary: the base could not get close enough, failure: true, observes: {door_closed: door}}
+      Base_BumperPressed: {summary: the bumper touches something}
+      Base_BumperReleased: {summary: the bumper is free again}
+    latches:
+      Base_IsBumperPressed: {set_by: Base_BumperPressed, reset_by: Base_BumperReleased,
+                             summary: the base's bumper touches something}
+
+  arm:
+    simulation: arm
+    commands:
+      move:
+        handler: CommandArmMoveCartesian
+        summary: moves the gripper to a named pose
+        args:
+          - {param: Position, field: position, type: point3D}
+          - {param: Rotation, field: rotation, type: rotation3D}
+        answers: [Manus_ArmCommandFulfilled, Manus_ArmCommandFailed]
+      move_until_barrier:
+        handler: CommandArmMoveUntilBarrier
+        summary: moves the gripper forward until the object crosses the optical barrier (MaxDistance mm at most)
+        args:
+          - {param: Object, field: object, type: item}
+          - {param: MaxDistance, field: max_distance_mm, type: integer}
+        answers: [Manus_OpticalBarrierCrossed, Manus_ArmCommandFailed]
+      open_door:
+        handler: CommandArmOpenDoor
+        summary: pushes the door's handle open (the base within reach of it)
+        args:
+          - {param: Door, field: door, type: door}
+        answers: [Manus_ArmCommandFulfilled, Manus_ArmCommandFailed]
+      stop:
+        handler: CommandArmStop
+        summary: stops the arm at once
+        stop: true
+    events:
+      Manus_ArmCommandFulfilled: {summary: the arm or the gripper did what it was told}
+      Manus_OpticalBarrierCrossed: {summary: an object is between the jaws}
+      Manus_ArmCommandFailed: {summary: the arm or the gripper failed, failure: true, observes: retry}
+
+  gripper:            # part of the MANUS: it answers with the arm's events
+    simulation: gripper
+    commands:
+      open:
+        handler: CommandGripperOpen
+        summary: opens the gripper
+        args:
+          - {param: GripperAction, field: action, one_of: [SOPEN_GRIPPER_FULL]}
+        answers: [Manus_ArmCommandFulfilled, Manus_ArmCommandFailed]
+      close:
+        handler: CommandGripperClose
+        summary: closes the gripper (ON_OBJECT - on the object between the jaws)
+        args:
+          - {param: GripperAction, field: action, one_of: [SCLOSE_GRIPPER_FULL, SCLOSE_GRIPPER_ON_OBJECT]}
+        answers: [Manus_ArmCommandFulfilled, Manus_ArmCommandFailed]
+    events:
+      Manus_ArmCommandFulfilled: {summary: the gripper did what it was told}
+      Manus_ArmCommandFailed: {summary: the gripper failed, failure: true, observes: retry}
+      User_ObjectTaken: {summary: the person took the object from the open gripper}
+
+  camera:
+    simulation: camera
+    commands:
+      recognize:
+        handler: CommandCameraRecognize
+        summary: looks for the object in the scene
+        args:
+          - {param: Scene, field: scene, type: scene}
+          - {param: Object, field: object, type: item}
+        answers: [Camera_ObjectRecognized, Camera_ObjectNotFound]
+    events:
+      Camera_ObjectRecognized: {summary: the object is in the scene}
+      Camera_ObjectNotFound: {summary: the object is not in the scene, failure: true, observes: {item_not_found: object}}
+
+  display:
+    simulation: display
+    commands:
+      show:             # sent by the run itself: what DisplayMessage and DisplayAgentStatus show
+        summary: shows a line of text to the person
+        args:
+          - {param: Text, field: text, type: text}
+          - {param: Type, field: type, type: word}
+
+  home:               # the home's own devices: door contact sensors
+    simulation: home
+    events:
+      Home_DoorClosed: {summary: a door sensor reports its door closed, observes: {door_closed: door}}
+      Home_DoorOpened: {summary: a door sensor reports its door open, observes: {door_open: door}}
+
+  person:             # what the person presses
+    simulation: person
+    events:
+      User_EmergencyStop: {summary: the person pressed the emergency stop}

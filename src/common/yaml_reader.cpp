@@ -1,0 +1,142 @@
+#include "common/yaml_reader.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <set>
+
+#include "common/yaml_depth.hpp"
+
+namespace midas {
+namespace {
+
+std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
+
+// The line and column of a byte offset, 1-based.
+SourceLocation location_of(std::string_view text, std::size_t offset, const std::string& file) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') ++line, column = 1;
+    else ++column;
+  }
+  return SourceLocation{file, line, column};
+}
+
+}  // namespace
+
+YamlReader::YamlReader(std::string_view text, std::string file) : file_(std::move(file)) {
+  if (auto deep = yaml_flow_too_deep(text, 64))
+    throw InputError(Diagnostic{location_of(text, *deep, file_), "brackets nested more than 64 deep"});
+  try {
+    root_ = YAML::Load(std::string(text));
+  } catch (const YAML::Exception& e) {
+    SourceLocation where{file_, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0};
+    throw InputError(Diagnostic{where, "YAML: " + e.msg});
+  }
+}
+
+SourceLocation YamlReader::at(const YAML::Node& n) const {
+  if (!n.IsDefined() || n.Mark().line < 0) return SourceLocation{file_, 1, 1};
+  return SourceLocation{file_, n.Mark().line + 1, n.Mark().column + 1};
+}
+
+void YamlReader::report(const SourceLocation& where, std::string message) {
+  problems_.push_back({where, std::move(message)});
+}
+
+void YamlReader::keys(const YAML::Node& map, std::initializer_list<const char*> allowed, std::string_view where) {
+  std::set<std::string> seen;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    if (!it->first.IsScalar()) {
+      report(it->first, "a key of " + std::string(where) + " is not a plain name");
+      continue;
+    }
+    const std::string& k = it->first.Scalar();
+    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; })) {
+      std::string list;
+      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+      report(it->first, "unknown key " + quoted(k) + " in " + std::string(where) + " (expected " + list + ")");
+    } else if (!seen.insert(k).second) {
+      report(it->first, "key " + quoted(k) + " is given twice in " + std::string(where));
+    }
+  }
+}
+
+std::optional<std::string> YamlReader::text(const YAML::Node& n, std::string_view what) {
+  if (!n || n.IsNull()) return std::nullopt;
+  if (!n.IsScalar()) {
+    report(n, std::string(what) + " should be a single value");
+    return std::nullopt;
+  }
+  return n.Scalar();
+}
+
+std::optional<std::int64_t> YamlReader::integer(const YAML::Node& n, std::string_view what, std::int64_t min,
+                                                std::int64_t max) {
+  auto t = text(n, what);
+  if (!t) return std::nullopt;
+  std::int64_t v = 0;
+  auto [end, ec] = std::from_chars(t->data(), t->data() + t->size(), v);
+  if (ec != std::errc() || end != t->data() + t->size() || v < min || v > max) {
+    report(n, std::string(what) + " is " + quoted(*t) + ": expected a whole number from " + std::to_string(min) +
+                  " to " + std::to_string(max));
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<double> YamlReader::number(const YAML::Node& n, std::string_view what) {
+  auto t = text(n, what);
+  if (!t) return std::nullopt;
+  double v = 0;
+  auto [end, ec] = std::from_chars(t->data(), t->data() + t->size(), v);
+  if (ec != std::errc() || end != t->data() + t->size() || !std::isfinite(v)) {
+    report(n, std::string(what) + " is " + quoted(*t) + ": expected a number");
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<bool> YamlReader::boolean(const YAML::Node& n, std::string_view what) {
+  auto t = text(n, what);
+  if (!t) return std::nullopt;
+  if (*t == "true" || *t == "yes") return true;
+  if (*t == "false" || *t == "no") return false;
+  report(n, std::string(what) + " is " + quoted(*t) + ": expected true or false");
+  return std::nullopt;
+}
+
+std::vector<YAML::Node> YamlReader::scalars(const YAML::Node& n, std::string_view what) {
+  std::vector<YAML::Node> out;
+  if (!n || n.IsNull()) return out;
+  if (n.IsScalar()) {
+    out.push_back(n);
+  } else if (n.IsSequence()) {
+    for (const auto& item : n) {
+      if (item.IsScalar()) out.push_back(item);
+      else report(item, std::string(what) + ": each entry is a single value");
+    }
+  } else {
+    report(n, std::string(what) + " should be a list");
+  }
+  return out;
+}
+
+bool YamlReader::mapping(const YAML::Node& n, std::string_view what) {
+  if (!n || n.IsNull()) return false;
+  if (n.IsMap()) return true;
+  report(n, std::string(what) + " should be a mapping (name: value lines)");
+  return false;
+}
+
+void YamlReader::finish() {
+  if (problems_.empty()) return;
+  std::stable_sort(problems_.begin(), problems_.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    return a.where.line != b.where.line ? a.where.line < b.where.line : a.where.column < b.where.column;
+  });
+  std::vector<Diagnostic> out;
+  out.swap(problems_);
+  throw InputError(std::move(out));
+}
+
+}  // namespace midas

@@ -1,0 +1,68 @@
+// `check_robot_package`: SAM's package is sound; a copy broken in each of its files lists every
+// problem at once, each at its file and line.
+#include <gtest/gtest.h>
+
+#include "../support/sam_copy.hpp"
+#include "package/robot_package.hpp"
+
+namespace {
+
+using namespace midas;
+
+std::string text_of(const std::vector<Diagnostic>& ds) {
+  std::string out;
+  for (const Diagnostic& d : ds) out += format_diagnostic(d) + "\n";
+  return out;
+}
+
+TEST(PackageCheck, SamsPackageIsSound) {
+  package::RobotPackage p = package::load_robot_package(midas::testing::kSamDir);
+  EXPECT_EQ(text_of(package::check_robot_package(p)), "");
+  EXPECT_EQ(p.robot.name, "sam");
+  EXPECT_EQ(p.requests.requests.size(), 3u);
+}
+
+TEST(PackageCheck, EveryProblemOfEveryFileAtItsPlace) {
+  midas::testing::SamCopy sam;
+  sam.replace_in("handlers.yaml", "  open-clamp:\n", "  open-clamps:\n");
+  sam.replace_in("handlers.yaml", "        - CommandArmStop()\n        - CommandBaseStop()\n        - DisplayMessage(Message=\"Emergency stop\"",
+                 "        - CommandArmHalt()\n        - CommandBaseStop()\n        - DisplayMessage(Message=\"Emergency stop\"");
+  sam.replace_in("handlers.yaml", "completion_event: Camera_ObjectRecognized", "completion_event: Camera_ObjectSeen");
+  sam.replace_in("robot.yaml", "field: scene, type: scene}", "field: scene, type: furniture}");
+  sam.replace_in("requests.yaml", "goal: (person-holds {item})", "goal: (person-has {item})");
+  package::RobotPackage p = package::load_robot_package(sam.dir());
+  std::string all = text_of(package::check_robot_package(p));
+  const std::string d = sam.dir() + "/";
+  EXPECT_NE(all.find(d + "domain.pddl:105:"), std::string::npos) << all;
+  EXPECT_NE(all.find("error: operator 'open-clamp' of the domain has no handlers in " + d + "handlers.yaml"),
+            std::string::npos) << all;
+  EXPECT_NE(all.find("error: handlers for 'open-clamps', which is no operator of " + d + "domain.pddl"),
+            std::string::npos) << all;
+  EXPECT_NE(all.find("error: handler 'CommandArmHalt' is no command or latch of " + d + "robot.yaml"),
+            std::string::npos) << all;
+  EXPECT_NE(all.find("error: event 'Camera_ObjectSeen' is sent by no component of " + d + "robot.yaml"),
+            std::string::npos) << all;
+  EXPECT_NE(all.find(d + "robot.yaml:"), std::string::npos) << all;
+  EXPECT_NE(all.find("error: argument Scene of camera.recognize has type 'furniture', which " + d +
+                     "domain.pddl does not declare"),
+            std::string::npos) << all;
+  EXPECT_NE(all.find(d + "requests.yaml:"), std::string::npos) << all;
+  EXPECT_NE(all.find("error: the goal of request 'hand' does not read: "), std::string::npos) << all;
+  EXPECT_EQ(std::count(all.begin(), all.end(), '\n'), 6) << all;
+}
+
+TEST(PackageCheck, APackageThatDoesNotReadListsEachFilesProblems) {
+  midas::testing::SamCopy sam;
+  sam.replace_in("robot.yaml", "name: sam", "name: [sam");
+  sam.replace_in("requests.yaml", "slots:", "slots: {");
+  try {
+    package::load_robot_package(sam.dir());
+    FAIL() << "loaded";
+  } catch (const InputError& e) {
+    std::string all = e.what();
+    EXPECT_NE(all.find(sam.dir() + "/robot.yaml:"), std::string::npos) << all;
+    EXPECT_NE(all.find(sam.dir() + "/requests.yaml:"), std::string::npos) << all;
+  }
+}
+
+}  // namespace
