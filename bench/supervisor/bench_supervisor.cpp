@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "common/files.hpp"
+#include "robot/sim_link.hpp"
 #include "supervisor/mission.hpp"
 
 namespace {
@@ -87,6 +88,7 @@ int main(int argc, char** argv) {
     std::string outcome;
     for (int i = 0; i < runs; ++i) {
       supervisor::MissionOptions o;
+      o.robot = robot::simulated_robot();
       o.faults = c.faults;
       supervisor::Mission mission(c.sensed ? sensed : sam, o);
       supervisor::MissionObserver quiet;
@@ -109,7 +111,9 @@ int main(int argc, char** argv) {
   std::vector<double> build, first;
   for (int i = 0; i < runs; ++i) {
     double t0 = thread_cpu_ms();
-    supervisor::Mission mission(sam, supervisor::MissionOptions{});
+    supervisor::MissionOptions plain;
+    plain.robot = robot::simulated_robot();
+    supervisor::Mission mission(sam, plain);
     double t1 = thread_cpu_ms();
     supervisor::MissionObserver quiet;
     mission.run("bring migralgine to the person", quiet);

@@ -6,6 +6,9 @@
 name: sam
 emergency_event: User_EmergencyStop   # what the person's stop button sends; AllStates catches it
 display: display                      # where the executor's messages are shown to the person
+# An arm stopped between its named poses (an action stopped halfway) goes back to the transport
+# pose before a replan: the planner starts from a pose it knows.
+return_to_pose: {component: arm, verb: move, fields: {position: ptrt, rotation: rotrt}}
 
 components:
   base:

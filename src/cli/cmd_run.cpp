@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "cli/broker_flags.hpp"
+#include "cli/network_commands.hpp"
+#include "robot/sim_link.hpp"
 #include "cli/command.hpp"
 #include "common/diagnostic.hpp"
 #include "plan/plan_io.hpp"
@@ -136,10 +138,12 @@ int run(const Options& o) {
   mo.max_duration = std::chrono::duration_cast<supervisor::Duration>(std::chrono::duration<double>(o.max_minutes * 60));
   mo.trace_path = o.trace;
   mo.faults = o.faults;
-  mo.broker = o.broker;
-  mo.broker_settings = o.settings;
-  mo.broker_prefix = o.prefix;
-  mo.answer_timeout_s = o.answer_timeout;
+  if (o.broker.empty()) {
+    mo.robot = robot::simulated_robot();
+  } else {
+    mqtt::broker_options(o.broker, o.settings);  // InputError now rather than at the run: the URL, login, TLS files
+    mo.robot = cli::robot_behind_broker({o.broker, o.settings, o.prefix, o.answer_timeout});
+  }
   if (o.max_replans < 0) throw InputError(Diagnostic{{"--max-replans", 0, 0}, "must be 0 or more"});
   mo.max_replans = o.max_replans;
   if (!(o.door_wait_s >= 0)) throw InputError(Diagnostic{{"--door-wait", 0, 0}, "must be 0 or more seconds"});

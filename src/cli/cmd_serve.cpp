@@ -7,6 +7,7 @@
 
 #include "cli/command.hpp"
 #include "cli/network_commands.hpp"
+#include "robot/sim_link.hpp"
 #include "server/server.hpp"
 
 namespace {
@@ -28,6 +29,7 @@ int serve(const ServeArgs& args) {
   options.trace_path = args.trace;
   options.faults = args.faults;
   options.planner_time_limit_s = args.planner_time_limit_s;
+  options.robot = midas::robot::simulated_robot();
   auto backend = midas::server::make_mission_backend(args.robot_dir, options);
 
   sigset_t signals;

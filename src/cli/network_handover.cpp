@@ -13,7 +13,6 @@
 
 #include "cli/command.hpp"
 #include "cli/network_commands.hpp"
-#include "supervisor/remote_link.hpp"
 
 namespace midas::cli {
 
@@ -64,12 +63,11 @@ void hand_over_to_network_program() {
 
 }  // namespace midas::cli
 
-namespace midas::supervisor {
+namespace midas::cli {
 
-// Takes the place of the library's remote_link.o, which would bring libmosquitto in: this program
-// hands `run --broker` over before any mission starts.
-std::unique_ptr<RemoteLink> open_remote_link(const world::World&, const MissionOptions&) {
+// `midas` links no MQTT: it hands `run --broker` over to midas-net before any mission starts.
+std::shared_ptr<robot::RobotProvider> robot_behind_broker(const BrokerChoice&) {
   throw std::logic_error("midas: a mission with a broker is carried out by midas-net");
 }
 
-}  // namespace midas::supervisor
+}  // namespace midas::cli

@@ -5,7 +5,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(MOSQUITTO REQUIRED libmosquitto)
 find_library(MIDAS_MOSQUITTO_LIBRARY NAMES mosquitto HINTS ${MOSQUITTO_LIBRARY_DIRS} REQUIRED)
 midas_add_library(mqtt
-  SOURCES broker.cpp client.cpp protocol.cpp component_node.cpp remote_robot.cpp
+  SOURCES broker.cpp client.cpp protocol.cpp component_node.cpp remote_robot.cpp mqtt_link.cpp
   DEPS midas::robot midas::world midas::exec midas::common
   PRIVATE_DEPS nlohmann_json::nlohmann_json
                # Left out of a program that sets MIDAS_WITHOUT_MQTT: `midas`, which takes only the

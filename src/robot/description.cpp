@@ -31,11 +31,12 @@ class DescriptionReader {
       yaml_.report(root, "a robot description is a YAML mapping with 'name' and 'components'");
       yaml_.finish();
     }
-    yaml_.keys(root, {"name", "emergency_event", "display", "components"}, "the robot description");
+    yaml_.keys(root, {"name", "emergency_event", "display", "return_to_pose", "components"}, "the robot description");
     d.name = yaml_.text(root["name"], "name").value_or("");
     if (d.name.empty()) yaml_.report(root, "the robot description has no 'name'");
     d.emergency_event = yaml_.text(root["emergency_event"], "emergency_event").value_or("");
     d.display = yaml_.text(root["display"], "display").value_or("");
+    return_to_pose(root["return_to_pose"], d);
     const YAML::Node components = root["components"];
     if (!components) yaml_.report(root, "the robot description has no 'components'");
     else if (yaml_.mapping(components, "components"))
@@ -197,6 +198,19 @@ class DescriptionReader {
     return l;
   }
 
+  void return_to_pose(const YAML::Node& n, RobotDescription& d) {
+    if (!yaml_.mapping(n, "return_to_pose")) return;
+    yaml_.keys(n, {"component", "verb", "fields"}, "return_to_pose");
+    RobotDescription::FixedCommand& c = d.return_to_pose;
+    c.where = yaml_.at(n);
+    c.component = yaml_.text(n["component"], "component").value_or("");
+    c.verb = yaml_.text(n["verb"], "verb").value_or("");
+    if (c.component.empty() || c.verb.empty()) yaml_.report(n, "return_to_pose needs a component and a verb");
+    if (yaml_.mapping(n["fields"], "fields"))
+      for (auto it = n["fields"].begin(); it != n["fields"].end(); ++it)
+        if (auto v = yaml_.text(it->second, "a field's value")) c.fields.emplace_back(it->first.Scalar(), *v);
+  }
+
   // What only the whole description shows: handlers named twice, answers no component sends.
   void cross_check(const RobotDescription& d, const YAML::Node& root) {
     std::map<std::string, SourceLocation> handlers;
@@ -215,6 +229,12 @@ class DescriptionReader {
       if (!d.event(name)) yaml_.report(where, "event " + quoted(name) + " is sent by no component of the description");
     if (!d.emergency_event.empty() && !d.event(d.emergency_event))
       yaml_.report(root["emergency_event"], "the emergency event " + quoted(d.emergency_event) + " is sent by no component");
+    if (!d.return_to_pose.component.empty()) {
+      const ComponentSpec* c = d.component(d.return_to_pose.component);
+      if (!c) yaml_.report(d.return_to_pose.where, "return_to_pose names the component " + quoted(d.return_to_pose.component) + ", which is none");
+      else if (!c->command(d.return_to_pose.verb))
+        yaml_.report(d.return_to_pose.where, "return_to_pose: " + c->name + " has no command " + quoted(d.return_to_pose.verb));
+    }
     if (!d.display.empty() && !d.component(d.display))
       yaml_.report(root["display"], "display names " + quoted(d.display) + ", which is no component");
   }
@@ -260,6 +280,13 @@ const CommandSpec* RobotDescription::command_of_handler(std::string_view handler
         if (component) *component = &c;
         return &cmd;
       }
+  return nullptr;
+}
+
+const ComponentSpec* RobotDescription::drive_component() const {
+  for (const ComponentSpec& c : components)
+    for (const CommandSpec& cmd : c.commands)
+      if (!cmd.drives_to.empty()) return &c;
   return nullptr;
 }
 

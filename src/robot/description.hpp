@@ -101,7 +101,19 @@ struct RobotDescription {
   // The event the person's emergency stop sends (the supervisor posts it when asked to stop;
   // the handler library's AllStates block catches it).
   std::string emergency_event;
-  std::string display;  // the component that shows the executor's messages to the person
+  std::string display;  // the component that shows the executor's messages to the person (verb show)
+  // Sent before a replan when the arm stopped between named poses (an action stopped halfway),
+  // so that the planner starts from a pose it knows; the run waits for its answer. Empty: none.
+  struct FixedCommand {
+    std::string component, verb;
+    std::vector<std::pair<std::string, std::string>> fields;
+    SourceLocation where;
+  };
+  FixedCommand return_to_pose;
+
+  // The command that stops the drive in progress (the stop of the component with a drives_to
+  // command); nullptr for a robot that does not drive.
+  const ComponentSpec* drive_component() const;
 
   const ComponentSpec* component(std::string_view name) const;
   // The command a handler sends, and its component; nullptr for none.

@@ -1,9 +1,9 @@
 #include "supervisor/mission.hpp"
 
+#include <algorithm>
 #include <set>
 
 #include "common/files.hpp"
-#include "mqtt/broker.hpp"
 #include "pddl/parser.hpp"
 #include "supervisor/mission_impl.hpp"
 #include "supervisor/mission_run.hpp"
@@ -33,11 +33,9 @@ Mission::Mission(const std::string& robot_dir, MissionOptions options) : impl_(s
   m.home_values = package::home_values(m.pkg);
   m.faults = robot::run_faults(m.world, m.options.faults);  // the world file's and --fault's
   m.routes = std::make_unique<world::RoutePlanner>(m.world);
-  if (!m.options.broker.empty()) {
-    // InputError now rather than at the run: the URL, the login, the TLS files.
-    mqtt::broker_options(m.options.broker, m.options.broker_settings);
-    const char* why = "faults are injected into the in-process robot; with --broker, "
-                      "stop a component or publish a door sensor's state instead (docs/mqtt.md)";
+  // Faults the robot cannot take are refused now, at their place, rather than at the run.
+  if (m.options.robot && !m.options.robot->injects_faults()) {
+    std::string why = m.options.robot->why_no_faults();
     if (!m.world.faults.empty()) throw InputError(Diagnostic{m.world.faults.front().where, why});
     if (!m.options.faults.empty()) throw InputError(Diagnostic{{"--fault", 0, 0}, why});
   }

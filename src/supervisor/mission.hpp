@@ -24,8 +24,8 @@
 #include <vector>
 
 #include "exec/handler.hpp"
-#include "mqtt/broker.hpp"
 #include "plan/plan.hpp"
+#include "robot/robot_link.hpp"
 #include "scenario/scenario.hpp"
 #include "translate/translator.hpp"
 #include "world/world_model.hpp"
@@ -47,14 +47,10 @@ struct MissionOptions {
   Duration max_duration = std::chrono::hours(1);  // simulated time after which the mission is abandoned
   std::string trace_path;            // the executor's JSON Lines trace; empty: none
   std::vector<std::string> faults;   // "NAME[=ARG][@SECONDS]", see docs/robot.md
-  // Issue 8: the components run as services behind this MQTT broker ("mqtt://host:port", started
-  // with `midas component NAME --broker URL`) instead of in process; docs/mqtt.md. Empty: the
-  // in-process simulated robot. Faults are the in-process robot's only.
-  std::string broker;
-  mqtt::BrokerSettings broker_settings;  // login, TLS files, MQTT version (docs/mqtt.md, "Security")
-  std::string broker_prefix = "midas";    // the topics' root
-  // A component that does not answer a command within this (wall clock, broker reachable) is dead.
-  double answer_timeout_s = 5;
+  // The robot the mission runs on: robot::simulated_robot() (robot/sim_link.hpp), or the
+  // components behind an MQTT broker (mqtt/mqtt_link.hpp). The command line chooses; the mission
+  // knows only the interface. Null: the mission can plan and list goals, but not run.
+  std::shared_ptr<robot::RobotProvider> robot;
   // Replans per goal after the world disagreed with the plan (a door found closed, an item not
   // where it was believed); 0: the first failure ends the mission. docs/supervisor.md.
   int max_replans = 3;

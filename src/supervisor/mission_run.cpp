@@ -163,14 +163,10 @@ MissionRun::MissionRun(Mission::Impl& mission, std::string_view goal, MissionObs
   package::Understood understood = package::understand(m_.requests, goal, m_.slot_values, m_.home_values);
   goal_ = world::Goal{understood.goal, understood.problem_name, understood.request};
   report_.goal_pddl = goal_.pddl;
-  if (m_.options.broker.empty()) {
-    sim_ = std::make_unique<robot::SimRobot>(m_.world, *m_.routes);
-    sim_->add_faults(m_.faults);
-    robot_ = sim_.get();
-  } else {
-    remote_ = open_remote_link(m_.world, m_.options);  // runtime_error: the broker or the components missing
-    robot_ = &remote_->port();
-  }
+  if (!m_.options.robot) throw std::logic_error("a mission without a robot cannot run (MissionOptions::robot)");
+  // runtime_error when the robot cannot be reached (the broker or a component missing)
+  link_ = m_.options.robot->open(robot::RobotSetup{m_.world, m_.robot, *m_.routes, m_.faults});
+  robot_ = &link_->port();
   robot_->connect([this](const robot::Event& e) {
     if (is_failure(m_.robot, e.name)) mark_observed();
     if (is_home_news(m_.robot, e.name)) home_news_.push_back(e);
@@ -206,7 +202,7 @@ MissionReport MissionRun::run() {
     std::optional<std::string> reason = lesson(end, x);
     if (!reason) return finish();  // a failure no observation explains: the report says what and where
     if (replan_limit_reached(*reason)) return finish();
-    arm_to_transport();
+    return_to_pose();
     start_replan(attempt + 1, *reason);
   }
 }
@@ -444,7 +440,7 @@ void MissionRun::take_door_news(Following& f, exec::Executor& executor) {
     if (blocked < 0 || !f.broken.empty()) continue;
     f.broken = f.changed + " (" + why + ")";
     if (w.robot_waypoint.empty() || blocked == static_cast<int>(f.running)) {
-      robot_->send("base", "stop");
+      stop_drive();
       f.interrupted = f.changed;
       executor.request_stop();
     }
@@ -456,7 +452,7 @@ void MissionRun::take_door_news(Following& f, exec::Executor& executor) {
   mark_observed();  // the weighing counts in the replan's latency
   f.broken = shorter_plan(f);
   if (f.broken.empty()) return;
-  robot_->send("base", "stop");
+  stop_drive();
   f.interrupted = f.changed;
   executor.request_stop();
 }
@@ -514,7 +510,7 @@ void MissionRun::record(AttemptEnd end, const Execution& x) {
   report_.cause = x.failure_report;
   report_.failed_state = x.refused ? x.refused_state : x.last_state;
   if (!x.interrupted.empty()) report_.cause = x.interrupted + "; the robot stopped in " + report_.failed_state;
-  if (link_lost()) report_.cause = remote_->link_error() + (report_.cause.empty() ? "" : "\n" + report_.cause);
+  if (link_lost()) report_.cause = link_->link_error() + (report_.cause.empty() ? "" : "\n" + report_.cause);
   if (report_.cause.empty() && x.result.reason == exec::EndReason::StopRequested && x.interrupted.empty())
     report_.cause = "the mission took longer than its limit of " +
                     std::to_string(std::chrono::duration_cast<std::chrono::seconds>(m_.options.max_duration).count()) +
@@ -570,12 +566,26 @@ bool MissionRun::replan_limit_reached(const std::string& reason) {
   return true;
 }
 
-// The arm stopped between poses: back to the transport pose first (the planner needs a pose).
-void MissionRun::arm_to_transport() {
-  if (!robot_->world().arm_position.empty()) return;
-  const world::ArmPose& tp = m_.world.robot.arm.transport;
+// The drive in progress stops now: the stop command of the component that drives (robot.yaml).
+void MissionRun::stop_drive() {
+  const robot::ComponentSpec* base = m_.robot.drive_component();
+  if (!base) return;
+  for (const robot::CommandSpec& c : base->commands)
+    if (c.stop) {
+      robot_->send(base->name, c.verb);
+      return;
+    }
+}
+
+// The arm stopped between poses: back to a pose the planner knows first (robot.yaml's
+// return_to_pose: SAM's transport pose).
+void MissionRun::return_to_pose() {
+  const robot::RobotDescription::FixedCommand& back = m_.robot.return_to_pose;
+  if (back.component.empty() || !robot_->world().arm_position.empty()) return;
+  robot::Fields fields;
+  for (const auto& [k, v] : back.fields) fields.emplace(k, v);
   std::size_t from = robot_->events().size();
-  std::uint64_t id = robot_->send("arm", "move", {{"position", tp.position}, {"rotation", tp.rotation}});
+  std::uint64_t id = robot_->send(back.component, back.verb, std::move(fields));
   auto answered = [&] {
     for (std::size_t i = from; i < robot_->events().size(); ++i)
       if (robot_->events()[i].event.request_id == id) return true;
@@ -590,7 +600,7 @@ void MissionRun::arm_to_transport() {
 void MissionRun::tell(const std::string& text) {
   report_.messages.push_back(text);
   try {
-    robot_->send("display", "show", {{"text", text}, {"type", std::string("HIGH")}});
+    if (!m_.robot.display.empty()) robot_->send(m_.robot.display, "show", {{"text", text}, {"type", std::string("HIGH")}});
   } catch (const std::exception&) {
   }
   observer_.message("display", text, offset_);
@@ -601,10 +611,10 @@ void MissionRun::mark_observed() {
   observed_cpu_ = thread_cpu_seconds();
 }
 
-bool MissionRun::link_lost() const { return remote_ && remote_->link_lost(); }
+bool MissionRun::link_lost() const { return link_->link_lost(); }
 
 MissionReport MissionRun::finish() {
-  if (remote_) remote_->publish_world();
+  link_->publish_world();
   report_.simulated = offset_;
   report_.distance_driven_m = robot_->world().distance_driven_m;
   if (executed_) report_.final_facts = robot_->world().init_facts();

@@ -12,10 +12,10 @@
 
 #include "exec/executor.hpp"
 #include "planner/planner.hpp"
+#include "robot/robot_link.hpp"
 #include "robot/sim_robot.hpp"
 #include "supervisor/belief.hpp"
 #include "supervisor/mission_impl.hpp"
-#include "supervisor/remote_link.hpp"
 
 namespace midas::supervisor {
 
@@ -70,7 +70,8 @@ class MissionRun {
   std::optional<std::string> lesson(AttemptEnd end, const Execution& x);
   bool replan_limit_reached(const std::string& reason);
   void start_replan(int attempt, const std::string& reason);  // the report's next Replan
-  void arm_to_transport();
+  void return_to_pose();
+  void stop_drive();
   struct Explanation {
     std::string text;  // "the kitchen door is closed and I cannot open it"; "" when none is found
     std::string door;  // the closed door that, open, would let a plan through
@@ -89,9 +90,8 @@ class MissionRun {
   MissionReport report_;
   world::Goal goal_;
   Belief belief_;
-  // The robot: simulated in this process, or (issue 8) its components behind the broker.
-  std::unique_ptr<robot::SimRobot> sim_;
-  std::unique_ptr<RemoteLink> remote_;
+  // The robot, as the mission's options give it (simulated in this process, or behind a broker).
+  std::unique_ptr<robot::RobotLink> link_;
   robot::CommandPort* robot_ = nullptr;
 
   exec::Executor* current_ = nullptr;

@@ -9,6 +9,7 @@
 #include "broker.hpp"
 #include "mqtt/client.hpp"
 #include "robot/sim_world.hpp"
+#include "mqtt/mqtt_link.hpp"
 #include "supervisor/mission.hpp"
 
 namespace midas::mqtt {
@@ -42,8 +43,10 @@ TEST(RemoteReplan, ADoorSensorOverTheBrokerLeadsToADetour) {
   sensor.start();
 
   supervisor::MissionOptions o;
-  o.broker = broker.url();
-  o.broker_prefix = prefix;
+  RemoteOptions remote;
+  remote.broker = parse_broker_url(broker.url());
+  remote.prefix = prefix;
+  o.robot = robot_behind_broker(remote);
   supervisor::Mission mission(sam.dir(), o);
   Recorder rec;
   bool published = false;

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mission_double.hpp"
+#include "robot/sim_link.hpp"
 #include "server/server.hpp"
 
 namespace {
@@ -339,6 +340,7 @@ namespace {
 // The real mission on examples/sam behind the same server, fast.
 TEST(ServerWithRealMission, BringsMigralgineToThePerson) {
   midas::supervisor::MissionOptions options;
+  options.robot = midas::robot::simulated_robot();
   options.realtime = true;
   options.time_scale = 1000;
   auto mission = midas::server::make_mission_backend(MIDAS_SOURCE_DIR "/examples/sam", options);

@@ -15,6 +15,7 @@
 #include "robot/sim_world.hpp"
 #include "supervisor/mission.hpp"
 #include "../support/sam_copy.hpp"
+#include "../support/simulated_mission.hpp"
 
 namespace {
 
@@ -23,6 +24,13 @@ using supervisor::Mission;
 using supervisor::MissionOptions;
 using supervisor::MissionOutcome;
 using supervisor::MissionReport;
+using midas::testing::simulated;
+
+// A robot that takes no injected faults (as one behind a broker): the mission refuses them.
+struct RobotWithoutFaults : robot::RobotProvider {
+  std::unique_ptr<robot::RobotLink> open(const robot::RobotSetup&) override { throw std::runtime_error("not opened"); }
+  std::string why_no_faults() const override { return "this test's robot takes no faults"; }
+};
 
 const std::string kSam = std::string(MIDAS_SOURCE_DIR) + "/examples/sam";
 
@@ -56,6 +64,7 @@ bool has(const std::vector<std::string>& facts, const std::string& f) {
 MissionReport run(const std::string& goal, std::vector<std::string> faults = {}, Recorder* rec = nullptr,
                   int max_replans = 0) {
   MissionOptions o;
+  o.robot = midas::robot::simulated_robot();
   o.faults = std::move(faults);
   o.max_replans = max_replans;  // these tests see the first failure; replan_test.cpp the replans
   Mission mission(kSam, o);
@@ -130,7 +139,7 @@ TEST(Mission, AGoalBehindAClosedDoorIsProvedUnreachable) {
   // The bedroom door (the only way to the shelf) closed in the world file, and one the arm cannot open.
   midas::testing::SamCopy sam("bedroom-door", "open: false, openable: false");
   const std::string& dir = sam.dir();
-  Mission mission(dir, {});
+  Mission mission(dir, simulated());
   Recorder rec;
   MissionReport r = mission.run("put glass on shelf", rec);
   EXPECT_EQ(r.outcome, MissionOutcome::Unsolvable);
@@ -218,6 +227,7 @@ class WorldFileFaults : public ::testing::Test {
   }
   MissionReport run(const std::string& goal, std::vector<std::string> faults = {}) {
     MissionOptions o;
+    o.robot = midas::robot::simulated_robot();
     o.faults = std::move(faults);
     o.max_replans = 0;
     Mission mission(dir_.string(), o);
@@ -268,10 +278,10 @@ TEST_F(WorldFileFaults, ABadFaultNamesTheWorldFilesLineAndColumn) {
   }
 }
 
-TEST_F(WorldFileFaults, WithABrokerTheWorldFilesFaultsAreAnError) {
+TEST_F(WorldFileFaults, WithARobotThatTakesNoFaultsTheWorldFilesFaultsAreAnError) {
   int line = append("faults:\n  - arm-fails\n");
   MissionOptions o;
-  o.broker = "mqtt://127.0.0.1:1";
+  o.robot = std::make_shared<RobotWithoutFaults>();
   try {
     Mission mission(dir_.string(), o);
     FAIL() << "faults accepted with a broker";
@@ -279,7 +289,7 @@ TEST_F(WorldFileFaults, WithABrokerTheWorldFilesFaultsAreAnError) {
     ASSERT_EQ(e.diagnostics().size(), 1u);
     EXPECT_EQ(e.diagnostics()[0].where.file, world_file());
     EXPECT_EQ(e.diagnostics()[0].where.line, line + 1);
-    EXPECT_NE(e.diagnostics()[0].message.find("faults are injected into the in-process robot; with --broker"),
+    EXPECT_NE(e.diagnostics()[0].message.find("this test's robot takes no faults"),
               std::string::npos)
         << e.diagnostics()[0].message;
   }

@@ -14,6 +14,7 @@
 #include "common/files.hpp"
 #include "robot/sim_world.hpp"
 #include "supervisor/mission.hpp"
+#include "../support/simulated_mission.hpp"
 #include "../support/sam_copy.hpp"
 
 namespace {
@@ -71,6 +72,7 @@ using midas::testing::SamCopy;
 MissionReport run(const std::string& dir, const std::string& goal, std::vector<std::string> faults, Recorder& rec,
                   int max_replans = 3, std::string trace = "") {
   MissionOptions o;
+  o.robot = midas::robot::simulated_robot();
   o.faults = std::move(faults);
   o.max_replans = max_replans;
   o.trace_path = std::move(trace);
@@ -87,6 +89,7 @@ const std::string kSensedSlowToOpen = "open: true, sensor: true, opening_time: 6
 MissionReport bring_with_door(const std::string& door, const std::string& fields, std::vector<std::string> faults,
                               Recorder& rec, MissionOptions o = {}) {
   SamCopy sam(door, fields);
+  o = midas::testing::simulated(std::move(o));
   o.faults = std::move(faults);
   Mission mission(sam.dir(), o);
   return mission.run("bring migralgine to the person", rec);
@@ -203,6 +206,7 @@ TEST(Replan, StoppedByAClosedSensedDoorItWaitsForItToBeOpened) {
 TEST(Replan, AWaitForADoorThatStaysClosedEndsWithTheReason) {
   Recorder rec;
   MissionOptions o;
+  o.robot = midas::robot::simulated_robot();
   o.door_wait = std::chrono::seconds(30);
   MissionReport r =
       bring_with_door("kitchen-door", "open: true, openable: false, sensor: true", {"door-closed=kitchen-door"}, rec, o);
