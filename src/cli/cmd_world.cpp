@@ -1,9 +1,12 @@
 // `midas world show|problem|check WORLD.yaml`: the world model as a picture, as a PDDL problem
-// for a request, or as a summary of its path graph. Input errors (the world file, its map, the
-// goal, an unknown door or waypoint) exit 2 with the diagnostic and write nothing.
+// for a request, or as a summary of its path graph; `midas world query DIR SPARQL` answers a query
+// over a package's home graph, `midas world turtle WORLD` writes that graph. Input errors (the
+// world file, its map, the goal, an unknown door or waypoint, a malformed query) exit 2 with the
+// diagnostic and write nothing.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -12,6 +15,7 @@
 #include "robot/faults.hpp"
 #include "robot/sim_components.hpp"
 #include "world/extract.hpp"
+#include "world/home_graph.hpp"
 #include "world/render.hpp"
 #include "world/route.hpp"
 #include "world/world_file.hpp"
@@ -21,7 +25,7 @@ namespace {
 namespace mw = midas::world;
 
 struct Options {
-  std::string world, output, goal, route, robot;
+  std::string world, output, goal, route, robot, query;
   std::vector<std::string> close, open;
 };
 
@@ -64,7 +68,7 @@ const mw::Waypoint& waypoint(const mw::World& w, const std::string& name) {
 void print_error(const midas::InputError& e, const std::string& request) {
   for (const auto& d : e.diagnostics()) {
     std::string source;
-    if (d.where.file == "goal") {
+    if (d.where.file == "goal" || d.where.file == "query") {
       source = request;
     } else if (d.where.line > 0) {
       try {
@@ -184,6 +188,60 @@ int check(const Options& o) {
   return midas::cli::kOk;
 }
 
+// A package's home: DIR/world.ttl when there is one, else DIR/world.yaml (its routes planned from
+// the map with every door open); a file is read by its extension.
+mw::HomeGraph home_of(const std::string& where) {
+  namespace fs = std::filesystem;
+  std::string file = where;
+  if (fs::is_directory(where)) file = fs::exists(fs::path(where) / "world.ttl") ? (fs::path(where) / "world.ttl").string()
+                                                                                : (fs::path(where) / "world.yaml").string();
+  if (ends_with(file, ".ttl")) return mw::HomeGraph::from_turtle_file(file);
+  return mw::HomeGraph::from_world(mw::load_world(file));
+}
+
+int query(const Options& o) {
+  mw::HomeGraph g = home_of(o.world);
+  mw::QueryResult r = g.query(o.query, "query");
+  if (r.is_boolean) {
+    std::printf("%s\n", r.answer ? "yes" : "no");
+    return midas::cli::kOk;
+  }
+  // A table: a header of the variables, one line per row, columns as wide as their widest term.
+  std::vector<std::vector<std::string>> cells;
+  std::vector<std::string> header;
+  for (const auto& v : r.variables) header.push_back("?" + v);
+  cells.push_back(header);
+  for (const auto& row : r.rows) {
+    std::vector<std::string> line;
+    for (const auto& t : row) line.push_back(t.text());
+    cells.push_back(std::move(line));
+  }
+  auto width = [](const std::string& s) {  // characters, not bytes (labels may hold emoji)
+    std::size_t n = 0;
+    for (unsigned char c : s) n += (c & 0xC0) != 0x80;
+    return n;
+  };
+  std::vector<std::size_t> w(header.size(), 0);
+  for (const auto& line : cells)
+    for (std::size_t i = 0; i < line.size(); ++i) w[i] = std::max(w[i], width(line[i]));
+  std::string out;
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    for (std::size_t i = 0; i < cells[k].size(); ++i) {
+      out += cells[k][i];
+      if (i + 1 < cells[k].size()) out += std::string(w[i] - width(cells[k][i]) + 2, ' ');
+    }
+    out += "\n";
+  }
+  out += std::to_string(r.rows.size()) + (r.rows.size() == 1 ? " row\n" : " rows\n");
+  std::fputs(out.c_str(), stdout);
+  return midas::cli::kOk;
+}
+
+int turtle(const Options& o) {
+  midas::cli::emit(o.output, home_of(o.world).turtle());
+  return midas::cli::kOk;
+}
+
 void doors_options(CLI::App* app, Options& o) {
   app->add_option("--close", o.close, "Close this door (repeatable), besides those the world file closes");
   app->add_option("--open", o.open, "Open this door (repeatable), though the world file closes it");
@@ -210,13 +268,21 @@ const midas::cli::Registrar reg{
        CLI::App* c = app.add_subcommand("check", "Load the world and report its waypoints, paths and unreachable pairs");
        c->add_option("WORLD", o->world, "World file (YAML)")->required();
        doors_options(c, *o);
-       return midas::cli::Runner([o, s, p] {
+       CLI::App* q = app.add_subcommand("query", "Answer a SPARQL SELECT or ASK query over a package's home graph");
+       q->add_option("DIR", o->world, "Robot package (its world.ttl, else world.yaml), or a world file")->required();
+       q->add_option("QUERY", o->query, "The query; prefixes home:, rdf:, rdfs:, xsd: are declared")->required();
+       CLI::App* t = app.add_subcommand("turtle", "Write a package's home graph (routes included) as Turtle");
+       t->add_option("DIR", o->world, "Robot package, or a world file")->required();
+       t->add_option("-o,--output", o->output, "Write the Turtle here (default: stdout)");
+       return midas::cli::Runner([o, s, p, q, t] {
          try {
            if (s->parsed()) return show(*o);
            if (p->parsed()) return problem(*o);
+           if (q->parsed()) return query(*o);
+           if (t->parsed()) return turtle(*o);
            return check(*o);
          } catch (const midas::InputError& e) {
-           print_error(e, o->goal);
+           print_error(e, o->query.empty() ? o->goal : o->query);
            return static_cast<int>(midas::cli::kInputError);
          }
        });
