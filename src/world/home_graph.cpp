@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "common/files.hpp"
 #include "world/home_vocabulary.hpp"
@@ -53,15 +54,20 @@ struct HomeGraph::Impl {
   librdf_storage* storage = nullptr;
   librdf_model* model = nullptr;
   std::vector<LoggedError> errors;  // what Redland, rasqal and raptor reported since the last clear
+  // Queries that ran, by their text (prefixes included), prepared for the next run: a binding
+  // runs the same queries at every plan and replan.
+  static constexpr std::size_t kPreparedQueries = 256;
+  std::unordered_map<std::string, librdf_query*> prepared;
 
   Impl() {
     world = librdf_new_world();
     if (!world) throw std::runtime_error("home graph: cannot create a Redland world");
     librdf_world_set_logger(world, this, &Impl::log);
     librdf_world_open(world);
-    // Hashes in memory: indexed by subject-predicate, predicate-object and subject-object, so a
-    // triple pattern with two bound terms is a look-up, not a scan.
-    storage = librdf_new_storage(world, "hashes", "home", "hash-type='memory'");
+    // Balanced trees in memory, indexed by subject, predicate and object: a triple pattern is a
+    // look-up. (The "hashes" storage encodes each triple and decodes it on every match, interning
+    // its IRIs again: 8 times slower on SAM's binding; the "memory" list scans: 6 times slower.)
+    storage = librdf_new_storage(world, "trees", "home", nullptr);
     if (storage) model = librdf_new_model(world, storage, nullptr);
     if (!model) {
       release();
@@ -70,6 +76,8 @@ struct HomeGraph::Impl {
   }
   ~Impl() { release(); }
   void release() {
+    for (auto& [text, q] : prepared) librdf_free_query(q);
+    prepared.clear();
     if (model) librdf_free_model(model);
     if (storage) librdf_free_storage(storage);
     if (world) librdf_free_world(world);
@@ -143,8 +151,8 @@ struct HomeGraph::Impl {
     return out;
   }
 
-  // Whether the graph holds (s p o). (librdf_model_contains_statement says no for every triple of
-  // the hashes storage: a pattern search answers.)
+  // Whether the graph holds (s p o), by a pattern search (librdf_model_contains_statement said no
+  // for every triple of the hashes storage).
   bool holds(librdf_node* s, librdf_node* p, librdf_node* o) const {
     librdf_statement* pattern = librdf_new_statement_from_nodes(world, s, p, o);
     if (!pattern) return false;
@@ -591,10 +599,13 @@ QueryResult HomeGraph::query(std::string_view sparql, const std::string& name) c
     throw InputError(Diagnostic{SourceLocation{name, at.line, at.column}, "SPARQL: " + message});
   };
   m.errors.clear();
-  librdf_query* q = librdf_new_query(m.world, "sparql", nullptr, u(full), nullptr);
+  // A query run before is parsed and prepared once: rerunning it only executes it again.
+  auto cached = m.prepared.find(full);
+  librdf_query* q = cached != m.prepared.end() ? cached->second : librdf_new_query(m.world, "sparql", nullptr, u(full), nullptr);
   librdf_query_results* r = q ? librdf_query_execute(q, m.model) : nullptr;
   if (!r || !m.errors.empty()) {
     if (r) librdf_free_query_results(r);
+    if (cached != m.prepared.end()) m.prepared.erase(cached);
     if (q) librdf_free_query(q);
     LoggedError first = m.errors.empty() ? LoggedError{"the query cannot be run", -1, -1} : m.errors.front();
     // A query that ends too early is wrong where it ends.
@@ -685,11 +696,15 @@ QueryResult HomeGraph::query(std::string_view sparql, const std::string& name) c
     }
   } else {
     librdf_free_query_results(r);
+    if (cached != m.prepared.end()) m.prepared.erase(cached);
     librdf_free_query(q);
     return fail(kQueryPrefixes.size(), "only SELECT and ASK queries are answered (this one builds a graph)");
   }
   librdf_free_query_results(r);
-  librdf_free_query(q);
+  if (cached == m.prepared.end()) {
+    if (m.prepared.size() < Impl::kPreparedQueries) m.prepared.emplace(full, q);
+    else librdf_free_query(q);
+  }
   m.errors.clear();
   return out;
 }
