@@ -34,11 +34,14 @@ std::string local_name(const std::string& iri) {
   return at == std::string::npos ? iri : iri.substr(at + 1);
 }
 
-// The shortest text that reads back as the same double (an xsd:double lexical form).
+// The shortest text that reads back as the same double, with an exponent, so that Turtle (which
+// writes a number bare) reads it back as an xsd:double, not an integer or decimal: 5.3e0, 1e0.
 std::string number(double v) {
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
+  char buf[40];
+  auto r = std::to_chars(buf, buf + sizeof buf - 3, v);
+  std::string s(buf, r.ptr);
+  if (s.find_first_of("eEn") == std::string::npos) s += "e0";  // (n: nan and inf are left as they are)
+  return s;
 }
 
 struct LoggedError {
@@ -453,7 +456,14 @@ int column_on_line(std::string_view text, int line, std::string_view needle, boo
   std::size_t to = std::min(text.find('\n', from), text.size());
   std::string_view l = text.substr(from, to - from);
   std::size_t at = needle.empty() ? std::string_view::npos : last ? l.rfind(needle) : l.find(needle);
-  return at == std::string_view::npos ? 1 : position_of(l, at).column;
+  if (at == std::string_view::npos) return 1;
+  // A local name is shown from the start of its prefixed name (home:pt1).
+  auto name_char = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' || c == ':';
+  };
+  if (at > 0 && l[at - 1] == ':')
+    while (at > 0 && name_char(l[at - 1])) --at;
+  return position_of(l, at).column;
 }
 
 std::string shown(const std::string& iri) {

@@ -6,3 +6,4 @@ midas_add_test(world_extract_test SOURCES extract_test.cpp DEPS midas::world mid
 midas_add_test(world_cli_test SOURCES cli_test.cpp DEPS midas::common)
 # The home graph and the binding, checked against write_problem's text read by midas's PDDL parser.
 midas_add_test(world_binding_test SOURCES binding_test.cpp DEPS midas::world midas::pddl)
+midas_add_test(world_home_graph_test SOURCES home_graph_test.cpp DEPS midas::world midas::pddl)
