@@ -158,4 +158,48 @@ TEST_F(WorldCli, CheckReportsTheWorldFilesFaults) {
   EXPECT_EQ(r.out, "");  // nothing half-written
 }
 
+// ---- midas world query / turtle: the home graph (docs/home-graph.md).
+
+TEST_F(WorldCli, QueryAnswersAsATable) {
+  Result r = midas("world query examples/sam 'SELECT ?d ?t WHERE { ?d a home:Door ; home:openingTime ?t } ORDER BY ?d'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("?d                     ?t\nhome:bathroom-door     \"15\"^^xsd:integer\n", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("home:living-door       \"15\"^^xsd:integer\n"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.substr(r.out.size() - 7), "6 rows\n");
+  r = midas("world query examples/sam/world.yaml 'ASK { home:robot home:atWaypoint home:pt1 }'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "yes\n");
+}
+
+TEST_F(WorldCli, MalformedQueryExits2WithItsPosition) {
+  Result r = midas("world query examples/sam 'SELECT ?d WHERE { ?d a home:Door ] }'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_EQ(r.err.rfind("query:1:34: error: SPARQL: syntax error, unexpected ']'", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("\n  SELECT ?d WHERE { ?d a home:Door ] }\n"), std::string::npos) << r.err;  // the line, then the caret
+  r = midas("world query examples/sam 'SELECT ?d WHERE { ?d a nope:Door }'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind("query:1:24: error:", 0), 0u) << r.err;
+}
+
+TEST_F(WorldCli, TurtleIsReadBackByQuery) {
+  Result r = midas("world turtle examples/sam -o " + file("world.ttl"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::string ttl = midas::read_file(file("world.ttl"));
+  EXPECT_NE(ttl.find("@prefix home: <urn:midas:home#> ."), std::string::npos);
+  // A package directory with a world.ttl is read from it.
+  fs::create_directories(dir_ / "pkg");
+  midas::write_file_atomically((dir_ / "pkg" / "world.ttl").string(), ttl + "home:pt1 home:comment \"the dock\" .\n");
+  r = midas("world query " + (dir_ / "pkg").string() + " 'SELECT ?c WHERE { home:pt1 home:comment ?c }'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"the dock\""), std::string::npos) << r.out;
+  // A Turtle home that names an unknown thing: exit 2, file:line:col.
+  midas::write_file_atomically((dir_ / "pkg" / "world.ttl").string(),
+                               "@prefix home: <urn:midas:home#> .\nhome:pt1 a home:Waypoint ; home:inRoom home:attic .\n");
+  r = midas("world query " + (dir_ / "pkg").string() + " 'ASK { ?s ?p ?o }'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("world.ttl:2:40: error: home:inRoom names home:attic, which is not declared a home:Room"),
+            std::string::npos) << r.err;
+}
+
 }  // namespace
