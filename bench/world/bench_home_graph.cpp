@@ -64,6 +64,10 @@ int main(int argc, char** argv) {
     for (int i = 0; i < runs; ++i) sink += bind(domain, graph, binding).init.size();
     return sink == 0;
   }
+  if (argc > 2 && std::string(argv[2]) == "first") {  // for a profiler: a graph and its first bind, N times
+    for (int i = 0; i < runs; ++i) sink += bind(domain, HomeGraph::from_world(w, routes), binding).init.size();
+    return sink == 0;
+  }
   std::printf("home graph on %s: %zu triples, %zu routes; %zu binding queries; median of %d runs, CPU time\n\n",
               (dir + "world.yaml").c_str(), graph.size(), routes.paths.size(),
               binding.objects.size() + binding.predicates.size() + binding.functions.size(), runs);
