@@ -3,6 +3,7 @@
 #include <redland.h>
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 #include <set>
 #include <charconv>
@@ -651,6 +652,10 @@ QueryResult HomeGraph::query(std::string_view sparql, const std::string& name) c
       std::string token = first.message.substr(open + 1, close - open - 1);
       if (found + 1 >= token.size() && full.compare(found + 1 - token.size(), token.size(), token) == 0)
         found = found + 1 - token.size();
+    } else {
+      // Otherwise at the start of the word it ends in ("unexpected NOT").
+      auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+      while (found > kQueryPrefixes.size() && word(full[found]) && word(full[found - 1])) --found;
     }
     return fail(found, first.message);
   }

@@ -215,5 +215,81 @@ TEST(Binding, FaultsAreListedTogetherWithPositionsAndRows) {
   EXPECT_NE(all.find("(?o = home:migralgine, ?pt = home:pt2)"), std::string::npos) << all;
 }
 
+TEST(Binding, MalformedQueryInABlockAtItsFilePosition) {
+  std::string yaml =
+      "predicates:\n"
+      "  door-open: |\n"
+      "    SELECT ?d WHERE {\n"
+      "      ?d a home:Door ; home:isOpen true ]\n"  // line 4: the ']' at column 41
+      "    }\n";
+  std::vector<Diagnostic> ds = errors_of(yaml);
+  ASSERT_EQ(ds.size(), 1u) << dump(ds);
+  EXPECT_TRUE(has(ds, 4, 41, "unexpected ']'")) << dump(ds);
+}
+
+TEST(Binding, BadBindingFilesAreRefusedAtTheirPosition) {
+  auto parse_errors = [](const std::string& yaml) {
+    try {
+      parse_binding(yaml, "bad.yaml");
+    } catch (const InputError& e) {
+      return e.diagnostics();
+    }
+    return std::vector<Diagnostic>{};
+  };
+  std::vector<Diagnostic> ds = parse_errors("objects:\n  point2D: [a, b]\nqueries:\n  x: y\n");
+  std::string all = dump(ds);
+  EXPECT_TRUE(has(ds, 2, 12, "should be the text of a SPARQL query")) << all;
+  EXPECT_TRUE(has(ds, 3, 1, "unknown section 'queries'")) << all;
+  ds = parse_errors("predicates:\n  path: ASK {}\n  path: ASK {}\n");
+  EXPECT_TRUE(has(ds, 3, 3, "'path' is given twice")) << dump(ds);
+  ds = parse_errors("objects: {point2D: \"SELECT\"\n");  // unclosed flow mapping
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_NE(ds[0].message.find("YAML"), std::string::npos);
+  ds = parse_errors("- just\n- a list\n");
+  EXPECT_TRUE(has(ds, 1, 1, "a binding file is a YAML mapping")) << dump(ds);
+  EXPECT_THROW(load_binding(kSource + "/no/such/binding.yaml"), InputError);
+}
+
+TEST(Binding, AnotherDomainWithConstants) {
+  // A domain that is not SAM's: a constant, other predicates and arities. The constant comes
+  // first among the objects, and a row may name it.
+  pddl::Domain d = pddl::parse_domain(
+      "(define (domain tray) (:requirements :strips :typing :action-costs)\n"
+      " (:types place door thing)\n (:constants home-base - place)\n"
+      " (:predicates (at ?p - place) (shut ?d - door) (dock ?p - place) (free))\n"
+      " (:functions (cost ?a ?b - place) (total-cost))\n"
+      " (:action go :parameters (?a ?b - place) :precondition (at ?a) :effect (and (at ?b) (not (at ?a)))))",
+      "tray.pddl");
+  std::string yaml =
+      "objects:\n"
+      "  place: SELECT ?x WHERE { ?x a home:Waypoint }\n"
+      "  door: SELECT ?x WHERE { ?x a home:Door }\n"
+      "predicates:\n"
+      "  at: SELECT ?p WHERE { home:robot home:atWaypoint ?p }\n"
+      "  shut: SELECT ?d WHERE { ?d home:isOpen false }\n"
+      "  dock: SELECT ?p WHERE { BIND (home:home-base AS ?p) }\n"
+      "  free: ASK { FILTER NOT (EXISTS { home:robot home:holds ?o }) }\n";
+  HomeGraph g = HomeGraph::from_world(apartment(), routes());
+  g.set_door_open("hall-door", false);
+  pddl::Problem p;
+  try {
+    p = bind(d, g, parse_binding(yaml, "tray.yaml"));
+  } catch (const InputError& e) {
+    // Rasqal reads no EXISTS: the ASK of `free` is refused at its position, the rest is bound.
+    ASSERT_EQ(e.diagnostics().size(), 1u) << e.format();
+    EXPECT_EQ(e.diagnostics()[0].where.line, 8);
+    EXPECT_EQ(e.diagnostics()[0].where.column, 22);  // NOT
+    yaml.resize(yaml.find("  free:"));
+    yaml += "  free: ASK { home:robot a home:Robot OPTIONAL { home:robot home:holds ?o } FILTER (!BOUND(?o)) }\n";
+    p = bind(d, g, parse_binding(yaml, "tray.yaml"));
+  }
+  ASSERT_GE(p.objects.size(), 1u + apartment().waypoints.size() + apartment().doors.size());
+  EXPECT_EQ(p.objects[0].name, "home-base");
+  std::set<std::string> init;
+  for (const auto& a : p.init) init.insert(pddl::to_string(d, p, a));
+  EXPECT_EQ(init, (std::set<std::string>{"(at pt1)", "(shut hall-door)", "(dock home-base)", "(free)"}));
+  EXPECT_EQ(p.domain_name, "tray");
+}
+
 }  // namespace
 }  // namespace midas::world

@@ -105,6 +105,9 @@ TEST(HomeGraph, MalformedQueriesAtTheirPosition) {
   d = query_error("SELECT ?d WHERE { ?d a home:Door } GARBAGE");
   EXPECT_EQ(d.where.column, 36);
 
+  d = query_error("ASK { FILTER NOT (EXISTS { home:robot home:holds ?o }) }");  // an unread keyword: at its start
+  EXPECT_EQ(d.where.column, 14);
+
   d = query_error("CONSTRUCT { ?s ?p ?o } WHERE { ?s ?p ?o }");
   EXPECT_NE(d.message.find("only SELECT and ASK"), std::string::npos) << d.message;
 
