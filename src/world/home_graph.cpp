@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <charconv>
+#include <functional>
 #include <cmath>
 #include <stdexcept>
 #include <unordered_map>
@@ -376,6 +377,19 @@ std::size_t line_start(std::string_view text, int line) {
   return at;
 }
 
+// The smallest cut in [from, to] for which `fails` holds, when it holds at `to`: parsers fail on
+// the same token in every prefix of the text that holds it, so `fails` is false, then true.
+std::optional<std::size_t> shortest_failing(std::size_t from, std::size_t to,
+                                            const std::function<bool(std::size_t)>& fails) {
+  if (from > to || !fails(to)) return std::nullopt;
+  while (from < to) {
+    std::size_t mid = from + (to - from) / 2;
+    if (fails(mid)) to = mid;
+    else from = mid + 1;
+  }
+  return to;
+}
+
 }  // namespace
 
 namespace {
@@ -485,15 +499,17 @@ HomeGraph HomeGraph::from_turtle(std::string_view text, const std::string& file)
     if (column == 0 && first.line > 0) {
       // Raptor gives the line, not the column: the error is at the end of the shortest prefix of
       // the line that fails with the same message.
+      // A parser fails on the same token in every prefix that holds it, so the search halves.
       std::size_t from = line_start(text, line), to = std::min(text.find('\n', from), text.size());
       HomeGraph trial;
-      for (std::size_t cut = from + 1; cut <= to && cut - from <= 1000 && column == 0; ++cut) {
+      auto same = [&](std::size_t cut) {
         TurtleRead t;
         t.keep = false;
-        if (!parse_turtle(*trial.impl_, text.substr(0, cut), t) && trial.impl_->errors.front().message == first.message &&
-            trial.impl_->errors.front().line == line)
-          column = position_of(text.substr(from), cut - 1 - from).column;
-      }
+        return !parse_turtle(*trial.impl_, text.substr(0, cut), t) && trial.impl_->errors.front().message == first.message &&
+               trial.impl_->errors.front().line == line;
+      };
+      std::optional<std::size_t> cut = shortest_failing(from + 1, to, same);
+      if (cut) column = position_of(text.substr(from), *cut - 1 - from).column;
     }
     throw InputError(Diagnostic{SourceLocation{file, line, std::max(column, 1)}, "Turtle: " + first.message});
   }
@@ -630,19 +646,17 @@ QueryResult HomeGraph::query(std::string_view sparql, const std::string& name) c
     std::size_t from = first.line > 0 ? line_start(full, first.line) : 0;
     std::size_t to = first.line > 0 ? std::min(full.find('\n', from), full.size()) : full.size();
     if (first.line > 0 && to < full.size()) ++to;
-    std::size_t found = std::string::npos;
-    for (std::size_t cut = std::max(from, kQueryPrefixes.size()) + 1; cut <= to && cut - from <= 4096; ++cut) {
+    auto same = [&](std::size_t cut) {
       m.errors.clear();
       rasqal_query* rq = rasqal_new_query(rw, "sparql", nullptr);
-      if (!rq) break;
+      if (!rq) return false;
       std::string prefix = full.substr(0, cut);
       int failed = rasqal_query_prepare(rq, u(prefix), nullptr);
       rasqal_free_query(rq);
-      if (failed && !m.errors.empty() && m.errors.front().message == first.message) {
-        found = cut - 1;
-        break;
-      }
-    }
+      return failed && !m.errors.empty() && m.errors.front().message == first.message;
+    };
+    std::optional<std::size_t> cut = shortest_failing(std::max(from, kQueryPrefixes.size()) + 1, to, same);
+    std::size_t found = cut ? *cut - 1 : std::string::npos;
     m.errors.clear();
     if (found == std::string::npos) found = first.line > 0 ? std::max(from, kQueryPrefixes.size()) : kQueryPrefixes.size();
     // A message that quotes the token it is about ('G', "foo:Door") points at its first character.
