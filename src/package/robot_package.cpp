@@ -6,6 +6,7 @@
 
 #include "common/files.hpp"
 #include "exec/registry.hpp"
+#include "package/typed_problem.hpp"
 #include "pddl/parser.hpp"
 #include "world/extract.hpp"
 #include "world/world_file.hpp"
@@ -88,13 +89,17 @@ RobotPackage load_robot_package(const std::string& dir) {
     std::string file = dir + "/requests.yaml";
     p.requests = read_requests(read_file(file), file);
   });
+  reading(problems, [&] { p.binding = world::load_binding(dir + "/binding.yaml"); });
   if (!problems.empty()) throw InputError(std::move(problems));
   return p;
 }
 
+pddl::Problem bound_problem(const RobotPackage& package, const world::HomeGraph& graph, const std::string& goal) {
+  return with_goal(package.domain, world::bind(package.domain, graph, package.binding), goal);
+}
+
 pddl::Problem home_problem(const RobotPackage& package, const std::string& goal) {
-  std::string text = world::write_problem(package.world, world::Connectivity{}, world::Goal{goal, "home", ""});
-  return pddl::parse_problem(package.domain, text, "problem extracted from " + package.world.file);
+  return bound_problem(package, world::HomeGraph::from_world(package.world, world::Connectivity{}), goal);
 }
 
 std::map<std::string, std::vector<std::string>, std::less<>> objects_by_type(const pddl::Domain& domain,

@@ -7,6 +7,7 @@
 //   robot.yaml     the robot description: components, their commands and events
 //   world.yaml     the home (with the ROS map it names)
 //   requests.yaml  what the person can ask, and the goal each request means
+//   binding.yaml   how the home (an RDF graph) becomes facts of the domain: SPARQL queries
 //
 //   midas::package::RobotPackage pkg = midas::package::load_robot_package("examples/sam");
 //   for (const auto& problem : midas::package::check_robot_package(pkg)) ...;   // midas robot check
@@ -18,6 +19,8 @@
 #include "pddl/ast.hpp"
 #include "robot/description.hpp"
 #include "translate/handler_library.hpp"
+#include "world/binding.hpp"
+#include "world/home_graph.hpp"
 #include "world/world_model.hpp"
 
 namespace midas::package {
@@ -31,6 +34,7 @@ struct RobotPackage {
   robot::RobotDescription robot;
   world::World world;
   Requests requests;
+  world::Binding binding;
 };
 
 // Reads every file of the package. Throws InputError listing the problems of every file that
@@ -43,6 +47,9 @@ RobotPackage load_robot_package(const std::string& dir);
 // command argument whose type the domain does not declare, a request slot of an unknown type or
 // a goal that does not read against the domain and the home. Empty: the package is sound.
 std::vector<Diagnostic> check_robot_package(const RobotPackage& package);
+
+// The problem the binding gives over `graph`, with `goal` (a PDDL goal).
+pddl::Problem bound_problem(const RobotPackage& package, const world::HomeGraph& graph, const std::string& goal);
 
 // The home's objects and the facts of its initial state but the routes (computing those takes the
 // map's A* searches), with `goal` (a PDDL goal): what requests and their goals are read against.

@@ -94,32 +94,37 @@ std::string Belief::not_found(const std::string& item, const world::World& world
   return best;
 }
 
-world::ProblemState planning_state(const world::World& world, const world::Connectivity& paths, const Belief& belief,
-                                   const robot::SimWorld& seen, const std::string& last_waypoint,
-                                   const std::string& move_target) {
-  world::ProblemState st;
+PlanningState planning_state(const world::World& world, const world::Connectivity& paths, const Belief& belief,
+                             const robot::SimWorld& seen, const std::string& last_waypoint,
+                             const std::string& move_target, bool truth) {
+  PlanningState st;
   st.closed_doors = belief.closed_doors;
-  for (const std::string& f : seen.init_facts()) {
-    bool theirs = f.rfind("(mobile-base ", 0) == 0 || f.rfind("(position ", 0) == 0 || f.rfind("(in-scene ", 0) == 0;
-    if (!theirs) st.facts.push_back(f);
-  }
-  for (const auto& [name, truth] : seen.items()) {
-    bool known = belief.handled.count(name) || truth.place != robot::ItemPlace::Scene;
-    if (known) {
-      if (truth.missing || truth.waypoint.empty()) continue;
-      st.facts.push_back("(position " + name + " " + truth.waypoint + ")");
-      if (truth.place == robot::ItemPlace::Scene) st.facts.push_back("(in-scene " + name + " " + truth.scene + ")");
-      continue;
+  st.arm_position = seen.arm_position;
+  st.arm_rotation = seen.arm_rotation;
+  st.gripper_open = seen.gripper_open;
+  st.holding = seen.held;
+  using Where = PlanningState::Item::Where;
+  for (const auto& [name, item] : seen.items()) {
+    PlanningState::Item it{name, Where::Nowhere, "", ""};
+    bool known = truth || belief.handled.count(name) || item.place != robot::ItemPlace::Scene;
+    if (item.place == robot::ItemPlace::Held) it.where = Where::Held;
+    else if (item.place == robot::ItemPlace::Person) it.where = Where::Person;
+    else if (known && !item.missing && !item.waypoint.empty()) {
+      it.where = item.place == robot::ItemPlace::Scene ? Where::Scene : Where::Waypoint;
+      it.waypoint = item.waypoint;
+      it.scene = item.place == robot::ItemPlace::Scene ? item.scene : "";
+    } else if (!known) {
+      auto believed = belief.item_scene.find(name);
+      if (const world::Scene* scene = believed == belief.item_scene.end() ? nullptr : world.scene(believed->second)) {
+        it.where = Where::Scene;
+        it.waypoint = scene->waypoint;
+        it.scene = scene->name;
+      }
     }
-    auto believed = belief.item_scene.find(name);
-    const world::Scene* scene = believed == belief.item_scene.end() ? nullptr : world.scene(believed->second);
-    if (!scene) continue;  // nowhere known
-    st.facts.push_back("(position " + name + " " + scene->waypoint + ")");
-    st.facts.push_back("(in-scene " + name + " " + scene->name + ")");
+    st.items.push_back(std::move(it));
   }
-  const std::string& heading = world.robot.heading;
   if (!seen.robot_waypoint.empty()) {
-    st.facts.push_back("(mobile-base " + seen.robot_waypoint + " " + heading + ")");
+    st.base_at = seen.robot_waypoint;
     return st;
   }
   // Between waypoints: a virtual waypoint on the connection it was driving along.
@@ -127,7 +132,7 @@ world::ProblemState planning_state(const world::World& world, const world::Conne
   for (const world::Connection& c : paths.paths)
     if (c.from == last_waypoint && c.to == move_target) on = &c;
   if (!on || on->route.size() < 2) {
-    st.facts.push_back("(mobile-base " + seen.nearest_waypoint() + " " + heading + ")");
+    st.base_at = seen.nearest_waypoint();
     return st;
   }
   world::VirtualWaypoint here;
@@ -150,9 +155,25 @@ world::ProblemState planning_state(const world::World& world, const world::Conne
   }
   for (const world::Door& d : world.doors)
     if (world::reaches_handle(d, seen.robot_pose.at)) here.handles.push_back(d.name);
-  st.facts.push_back("(mobile-base " + here.name + " " + heading + ")");
   st.here = std::move(here);
   return st;
+}
+
+void write_state(world::HomeGraph& graph, const world::World& world, const PlanningState& st) {
+  for (const world::Door& door : world.doors) graph.set_door_open(door.name, !st.closed_doors.count(door.name));
+  if (st.here) graph.set_base_between(*st.here);
+  else graph.set_base_at(st.base_at);
+  if (!st.arm_position.empty()) graph.set_arm_pose(st.arm_position, st.arm_rotation);
+  graph.set_gripper_open(st.gripper_open);
+  using Where = PlanningState::Item::Where;
+  for (const PlanningState::Item& it : st.items) switch (it.where) {
+      case Where::Waypoint: graph.set_item_at(it.name, it.waypoint); break;
+      case Where::Scene: graph.set_item_at(it.name, it.waypoint, it.scene); break;
+      case Where::Person: graph.set_item_with_person(it.name); break;
+      case Where::Held: break;  // set_holding below
+      case Where::Nowhere: graph.set_item_lost(it.name); break;
+    }
+  graph.set_holding(st.holding);
 }
 
 }  // namespace midas::supervisor

@@ -113,7 +113,8 @@ struct MissionReport {
   std::string cause;               // why, in words: "Base_MoveFailed: the kitchen-door is closed"
   std::vector<std::string> messages;  // what the display showed the person, in order
   // The world at the end, as the domain's dynamic facts: "(mobile-base pt5 abm)", "(position
-  // migralgine pt5)", ... (robot::SimWorld::init_facts()); empty when nothing was executed.
+  // migralgine pt5)", ...: the facts of the predicates some action changes, as the binding gives
+  // them for the robot's world at the end; empty when nothing was executed.
   std::vector<std::string> final_facts;
   std::vector<Replan> replans;     // in order; plan_length and plan_cost above are the last plan's
 };

@@ -15,6 +15,7 @@
 #include "supervisor/mission.hpp"
 #include "translate/handler_library.hpp"
 #include "world/extract.hpp"
+#include "world/home_graph.hpp"
 #include "world/route.hpp"
 #include "world/world_model.hpp"
 
@@ -45,6 +46,12 @@ struct Mission::Impl {
     std::call_once(connected_, [this] { connectivity_ = world::connect_waypoints(world, *routes, std::set<std::string>{}); });
     return connectivity_;
   }
+  // The home graph (world::HomeGraph) with those routes, built with them: each plan writes the
+  // robot's state into it and binds it (the package's binding.yaml) to get the problem.
+  world::HomeGraph& graph() {
+    std::call_once(graphed_, [this] { graph_ = world::HomeGraph::from_world(world, connectivity()); });
+    return graph_;
+  }
 
   // Set by emergency_stop() from any thread or a signal handler; the run loop turns it into the
   // User_EmergencyStop event at the next tick, so that the scenario's AllStates block stops the robot.
@@ -53,6 +60,8 @@ struct Mission::Impl {
  private:
   std::once_flag connected_;
   world::Connectivity connectivity_;
+  std::once_flag graphed_;
+  world::HomeGraph graph_;
 };
 
 }  // namespace midas::supervisor

@@ -1,6 +1,7 @@
 #include "supervisor/mission_run.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <ctime>
 #include <map>
@@ -12,6 +13,7 @@
 #include "pddl/parser.hpp"
 #include "planner/validate.hpp"
 #include "package/robot_package.hpp"
+#include "package/typed_problem.hpp"
 #include "robot/command_handlers.hpp"
 #include "translate/translator.hpp"
 
@@ -121,13 +123,29 @@ std::string last_move_target(const robot::RobotDescription& description, const r
   return "";
 }
 
-// The facts of the plan's state that the world model does not write (the camera recognised the
+// The facts of the plan's state that the binding does not write (the camera recognised the
 // chosen item): known only from the actions carried out, so kept for the next plan.
-std::vector<std::string> unobserved(const std::vector<std::string>& facts) {
+std::vector<std::string> unobserved(const world::Binding& binding, const std::vector<std::string>& facts) {
+  std::set<std::string, std::less<>> bound;
+  for (const world::BindingQuery& q : binding.predicates) {
+    std::string name = q.name;
+    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
+    bound.insert(std::move(name));
+  }
   std::vector<std::string> out;
   for (const std::string& f : facts) {
     std::string_view predicate = std::string_view(f).substr(1, f.find_first_of(" )") - 1);
-    if (!world::observed_predicate(predicate)) out.push_back(f);
+    if (!bound.count(predicate)) out.push_back(f);
+  }
+  return out;
+}
+
+// The predicates some action changes: a state's facts of the others are the home's, not the run's.
+std::set<int> dynamic_predicates(const pddl::Domain& d) {
+  std::set<int> out;
+  for (const pddl::Action& a : d.actions) {
+    for (const pddl::Atom& x : a.add) out.insert(x.predicate);
+    for (const pddl::Atom& x : a.del) out.insert(x.predicate);
   }
   return out;
 }
@@ -177,7 +195,7 @@ MissionRun::MissionRun(Mission::Impl& mission, std::string_view goal, MissionObs
 
 MissionReport MissionRun::run() {
   for (int attempt = 0;; ++attempt) {
-    world::ProblemState st = next_state();
+    PlanningState st = next_state();
     Attempt a = plan_from(st);
     report_.planning_seconds += a.plan.planning_seconds;
     if (a.solved.outcome != planner::SearchOutcome::PlanFound) {
@@ -217,20 +235,47 @@ void MissionRun::start_replan(int attempt, const std::string& reason) {
 
 // The state to plan from: the robot's actual situation, the belief, and what the actions done
 // taught it.
-world::ProblemState MissionRun::next_state() const {
-  world::ProblemState st = planning_state(m_.world, m_.connectivity(), belief_, robot_->world(), last_waypoint_,
-                                          last_move_target(m_.robot, *robot_));
-  st.facts.insert(st.facts.end(), carried_.begin(), carried_.end());
+PlanningState MissionRun::next_state() const {
+  PlanningState st = planning_state(m_.world, m_.connectivity(), belief_, robot_->world(), last_waypoint_,
+                                    last_move_target(m_.robot, *robot_));
+  st.carried = carried_;
   return st;
 }
 
-MissionRun::Attempt MissionRun::plan_from(const world::ProblemState& st) const {
+std::set<std::string> MissionRun::bound_facts(const PlanningState& st) const {
+  world::HomeGraph& g = m_.graph();
+  write_state(g, m_.world, st);
+  pddl::Problem p = world::bind(m_.domain, g, m_.pkg.binding);
+  std::set<std::string> out;
+  for (const pddl::Atom& atom : p.init) out.insert(pddl::to_string(m_.domain, p, atom));
+  return out;
+}
+
+std::set<std::string> MissionRun::world_facts() const {
+  return bound_facts(planning_state(m_.world, m_.connectivity(), belief_, robot_->world(), last_waypoint_,
+                                    last_move_target(m_.robot, *robot_), true));
+}
+
+// The problem is the binding's over the home graph with the robot's state written into it, plus
+// the facts only the actions done taught, plus the request's goal: typed all the way; its PDDL
+// text is written for the engineer's view and --save only.
+MissionRun::Attempt MissionRun::plan_from(const PlanningState& st) const {
   auto p0 = Clock::now();
   Attempt a;
   a.plan.goal_request = goal_text_;
   a.plan.goal_pddl = goal_.pddl;
-  a.plan.problem_pddl = world::write_problem(m_.world, m_.connectivity(), goal_, &st);
-  a.problem = pddl::parse_problem(m_.domain, a.plan.problem_pddl, "problem extracted from " + m_.world.file);
+  world::HomeGraph& g = m_.graph();
+  write_state(g, m_.world, st);
+  pddl::Problem bound = world::bind(m_.domain, g, m_.pkg.binding);
+  for (const std::string& f : st.carried) {
+    pddl::Atom atom;
+    if (package::atom_of(m_.domain, bound, f, atom)) bound.init.push_back(std::move(atom));
+  }
+  a.problem = package::with_goal(m_.domain, std::move(bound), goal_.pddl);
+  a.problem.name = goal_.problem_name;
+  a.plan.problem_pddl = package::problem_text(m_.domain, a.problem,
+                                              "Generated by midas from " + m_.world.file + " for the request: " +
+                                                  goal_.request);
   planner::PlannerOptions popts;
   popts.heuristic = m_.options.heuristic;
   popts.limits.time_seconds = m_.options.planner_time_limit_s;
@@ -246,7 +291,7 @@ MissionRun::Attempt MissionRun::plan_from(const world::ProblemState& st) const {
   return a;
 }
 
-std::string MissionRun::report_no_plan(const Attempt& a, const world::ProblemState& st, int attempt) {
+std::string MissionRun::report_no_plan(const Attempt& a, const PlanningState& st, int attempt) {
   bool unsolvable = a.solved.outcome == planner::SearchOutcome::Unsolvable;
   report_.outcome = unsolvable ? MissionOutcome::Unsolvable : MissionOutcome::PlannerLimit;
   if (!unsolvable) {
@@ -302,9 +347,9 @@ std::optional<std::string> MissionRun::wait_for_door(const std::string& door) {
 
 // Why no plan exists after the belief changed, in words: the closed door that, open, would let a
 // plan through, or the item looked for everywhere.
-MissionRun::Explanation MissionRun::explain(const world::ProblemState& st) const {
+MissionRun::Explanation MissionRun::explain(const PlanningState& st) const {
   for (const std::string& d : st.closed_doors) {
-    world::ProblemState open = st;
+    PlanningState open = st;
     open.closed_doors.erase(d);
     if (plan_from(open).solved.outcome == planner::SearchOutcome::PlanFound)
       return {"the " + words(d) + " is closed and I cannot open it", d};
@@ -425,12 +470,19 @@ MissionRun::Execution MissionRun::execute(const Attempt& a, int attempt) {
 void MissionRun::take_door_news(Following& f, exec::Executor& executor) {
   const robot::SimWorld& w = robot_->world();
   for (const robot::Event& e : home_news_) {
-    std::string door = field(e, "door");
-    bool open = e.name == "Home_DoorOpened";
+    const robot::Observation& seen = m_.robot.event(e.name)->observes;
+    std::string door = field(e, seen.field.c_str());
+    bool open = seen.kind == robot::Observation::Kind::DoorOpen;
+    // The plan's state follows the report: the facts the binding gives with the belief before and
+    // after it differ by what the report changed.
+    std::set<std::string> before = bound_facts(next_state());
     if (open) belief_.closed_doors.erase(door);
     else belief_.closed_doors.insert(door);
-    f.progress.set(world::door_fact(door, true), open);
-    f.progress.set(world::door_fact(door, false), !open);
+    std::set<std::string> after = bound_facts(next_state());
+    for (const std::string& fact : before)
+      if (!after.count(fact)) f.progress.set(fact, false);
+    for (const std::string& fact : after)
+      if (!before.count(fact)) f.progress.set(fact, true);
     if (open && f.assumed_closed.count(door)) f.reopened.insert(door);
     if (!open) f.reopened.erase(door);
     if (open) continue;
@@ -464,10 +516,10 @@ void MissionRun::take_door_news(Following& f, exec::Executor& executor) {
 std::string MissionRun::shorter_plan(Following& f) const {
   std::set<std::string> doors = std::move(f.reopened);
   f.reopened.clear();
-  world::ProblemState now = planning_state(m_.world, m_.connectivity(), belief_, robot_->world(), last_waypoint_,
-                                           last_move_target(m_.robot, *robot_));
-  for (std::string& fact : unobserved(f.progress.facts())) now.facts.push_back(std::move(fact));
-  world::ProblemState before = now;
+  PlanningState now = planning_state(m_.world, m_.connectivity(), belief_, robot_->world(), last_waypoint_,
+                                     last_move_target(m_.robot, *robot_));
+  now.carried = unobserved(m_.pkg.binding, f.progress.facts());
+  PlanningState before = now;
   before.closed_doors.insert(doors.begin(), doors.end());
   Attempt open = plan_from(now), closed = plan_from(before);
   if (open.solved.outcome != planner::SearchOutcome::PlanFound ||
@@ -485,8 +537,9 @@ std::string MissionRun::shorter_plan(Following& f) const {
 // The goal is checked in the world, not in the plan.
 AttemptEnd MissionRun::ending(const Attempt& a, const Execution& x) const {
   bool reached = true;
+  std::set<std::string> now = world_facts();
   for (const pddl::Literal& l : a.problem.goal)
-    if (robot_->world().holds(pddl::to_string(m_.domain, a.problem, l.atom)) == l.negated) reached = false;
+    if (now.count(pddl::to_string(m_.domain, a.problem, l.atom)) == static_cast<std::size_t>(l.negated)) reached = false;
   if (reached) return AttemptEnd::GoalReached;
   if (m_.stop_requested || link_lost()) return AttemptEnd::Stopped;
   if (x.result.reason == exec::EndReason::StopRequested && x.interrupted.empty()) return AttemptEnd::Stopped;
@@ -522,7 +575,7 @@ void MissionRun::record(AttemptEnd end, const Execution& x) {
 std::optional<std::string> MissionRun::lesson(AttemptEnd end, const Execution& x) {
   carried_.clear();
   if (end == AttemptEnd::WorldChanged || end == AttemptEnd::Refused) {
-    carried_ = unobserved(x.facts);
+    carried_ = unobserved(m_.pkg.binding, x.facts);
     return x.changed.empty() ? report_.cause : x.changed;
   }
   if (end != AttemptEnd::ActionFailed) return std::nullopt;
@@ -617,7 +670,14 @@ MissionReport MissionRun::finish() {
   link_->publish_world();
   report_.simulated = offset_;
   report_.distance_driven_m = robot_->world().distance_driven_m;
-  if (executed_) report_.final_facts = robot_->world().init_facts();
+  if (executed_) {
+    // The world at the end, as the domain's facts that actions change (the binding's view of it).
+    std::set<int> dynamic = dynamic_predicates(m_.domain);
+    for (const std::string& fact : world_facts()) {
+      std::string predicate = fact.substr(1, fact.find_first_of(" )") - 1);
+      if (dynamic.count(m_.domain.find_predicate(predicate))) report_.final_facts.push_back(fact);
+    }
+  }
   report_.wall_seconds = seconds_since(t0_);
   observer_.finished(report_);
   return report_;

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -57,10 +58,14 @@ class MissionRun {
   };
   struct Following;  // the plan as it is carried out (execute's)
 
-  Attempt plan_from(const world::ProblemState& st) const;
-  world::ProblemState next_state() const;
+  Attempt plan_from(const PlanningState& st) const;
+  PlanningState next_state() const;
+  // The facts the binding gives for a state (as "(pred obj ...)").
+  std::set<std::string> bound_facts(const PlanningState& st) const;
+  // The world as the robot finds it now (every item where it is): the goal is checked there.
+  std::set<std::string> world_facts() const;
   // Fills the report's outcome and cause; returns the door worth waiting for ("" for none).
-  std::string report_no_plan(const Attempt& a, const world::ProblemState& st, int attempt);
+  std::string report_no_plan(const Attempt& a, const PlanningState& st, int attempt);
   void announce(const Attempt& a, int attempt);
   Execution execute(const Attempt& a, int attempt);
   void take_door_news(Following& f, exec::Executor& executor);
@@ -76,7 +81,7 @@ class MissionRun {
     std::string text;  // "the kitchen door is closed and I cannot open it"; "" when none is found
     std::string door;  // the closed door that, open, would let a plan through
   };
-  Explanation explain(const world::ProblemState& st) const;
+  Explanation explain(const PlanningState& st) const;
   std::optional<std::string> wait_for_door(const std::string& door);
   void tell(const std::string& text);
   void mark_observed();
