@@ -1,4 +1,7 @@
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <map>
 
@@ -20,7 +23,8 @@ ProgramArgs& program_args() {
 
 void emit(const std::string& path, const std::string& text) {
   if (path.empty() || path == "-") {
-    std::cout << text << std::flush;
+    std::cout.flush();
+    write_stdout(text);
   } else {
     write_file_atomically(path, text);
   }
@@ -62,7 +66,18 @@ int main(int argc, char** argv) {
   for (auto& [sub, run] : runners) {
     if (!sub->parsed()) continue;
     try {
-      return run();
+      int status = run();
+      // What a command printed is its answer: if it could not all be written (a full disk,
+      // `> /dev/full`), the command failed.
+      std::cout.flush();
+      errno = 0;
+      int err = std::fflush(stdout) != 0 ? errno : 0;
+      if (err || std::ferror(stdout) || !std::cout) {
+        std::cerr << "midas " << sub->get_name() << ": error: cannot write to standard output: "
+                  << std::strerror(err ? err : EIO) << "\n";
+        return status == kOk ? kFailure : status;
+      }
+      return status;
     } catch (const Exit& e) {
       return e.status;
     } catch (const midas::InputError& e) {

@@ -92,23 +92,110 @@ FileText& FileText::operator=(FileText&& other) noexcept {
   return *this;
 }
 
+namespace {
+
+[[noreturn]] void write_error(const std::string& path, const std::string& what, int err = 0) {
+  throw std::runtime_error(path + ": " + what + (err ? std::string(": ") + std::strerror(err) : std::string()));
+}
+
+// Writes all of `contents` to `fd`, through short writes and signals; the errno of a failure, or 0.
+int write_all(int fd, std::string_view contents) {
+  const char* p = contents.data();
+  std::size_t left = contents.size();
+  while (left > 0) {
+    ssize_t n = ::write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return errno;
+    if (n == 0) return EIO;
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  return 0;
+}
+
+// The file a chain of symbolic links ends at, though it may not exist yet (as the shell's `>`
+// creates a dangling link's target). Relative targets are relative to their link's directory.
+std::string link_target(const std::string& path) {
+  std::filesystem::path at = path;
+  for (int hops = 0; hops < 40; ++hops) {
+    std::error_code ec;
+    auto status = std::filesystem::symlink_status(at, ec);
+    if (ec || status.type() != std::filesystem::file_type::symlink) return at.string();
+    std::filesystem::path to = std::filesystem::read_symlink(at, ec);
+    if (ec) write_error(path, "cannot follow the symbolic link", ec.value());
+    at = to.is_absolute() ? to : at.parent_path() / to;
+  }
+  write_error(path, "cannot follow the symbolic link", ELOOP);
+}
+
+// /dev/stdout, /dev/fd/N and /proc/PID/fd/N name an open file, not a place in a directory:
+// renaming over what they resolve to would replace the file under the process that opened it.
+bool names_an_open_file(const std::string& path) {
+  return path.rfind("/dev/fd/", 0) == 0 || path.rfind("/dev/std", 0) == 0 || path.rfind("/proc/", 0) == 0;
+}
+
+// A pipe's or a character device's writer: opened as the shell's `>` would, without creating or
+// truncating anything, and closed with its error checked (a full device fails there too).
+void write_through(const std::string& path, std::string_view contents) {
+  int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) write_error(path, "cannot write", errno);
+  int err = write_all(fd, contents);
+  if (::close(fd) != 0 && err == 0 && errno != EINTR) err = errno;
+  if (err) write_error(path, "error while writing", err);
+}
+
+void replace_atomically(const std::string& shown, const std::string& target, std::string_view contents,
+                        const struct stat* old) {
+  std::string tmp = target + ".tmp.XXXXXX";
+  // mkstemp: created afresh (O_EXCL), so that no file or link already at the temporary name
+  // is written through.
+  int fd = ::mkstemp(tmp.data());
+  if (fd < 0) write_error(shown, "cannot write file", errno);
+  mode_t mode;
+  if (old) {
+    mode = old->st_mode & 07777;
+  } else {
+    mode_t mask = ::umask(0);
+    ::umask(mask);
+    mode = 0666 & ~mask;
+  }
+  int err = ::fchmod(fd, mode) != 0 ? errno : 0;
+  if (!err) err = write_all(fd, contents);
+  if (!err && ::fsync(fd) != 0) err = errno;
+  if (::close(fd) != 0 && !err) err = errno;
+  if (err) {
+    ::unlink(tmp.c_str());
+    write_error(shown, "error while writing file", err);
+  }
+  if (::rename(tmp.c_str(), target.c_str()) != 0) {
+    err = errno;
+    ::unlink(tmp.c_str());
+    write_error(shown, "cannot replace file", err);
+  }
+}
+
+}  // namespace
+
 void write_file_atomically(const std::string& path, std::string_view contents) {
-  std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot write file: " + std::strerror(errno));
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error(path + ": error while writing file");
-    }
+  if (path.empty()) write_error("(empty path)", "no file named");
+  if (names_an_open_file(path)) return write_through(path, contents);
+  std::string target = link_target(path);
+  struct stat st {};
+  if (::stat(target.c_str(), &st) != 0) {
+    if (errno != ENOENT) write_error(path, "cannot write file", errno);
+    return replace_atomically(path, target, contents, nullptr);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    int err = errno;
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot replace file: " + std::strerror(err));
-  }
+  if (S_ISREG(st.st_mode)) return replace_atomically(path, target, contents, &st);
+  if (S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode)) return write_through(target, contents);
+  if (S_ISDIR(st.st_mode)) write_error(path, "is a directory, not a file");
+  write_error(path, S_ISBLK(st.st_mode) ? "is a block device: refusing to write over it"
+                                        : "is neither a file, a pipe nor a character device: refusing to write to it");
+}
+
+void write_stdout(std::string_view contents) {
+  std::fflush(stdout);
+  int err = write_all(STDOUT_FILENO, contents);
+  if (err) write_error("standard output", "error while writing", err);
 }
 
 }  // namespace midas

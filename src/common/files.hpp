@@ -1,6 +1,7 @@
 #pragma once
 // Reading inputs whole and writing outputs atomically, so that a failed run never leaves a
-// half-written plan or scenario behind.
+// half-written plan or scenario behind, and never replaces a device or a link with a file.
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -31,8 +32,17 @@ class FileText {
   std::string read_;
 };
 
-// Writes to a temporary file beside `path`, then renames it over `path`. Throws std::runtime_error
-// naming the file on failure, and leaves any previous file at `path` untouched.
+// Writes `contents` to `path` as a plan or scenario output (`-o`): a regular file, or a path where
+// nothing is yet, is replaced atomically (a temporary file beside it, renamed over it, with the old
+// file's permissions), so that it is never seen half-written and the previous file stays
+// untouched on failure. A symbolic link stays a link: the file it points to is replaced (or
+// created). A pipe or a character device (/dev/null, a terminal, /dev/stdout) is written through,
+// as the shell's `>` would, and never replaced by a file. A directory, a block device or a socket
+// is refused. Throws std::runtime_error naming the path on any failure, a full device included.
 void write_file_atomically(const std::string& path, std::string_view contents);
+
+// Writes `contents` to standard output after what stdio holds; throws std::runtime_error when
+// the write fails (a full disk, `> /dev/full`).
+void write_stdout(std::string_view contents);
 
 }  // namespace midas

@@ -141,3 +141,42 @@ TEST(Commands, HaveHelp) {
   }
   EXPECT_EQ(run("plan").status, 2);
 }
+
+// Exit status of `midas ARGS` with stdout sent to /dev/full; stderr into `err`.
+int status_with_full_stdout(const std::string& args, std::string& err) {
+  std::string log = temp_file("full-stderr.txt", "");
+  int raw = std::system((std::string(MIDAS_BINARY) + " " + args + " >/dev/full 2>" + log).c_str());
+  err = midas::read_file(log);
+  std::filesystem::remove(log);
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+TEST(PlanCommand, AFullDiskOnStdoutIsAFailure) {
+  std::string err;
+  EXPECT_EQ(status_with_full_stdout("plan -q " + kSam, err), 1);
+  EXPECT_NE(err.find("No space left on device"), std::string::npos) << err;
+  EXPECT_EQ(status_with_full_stdout("plan -q --format json " + kSam, err), 1);
+  EXPECT_EQ(status_with_full_stdout("validate " + kSam + " examples/sam/plan-table2.txt", err), 1);
+  EXPECT_NE(err.find("cannot write to standard output"), std::string::npos) << err;
+}
+
+TEST(PlanCommand, OutputThroughASymlinkKeepsTheLinkAndAFullDeviceFails) {
+  std::string target = temp_file("linked-plan.txt", "old");
+  auto link = std::filesystem::path(target).parent_path() / ("midas-cli-test-" + std::to_string(::getpid()) + "-link");
+  std::filesystem::remove(link);
+  std::filesystem::create_symlink(target, link);
+  Outcome r = run("plan -q -o " + link.string() + " " + kSam);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_NE(midas::read_file(target).find("13: (drop-object migralgine pt5 abm ptrd rotrd) [1]"), std::string::npos);
+  // A link to /dev/full: written through, so the plan is lost and the exit status says so.
+  std::filesystem::remove(link);
+  std::filesystem::create_symlink("/dev/full", link);
+  Outcome full = run("plan -q -o " + link.string() + " " + kSam);
+  EXPECT_EQ(full.status, 1) << full.out;
+  EXPECT_NE(full.out.find("No space left on device"), std::string::npos) << full.out;
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/full"));
+  std::filesystem::remove(link);
+  std::filesystem::remove(target);
+}
