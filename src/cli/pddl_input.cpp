@@ -33,8 +33,8 @@ PddlInput load_pddl(const std::string& domain_path, const std::string& problem_p
   PddlInput in;
   try {
     auto& src = sources();
-    src[domain_path] = read_file(domain_path);
-    src[problem_path] = read_file(problem_path);
+    src[domain_path] = read_file(domain_path, kMaxPddlBytes);
+    src[problem_path] = read_file(problem_path, kMaxPddlBytes);
     auto t0 = std::chrono::steady_clock::now();
     in.domain = pddl::parse_domain(src[domain_path], domain_path);
     in.problem = pddl::parse_problem(in.domain, src[problem_path], problem_path);

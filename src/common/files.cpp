@@ -1,6 +1,7 @@
 #include "common/files.hpp"
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -16,18 +17,76 @@
 
 namespace midas {
 
-std::string read_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(Diagnostic{{path, 0, 0}, "is a directory, not a file"});
-  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw InputError(Diagnostic{{path, 0, 0}, std::string("cannot read file: ") + std::strerror(errno)});
-  // One read into a string sized from fstat (streams copy the file twice, and the size matters
-  // for 100,000-state scenarios); pipes and /proc files report no size and grow as they come.
+namespace {
+
+std::string megabytes(std::size_t bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f MB", static_cast<double>(bytes) / (1024.0 * 1024.0));
+  return buf;
+}
+
+[[noreturn]] void refuse(const std::string& path, const std::string& why) {
+  throw InputError(Diagnostic{{path, 0, 0}, why});
+}
+
+[[noreturn]] void too_big(const std::string& path, std::size_t max_bytes) {
+  refuse(path, "larger than the " + megabytes(max_bytes) + " midas reads from such a file");
+}
+
+// Opens `path` for reading when it is a file or a pipe; devices (/dev/zero never ends), sockets
+// and directories are refused, and so is a regular file beyond `max_bytes`.
+int open_input(const std::string& path, std::size_t max_bytes, struct stat& st) {
+  // O_NONBLOCK: opening a FIFO without a writer, or a device, must not hang before it is refused.
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
+  if (fd < 0) {
+    if (errno == ENXIO) refuse(path, "is a socket or a device without a reader, not a file");
+    refuse(path, std::string("cannot read file: ") + std::strerror(errno));
+  }
+  const char* kind = nullptr;
+  if (::fstat(fd, &st) != 0) kind = "cannot be examined";
+  else if (S_ISDIR(st.st_mode)) kind = "is a directory, not a file";
+  else if (S_ISCHR(st.st_mode)) kind = "is a character device, not a file";
+  else if (S_ISBLK(st.st_mode)) kind = "is a block device, not a file";
+  else if (S_ISSOCK(st.st_mode)) kind = "is a socket, not a file";
+  else if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode)) kind = "is not a file";
+  if (kind) {
+    ::close(fd);
+    refuse(path, kind);
+  }
+  if (S_ISREG(st.st_mode) && static_cast<std::uintmax_t>(st.st_size) > max_bytes) {
+    ::close(fd);
+    refuse(path, "is " + megabytes(static_cast<std::size_t>(st.st_size)) + ", larger than the " + megabytes(max_bytes) +
+                     " midas reads from such a file");
+  }
+  if (S_ISFIFO(st.st_mode)) {
+    // A FIFO opened without blocking reads as empty until a writer comes: open it again the way
+    // that waits for one, as `cat` does.
+    int blocking = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY);
+    int err = errno;
+    ::close(fd);
+    if (blocking < 0) refuse(path, std::string("cannot read file: ") + std::strerror(err));
+    return blocking;
+  }
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  return fd;
+}
+
+}  // namespace
+
+std::string read_file(const std::string& path, std::size_t max_bytes) {
   struct stat st {};
+  int fd = open_input(path, max_bytes, st);
+  // One read into a string sized from fstat (streams copy the file twice, and the size matters
+  // for 100,000-state scenarios); pipes and /proc files report no size and grow as they come, up
+  // to the limit.
   std::string text;
-  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) text.reserve(static_cast<std::size_t>(st.st_size) + 1);
+  if (S_ISREG(st.st_mode) && st.st_size > 0) text.reserve(static_cast<std::size_t>(st.st_size) + 1);
   char chunk[65536];
   for (;;) {
+    if (text.size() > max_bytes) {
+      ::close(fd);
+      too_big(path, max_bytes);
+    }
     std::size_t room = text.capacity() - text.size();
     if (room == 0) {
       ssize_t n = ::read(fd, chunk, sizeof chunk);
@@ -57,22 +116,22 @@ std::string read_file(const std::string& path) {
     if (n == 0) break;
   }
   ::close(fd);
+  if (text.size() > max_bytes) too_big(path, max_bytes);
   return text;
 }
 
-FileText::FileText(const std::string& path) {
-  std::error_code ec;
-  int fd = std::filesystem::is_directory(path, ec) ? -1 : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+FileText::FileText(const std::string& path, std::size_t max_bytes) {
   struct stat st {};
-  if (fd >= 0 && ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+  int fd = open_input(path, max_bytes, st);
+  if (S_ISREG(st.st_mode) && st.st_size > 0) {
     void* p = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
     if (p != MAP_FAILED) {
       mapped_ = static_cast<const char*>(p);
       size_ = static_cast<std::size_t>(st.st_size);
     }
   }
-  if (fd >= 0) ::close(fd);
-  if (!mapped_) read_ = read_file(path);  // and its errors
+  ::close(fd);
+  if (!mapped_) read_ = read_file(path, max_bytes);  // and its errors
 }
 
 FileText::~FileText() {

@@ -7,8 +7,13 @@
 
 namespace midas {
 
-// The whole file; throws InputError naming the file when it cannot be read.
-std::string read_file(const std::string& path);
+// The most midas reads from one input file unless its reader says otherwise.
+inline constexpr std::size_t kMaxInputBytes = std::size_t{256} << 20;
+
+// The whole file; throws InputError naming the file when it cannot be read. Only regular files
+// and pipes are read: a device (/dev/zero, a terminal), a socket or a directory is refused, and
+// so is more than `max_bytes` (a regular file's size is checked before anything is read).
+std::string read_file(const std::string& path, std::size_t max_bytes = kMaxInputBytes);
 
 // A file's whole text, mapped read-only when it is a regular file instead of copied: reading a
 // 20 MB scenario with read() cost 22 ms and 5,000 fresh pages, mapping it 1.5 ms (its pages are
@@ -17,7 +22,8 @@ std::string read_file(const std::string& path);
 // (SIGBUS): meant for inputs read once, at load time.
 class FileText {
  public:
-  explicit FileText(const std::string& path);  // throws InputError naming the file, as read_file
+  // Throws InputError naming the file, as read_file, with the same limit.
+  explicit FileText(const std::string& path, std::size_t max_bytes = kMaxInputBytes);
   ~FileText();
   FileText(FileText&& other) noexcept;
   FileText& operator=(FileText&& other) noexcept;

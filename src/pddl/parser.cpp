@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <deque>
+#include <limits>
 #include <set>
 #include <unordered_map>
 
@@ -66,6 +68,17 @@ class Parser {
     return expect_name(header.items[1], "a " + kind + " name");
   }
 
+  // "(define (KIND name)" from a stream: the frame as a list of those two, checked as read_frame
+  // does, the name into `name`; the stream is then at the first section.
+  SExpr read_frame_streamed(SExprStream& in, const std::string& kind, std::string& name) const {
+    SExpr root = in.open_top();
+    SExpr item;
+    for (int i = 0; i < 2 && in.next(item); ++i) root.items.push_back(std::move(item));
+    if (root.items.empty() || root.head() != "define") fail(root, "expected '(define (" + kind + " NAME) ...)'");
+    name = read_frame(root, kind);
+    return root;
+  }
+
   // Reads "a b - t c - (either u v) d" into names with types, resolving types by `resolve`.
   template <typename Resolve>
   std::vector<TypedName> typed_list(const SExpr& list, std::size_t first, bool variables, Resolve resolve,
@@ -112,37 +125,58 @@ class DomainParser : Parser {
  public:
   using Parser::Parser;
 
-  Domain parse(const SExpr& root) {
-    d_.name = read_frame(root, "domain");
+  // Sections are read one at a time and each is checked as soon as what it depends on is known:
+  // the requirements at once, the declarations (types, constants, predicates, functions, in
+  // that order whatever the file's) when the first action comes, each action as it comes, and
+  // then forgotten. So the first error stops the reading, and the memory held is the AST's.
+  Domain parse(SExprStream& in) {
+    SExpr root = read_frame_streamed(in, "domain", d_.name);
     d_.types.push_back(Type{"object", -1, {}});
+    std::deque<SExpr> kept;  // declaration sections, until the first action
     const SExpr* requirements = nullptr;
     const SExpr* types = nullptr;
     const SExpr* constants = nullptr;
     const SExpr* predicates = nullptr;
     const SExpr* functions = nullptr;
-    std::vector<const SExpr*> actions;
-    for (std::size_t i = 2; i < root.items.size(); ++i) {
-      const SExpr& s = root.items[i];
+    bool declared = false;  // the declarations have been read
+    auto read_declarations = [&] {
+      if (declared) return;
+      declared = true;
+      if (types) read_types(*types);
+      if (constants) read_constants(*constants);
+      if (predicates) read_predicates(*predicates);
+      if (functions) read_functions(*functions);
+    };
+    SExpr s;
+    while (in.next(s)) {
       if (!s.is_list || s.head().empty() || s.head()[0] != ':') fail(s, "expected a section such as '(:predicates ...)'");
-      const std::string& h = s.head();
-      auto once = [&](const SExpr*& slot) { claim_section(s, slot); };
-      if (h == ":requirements") once(requirements);
-      else if (h == ":types") once(types);
-      else if (h == ":constants") once(constants);
-      else if (h == ":predicates") once(predicates);
-      else if (h == ":functions") once(functions);
-      else if (h == ":action") actions.push_back(&s);
+      const std::string h = s.head();
+      auto keep = [&](const SExpr*& slot) {
+        if (declared) fail(s, "section '" + h + "' must come before the actions");
+        claim_section(s, slot);
+        kept.push_back(std::move(s));
+        slot = &kept.back();
+      };
+      if (h == ":requirements") {
+        claim_section(s, requirements);
+        kept.push_back(std::move(s));
+        requirements = &kept.back();
+        read_requirements(*requirements);
+      }
+      else if (h == ":types") keep(types);
+      else if (h == ":constants") keep(constants);
+      else if (h == ":predicates") keep(predicates);
+      else if (h == ":functions") keep(functions);
+      else if (h == ":action") {
+        read_declarations();
+        read_action(s);
+      }
       else if (h == ":durative-action") fail(s, unsupported(h, ":durative-actions"));
       else if (h == ":derived") fail(s, unsupported(h, ":derived-predicates"));
       else if (h == ":constraints") fail(s, unsupported(h, ":constraints"));
       else fail(s, "unknown domain section '" + h + "'");
     }
-    if (requirements) read_requirements(*requirements);
-    if (types) read_types(*types);
-    if (constants) read_constants(*constants);
-    if (predicates) read_predicates(*predicates);
-    if (functions) read_functions(*functions);
-    for (const SExpr* a : actions) read_action(*a);
+    read_declarations();
     if (used_typing_ && !has(":typing")) warn(d_.warnings, types ? *types : root, "the domain uses types but does not declare :typing");
     return std::move(d_);
   }
@@ -457,41 +491,57 @@ class ProblemParser : Parser {
  public:
   ProblemParser(const Domain& d, const std::string& file) : Parser(file), d_(d) {}
 
-  Problem parse(const SExpr& root) {
-    p_.name = read_frame(root, "problem");
+  // As the domain's: each section checked when it comes and what it needs is known, the initial
+  // state fact by fact when the objects came before it (as they do in every IPC file).
+  Problem parse(SExprStream& in) {
+    SExpr root = read_frame_streamed(in, "problem", p_.name);
     p_.objects = d_.constants;
     for (std::size_t i = 0; i < p_.objects.size(); ++i) index_[p_.objects[i].name] = static_cast<int>(i);
+    std::deque<SExpr> kept;
     const SExpr *domain = nullptr, *objects = nullptr, *init = nullptr, *goal = nullptr, *metric = nullptr,
                 *requirements = nullptr;
-    for (std::size_t i = 2; i < root.items.size(); ++i) {
-      const SExpr& s = root.items[i];
+    bool init_read = false;
+    for (;;) {
+      if (objects && !init && in.peek_head() == ":init") {
+        kept.push_back(in.open_list());
+        SExpr head;
+        in.next(head);
+        kept.back().items.push_back(std::move(head));
+        init = &kept.back();
+        for (SExpr fact; in.next(fact);) read_init_fact(fact);
+        init_read = true;
+        continue;
+      }
+      SExpr s;
+      if (!in.next(s)) break;
       if (!s.is_list || s.head().empty() || s.head()[0] != ':') fail(s, "expected a section such as '(:init ...)'");
-      const std::string& h = s.head();
-      auto once = [&](const SExpr*& slot) { claim_section(s, slot); };
-      if (h == ":domain") once(domain);
-      else if (h == ":objects") once(objects);
+      const std::string h = s.head();
+      auto once = [&](const SExpr*& slot) {
+        claim_section(s, slot);
+        kept.push_back(std::move(s));
+        slot = &kept.back();
+      };
+      if (h == ":domain") {
+        once(domain);
+        read_domain_name(*domain);
+      }
+      else if (h == ":objects") {
+        once(objects);
+        read_objects(*objects);
+      }
       else if (h == ":init") once(init);
       else if (h == ":goal") once(goal);
       else if (h == ":metric") once(metric);
-      else if (h == ":requirements") once(requirements);
+      else if (h == ":requirements") {
+        once(requirements);
+        read_requirements(*requirements);
+      }
       else if (h == ":constraints") fail(s, unsupported(h, ":constraints"));
       else fail(s, "unknown problem section '" + h + "'");
     }
     if (!domain) fail(root, "missing '(:domain NAME)'");
-    if (domain->items.size() != 2) fail(*domain, "expected '(:domain NAME)'");
-    p_.domain_name = expect_name(domain->items[1], "a domain name");
-    if (p_.domain_name != d_.name)
-      warn(p_.warnings, domain->items[1], "the problem is for domain '" + p_.domain_name + "', not '" + d_.name + "'");
-    if (requirements) {
-      for (std::size_t i = 1; i < requirements->items.size(); ++i) {
-        const SExpr& r = requirements->items[i];
-        if (!r.is_atom() || !kSupportedRequirements.count(r.atom))
-          fail(r, "requirement '" + (r.is_atom() ? r.atom : std::string("(...)")) + "' is not supported");
-      }
-    }
-    if (objects) read_objects(*objects);
     if (!init) fail(root, "missing '(:init ...)'");
-    read_init(*init);
+    if (!init_read) read_init(*init);
     if (!goal) fail(root, "missing '(:goal ...)'");
     if (goal->items.size() != 2) fail(*goal, "expected '(:goal CONDITION)'");
     read_goal(goal->items[1]);
@@ -504,6 +554,21 @@ class ProblemParser : Parser {
   }
 
  private:
+  void read_domain_name(const SExpr& domain) {
+    if (domain.items.size() != 2) fail(domain, "expected '(:domain NAME)'");
+    p_.domain_name = expect_name(domain.items[1], "a domain name");
+    if (p_.domain_name != d_.name)
+      warn(p_.warnings, domain.items[1], "the problem is for domain '" + p_.domain_name + "', not '" + d_.name + "'");
+  }
+
+  void read_requirements(const SExpr& requirements) {
+    for (std::size_t i = 1; i < requirements.items.size(); ++i) {
+      const SExpr& r = requirements.items[i];
+      if (!r.is_atom() || !kSupportedRequirements.count(r.atom))
+        fail(r, "requirement '" + (r.is_atom() ? r.atom : std::string("(...)")) + "' is not supported");
+    }
+  }
+
   void read_objects(const SExpr& s) {
     auto resolve = [&](const SExpr& e) {
       const std::string& n = expect_name(e, "a type name");
@@ -562,19 +627,20 @@ class ProblemParser : Parser {
   }
 
   void read_init(const SExpr& s) {
-    for (std::size_t i = 1; i < s.items.size(); ++i) {
-      const SExpr& e = s.items[i];
-      if (e.is_list && e.head() == "=" && e.items.size() == 3 && e.items[1].is_list) {
-        read_function_value(e);
-        continue;
-      }
-      if (e.is_list && e.head() == "not") fail(e, "the initial state lists true facts only; 'not' is not allowed here");
-      if (e.is_list && e.head() == "at" && e.items.size() == 3 && e.items[2].is_list)
-        fail(e, unsupported("timed initial literals", ":timed-initial-literals"));
-      Atom a = ground_atom(e);
-      if (a.predicate == kEquality) fail(e, "'=' facts cannot be stated in the initial state");
-      p_.init.push_back(std::move(a));
+    for (std::size_t i = 1; i < s.items.size(); ++i) read_init_fact(s.items[i]);
+  }
+
+  void read_init_fact(const SExpr& e) {
+    if (e.is_list && e.head() == "=" && e.items.size() == 3 && e.items[1].is_list) {
+      read_function_value(e);
+      return;
     }
+    if (e.is_list && e.head() == "not") fail(e, "the initial state lists true facts only; 'not' is not allowed here");
+    if (e.is_list && e.head() == "at" && e.items.size() == 3 && e.items[2].is_list)
+      fail(e, unsupported("timed initial literals", ":timed-initial-literals"));
+    Atom a = ground_atom(e);
+    if (a.predicate == kEquality) fail(e, "'=' facts cannot be stated in the initial state");
+    p_.init.push_back(std::move(a));
   }
 
   void read_function_value(const SExpr& e) {
@@ -645,11 +711,13 @@ class ProblemParser : Parser {
 }  // namespace
 
 Domain parse_domain(std::string_view text, const std::string& file) {
-  return DomainParser(file).parse(read_sexpr(text, file));
+  SExprStream in(text, file);
+  return DomainParser(file).parse(in);
 }
 
 Problem parse_problem(const Domain& domain, std::string_view text, const std::string& file) {
-  return ProblemParser(domain, file).parse(read_sexpr(text, file));
+  SExprStream in(text, file);
+  return ProblemParser(domain, file).parse(in);
 }
 
 }  // namespace midas::pddl

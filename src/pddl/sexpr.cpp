@@ -10,9 +10,11 @@ bool is_space(char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r' |
 bool ends_atom(char c) { return c == '(' || c == ')' || c == ';' || is_space(c); }
 char lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
 
-class Reader {
+}  // namespace
+
+class SExprStream::Impl {
  public:
-  Reader(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+  Impl(std::string_view text, const std::string& file) : text_(text), file_(file) {}
 
   SExpr read_top() {
     skip();
@@ -24,7 +26,67 @@ class Reader {
     return e;
   }
 
+  SExpr open_top() {
+    skip();
+    if (at_end()) fail(line_, col_, "empty file: expected '(define ...)'");
+    if (peek() != '(') fail(line_, col_, "expected '(' to start the definition");
+    return enter();
+  }
+
+  bool next(SExpr& out) {
+    if (open_.empty()) return false;
+    const SExpr& open = open_.back();
+    skip();
+    if (at_end()) fail(open.line, open.column, "unbalanced parenthesis: this '(' is never closed");
+    if (peek() == ')') {
+      advance();
+      open_.pop_back();
+      if (open_.empty()) {
+        skip();
+        if (!at_end()) fail(line_, col_, "unexpected text after the end of the definition");
+      }
+      return false;
+    }
+    out = read(static_cast<int>(open_.size()));
+    return true;
+  }
+
+  std::string peek_head() {
+    skip();
+    if (at_end() || peek() != '(') return "";
+    std::size_t p = pos_ + 1;
+    while (p < text_.size() && (is_space(text_[p]) || text_[p] == ';')) {
+      if (text_[p] == ';') {
+        p = text_.find('\n', p);
+        if (p == std::string_view::npos) return "";
+      }
+      ++p;
+    }
+    std::size_t start = p;
+    while (p < text_.size() && !ends_atom(text_[p])) ++p;
+    std::string head(text_.substr(start, p - start));
+    for (char& ch : head) ch = lower(ch);
+    return head;
+  }
+
+  SExpr open_list() {
+    skip();
+    if (at_end() || peek() != '(') fail(line_, col_, "expected '('");
+    if (static_cast<int>(open_.size()) >= kMaxDepth) fail(line_, col_, "expressions nested too deeply");
+    return enter();
+  }
+
  private:
+  SExpr enter() {
+    SExpr e;
+    e.is_list = true;
+    e.line = line_;
+    e.column = col_;
+    advance();
+    open_.push_back(e);
+    return e;
+  }
+
   [[noreturn]] void fail(int line, int col, const std::string& msg) const {
     throw InputError(Diagnostic{{file_, line, col}, msg});
   }
@@ -92,9 +154,8 @@ class Reader {
   const std::string& file_;
   std::size_t pos_ = 0;
   int line_ = 1, col_ = 1;
+  std::vector<SExpr> open_;  // the lists entered and not yet closed (their locations)
 };
-
-}  // namespace
 
 const std::string& SExpr::head() const {
   static const std::string empty;
@@ -102,6 +163,14 @@ const std::string& SExpr::head() const {
   return empty;
 }
 
-SExpr read_sexpr(std::string_view text, const std::string& file) { return Reader(text, file).read_top(); }
+SExpr read_sexpr(std::string_view text, const std::string& file) { return SExprStream(text, file).read_whole(); }
+
+SExprStream::SExprStream(std::string_view text, const std::string& file) : impl_(std::make_unique<Impl>(text, file)) {}
+SExprStream::~SExprStream() = default;
+SExpr SExprStream::open_top() { return impl_->open_top(); }
+SExpr SExprStream::read_whole() { return impl_->read_top(); }
+bool SExprStream::next(SExpr& out) { return impl_->next(out); }
+std::string SExprStream::peek_head() { return impl_->peek_head(); }
+SExpr SExprStream::open_list() { return impl_->open_list(); }
 
 }  // namespace midas::pddl

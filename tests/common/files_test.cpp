@@ -64,6 +64,65 @@ TEST(FileText, NamesTheFileItCannotRead) {
 
 namespace fs = std::filesystem;
 
+// The message of the InputError that reading `path` (with a limit of `max_bytes`) throws, "" if none.
+std::string read_error(const std::string& path, std::size_t max_bytes = kMaxInputBytes) {
+  try {
+    read_file(path, max_bytes);
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostics().at(0).where.file, path);
+    return e.diagnostics().at(0).message;
+  }
+  return "";
+}
+
+TEST(ReadFile, RefusesDevicesInsteadOfReadingThemForEver) {
+  EXPECT_EQ(read_error("/dev/zero"), "is a character device, not a file");
+  EXPECT_EQ(read_error("/dev/null"), "is a character device, not a file");
+  try {
+    FileText zero("/dev/zero");
+    FAIL() << "mapped /dev/zero";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostics().at(0).message, "is a character device, not a file");
+  }
+}
+
+TEST(ReadFile, RefusesARegularFileBeyondTheLimitBeforeReadingIt) {
+  std::string path = scratch("huge.pddl");
+  { std::ofstream(path) << "(define"; }
+  fs::resize_file(path, std::uintmax_t{1} << 40);  // a terabyte, sparse: reading it would never end
+  EXPECT_EQ(read_error(path), "is 1048576.0 MB, larger than the 256.0 MB midas reads from such a file");
+  EXPECT_THROW(FileText{path}, InputError);
+  fs::resize_file(path, 2000);
+  EXPECT_EQ(read_file(path, 2000).size(), 2000u);
+  EXPECT_NE(read_error(path, 1999).find("larger than"), std::string::npos);
+  fs::remove(path);
+}
+
+TEST(ReadFile, ReadsAPipeUpToTheLimit) {
+  std::string fifo = scratch("pipe");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto writer = [&](std::size_t bytes) {
+    return std::thread([&fifo, bytes] {
+      int fd = ::open(fifo.c_str(), O_WRONLY);
+      std::string chunk(4096, 'x');
+      for (std::size_t done = 0; done < bytes;) {
+        ssize_t n = ::write(fd, chunk.data(), std::min(chunk.size(), bytes - done));
+        if (n <= 0) break;  // the reader gave up (EPIPE)
+        done += static_cast<std::size_t>(n);
+      }
+      ::close(fd);
+    });
+  };
+  std::thread small = writer(10000);
+  EXPECT_EQ(read_file(fifo, 10000), std::string(10000, 'x'));
+  small.join();
+  std::signal(SIGPIPE, SIG_IGN);
+  std::thread endless = writer(std::size_t{1} << 30);
+  EXPECT_EQ(read_error(fifo, 100000), "larger than the 0.1 MB midas reads from such a file");
+  endless.join();
+  fs::remove(fifo);
+}
+
 // Whatever write_file_atomically left beside `path` besides `path` itself (temporary files).
 std::vector<std::string> leftovers(const std::string& path) {
   std::vector<std::string> out;

@@ -180,3 +180,14 @@ TEST(PlanCommand, OutputThroughASymlinkKeepsTheLinkAndAFullDeviceFails) {
   std::filesystem::remove(link);
   std::filesystem::remove(target);
 }
+
+TEST(PlanCommand, RefusesDevicesAsInputInsteadOfReadingThemForEver) {
+  Outcome zero = run("plan /dev/zero examples/sam/problem.pddl");
+  EXPECT_EQ(zero.status, 2);
+  EXPECT_NE(zero.out.find("/dev/zero: error: is a character device, not a file"), std::string::npos) << zero.out;
+  Outcome problem = run("plan examples/sam/domain.pddl /dev/zero");
+  EXPECT_EQ(problem.status, 2);
+  Outcome plan = run("validate " + kSam + " /dev/zero");
+  EXPECT_EQ(plan.status, 2);
+  EXPECT_NE(plan.out.find("/dev/zero: error: is a character device, not a file"), std::string::npos) << plan.out;
+}

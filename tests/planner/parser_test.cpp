@@ -153,3 +153,38 @@ TEST(PddlParser, RefusesDeepNestingInsteadOfOverflowingTheStack) {
   for (int i = 0; i < 100000; ++i) deep += "(and ";
   EXPECT_NE(error_of(deep).find("nested too deeply"), std::string::npos);
 }
+
+TEST(PddlParser, StopsAtTheFirstErrorWithoutReadingTheRest) {
+  // Line 1 is wrong and the file never ends its definition: a reader that built the whole tree
+  // before checking would report the unbalanced parenthesis at the end (after reading it all).
+  std::string predicates;
+  for (int i = 0; i < 20000; ++i) predicates += "(p" + std::to_string(i) + ")\n";
+  std::string domain = "(define (domain t) (:requirements :durative-actions)\n(:predicates " + predicates;
+  EXPECT_EQ(error_of(domain).rfind("d.pddl:1:35: error: requirement :durative-actions is not supported", 0), 0u) << error_of(domain);
+  // The initial state is checked fact by fact: an unknown object on its first line, before
+  // thousands of facts and a missing ')'.
+  std::string facts;
+  for (int i = 0; i < 20000; ++i) facts += "(q)\n";
+  std::string problem = "(define (problem x) (:domain t) (:objects o - thing)\n(:init (p z)\n" + facts;
+  std::string ok = minimal_domain("(:types thing) (:predicates (p ?x - thing) (q))");
+  EXPECT_EQ(error_of(ok, problem).rfind("p.pddl:2:11: error: unknown object 'z'", 0), 0u) << error_of(ok, problem);
+  // An action's error comes before a later section's.
+  std::string actions = minimal_domain("(:predicates (p)) (:action a :precondition (r) :effect (p))\n(:action b :bad)");
+  EXPECT_NE(error_of(actions).find("unknown predicate 'r'"), std::string::npos) << error_of(actions);
+}
+
+TEST(PddlParser, ReadsTheInitialStateOfAProblemStreamed) {
+  // The same problem, its facts read one at a time, gives the same task as before.
+  Domain d = parse_domain(minimal_domain("(:types thing) (:predicates (p ?x - thing) (q))"), "d.pddl");
+  Problem p = parse_problem(d, "(define (problem x) (:domain t) (:objects a b - thing) (:init (p a) (P B) (q)) (:goal (q)))",
+                            "p.pddl");
+  ASSERT_EQ(p.init.size(), 3u);
+  EXPECT_EQ(p.init[1].args[0].index, 1);
+  EXPECT_EQ(p.goal.size(), 1u);
+  // Sections in another order than the usual: the initial state waits for the objects.
+  Problem q = parse_problem(d, "(define (problem x) (:domain t) (:init (p a)) (:goal (q)) (:objects a - thing))", "p.pddl");
+  EXPECT_EQ(q.init.size(), 1u);
+  EXPECT_EQ(error_of(minimal_domain("(:predicates (q)) (:action a :effect (q)) (:predicates (r))")).find("must come before the actions") !=
+                std::string::npos,
+            true);
+}
