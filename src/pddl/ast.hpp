@@ -60,6 +60,11 @@ struct Literal {
 
 // What an action adds to total-cost: nothing (cost 0 under a metric), a number, or a static
 // function term such as (drive-time ?from ?to) whose values the problem's init gives.
+// The largest action cost midas reads: a plan's cost and the heuristics' sums of such costs stay
+// far inside 64 bits (2^31 operators of this cost along a path of 2^31 states), where sums of
+// 2^62 overflowed. Larger costs are refused where they are written.
+inline constexpr std::int64_t kMaxActionCost = 2147483647;
+
 struct CostTerm {
   enum class Kind { None, Constant, Function };
   Kind kind = Kind::None;

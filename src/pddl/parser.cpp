@@ -49,6 +49,24 @@ class Parser {
     return e.atom;
   }
 
+  // Costs beyond kMaxActionCost are refused: the planner's sums of them would overflow.
+  void check_cost_bound(const SExpr& at, std::int64_t value) const {
+    if (value > kMaxActionCost)
+      fail(at, "action cost " + at.atom + " is too large: midas sums costs of at most " +
+                   std::to_string(kMaxActionCost) + " exactly");
+  }
+
+  // An integer cost's text into `value`; false when it is not one. A number beyond 64 bits is
+  // refused as too large, not as "not a number".
+  bool read_cost(const SExpr& at, std::int64_t& value) const {
+    auto res = std::from_chars(at.atom.data(), at.atom.data() + at.atom.size(), value);
+    if (res.ec == std::errc::result_out_of_range && res.ptr == at.atom.data() + at.atom.size()) {
+      if (at.atom[0] == '-') fail(at, "action costs must be non-negative");
+      check_cost_bound(at, std::numeric_limits<std::int64_t>::max());
+    }
+    return res.ec == std::errc() && res.ptr == at.atom.data() + at.atom.size();
+  }
+
   // Records section `s` in `slot`, refusing a second section of the same kind.
   void claim_section(const SExpr& s, const SExpr*& slot) const {
     if (slot) fail(s, "section '" + s.head() + "' appears twice");
@@ -397,10 +415,10 @@ class DomainParser : Parser {
     act.cost.where = loc(amount);
     if (amount.is_atom()) {
       std::int64_t v = 0;
-      auto res = std::from_chars(amount.atom.data(), amount.atom.data() + amount.atom.size(), v);
-      if (res.ec != std::errc() || res.ptr != amount.atom.data() + amount.atom.size())
+      if (!read_cost(amount, v))
         fail(amount, "expected a non-negative integer cost, found '" + amount.atom + "'");
       if (v < 0) fail(amount, "action costs must be non-negative");
+      check_cost_bound(amount, v);
       act.cost.kind = CostTerm::Kind::Constant;
       act.cost.value = v;
       return;
@@ -663,10 +681,10 @@ class ProblemParser : Parser {
     const SExpr& v = e.items[2];
     if (!v.is_atom()) fail(v, "expected a number");
     std::int64_t value = 0;
-    auto res = std::from_chars(v.atom.data(), v.atom.data() + v.atom.size(), value);
-    if (res.ec != std::errc() || res.ptr != v.atom.data() + v.atom.size())
+    if (!read_cost(v, value))
       fail(v, "expected a non-negative integer, found '" + v.atom + "' (action costs are integers)");
     if (value < 0) fail(v, "action costs must be non-negative");
+    check_cost_bound(v, value);
     if (fn == d_.total_cost_function) {
       if (value != 0) warn(p_.warnings, v, "total-cost starts at " + v.atom + "; plan costs are counted from 0");
       return;

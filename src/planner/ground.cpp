@@ -307,6 +307,16 @@ class Grounder {
   }
 
   Cost cost_of(const Instance& inst) const {
+    Cost c = raw_cost_of(inst);
+    // The parser refuses such costs; an AST built otherwise must not overflow the search's sums.
+    if (c < 0 || c > pddl::kMaxActionCost)
+      throw InputError(Diagnostic{d_.actions[inst.schema].cost.where,
+                                  "action cost " + std::to_string(c) + " is outside 0 to " +
+                                      std::to_string(pddl::kMaxActionCost) + ", what midas sums exactly"});
+    return c;
+  }
+
+  Cost raw_cost_of(const Instance& inst) const {
     const auto& act = d_.actions[inst.schema];
     if (!p_.minimize_total_cost) return 1;
     switch (act.cost.kind) {

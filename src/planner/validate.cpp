@@ -1,6 +1,7 @@
 #include "planner/validate.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 
@@ -103,7 +104,10 @@ std::string PlanProgress::check(std::size_t k) const { return check(k, state_); 
 
 void PlanProgress::apply(std::size_t k) {
   apply(k, state_);
-  cost_ += *step_cost(problem_, *steps_[k].action, steps_[k].binding);
+  // Each cost is at most pddl::kMaxActionCost, so a plan would need 2^32 steps to overflow;
+  // saturate rather than wrap if one ever does.
+  if (__builtin_add_overflow(cost_, *step_cost(problem_, *steps_[k].action, steps_[k].binding), &cost_))
+    cost_ = std::numeric_limits<std::int64_t>::max();
 }
 
 std::pair<int, std::string> PlanProgress::first_blocked(std::size_t k) const {

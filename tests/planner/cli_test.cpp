@@ -181,6 +181,30 @@ TEST(PlanCommand, OutputThroughASymlinkKeepsTheLinkAndAFullDeviceFails) {
   std::filesystem::remove(target);
 }
 
+TEST(PlanCommand, SumsTheLargestCostsItAcceptsExactly) {
+  std::string domain = temp_file("costly.pddl",
+                                 "(define (domain costly) (:requirements :action-costs) (:predicates (p) (q))"
+                                 " (:functions (total-cost))"
+                                 " (:action a :effect (and (p) (increase (total-cost) 2147483647)))"
+                                 " (:action b :precondition (p) :effect (and (q) (increase (total-cost) 2147483647))))");
+  std::string problem = temp_file("costly-p.pddl", "(define (problem x) (:domain costly) (:init) (:goal (q))"
+                                                  " (:metric minimize (total-cost)))");
+  std::string plan = temp_file("costly-plan.txt", "");
+  Outcome r = run("plan -o " + plan + " " + domain + " " + problem);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("2 actions, cost 4294967294"), std::string::npos) << r.out;
+  Outcome v = run("validate " + domain + " " + problem + " " + plan);
+  EXPECT_EQ(v.out, "plan valid: 2 actions, cost 4294967294\n");
+  std::string big = temp_file("costlier.pddl", "(define (domain costly) (:requirements :action-costs) (:predicates (p))"
+                                               " (:functions (total-cost))"
+                                               " (:action a :effect (and (p) (increase (total-cost) 4611686018427387904))))");
+  Outcome refused = run("plan " + big + " " + problem);
+  EXPECT_EQ(refused.status, 2) << refused.out;
+  EXPECT_NE(refused.out.find(big + ":1:150: error: action cost 4611686018427387904 is too large"), std::string::npos)
+      << refused.out;
+  for (const auto& f : {domain, problem, plan, big}) std::filesystem::remove(f);
+}
+
 TEST(PlanCommand, RefusesDevicesAsInputInsteadOfReadingThemForEver) {
   Outcome zero = run("plan /dev/zero examples/sam/problem.pddl");
   EXPECT_EQ(zero.status, 2);

@@ -188,3 +188,22 @@ TEST(PddlParser, ReadsTheInitialStateOfAProblemStreamed) {
                 std::string::npos,
             true);
 }
+
+TEST(PddlParser, RefusesCostsBeyondWhatThePlannerSumsExactly) {
+  std::string costs = "(:requirements :action-costs) (:predicates (p) (q)) (:functions (total-cost) (c))\n";
+  auto with_cost = [&](const std::string& amount) {
+    return "(define (domain t) " + costs + "(:action a :effect (and (p) (increase (total-cost) " + amount + "))))";
+  };
+  EXPECT_EQ(error_of(with_cost("2147483647")), "");
+  for (std::string big : {"2147483648", "4611686018427387904", "9223372036854775807", "99999999999999999999"}) {
+    std::string err = error_of(with_cost(big));
+    EXPECT_EQ(err.rfind("d.pddl:2:52: error: action cost " + big + " is too large: midas sums costs of at most 2147483647", 0),
+              0u)
+        << err;
+  }
+  EXPECT_NE(error_of(with_cost("-99999999999999999999")).find("must be non-negative"), std::string::npos);
+  std::string domain = "(define (domain t) " + costs + "(:action a :effect (and (p) (increase (total-cost) (c)))))";
+  std::string err = error_of(domain, "(define (problem x) (:domain t) (:init\n (= (c) 9223372036854775807)) (:goal (p))"
+                                     " (:metric minimize (total-cost)))");
+  EXPECT_EQ(err.rfind("p.pddl:2:9: error: action cost 9223372036854775807 is too large", 0), 0u) << err;
+}
