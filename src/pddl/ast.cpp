@@ -21,10 +21,18 @@ int Domain::find_function(const std::string& n) const {
 }
 
 bool Domain::is_subtype(int type, int ancestor) const {
-  // Bounded walk: the parser refuses cycles, the bound guards against any that slip through.
-  for (std::size_t steps = 0; type >= 0 && steps <= types.size(); ++steps) {
-    if (type == ancestor) return true;
-    type = types[type].parent;
+  // A walk over the parents, each type visited once: the parser refuses cycles, and a domain
+  // that slips one through still ends.
+  std::vector<int> stack{type};
+  std::vector<bool> seen(types.size(), false);
+  while (!stack.empty()) {
+    int t = stack.back();
+    stack.pop_back();
+    if (t == ancestor) return true;
+    if (t < 0 || t >= static_cast<int>(types.size()) || seen[t]) continue;
+    seen[t] = true;
+    stack.push_back(types[t].parent);
+    for (int p : types[t].more_parents) stack.push_back(p);
   }
   return false;
 }

@@ -17,6 +17,10 @@ inline constexpr int kEquality = -1;    // the predicate index of "="
 struct Type {
   std::string name;
   int parent = -1;  // -1 only for the root type "object"
+  // Parents beyond the first, when the domain declares the type again under another (IPC's
+  // storage: "area ... - object" then "area crate - surface"): a subtype of each, as Fast
+  // Downward reads it.
+  std::vector<int> more_parents;
   SourceLocation where;
 };
 

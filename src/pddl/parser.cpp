@@ -14,6 +14,12 @@ namespace {
 
 const std::set<std::string> kSupportedRequirements = {
     ":strips", ":typing", ":negative-preconditions", ":equality", ":action-costs"};
+// Requirements that IPC domains declare without using what they allow (data-network and
+// organic-synthesis-split declare :adl and are plain STRIPS): read as the reference planners
+// read them, and each construct of them refused where it is used, by name.
+const std::set<std::string> kDeclaredOnlyRequirements = {
+    ":adl", ":disjunctive-preconditions", ":existential-preconditions", ":universal-preconditions",
+    ":quantified-preconditions", ":conditional-effects", ":derived-predicates", ":fluents", ":numeric-fluents"};
 const std::set<std::string> kKnownRequirements = {
     ":adl", ":disjunctive-preconditions", ":existential-preconditions", ":universal-preconditions",
     ":quantified-preconditions", ":conditional-effects", ":fluents", ":numeric-fluents",
@@ -149,7 +155,7 @@ class DomainParser : Parser {
   // then forgotten. So the first error stops the reading, and the memory held is the AST's.
   Domain parse(SExprStream& in) {
     SExpr root = read_frame_streamed(in, "domain", d_.name);
-    d_.types.push_back(Type{"object", -1, {}});
+    d_.types.push_back(Type{"object", -1, {}, {}});
     std::deque<SExpr> kept;  // declaration sections, until the first action
     const SExpr* requirements = nullptr;
     const SExpr* types = nullptr;
@@ -214,11 +220,12 @@ class DomainParser : Parser {
     for (std::size_t i = 1; i < s.items.size(); ++i) {
       const SExpr& r = s.items[i];
       if (!r.is_atom() || r.atom.empty() || r.atom[0] != ':') fail(r, "expected a requirement such as :strips");
-      if (kSupportedRequirements.count(r.atom)) {
+      if (kSupportedRequirements.count(r.atom) || kDeclaredOnlyRequirements.count(r.atom)) {
         d_.requirements.push_back(r.atom);
       } else if (kKnownRequirements.count(r.atom)) {
         fail(r, "requirement " + r.atom + " is not supported (midas supports :strips, :typing, "
-                ":negative-preconditions, :equality and :action-costs)");
+                ":negative-preconditions, :equality and :action-costs, and reads domains that declare ADL "
+                "requirements without using them)");
       } else {
         fail(r, "unknown requirement '" + r.atom + "'");
       }
@@ -232,21 +239,44 @@ class DomainParser : Parser {
     return t;
   }
 
+  // As Fast Downward reads :types: a type named again gains the parent it is named under (it is
+  // a subtype of each), `object` may be declared (it is the root already), and a parent may be
+  // named before it is declared ("location vehicle - object").
   void read_types(const SExpr& s) {
     used_typing_ = true;
-    // Parents may be named before they are declared ("location vehicle - object"): create them.
     std::vector<bool> declared(1, true);
     auto declare = [&](const SExpr& e) {
       const std::string& n = expect_name(e, "a type name");
       int t = d_.find_type(n);
       if (t < 0) {
-        d_.types.push_back(Type{n, kRootType, loc(e)});
+        d_.types.push_back(Type{n, kRootType, {}, loc(e)});
         declared.push_back(false);
         t = static_cast<int>(d_.types.size()) - 1;
       }
       return t;
     };
-    std::vector<int> pending;
+    std::vector<std::pair<int, const SExpr*>> pending;
+    auto give_parent = [&](int parent, const SExpr& at) {
+      for (auto [t, named] : pending) {
+        if (t == kRootType) {
+          if (parent != kRootType) fail(*named, "'object' is the root type and cannot have a parent");
+          continue;
+        }
+        if (d_.is_subtype(parent, t)) fail(at, "type '" + d_.types[t].name + "' would be its own ancestor");
+        Type& type = d_.types[t];
+        bool first = !declared[t];
+        declared[t] = true;
+        if (first) {
+          type.parent = parent;
+          type.where = loc(*named);
+        } else if (type.parent != parent && std::find(type.more_parents.begin(), type.more_parents.end(), parent) == type.more_parents.end()) {
+          // Declared before with its parent `object` by default: the new parent replaces it.
+          if (type.parent == kRootType) type.parent = parent;
+          else type.more_parents.push_back(parent);
+        }
+      }
+      pending.clear();
+    };
     for (std::size_t i = 1; i < s.items.size(); ++i) {
       const SExpr& e = s.items[i];
       if (e.is_atom("-")) {
@@ -254,21 +284,12 @@ class DomainParser : Parser {
         if (i + 1 >= s.items.size()) fail(e, "expected a parent type after '-'");
         const SExpr& p = s.items[++i];
         if (p.is_list) fail(p, "a type's parent must be a single type, not an either-list");
-        int parent = declare(p);
-        for (int t : pending) {
-          if (d_.is_subtype(parent, t)) fail(p, "type '" + d_.types[t].name + "' would be its own ancestor");
-          d_.types[t].parent = parent;
-        }
-        pending.clear();
+        give_parent(declare(p), p);
         continue;
       }
-      int t = declare(e);
-      if (t == kRootType) fail(e, "'object' is the root type and cannot be declared");
-      if (declared[t]) fail(e, "type '" + e.atom + "' is declared twice");
-      declared[t] = true;
-      d_.types[t].where = loc(e);
-      pending.push_back(t);
+      pending.push_back({declare(e), &e});
     }
+    give_parent(kRootType, s);
   }
 
   void read_constants(const SExpr& s) {
@@ -582,7 +603,7 @@ class ProblemParser : Parser {
   void read_requirements(const SExpr& requirements) {
     for (std::size_t i = 1; i < requirements.items.size(); ++i) {
       const SExpr& r = requirements.items[i];
-      if (!r.is_atom() || !kSupportedRequirements.count(r.atom))
+      if (!r.is_atom() || (!kSupportedRequirements.count(r.atom) && !kDeclaredOnlyRequirements.count(r.atom)))
         fail(r, "requirement '" + (r.is_atom() ? r.atom : std::string("(...)")) + "' is not supported");
     }
   }

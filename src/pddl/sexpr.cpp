@@ -141,7 +141,9 @@ class SExprStream::Impl {
     if (c == ')') fail(line_, col_, "unexpected ')'");
     // An atom holds no newline: its characters move the column only.
     std::size_t start = pos_;
-    for (; !at_end() && !ends_atom(peek()); ++pos_, ++col_) {
+    // A '?' starts a variable wherever it stands, as the reference planners read it:
+    // "(aircraft?a)" is "(aircraft ?a)" (IPC's zenotravel).
+    for (; !at_end() && !ends_atom(peek()) && (pos_ == start || peek() != '?'); ++pos_, ++col_) {
       unsigned char u = static_cast<unsigned char>(peek());
       if (u < 0x20 || u >= 0x7f) fail(line_, col_, "unexpected character in a name (PDDL names are ASCII)");
     }

@@ -104,7 +104,7 @@ TEST(PddlParser, RefusesEachKindOfError) {
       {minimal_domain(ok_preds + "(:predicates (r))"), "", "section ':predicates' appears twice"},
       {minimal_domain("(:predicates (p) (p))"), "", "predicate 'p' is declared twice"},
       {minimal_domain(ok_preds + "(:action a :effect (q)) (:action a :effect (q))"), "", "action 'a' is declared twice"},
-      {minimal_domain("(:predicates (p))", ":strips :adl"), "", "requirement :adl is not supported"},
+      {minimal_domain("(:predicates (p))", ":strips :durative-actions"), "", "requirement :durative-actions is not supported"},
       {minimal_domain("(:predicates (p))", ":strips :teleportation"), "", "unknown requirement ':teleportation'"},
       {minimal_domain("(:predicates (p)) (:action a :precondition (or (p) (p)) :effect (p))"), "",
        "'or' is not supported"},
@@ -206,4 +206,74 @@ TEST(PddlParser, RefusesCostsBeyondWhatThePlannerSumsExactly) {
   std::string err = error_of(domain, "(define (problem x) (:domain t) (:init\n (= (c) 9223372036854775807)) (:goal (p))"
                                      " (:metric minimize (total-cost)))");
   EXPECT_EQ(err.rfind("p.pddl:2:9: error: action cost 9223372036854775807 is too large", 0), 0u) << err;
+}
+
+// The IPC's habits, read as Fast Downward reads them (issue 17).
+TEST(PddlParser, AQuestionMarkStartsAVariableWhereverItStands) {
+  // zenotravel: "(aircraft?a)".
+  Domain d = parse_domain("(define (domain z) (:predicates (aircraft?a) (at?x ?c) (fuel ?a?l))"
+                          " (:action fly :parameters (?a?c) :precondition (and (aircraft?a) (at?a?c))"
+                          " :effect (not (at ?a?c))))",
+                          "d.pddl");
+  ASSERT_EQ(d.predicates.size(), 3u);
+  EXPECT_EQ(d.predicates[0].name, "aircraft");
+  EXPECT_EQ(d.predicates[0].params.size(), 1u);
+  EXPECT_EQ(d.predicates[0].params[0].name, "?a");
+  EXPECT_EQ(d.predicates[2].params.size(), 2u);
+  ASSERT_EQ(d.actions[0].params.size(), 2u);
+  EXPECT_EQ(d.actions[0].params[1].name, "?c");
+  EXPECT_EQ(d.actions[0].precondition.size(), 2u);
+  EXPECT_TRUE(d.warnings.empty());
+}
+
+TEST(PddlParser, ATypeDeclaredUnderTwoParentsIsASubtypeOfBoth) {
+  // storage: area under object, then area under surface.
+  Domain d = parse_domain(
+      "(define (domain s) (:requirements :typing)"
+      " (:types hoist surface place area - object container depot - place storearea transitarea - area"
+      " area crate - surface)"
+      " (:predicates (on ?c - crate ?s - surface) (in ?a - area ?p - place)))",
+      "d.pddl");
+  int area = d.find_type("area"), surface = d.find_type("surface"), storearea = d.find_type("storearea");
+  EXPECT_TRUE(d.is_subtype(area, surface));
+  EXPECT_TRUE(d.is_subtype(storearea, surface));
+  EXPECT_TRUE(d.is_subtype(d.find_type("crate"), surface));
+  EXPECT_FALSE(d.is_subtype(d.find_type("depot"), surface));
+  Problem p = parse_problem(d, "(define (problem x) (:domain s) (:objects c - crate a - storearea)"
+                               " (:init (on c a)) (:goal (on c a)))", "p.pddl");
+  EXPECT_EQ(p.init.size(), 1u);
+  // Two parents neither of which is under the other: a subtype of each.
+  Domain two = parse_domain("(define (domain t) (:types b c - object a - b a - c) (:predicates (pb ?x - b) (pc ?x - c)))",
+                            "d.pddl");
+  int a = two.find_type("a");
+  EXPECT_TRUE(two.is_subtype(a, two.find_type("b")));
+  EXPECT_TRUE(two.is_subtype(a, two.find_type("c")));
+  EXPECT_FALSE(two.is_subtype(two.find_type("b"), two.find_type("c")));
+  EXPECT_NE(error_of("(define (domain t) (:types b - a a - b))").find("would be its own ancestor"), std::string::npos);
+}
+
+TEST(PddlParser, ADomainMayDeclareTheTypeObject) {
+  // tidybot: "(:types robot cart object ...)".
+  Domain d = parse_domain("(define (domain t) (:types robot cart object xc - object) (:predicates (at ?r - robot ?x - xc)))",
+                          "d.pddl");
+  EXPECT_EQ(d.find_type("object"), kRootType);
+  EXPECT_EQ(d.types[kRootType].parent, -1);
+  EXPECT_TRUE(d.is_subtype(d.find_type("cart"), kRootType));
+  EXPECT_NE(error_of("(define (domain t) (:types object - robot robot))").find("'object' is the root type and cannot have a parent"),
+            std::string::npos);
+}
+
+TEST(PddlParser, ReadsAdlDeclaredButUnusedAndRefusesItsConstructsWhereUsed) {
+  // data-network, organic-synthesis-split: ":adl" and plain STRIPS.
+  Domain d = parse_domain(minimal_domain("(:predicates (p)) (:action a :precondition (p) :effect (not (p)))", ":adl :typing"),
+                          "d.pddl");
+  EXPECT_TRUE(d.warnings.empty());
+  EXPECT_EQ(d.actions.size(), 1u);
+  Problem p = parse_problem(d, "(define (problem x) (:domain t) (:requirements :adl) (:init (p)) (:goal (not (p))))", "p.pddl");
+  EXPECT_EQ(p.goal.size(), 1u);
+  std::string used = error_of(minimal_domain(
+      "(:types thing) (:predicates (p ?x - thing)) (:action a :precondition (forall (?x - thing) (p ?x)) :effect (p ?x))",
+      ":adl :typing"));
+  EXPECT_EQ(used.rfind("d.pddl:2:", 0), 0u) << used;
+  EXPECT_NE(used.find("'forall' is not supported"), std::string::npos) << used;
 }
