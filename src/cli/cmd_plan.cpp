@@ -85,6 +85,7 @@ int run(const PlanArgs& a) {
     doc["status"] = outcome;
     doc["statistics"] = statistics(in, r);
     if (!r.unsolvable_reason.empty()) doc["reason"] = r.unsolvable_reason;
+    if (r.goal_already_holds) doc["goal_already_holds"] = true;
     if (found || a.output.empty()) emit(a.output, doc.dump(2) + "\n");
   } else if (found) {
     emit(a.output, plan::write_plan(r.plan, format));
@@ -93,6 +94,7 @@ int run(const PlanArgs& a) {
     std::fprintf(stderr, "midas plan: %s", outcome);
     if (found) std::fprintf(stderr, ": %zu actions, cost %lld", r.plan.steps.size(), static_cast<long long>(r.cost));
     if (!r.unsolvable_reason.empty()) std::fprintf(stderr, " (%s)", r.unsolvable_reason.c_str());
+    if (r.goal_already_holds) std::fprintf(stderr, " (the goal already holds: nothing to do)");
     std::fprintf(stderr,
                  "\n  parse %.3f s, ground %.3f s, search %.3f s; %d facts, %d operators\n"
                  "  %s: initial h %lld; expanded %zu, generated %zu, evaluated %zu states; peak memory %.1f MB\n",

@@ -1,5 +1,6 @@
 #include "planner/planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 
@@ -28,6 +29,21 @@ PlannerResult solve(const pddl::Domain& domain, const pddl::Problem& problem, co
   result.facts = task.num_facts();
   result.operators = static_cast<int>(task.operators.size());
   result.unsolvable_reason = task.unsolvable_reason;
+  if (task.trivially_unsolvable) {
+    result.outcome = SearchOutcome::Unsolvable;
+    return result;
+  }
+  {
+    std::vector<char> holds(static_cast<std::size_t>(task.num_facts()), 0);
+    for (FactId f : task.init) holds[f] = 1;
+    bool done = std::all_of(task.goal.begin(), task.goal.end(), [&](FactId f) { return holds[f]; }) &&
+                std::none_of(task.goal_neg.begin(), task.goal_neg.end(), [&](FactId f) { return holds[f]; });
+    if (done) {
+      result.outcome = SearchOutcome::PlanFound;
+      result.goal_already_holds = true;
+      return result;
+    }
+  }
 
   std::unique_ptr<Navigation> navigation;
   if (options.search.navigation) {

@@ -22,6 +22,9 @@ struct PlannerResult {
   plan::Plan plan;                 // when outcome is PlanFound
   Cost cost = 0;
   std::string unsolvable_reason;   // when known before search
+  // PlanFound with an empty plan and cost 0: the goal holds in the initial state already (a
+  // robot's mission can say "already done").
+  bool goal_already_holds = false;
   double ground_seconds = 0, search_seconds = 0;
   int facts = 0, operators = 0;
   int symmetric_objects = 0;       // objects in classes of interchangeable objects

@@ -215,3 +215,26 @@ TEST(PlanCommand, RefusesDevicesAsInputInsteadOfReadingThemForEver) {
   EXPECT_EQ(plan.status, 2);
   EXPECT_NE(plan.out.find("/dev/zero: error: is a character device, not a file"), std::string::npos) << plan.out;
 }
+
+TEST(PlanCommand, AGoalThatAlreadyHoldsIsTheEmptyPlanAndExits0) {
+  std::string problem = midas::read_file("examples/sam/problem.pddl");
+  std::string goal = "(:goal (position migralgine pt5))";
+  problem.replace(problem.find(goal), goal.size(), "(:goal (and (position migralgine pt2) (mobile-base pt1 abm)))");
+  std::string file = temp_file("done.pddl", problem);
+  std::string plan = temp_file("done-plan.txt", "old plan");
+  Outcome r = run("plan -o " + plan + " examples/sam/domain.pddl " + file);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("midas plan: plan found: 0 actions, cost 0 (the goal already holds: nothing to do)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(midas::read_file(plan), "");
+  Outcome v = run("validate examples/sam/domain.pddl " + file + " " + plan);
+  EXPECT_EQ(v.status, 0) << v.out;
+  EXPECT_EQ(v.out, "plan valid: 0 actions, cost 0\n");
+  Outcome json = run("plan -q --format json examples/sam/domain.pddl " + file);
+  EXPECT_EQ(json.status, 0);
+  EXPECT_NE(json.out.find("\"goal_already_holds\": true"), std::string::npos) << json.out;
+  EXPECT_NE(json.out.find("\"plan\": []"), std::string::npos) << json.out;
+  std::filesystem::remove(file);
+  std::filesystem::remove(plan);
+}

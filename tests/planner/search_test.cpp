@@ -202,3 +202,19 @@ TEST(Search, StopsAtTheMemoryLimitWithoutAPlan) {
   EXPECT_EQ(r.outcome, SearchOutcome::MemoryLimit);
   EXPECT_TRUE(r.plan.steps.empty());
 }
+
+TEST(GoalAlreadyHolds, IsTheEmptyPlanOfCostZero) {
+  auto roads = fixtures::parse_pair(fixtures::kRoadsDomain,
+                                    "(define (problem p) (:domain roads) (:objects a b - place)"
+                                    " (:init (at a) (road a b)) (:goal (and (at a) (road a b))))");
+  {
+    PlannerResult r = solve(roads.domain, roads.problem, PlannerOptions{});
+    EXPECT_EQ(r.outcome, SearchOutcome::PlanFound);
+    EXPECT_TRUE(r.goal_already_holds);
+    EXPECT_TRUE(r.plan.steps.empty());
+    EXPECT_EQ(r.cost, 0);
+    EXPECT_TRUE(validate(roads.domain, roads.problem, r.plan).valid);
+  }
+  PlannerResult moving = solve_with(fixtures::parse_pair(fixtures::kRoadsDomain, fixtures::kRoadsProblem), "lmcut");
+  EXPECT_FALSE(moving.goal_already_holds);
+}
