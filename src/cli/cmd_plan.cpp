@@ -21,6 +21,7 @@ struct PlanArgs {
   std::string pruning = "stubborn";
   std::string symmetry = "objects";
   std::string navigation = "compress";
+  std::string mutexes = "h2";
   bool quiet = false;
 };
 
@@ -47,6 +48,9 @@ int status_of(planner::SearchOutcome o) {
 nlohmann::json statistics(const PddlInput& in, const planner::PlannerResult& r) {
   return {{"parse_seconds", in.parse_seconds},
           {"ground_seconds", r.ground_seconds},
+          {"mutex_seconds", r.mutex_seconds},
+          {"mutex_pairs", r.mutex_pairs},
+          {"never_applicable_operators", r.never_applicable},
           {"search_seconds", r.search_seconds},
           {"facts", r.facts},
           {"operators", r.operators},
@@ -70,6 +74,7 @@ int run(const PlanArgs& a) {
   options.search.stubborn_sets = a.pruning == "stubborn";
   options.search.symmetry = a.symmetry == "objects";
   options.search.navigation = a.navigation == "compress";
+  options.mutexes = a.mutexes == "h2";
   options.limits.time_seconds = a.time_limit;
   options.limits.memory_bytes = static_cast<std::size_t>(a.memory_limit_mb * 1024 * 1024);
   planner::PlannerResult r;
@@ -96,9 +101,10 @@ int run(const PlanArgs& a) {
     if (!r.unsolvable_reason.empty()) std::fprintf(stderr, " (%s)", r.unsolvable_reason.c_str());
     if (r.goal_already_holds) std::fprintf(stderr, " (the goal already holds: nothing to do)");
     std::fprintf(stderr,
-                 "\n  parse %.3f s, ground %.3f s, search %.3f s; %d facts, %d operators\n"
+                 "\n  parse %.3f s, ground %.3f s, mutexes %.3f s, search %.3f s; %d facts, %d operators\n"
                  "  %s: initial h %lld; expanded %zu, generated %zu, evaluated %zu states; peak memory %.1f MB\n",
-                 in.parse_seconds, r.ground_seconds, r.search_seconds, r.facts, r.operators, a.heuristic.c_str(),
+                 in.parse_seconds, r.ground_seconds, r.mutex_seconds, r.search_seconds, r.facts, r.operators,
+                 a.heuristic.c_str(),
                  static_cast<long long>(r.search.initial_h), r.search.expanded, r.search.generated,
                  r.search.evaluated, peak_memory_mb());
     if (r.search.navigation_variables > 0)
@@ -128,6 +134,10 @@ const Registrar reg{{"plan", "Find an optimal plan for a PDDL domain and problem
                                       "compress (drive straight to where something can happen next, default) or "
                                       "none; plans stay optimal")
                            ->check(CLI::IsMember({"compress", "none"}));
+                       app.add_option("--mutexes", a->mutexes,
+                                      "h2 (prove goals that cannot hold together unsolvable before searching, and drop "
+                                      "operators that can never apply; default) or none")
+                           ->check(CLI::IsMember({"h2", "none"}));
                        app.add_option("--format", a->format, "table (the seed's Table 2, default), ipc or json")
                            ->check(CLI::IsMember({"table", "ipc", "json"}));
                        app.add_option("-o,--output", a->output, "write the plan to FILE (atomically) instead of stdout");

@@ -297,6 +297,82 @@ class Grounder {
     return true;
   }
 
+  // ---------------------------------------------------------------- why a fact is unreachable
+
+  // An atom with the objects `binding` gives and the action's parameter names for the others.
+  std::string pattern_name(const Atom& a, const std::vector<int>& binding, const pddl::Action* act = nullptr) const {
+    std::string n = "(" + d_.predicates[a.predicate].name;
+    for (const auto& t : a.args) {
+      int o = t.is_variable ? binding[t.index] : t.index;
+      n += " " + (o >= 0 ? p_.objects[o].name : act ? act->params[t.index].name : std::string("?"));
+    }
+    return n + ")";
+  }
+
+  // The reached facts that match `a` under the partial `binding` (unbound variables free), up to
+  // two: none, one (whose objects then bind the atom's variables) or several.
+  std::vector<int> matches(int s, const Atom& a, const std::vector<int>& binding) const {
+    std::vector<int> found;
+    for (int id : by_predicate_[a.predicate]) {
+      std::vector<int> b = binding;
+      if (unify(s, a, atoms_.keys[id], b)) {
+        found.push_back(id);
+        if (found.size() == 2) break;
+      }
+    }
+    return found;
+  }
+
+  // Why the relaxed exploration never reached the fact `key`: for each of its first two
+  // achievers (the actions that add an atom of its predicate with these objects), the first
+  // precondition that no reached fact matches, static ones looked at first and a single match
+  // binding its objects, followed down while it is one fact (the chain that breaks first).
+  std::string why_unreachable(const std::vector<int>& key, int depth = 0) const {
+    if (!fluent_[key[0]]) return "it is static (no action changes it) and false initially";
+    std::string reasons;
+    int shown = 0, achievers = 0;
+    for (std::size_t s = 0; s < d_.actions.size(); ++s) {
+      const auto& act = d_.actions[s];
+      for (const auto& e : act.add) {
+        if (e.predicate != key[0]) continue;
+        std::vector<int> binding(act.params.size(), -1);
+        if (!unify(static_cast<int>(s), e, key, binding)) continue;
+        ++achievers;
+        if (shown == 2) break;
+        ++shown;
+        std::vector<const pddl::Literal*> pre;
+        for (const auto& lit : act.precondition)
+          if (!lit.negated && lit.atom.predicate != kEquality && !fluent_[lit.atom.predicate]) pre.push_back(&lit);
+        for (const auto& lit : act.precondition)
+          if (!lit.negated && lit.atom.predicate != kEquality && fluent_[lit.atom.predicate]) pre.push_back(&lit);
+        std::string why = act.name + " needs ";
+        bool broken = false;
+        for (const pddl::Literal* lit : pre) {
+          std::vector<int> found = matches(static_cast<int>(s), lit->atom, binding);
+          if (found.size() == 1) unify(static_cast<int>(s), lit->atom, atoms_.keys[found[0]], binding);
+          if (!found.empty()) continue;
+          broken = true;
+          std::vector<int> fact = ground_key(lit->atom, binding);
+          why += pattern_name(lit->atom, binding, &act);
+          bool ground = std::find(fact.begin() + 1, fact.end(), -1) == fact.end();
+          if (!fluent_[lit->atom.predicate])
+            why += ground ? ", which is static and false" : ", which is static and false for every object";
+          else if (ground && depth < 4 && fact != key)
+            why += ", which can never become true: " + why_unreachable(fact, depth + 1);
+          else
+            why += ", which nothing reachable makes true";
+          break;
+        }
+        if (!broken) why += "preconditions that never hold together for these objects";
+        reasons += (reasons.empty() ? "" : "; ") + why;
+        break;
+      }
+    }
+    if (achievers == 0) return "no action makes it true";
+    if (achievers > shown) reasons += "; and " + std::to_string(achievers - shown) + " more action(s)";
+    return reasons;
+  }
+
   // ---------------------------------------------------------------- the task
 
   std::string atom_name(int id) const {
@@ -402,7 +478,12 @@ class Grounder {
       if (!lit.negated) {
         if (id < 0) {
           task.trivially_unsolvable = true;
-          task.unsolvable_reason = "goal " + pddl::to_string(d_, p_, a) + " can never become true";
+          if (task.unsolvable_reason.empty()) {
+            std::vector<int> key = ground_key(a, {});
+            task.unsolvable_reason = "goal " + pddl::to_string(d_, p_, a) + " can never become true" +
+                                     (fluent_[a.predicate] ? " (not even ignoring what actions delete)" : "") + ": " +
+                                     why_unreachable(key);
+          }
         } else if (fluent) {
           goal.push_back(id);
         }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <memory>
 
+#include "planner/mutex.hpp"
 #include "planner/navigation.hpp"
 #include "planner/route_bound.hpp"
 #include "planner/symmetry.hpp"
@@ -26,6 +27,23 @@ PlannerResult solve(const pddl::Domain& domain, const pddl::Problem& problem, co
   auto t0 = Clock::now();
   Task task = ground(domain, problem, &result.ground);
   result.ground_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (options.mutexes && !task.trivially_unsolvable) {
+    auto t1 = Clock::now();
+    if (auto mutexes = Mutexes::compute(task)) {
+      result.mutexes_computed = true;
+      result.mutex_pairs = mutexes->mutex_pairs();
+      if (auto pair = mutexes->goal_mutex(task)) {
+        task.trivially_unsolvable = true;
+        task.unsolvable_reason = "the goal " + mutexes->explain(task, pair->first, pair->second);
+      } else {
+        // Never applicable: no plan has them, and the relaxed heuristics no longer count them.
+        std::vector<OperatorId> never = mutexes->never_applicable(task);
+        result.never_applicable = static_cast<int>(never.size());
+        for (auto it = never.rbegin(); it != never.rend(); ++it) task.operators.erase(task.operators.begin() + *it);
+      }
+    }
+    result.mutex_seconds = std::chrono::duration<double>(Clock::now() - t1).count();
+  }
   result.facts = task.num_facts();
   result.operators = static_cast<int>(task.operators.size());
   result.unsolvable_reason = task.unsolvable_reason;
@@ -66,7 +84,7 @@ PlannerResult solve(const pddl::Domain& domain, const pddl::Problem& problem, co
   }
   SearchLimits limits = options.limits;
   if (limits.time_seconds > 0) {
-    limits.time_seconds -= result.ground_seconds;
+    limits.time_seconds -= result.ground_seconds + result.mutex_seconds;
     if (limits.time_seconds <= 0) {
       result.outcome = SearchOutcome::TimeLimit;
       return result;

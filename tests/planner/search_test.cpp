@@ -54,7 +54,10 @@ TEST_P(EveryHeuristic, PrefersTheCheaperDetourOverTheShorterRoad) {
 
 TEST_P(EveryHeuristic, ProvesUnsolvableByExhaustingTheStates) {
   auto p = fixtures::parse_pair(fixtures::kTokenDomain, fixtures::kTokenProblem);
-  PlannerResult r = solve_with(p, GetParam());
+  PlannerOptions o;
+  o.heuristic = GetParam();
+  o.mutexes = false;  // h^2 would refute the goal before search (below)
+  PlannerResult r = solve(p.domain, p.problem, o);
   EXPECT_EQ(r.outcome, SearchOutcome::Unsolvable);
   EXPECT_TRUE(r.plan.steps.empty());
 }
@@ -203,12 +206,115 @@ TEST(Search, StopsAtTheMemoryLimitWithoutAPlan) {
   EXPECT_TRUE(r.plan.steps.empty());
 }
 
+namespace {
+
+// SAM's problem with another goal.
+fixtures::PddlPair sam_with_goal(const std::string& goal) {
+  std::string dir = std::string(MIDAS_SOURCE_DIR) + "/examples/sam/";
+  std::string problem = read_file(dir + "problem.pddl");
+  std::string old_goal = "(:goal (position migralgine pt5))";
+  problem.replace(problem.find(old_goal), old_goal.size(), "(:goal " + goal + ")");
+  return fixtures::parse_pair(read_file(dir + "domain.pddl"), problem);
+}
+
+}  // namespace
+
+TEST(Mutexes, ProveGoalsThatCannotHoldTogetherUnsolvableBeforeSearch) {
+  auto token = fixtures::parse_pair(fixtures::kTokenDomain, fixtures::kTokenProblem);
+  PlannerResult r = solve(token.domain, token.problem, PlannerOptions{});
+  EXPECT_EQ(r.outcome, SearchOutcome::Unsolvable);
+  EXPECT_EQ(r.search.expanded, 0u);
+  EXPECT_EQ(r.unsolvable_reason,
+            "the goal (left) and (right) can never hold together: they do not both hold at the start, and every action "
+            "that makes one of them true rules the other out (go-left needs (token), which never holds with (right); "
+            "go-right needs (token), which never holds with (left))");
+  // Issue 15: the person holds the item, and it lies at pt5 (19.5 s of LM-cut before).
+  auto sam = sam_with_goal("(and (person-holds migralgine) (position migralgine pt5))");
+  PlannerResult s = solve(sam.domain, sam.problem, PlannerOptions{});
+  EXPECT_EQ(s.outcome, SearchOutcome::Unsolvable);
+  EXPECT_EQ(s.search.expanded, 0u);
+  EXPECT_NE(s.unsolvable_reason.find("(person-holds migralgine) and (position migralgine pt5) can never hold together"),
+            std::string::npos)
+      << s.unsolvable_reason;
+  EXPECT_NE(s.unsolvable_reason.find("hand-over-object needs (clamp-holds migralgine), which never holds with "
+                                     "(position migralgine pt5)"),
+            std::string::npos)
+      << s.unsolvable_reason;
+  EXPECT_NE(s.unsolvable_reason.find("drop-object needs (clamp-holds migralgine), which never holds with "
+                                     "(person-holds migralgine)"),
+            std::string::npos)
+      << s.unsolvable_reason;
+  // Each goal fact alone is reachable.
+  EXPECT_EQ(solve(sam_with_goal("(person-holds migralgine)").domain, sam_with_goal("(person-holds migralgine)").problem,
+                  PlannerOptions{}).outcome,
+            SearchOutcome::PlanFound);
+}
+
+TEST(Mutexes, DroppingOperatorsThatNeverApplyKeepsEveryCost) {
+  std::vector<fixtures::PddlPair> tasks;
+  tasks.push_back(fixtures::sam());
+  tasks.push_back(fixtures::parse_pair(fixtures::kBlocksDomain, fixtures::kSussman));
+  tasks.push_back(fixtures::parse_pair(fixtures::kRoadsDomain, fixtures::kRoadsProblem));
+  tasks.push_back(sam_with_goal("(person-holds migralgine)"));
+  tasks.push_back(sam_with_goal("(and (position migralgine pt1) (mobile-base pt5 abm))"));
+  for (const std::string h : {"lmcut", "hmax"}) {
+    for (const auto& t : tasks) {
+      PlannerOptions with, without;
+      with.heuristic = without.heuristic = h;
+      without.mutexes = false;
+      PlannerResult a = solve(t.domain, t.problem, with), b = solve(t.domain, t.problem, without);
+      ASSERT_EQ(a.outcome, SearchOutcome::PlanFound);
+      ASSERT_EQ(b.outcome, SearchOutcome::PlanFound);
+      EXPECT_EQ(a.cost, b.cost) << t.problem.name;
+      EXPECT_TRUE(a.mutexes_computed);
+      EXPECT_GT(a.mutex_pairs, 0u);
+      EXPECT_TRUE(validate(t.domain, t.problem, a.plan).valid);
+    }
+  }
+}
+
+TEST(Unreachable, NamesTheGoalFactAndThePreconditionChainThatBreaksFirst) {
+  // Nothing leads to e: the goal is refused by the relaxed exploration, before any search.
+  auto roads = fixtures::parse_pair(fixtures::kRoadsDomain,
+                                    "(define (problem p) (:domain roads) (:objects a b e - place)"
+                                    " (:init (at a) (road a b) (road b a)) (:goal (at e)))");
+  PlannerResult r = solve(roads.domain, roads.problem, PlannerOptions{});
+  EXPECT_EQ(r.outcome, SearchOutcome::Unsolvable);
+  EXPECT_EQ(r.search.expanded, 0u);
+  EXPECT_EQ(r.unsolvable_reason,
+            "goal (at e) can never become true (not even ignoring what actions delete): drive needs (road ?a e), "
+            "which is static and false for every object");
+  // A chain: the door needs the key, the key lies in a room nobody reaches.
+  const char* domain = R"(
+(define (domain keys) (:requirements :strips :typing) (:types room)
+  (:predicates (at ?r - room) (door ?a ?b - room) (key-in ?r - room) (have-key) (open))
+  (:action go :parameters (?a ?b - room) :precondition (and (at ?a) (door ?a ?b)) :effect (and (not (at ?a)) (at ?b)))
+  (:action take :parameters (?r - room) :precondition (and (at ?r) (key-in ?r)) :effect (have-key))
+  (:action unlock :precondition (have-key) :effect (open))))";
+  auto keys = fixtures::parse_pair(domain, "(define (problem p) (:domain keys) (:objects a b c - room)"
+                                           " (:init (at a) (door a b) (door b a) (key-in c)) (:goal (open)))");
+  PlannerResult k = solve(keys.domain, keys.problem, PlannerOptions{});
+  EXPECT_EQ(k.outcome, SearchOutcome::Unsolvable);
+  EXPECT_EQ(k.unsolvable_reason,
+            "goal (open) can never become true (not even ignoring what actions delete): unlock needs (have-key), which "
+            "can never become true: take needs (at c), which can never become true: go needs (door ?a c), which is "
+            "static and false for every object");
+  // A static goal fact that is false.
+  auto static_goal = fixtures::parse_pair(fixtures::kRoadsDomain,
+                                          "(define (problem p) (:domain roads) (:objects a b - place)"
+                                          " (:init (at a) (road a b)) (:goal (road b a)))");
+  EXPECT_EQ(solve(static_goal.domain, static_goal.problem, PlannerOptions{}).unsolvable_reason,
+            "goal (road b a) can never become true: it is static (no action changes it) and false initially");
+}
+
 TEST(GoalAlreadyHolds, IsTheEmptyPlanOfCostZero) {
   auto roads = fixtures::parse_pair(fixtures::kRoadsDomain,
                                     "(define (problem p) (:domain roads) (:objects a b - place)"
                                     " (:init (at a) (road a b)) (:goal (and (at a) (road a b))))");
-  {
-    PlannerResult r = solve(roads.domain, roads.problem, PlannerOptions{});
+  for (bool mutexes : {true, false}) {
+    PlannerOptions o;
+    o.mutexes = mutexes;
+    PlannerResult r = solve(roads.domain, roads.problem, o);
     EXPECT_EQ(r.outcome, SearchOutcome::PlanFound);
     EXPECT_TRUE(r.goal_already_holds);
     EXPECT_TRUE(r.plan.steps.empty());
