@@ -17,6 +17,10 @@ inline constexpr int kEquality = -1;    // the predicate index of "="
 struct Type {
   std::string name;
   int parent = -1;  // -1 only for the root type "object"
+  // Parents beyond the first, when the domain declares the type again under another (IPC's
+  // storage: "area ... - object" then "area crate - surface"): a subtype of each, as Fast
+  // Downward reads it.
+  std::vector<int> more_parents;
   SourceLocation where;
 };
 
@@ -60,6 +64,11 @@ struct Literal {
 
 // What an action adds to total-cost: nothing (cost 0 under a metric), a number, or a static
 // function term such as (drive-time ?from ?to) whose values the problem's init gives.
+// The largest action cost midas reads: a plan's cost and the heuristics' sums of such costs stay
+// far inside 64 bits (2^31 operators of this cost along a path of 2^31 states), where sums of
+// 2^62 overflowed. Larger costs are refused where they are written.
+inline constexpr std::int64_t kMaxActionCost = 2147483647;
+
 struct CostTerm {
   enum class Kind { None, Constant, Function };
   Kind kind = Kind::None;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <deque>
+#include <limits>
 #include <set>
 #include <unordered_map>
 
@@ -12,6 +14,12 @@ namespace {
 
 const std::set<std::string> kSupportedRequirements = {
     ":strips", ":typing", ":negative-preconditions", ":equality", ":action-costs"};
+// Requirements that IPC domains declare without using what they allow (data-network and
+// organic-synthesis-split declare :adl and are plain STRIPS): read as the reference planners
+// read them, and each construct of them refused where it is used, by name.
+const std::set<std::string> kDeclaredOnlyRequirements = {
+    ":adl", ":disjunctive-preconditions", ":existential-preconditions", ":universal-preconditions",
+    ":quantified-preconditions", ":conditional-effects", ":derived-predicates", ":fluents", ":numeric-fluents"};
 const std::set<std::string> kKnownRequirements = {
     ":adl", ":disjunctive-preconditions", ":existential-preconditions", ":universal-preconditions",
     ":quantified-preconditions", ":conditional-effects", ":fluents", ":numeric-fluents",
@@ -47,6 +55,24 @@ class Parser {
     return e.atom;
   }
 
+  // Costs beyond kMaxActionCost are refused: the planner's sums of them would overflow.
+  void check_cost_bound(const SExpr& at, std::int64_t value) const {
+    if (value > kMaxActionCost)
+      fail(at, "action cost " + at.atom + " is too large: midas sums costs of at most " +
+                   std::to_string(kMaxActionCost) + " exactly");
+  }
+
+  // An integer cost's text into `value`; false when it is not one. A number beyond 64 bits is
+  // refused as too large, not as "not a number".
+  bool read_cost(const SExpr& at, std::int64_t& value) const {
+    auto res = std::from_chars(at.atom.data(), at.atom.data() + at.atom.size(), value);
+    if (res.ec == std::errc::result_out_of_range && res.ptr == at.atom.data() + at.atom.size()) {
+      if (at.atom[0] == '-') fail(at, "action costs must be non-negative");
+      check_cost_bound(at, std::numeric_limits<std::int64_t>::max());
+    }
+    return res.ec == std::errc() && res.ptr == at.atom.data() + at.atom.size();
+  }
+
   // Records section `s` in `slot`, refusing a second section of the same kind.
   void claim_section(const SExpr& s, const SExpr*& slot) const {
     if (slot) fail(s, "section '" + s.head() + "' appears twice");
@@ -64,6 +90,17 @@ class Parser {
     }
     if (header.items.size() != 2) fail(header, "expected exactly one name in '(" + kind + " NAME)'");
     return expect_name(header.items[1], "a " + kind + " name");
+  }
+
+  // "(define (KIND name)" from a stream: the frame as a list of those two, checked as read_frame
+  // does, the name into `name`; the stream is then at the first section.
+  SExpr read_frame_streamed(SExprStream& in, const std::string& kind, std::string& name) const {
+    SExpr root = in.open_top();
+    SExpr item;
+    for (int i = 0; i < 2 && in.next(item); ++i) root.items.push_back(std::move(item));
+    if (root.items.empty() || root.head() != "define") fail(root, "expected '(define (" + kind + " NAME) ...)'");
+    name = read_frame(root, kind);
+    return root;
   }
 
   // Reads "a b - t c - (either u v) d" into names with types, resolving types by `resolve`.
@@ -112,37 +149,58 @@ class DomainParser : Parser {
  public:
   using Parser::Parser;
 
-  Domain parse(const SExpr& root) {
-    d_.name = read_frame(root, "domain");
-    d_.types.push_back(Type{"object", -1, {}});
+  // Sections are read one at a time and each is checked as soon as what it depends on is known:
+  // the requirements at once, the declarations (types, constants, predicates, functions, in
+  // that order whatever the file's) when the first action comes, each action as it comes, and
+  // then forgotten. So the first error stops the reading, and the memory held is the AST's.
+  Domain parse(SExprStream& in) {
+    SExpr root = read_frame_streamed(in, "domain", d_.name);
+    d_.types.push_back(Type{"object", -1, {}, {}});
+    std::deque<SExpr> kept;  // declaration sections, until the first action
     const SExpr* requirements = nullptr;
     const SExpr* types = nullptr;
     const SExpr* constants = nullptr;
     const SExpr* predicates = nullptr;
     const SExpr* functions = nullptr;
-    std::vector<const SExpr*> actions;
-    for (std::size_t i = 2; i < root.items.size(); ++i) {
-      const SExpr& s = root.items[i];
+    bool declared = false;  // the declarations have been read
+    auto read_declarations = [&] {
+      if (declared) return;
+      declared = true;
+      if (types) read_types(*types);
+      if (constants) read_constants(*constants);
+      if (predicates) read_predicates(*predicates);
+      if (functions) read_functions(*functions);
+    };
+    SExpr s;
+    while (in.next(s)) {
       if (!s.is_list || s.head().empty() || s.head()[0] != ':') fail(s, "expected a section such as '(:predicates ...)'");
-      const std::string& h = s.head();
-      auto once = [&](const SExpr*& slot) { claim_section(s, slot); };
-      if (h == ":requirements") once(requirements);
-      else if (h == ":types") once(types);
-      else if (h == ":constants") once(constants);
-      else if (h == ":predicates") once(predicates);
-      else if (h == ":functions") once(functions);
-      else if (h == ":action") actions.push_back(&s);
+      const std::string h = s.head();
+      auto keep = [&](const SExpr*& slot) {
+        if (declared) fail(s, "section '" + h + "' must come before the actions");
+        claim_section(s, slot);
+        kept.push_back(std::move(s));
+        slot = &kept.back();
+      };
+      if (h == ":requirements") {
+        claim_section(s, requirements);
+        kept.push_back(std::move(s));
+        requirements = &kept.back();
+        read_requirements(*requirements);
+      }
+      else if (h == ":types") keep(types);
+      else if (h == ":constants") keep(constants);
+      else if (h == ":predicates") keep(predicates);
+      else if (h == ":functions") keep(functions);
+      else if (h == ":action") {
+        read_declarations();
+        read_action(s);
+      }
       else if (h == ":durative-action") fail(s, unsupported(h, ":durative-actions"));
       else if (h == ":derived") fail(s, unsupported(h, ":derived-predicates"));
       else if (h == ":constraints") fail(s, unsupported(h, ":constraints"));
       else fail(s, "unknown domain section '" + h + "'");
     }
-    if (requirements) read_requirements(*requirements);
-    if (types) read_types(*types);
-    if (constants) read_constants(*constants);
-    if (predicates) read_predicates(*predicates);
-    if (functions) read_functions(*functions);
-    for (const SExpr* a : actions) read_action(*a);
+    read_declarations();
     if (used_typing_ && !has(":typing")) warn(d_.warnings, types ? *types : root, "the domain uses types but does not declare :typing");
     return std::move(d_);
   }
@@ -162,11 +220,12 @@ class DomainParser : Parser {
     for (std::size_t i = 1; i < s.items.size(); ++i) {
       const SExpr& r = s.items[i];
       if (!r.is_atom() || r.atom.empty() || r.atom[0] != ':') fail(r, "expected a requirement such as :strips");
-      if (kSupportedRequirements.count(r.atom)) {
+      if (kSupportedRequirements.count(r.atom) || kDeclaredOnlyRequirements.count(r.atom)) {
         d_.requirements.push_back(r.atom);
       } else if (kKnownRequirements.count(r.atom)) {
         fail(r, "requirement " + r.atom + " is not supported (midas supports :strips, :typing, "
-                ":negative-preconditions, :equality and :action-costs)");
+                ":negative-preconditions, :equality and :action-costs, and reads domains that declare ADL "
+                "requirements without using them)");
       } else {
         fail(r, "unknown requirement '" + r.atom + "'");
       }
@@ -180,21 +239,44 @@ class DomainParser : Parser {
     return t;
   }
 
+  // As Fast Downward reads :types: a type named again gains the parent it is named under (it is
+  // a subtype of each), `object` may be declared (it is the root already), and a parent may be
+  // named before it is declared ("location vehicle - object").
   void read_types(const SExpr& s) {
     used_typing_ = true;
-    // Parents may be named before they are declared ("location vehicle - object"): create them.
     std::vector<bool> declared(1, true);
     auto declare = [&](const SExpr& e) {
       const std::string& n = expect_name(e, "a type name");
       int t = d_.find_type(n);
       if (t < 0) {
-        d_.types.push_back(Type{n, kRootType, loc(e)});
+        d_.types.push_back(Type{n, kRootType, {}, loc(e)});
         declared.push_back(false);
         t = static_cast<int>(d_.types.size()) - 1;
       }
       return t;
     };
-    std::vector<int> pending;
+    std::vector<std::pair<int, const SExpr*>> pending;
+    auto give_parent = [&](int parent, const SExpr& at) {
+      for (auto [t, named] : pending) {
+        if (t == kRootType) {
+          if (parent != kRootType) fail(*named, "'object' is the root type and cannot have a parent");
+          continue;
+        }
+        if (d_.is_subtype(parent, t)) fail(at, "type '" + d_.types[t].name + "' would be its own ancestor");
+        Type& type = d_.types[t];
+        bool first = !declared[t];
+        declared[t] = true;
+        if (first) {
+          type.parent = parent;
+          type.where = loc(*named);
+        } else if (type.parent != parent && std::find(type.more_parents.begin(), type.more_parents.end(), parent) == type.more_parents.end()) {
+          // Declared before with its parent `object` by default: the new parent replaces it.
+          if (type.parent == kRootType) type.parent = parent;
+          else type.more_parents.push_back(parent);
+        }
+      }
+      pending.clear();
+    };
     for (std::size_t i = 1; i < s.items.size(); ++i) {
       const SExpr& e = s.items[i];
       if (e.is_atom("-")) {
@@ -202,21 +284,12 @@ class DomainParser : Parser {
         if (i + 1 >= s.items.size()) fail(e, "expected a parent type after '-'");
         const SExpr& p = s.items[++i];
         if (p.is_list) fail(p, "a type's parent must be a single type, not an either-list");
-        int parent = declare(p);
-        for (int t : pending) {
-          if (d_.is_subtype(parent, t)) fail(p, "type '" + d_.types[t].name + "' would be its own ancestor");
-          d_.types[t].parent = parent;
-        }
-        pending.clear();
+        give_parent(declare(p), p);
         continue;
       }
-      int t = declare(e);
-      if (t == kRootType) fail(e, "'object' is the root type and cannot be declared");
-      if (declared[t]) fail(e, "type '" + e.atom + "' is declared twice");
-      declared[t] = true;
-      d_.types[t].where = loc(e);
-      pending.push_back(t);
+      pending.push_back({declare(e), &e});
     }
+    give_parent(kRootType, s);
   }
 
   void read_constants(const SExpr& s) {
@@ -363,10 +436,10 @@ class DomainParser : Parser {
     act.cost.where = loc(amount);
     if (amount.is_atom()) {
       std::int64_t v = 0;
-      auto res = std::from_chars(amount.atom.data(), amount.atom.data() + amount.atom.size(), v);
-      if (res.ec != std::errc() || res.ptr != amount.atom.data() + amount.atom.size())
+      if (!read_cost(amount, v))
         fail(amount, "expected a non-negative integer cost, found '" + amount.atom + "'");
       if (v < 0) fail(amount, "action costs must be non-negative");
+      check_cost_bound(amount, v);
       act.cost.kind = CostTerm::Kind::Constant;
       act.cost.value = v;
       return;
@@ -457,41 +530,57 @@ class ProblemParser : Parser {
  public:
   ProblemParser(const Domain& d, const std::string& file) : Parser(file), d_(d) {}
 
-  Problem parse(const SExpr& root) {
-    p_.name = read_frame(root, "problem");
+  // As the domain's: each section checked when it comes and what it needs is known, the initial
+  // state fact by fact when the objects came before it (as they do in every IPC file).
+  Problem parse(SExprStream& in) {
+    SExpr root = read_frame_streamed(in, "problem", p_.name);
     p_.objects = d_.constants;
     for (std::size_t i = 0; i < p_.objects.size(); ++i) index_[p_.objects[i].name] = static_cast<int>(i);
+    std::deque<SExpr> kept;
     const SExpr *domain = nullptr, *objects = nullptr, *init = nullptr, *goal = nullptr, *metric = nullptr,
                 *requirements = nullptr;
-    for (std::size_t i = 2; i < root.items.size(); ++i) {
-      const SExpr& s = root.items[i];
+    bool init_read = false;
+    for (;;) {
+      if (objects && !init && in.peek_head() == ":init") {
+        kept.push_back(in.open_list());
+        SExpr head;
+        in.next(head);
+        kept.back().items.push_back(std::move(head));
+        init = &kept.back();
+        for (SExpr fact; in.next(fact);) read_init_fact(fact);
+        init_read = true;
+        continue;
+      }
+      SExpr s;
+      if (!in.next(s)) break;
       if (!s.is_list || s.head().empty() || s.head()[0] != ':') fail(s, "expected a section such as '(:init ...)'");
-      const std::string& h = s.head();
-      auto once = [&](const SExpr*& slot) { claim_section(s, slot); };
-      if (h == ":domain") once(domain);
-      else if (h == ":objects") once(objects);
+      const std::string h = s.head();
+      auto once = [&](const SExpr*& slot) {
+        claim_section(s, slot);
+        kept.push_back(std::move(s));
+        slot = &kept.back();
+      };
+      if (h == ":domain") {
+        once(domain);
+        read_domain_name(*domain);
+      }
+      else if (h == ":objects") {
+        once(objects);
+        read_objects(*objects);
+      }
       else if (h == ":init") once(init);
       else if (h == ":goal") once(goal);
       else if (h == ":metric") once(metric);
-      else if (h == ":requirements") once(requirements);
+      else if (h == ":requirements") {
+        once(requirements);
+        read_requirements(*requirements);
+      }
       else if (h == ":constraints") fail(s, unsupported(h, ":constraints"));
       else fail(s, "unknown problem section '" + h + "'");
     }
     if (!domain) fail(root, "missing '(:domain NAME)'");
-    if (domain->items.size() != 2) fail(*domain, "expected '(:domain NAME)'");
-    p_.domain_name = expect_name(domain->items[1], "a domain name");
-    if (p_.domain_name != d_.name)
-      warn(p_.warnings, domain->items[1], "the problem is for domain '" + p_.domain_name + "', not '" + d_.name + "'");
-    if (requirements) {
-      for (std::size_t i = 1; i < requirements->items.size(); ++i) {
-        const SExpr& r = requirements->items[i];
-        if (!r.is_atom() || !kSupportedRequirements.count(r.atom))
-          fail(r, "requirement '" + (r.is_atom() ? r.atom : std::string("(...)")) + "' is not supported");
-      }
-    }
-    if (objects) read_objects(*objects);
     if (!init) fail(root, "missing '(:init ...)'");
-    read_init(*init);
+    if (!init_read) read_init(*init);
     if (!goal) fail(root, "missing '(:goal ...)'");
     if (goal->items.size() != 2) fail(*goal, "expected '(:goal CONDITION)'");
     read_goal(goal->items[1]);
@@ -504,6 +593,21 @@ class ProblemParser : Parser {
   }
 
  private:
+  void read_domain_name(const SExpr& domain) {
+    if (domain.items.size() != 2) fail(domain, "expected '(:domain NAME)'");
+    p_.domain_name = expect_name(domain.items[1], "a domain name");
+    if (p_.domain_name != d_.name)
+      warn(p_.warnings, domain.items[1], "the problem is for domain '" + p_.domain_name + "', not '" + d_.name + "'");
+  }
+
+  void read_requirements(const SExpr& requirements) {
+    for (std::size_t i = 1; i < requirements.items.size(); ++i) {
+      const SExpr& r = requirements.items[i];
+      if (!r.is_atom() || (!kSupportedRequirements.count(r.atom) && !kDeclaredOnlyRequirements.count(r.atom)))
+        fail(r, "requirement '" + (r.is_atom() ? r.atom : std::string("(...)")) + "' is not supported");
+    }
+  }
+
   void read_objects(const SExpr& s) {
     auto resolve = [&](const SExpr& e) {
       const std::string& n = expect_name(e, "a type name");
@@ -562,19 +666,20 @@ class ProblemParser : Parser {
   }
 
   void read_init(const SExpr& s) {
-    for (std::size_t i = 1; i < s.items.size(); ++i) {
-      const SExpr& e = s.items[i];
-      if (e.is_list && e.head() == "=" && e.items.size() == 3 && e.items[1].is_list) {
-        read_function_value(e);
-        continue;
-      }
-      if (e.is_list && e.head() == "not") fail(e, "the initial state lists true facts only; 'not' is not allowed here");
-      if (e.is_list && e.head() == "at" && e.items.size() == 3 && e.items[2].is_list)
-        fail(e, unsupported("timed initial literals", ":timed-initial-literals"));
-      Atom a = ground_atom(e);
-      if (a.predicate == kEquality) fail(e, "'=' facts cannot be stated in the initial state");
-      p_.init.push_back(std::move(a));
+    for (std::size_t i = 1; i < s.items.size(); ++i) read_init_fact(s.items[i]);
+  }
+
+  void read_init_fact(const SExpr& e) {
+    if (e.is_list && e.head() == "=" && e.items.size() == 3 && e.items[1].is_list) {
+      read_function_value(e);
+      return;
     }
+    if (e.is_list && e.head() == "not") fail(e, "the initial state lists true facts only; 'not' is not allowed here");
+    if (e.is_list && e.head() == "at" && e.items.size() == 3 && e.items[2].is_list)
+      fail(e, unsupported("timed initial literals", ":timed-initial-literals"));
+    Atom a = ground_atom(e);
+    if (a.predicate == kEquality) fail(e, "'=' facts cannot be stated in the initial state");
+    p_.init.push_back(std::move(a));
   }
 
   void read_function_value(const SExpr& e) {
@@ -597,10 +702,10 @@ class ProblemParser : Parser {
     const SExpr& v = e.items[2];
     if (!v.is_atom()) fail(v, "expected a number");
     std::int64_t value = 0;
-    auto res = std::from_chars(v.atom.data(), v.atom.data() + v.atom.size(), value);
-    if (res.ec != std::errc() || res.ptr != v.atom.data() + v.atom.size())
+    if (!read_cost(v, value))
       fail(v, "expected a non-negative integer, found '" + v.atom + "' (action costs are integers)");
     if (value < 0) fail(v, "action costs must be non-negative");
+    check_cost_bound(v, value);
     if (fn == d_.total_cost_function) {
       if (value != 0) warn(p_.warnings, v, "total-cost starts at " + v.atom + "; plan costs are counted from 0");
       return;
@@ -645,11 +750,13 @@ class ProblemParser : Parser {
 }  // namespace
 
 Domain parse_domain(std::string_view text, const std::string& file) {
-  return DomainParser(file).parse(read_sexpr(text, file));
+  SExprStream in(text, file);
+  return DomainParser(file).parse(in);
 }
 
 Problem parse_problem(const Domain& domain, std::string_view text, const std::string& file) {
-  return ProblemParser(domain, file).parse(read_sexpr(text, file));
+  SExprStream in(text, file);
+  return ProblemParser(domain, file).parse(in);
 }
 
 }  // namespace midas::pddl

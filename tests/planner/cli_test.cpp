@@ -141,3 +141,100 @@ TEST(Commands, HaveHelp) {
   }
   EXPECT_EQ(run("plan").status, 2);
 }
+
+// Exit status of `midas ARGS` with stdout sent to /dev/full; stderr into `err`.
+int status_with_full_stdout(const std::string& args, std::string& err) {
+  std::string log = temp_file("full-stderr.txt", "");
+  int raw = std::system((std::string(MIDAS_BINARY) + " " + args + " >/dev/full 2>" + log).c_str());
+  err = midas::read_file(log);
+  std::filesystem::remove(log);
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+TEST(PlanCommand, AFullDiskOnStdoutIsAFailure) {
+  std::string err;
+  EXPECT_EQ(status_with_full_stdout("plan -q " + kSam, err), 1);
+  EXPECT_NE(err.find("No space left on device"), std::string::npos) << err;
+  EXPECT_EQ(status_with_full_stdout("plan -q --format json " + kSam, err), 1);
+  EXPECT_EQ(status_with_full_stdout("validate " + kSam + " examples/sam/plan-table2.txt", err), 1);
+  EXPECT_NE(err.find("cannot write to standard output"), std::string::npos) << err;
+}
+
+TEST(PlanCommand, OutputThroughASymlinkKeepsTheLinkAndAFullDeviceFails) {
+  std::string target = temp_file("linked-plan.txt", "old");
+  auto link = std::filesystem::path(target).parent_path() / ("midas-cli-test-" + std::to_string(::getpid()) + "-link");
+  std::filesystem::remove(link);
+  std::filesystem::create_symlink(target, link);
+  Outcome r = run("plan -q -o " + link.string() + " " + kSam);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_NE(midas::read_file(target).find("13: (drop-object migralgine pt5 abm ptrd rotrd) [1]"), std::string::npos);
+  // A link to /dev/full: written through, so the plan is lost and the exit status says so.
+  std::filesystem::remove(link);
+  std::filesystem::create_symlink("/dev/full", link);
+  Outcome full = run("plan -q -o " + link.string() + " " + kSam);
+  EXPECT_EQ(full.status, 1) << full.out;
+  EXPECT_NE(full.out.find("No space left on device"), std::string::npos) << full.out;
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/full"));
+  std::filesystem::remove(link);
+  std::filesystem::remove(target);
+}
+
+TEST(PlanCommand, SumsTheLargestCostsItAcceptsExactly) {
+  std::string domain = temp_file("costly.pddl",
+                                 "(define (domain costly) (:requirements :action-costs) (:predicates (p) (q))"
+                                 " (:functions (total-cost))"
+                                 " (:action a :effect (and (p) (increase (total-cost) 2147483647)))"
+                                 " (:action b :precondition (p) :effect (and (q) (increase (total-cost) 2147483647))))");
+  std::string problem = temp_file("costly-p.pddl", "(define (problem x) (:domain costly) (:init) (:goal (q))"
+                                                  " (:metric minimize (total-cost)))");
+  std::string plan = temp_file("costly-plan.txt", "");
+  Outcome r = run("plan -o " + plan + " " + domain + " " + problem);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("2 actions, cost 4294967294"), std::string::npos) << r.out;
+  Outcome v = run("validate " + domain + " " + problem + " " + plan);
+  EXPECT_EQ(v.out, "plan valid: 2 actions, cost 4294967294\n");
+  std::string big = temp_file("costlier.pddl", "(define (domain costly) (:requirements :action-costs) (:predicates (p))"
+                                               " (:functions (total-cost))"
+                                               " (:action a :effect (and (p) (increase (total-cost) 4611686018427387904))))");
+  Outcome refused = run("plan " + big + " " + problem);
+  EXPECT_EQ(refused.status, 2) << refused.out;
+  EXPECT_NE(refused.out.find(big + ":1:150: error: action cost 4611686018427387904 is too large"), std::string::npos)
+      << refused.out;
+  for (const auto& f : {domain, problem, plan, big}) std::filesystem::remove(f);
+}
+
+TEST(PlanCommand, RefusesDevicesAsInputInsteadOfReadingThemForEver) {
+  Outcome zero = run("plan /dev/zero examples/sam/problem.pddl");
+  EXPECT_EQ(zero.status, 2);
+  EXPECT_NE(zero.out.find("/dev/zero: error: is a character device, not a file"), std::string::npos) << zero.out;
+  Outcome problem = run("plan examples/sam/domain.pddl /dev/zero");
+  EXPECT_EQ(problem.status, 2);
+  Outcome plan = run("validate " + kSam + " /dev/zero");
+  EXPECT_EQ(plan.status, 2);
+  EXPECT_NE(plan.out.find("/dev/zero: error: is a character device, not a file"), std::string::npos) << plan.out;
+}
+
+TEST(PlanCommand, AGoalThatAlreadyHoldsIsTheEmptyPlanAndExits0) {
+  std::string problem = midas::read_file("examples/sam/problem.pddl");
+  std::string goal = "(:goal (position migralgine pt5))";
+  problem.replace(problem.find(goal), goal.size(), "(:goal (and (position migralgine pt2) (mobile-base pt1 abm)))");
+  std::string file = temp_file("done.pddl", problem);
+  std::string plan = temp_file("done-plan.txt", "old plan");
+  Outcome r = run("plan -o " + plan + " examples/sam/domain.pddl " + file);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("midas plan: plan found: 0 actions, cost 0 (the goal already holds: nothing to do)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(midas::read_file(plan), "");
+  Outcome v = run("validate examples/sam/domain.pddl " + file + " " + plan);
+  EXPECT_EQ(v.status, 0) << v.out;
+  EXPECT_EQ(v.out, "plan valid: 0 actions, cost 0\n");
+  Outcome json = run("plan -q --format json examples/sam/domain.pddl " + file);
+  EXPECT_EQ(json.status, 0);
+  EXPECT_NE(json.out.find("\"goal_already_holds\": true"), std::string::npos) << json.out;
+  EXPECT_NE(json.out.find("\"plan\": []"), std::string::npos) << json.out;
+  std::filesystem::remove(file);
+  std::filesystem::remove(plan);
+}
