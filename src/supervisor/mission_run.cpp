@@ -211,6 +211,12 @@ MissionReport MissionRun::run() {
       start_replan(attempt + 1, *reopened);
       continue;
     }
+    if (a.plan.plan.steps.empty()) {  // the goal holds already: nothing to do
+      report_.outcome = MissionOutcome::GoalReached;
+      report_.cause.clear();
+      tell("There is nothing to do: " + std::string(attempt == 0 ? "that is so already" : "it is done"));
+      return finish();
+    }
     announce(a, attempt);
     Execution x = execute(a, attempt);
     AttemptEnd end = ending(a, x);
@@ -281,7 +287,7 @@ MissionRun::Attempt MissionRun::plan_from(const PlanningState& st) const {
   popts.limits.time_seconds = m_.options.planner_time_limit_s;
   a.solved = planner::solve(m_.domain, a.problem, popts);
   a.plan.planning_seconds = seconds_since(p0);
-  if (a.solved.outcome == planner::SearchOutcome::PlanFound) {
+  if (a.solved.outcome == planner::SearchOutcome::PlanFound && !a.solved.plan.steps.empty()) {
     a.plan.plan = a.solved.plan;
     a.plan.cost = a.solved.cost;
     translate::Translation t = translate::translate_plan(a.plan.plan, m_.library, "plan of " + goal_.pddl);

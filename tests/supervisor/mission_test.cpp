@@ -135,6 +135,19 @@ TEST(Mission, AnUnknownItemIsAnInputErrorNamingTheKnownOnes) {
   }
 }
 
+// Issue 15.12: a goal that holds already is done, not an error: nothing moves.
+TEST(Mission, AGoalThatAlreadyHoldsIsDoneWithNothingToDo) {
+  Mission mission(kSam, simulated());
+  Recorder rec;
+  MissionReport r = mission.run("(in-scene migralgine table)", rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached);
+  EXPECT_EQ(r.plan_length, 0u);
+  EXPECT_TRUE(rec.states.empty());
+  EXPECT_TRUE(r.cause.empty()) << r.cause;
+  ASSERT_FALSE(r.messages.empty());
+  EXPECT_NE(r.messages.back().find("nothing to do"), std::string::npos) << r.messages.back();
+}
+
 TEST(Mission, AGoalBehindAClosedDoorIsProvedUnreachable) {
   // The bedroom door (the only way to the shelf) closed in the world file, and one the arm cannot open.
   midas::testing::SamCopy sam("bedroom-door", "open: false, openable: false");
