@@ -109,6 +109,13 @@ void ComponentNode::say(const std::string& line) {
   if (options_.log) *options_.log << line << std::endl;
 }
 
+// Counted always; told for the first ten, then every thousandth: a flood must not flood the log.
+void ComponentNode::drop(const std::string& line) {
+  ++stats_.malformed;
+  if (stats_.malformed <= 10) say(line);
+  else if (stats_.malformed % 1000 == 0) say(line + " (" + std::to_string(stats_.malformed) + " dropped so far)");
+}
+
 void ComponentNode::reset(std::uint64_t run) {
   run_ = run;
   ++stats_.runs;
@@ -134,8 +141,7 @@ void ComponentNode::on_command(Hosted& h, const std::string& payload) {
   try {
     m = decode_command(payload, h.name);
   } catch (const ProtocolError& e) {
-    ++stats_.malformed;
-    say(h.name + ": dropped a malformed command: " + e.what());
+    drop(h.name + ": dropped a malformed command: " + e.what());
     return;
   }
   if (m.run != run_) reset(m.run);
@@ -166,8 +172,7 @@ void ComponentNode::on_clock(const std::string& payload) {
   try {
     m = decode_clock(payload);
   } catch (const ProtocolError& e) {
-    ++stats_.malformed;
-    say("clock: dropped a malformed tick: " + std::string(e.what()));
+    drop("clock: dropped a malformed tick: " + std::string(e.what()));
     return;
   }
   if (m.run != run_) reset(m.run);
@@ -180,8 +185,7 @@ void ComponentNode::on_clock(const std::string& payload) {
   try {
     apply_world(*sim_, m.world);
   } catch (const ProtocolError& e) {
-    ++stats_.malformed;
-    say("clock: " + std::string(e.what()));
+    drop("clock: " + std::string(e.what()));
   }
   WorldState before = last_state_;
   for (const auto& [k, v] : m.world) before[k] = v;

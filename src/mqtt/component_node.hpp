@@ -73,6 +73,7 @@ class ComponentNode {
   void on_clock(const std::string& payload);
   void reset(std::uint64_t run);  // a new run: fresh world and components
   void say(const std::string& line);
+  void drop(const std::string& line);  // a message not decoded
 
   const world::World& world_;
   NodeOptions options_;

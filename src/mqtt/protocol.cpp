@@ -13,9 +13,45 @@ using json = nlohmann::json;
 
 std::string text_of(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
 
-json parse(std::string_view payload, std::string_view what) {
+// A SAX reader that builds nothing: it only follows the depth, and stops at the first level too
+// deep (nlohmann's reader is iterative; what would recurse is the document built afterwards).
+struct DepthCheck {
+  int depth = 0;
+  bool too_deep = false;
+  bool enter() {
+    if (++depth <= kMaxJsonDepth) return true;
+    too_deep = true;
+    return false;  // stops the reading
+  }
+  bool leave() {
+    --depth;
+    return true;
+  }
+  bool null() { return true; }
+  bool boolean(bool) { return true; }
+  bool number_integer(json::number_integer_t) { return true; }
+  bool number_unsigned(json::number_unsigned_t) { return true; }
+  bool number_float(json::number_float_t, const json::string_t&) { return true; }
+  bool string(json::string_t&) { return true; }
+  bool binary(json::binary_t&) { return true; }
+  bool start_object(std::size_t) { return enter(); }
+  bool key(json::string_t&) { return true; }
+  bool end_object() { return leave(); }
+  bool start_array(std::size_t) { return enter(); }
+  bool end_array() { return leave(); }
+  bool parse_error(std::size_t, const std::string&, const json::exception&) { return false; }
+};
+
+// Any JSON value, within the limits.
+json parse_value(std::string_view payload, std::string_view what) {
+  check_json_limits(payload, what);
   json j = json::parse(payload.begin(), payload.end(), nullptr, false);
   if (j.is_discarded()) throw ProtocolError(std::string(what) + ": not JSON");
+  return j;
+}
+
+json parse(std::string_view payload, std::string_view what) {
+  json j = parse_value(payload, what);
   if (!j.is_object()) throw ProtocolError(std::string(what) + ": not a JSON object");
   return j;
 }
@@ -63,7 +99,7 @@ json fields_json(const robot::Fields& f) {
 
 json world_json(const WorldState& w) {
   json out = json::object();
-  for (const auto& [k, v] : w) out[k] = json::parse(v);
+  for (const auto& [k, v] : w) out[k] = parse_value(v, "world: key '" + k + "'");
   return out;
 }
 
@@ -81,6 +117,17 @@ std::string lower(std::string_view s) {
 }
 
 }  // namespace
+
+void check_json_limits(std::string_view payload, std::string_view what) {
+  if (payload.size() > kMaxPayloadBytes)
+    throw ProtocolError(std::string(what) + ": payload of " + std::to_string(payload.size()) + " bytes, more than the " +
+                        std::to_string(kMaxPayloadBytes) + " allowed");
+  DepthCheck check;
+  if (json::sax_parse(payload.begin(), payload.end(), &check)) return;
+  if (check.too_deep)
+    throw ProtocolError(std::string(what) + ": nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+  throw ProtocolError(std::string(what) + ": not JSON");
+}
 
 std::string Topics::component_of(std::string_view topic, std::string_view leaf) const {
   if (!topic.starts_with(prefix) || topic.size() <= prefix.size() || topic[prefix.size()] != '/') return {};
@@ -133,8 +180,7 @@ WorldState world_changes(const WorldState& before, const WorldState& after) {
 
 void apply_world(robot::SimWorld& w, const WorldState& changes) {
   for (const auto& [key, text] : changes) {
-    json v = json::parse(text, nullptr, false);
-    if (v.is_discarded()) throw ProtocolError("world: key '" + key + "' is not JSON");
+    json v = parse_value(text, "world: key '" + key + "'");
     try {
       if (key == "base.pose") {
         w.robot_pose = {{v.at(0).get<double>(), v.at(1).get<double>()}, v.at(2).get<double>()};
@@ -274,11 +320,17 @@ TickMessage decode_tick(std::string_view payload) {
 }
 
 std::optional<bool> decode_door(std::string_view payload) {
+  if (payload.size() > kMaxPayloadBytes) return std::nullopt;
   std::string text = lower(payload);
   while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
   if (!text.empty() && text.front() == '{') {
-    json j = json::parse(text, nullptr, false);
-    if (j.is_discarded() || !j.is_object() || !j.contains("state") || !j["state"].is_string()) return std::nullopt;
+    json j;
+    try {
+      j = parse(text, "door");
+    } catch (const ProtocolError&) {
+      return std::nullopt;
+    }
+    if (!j.contains("state") || !j["state"].is_string()) return std::nullopt;
     text = j["state"].get<std::string>();
   }
   if (text == "open") return true;

@@ -1,7 +1,10 @@
 #pragma once
 // The messages between the executor's side (RemoteRobot) and the component processes
 // (ComponentNode), as JSON text; docs/mqtt.md is their reference. Every decoder throws
-// ProtocolError for a malformed payload, which the receiver logs and drops.
+// ProtocolError for a malformed payload, which the receiver logs and drops. A payload larger than
+// kMaxPayloadBytes or nested deeper than kMaxJsonDepth is refused before any document is built:
+// anyone who can publish on the broker can send one, and a document 100,000 levels deep would
+// overflow the stack of whatever walks it recursively.
 //
 //   <prefix>/<component>/command       executor -> component   {"run","id","verb","args"}
 //   <prefix>/<component>/reply         component -> executor   {"run","id","ok"[,"error"]}
@@ -27,6 +30,17 @@ class ProtocolError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// The largest payload decoded (a whole world state of a few thousand items fits), and the
+// deepest nesting of arrays and objects (the messages nest four levels: tick, events, event,
+// fields; a world value two more).
+inline constexpr std::size_t kMaxPayloadBytes = 1 << 20;
+inline constexpr int kMaxJsonDepth = 16;
+
+// Checks a payload against those limits without building it. Throws ProtocolError saying which
+// (`what`: "clock: payload of 2000000 bytes, more than the 1048576 allowed"); also for text that
+// is not JSON ("clock: not JSON").
+void check_json_limits(std::string_view payload, std::string_view what);
 
 struct Topics {
   std::string prefix = "midas";

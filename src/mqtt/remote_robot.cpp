@@ -60,27 +60,34 @@ RemoteRobot::RemoteRobot(const world::World& world, RemoteOptions options)
 
 RemoteRobot::~RemoteRobot() { client_->stop(); }
 
+void RemoteRobot::drop(const std::string& why) {
+  ++dropped_;
+  if (options_.log && (dropped_ <= 10 || dropped_ % 1000 == 0))
+    *options_.log << "midas: dropped MQTT message #" << dropped_ << ": " << why << std::endl;
+}
+
 void RemoteRobot::on_message(const std::string& topic, const std::string& payload) {
   std::lock_guard lock(mutex_);
   try {
     if (std::string c = topics_.component_of(topic, "reply"); !c.empty()) {
       ReplyMessage r = decode_reply(payload);
       if (r.run == run_) replies_[r.id] = r;
-      else ++dropped_;
+      else drop(topic + ": a reply of another run");
     } else if (std::string c = topics_.component_of(topic, "tick"); !c.empty()) {
       TickMessage t = decode_tick(payload);
       auto it = ticks_.find(c);
       // A late repeat of an older answer must not hide the current one.
-      if (t.run != run_ || (it != ticks_.end() && it->second.tick > t.tick)) ++dropped_;
+      if (t.run != run_) drop(topic + ": an answer of another run");
+      else if (it != ticks_.end() && it->second.tick > t.tick) drop(topic + ": an answer to an older tick");
       else ticks_[c] = std::move(t);
     } else if (std::string c = topics_.component_of(topic, "availability"); !c.empty()) {
       availability_[c] = payload;
     } else if (std::string d = topics_.door_of(topic); !d.empty()) {
       if (std::optional<bool> open = decode_door(payload)) doors_.emplace_back(d, *open);
-      else ++dropped_;
+      else drop(topic + ": neither open nor closed");
     }
-  } catch (const ProtocolError&) {
-    ++dropped_;
+  } catch (const ProtocolError& e) {
+    drop(topic + ": " + e.what());
   }
   arrived_.notify_all();
 }

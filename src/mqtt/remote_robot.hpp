@@ -26,6 +26,7 @@
 // the TLS handshake) the run is stopped (Executor::request_stop) and nothing more is sent.
 #include <chrono>
 #include <condition_variable>
+#include <iostream>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -52,6 +53,9 @@ struct RemoteOptions {
   double reconnect_timeout_s = 30;  // wall clock without the broker before the run stops
   double start_timeout_s = 10;      // for start(): the broker and every component online
   double resend_s = 0.5;            // an unanswered command or tick is sent again this often
+  // Where dropped messages are told (malformed, too deep or too large, stale, forged): the first
+  // ten, then every thousandth with the count so far. Null: counted only (RemoteStats::dropped).
+  std::ostream* log = &std::cerr;
 };
 
 // A change of the home reported by a device (a door sensor), as the supervisor sees it.
@@ -123,6 +127,7 @@ class RemoteRobot : public robot::CommandPort {
   template <class Done, class Resend>
   Wait wait(Done done, Resend resend);
   void on_message(const std::string& topic, const std::string& payload);
+  void drop(const std::string& why);  // under the lock
   Peer* peer(const std::string& name);
   bool offline(const std::string& component) const;  // under the lock
   void kill(Peer& p, const std::string& why);

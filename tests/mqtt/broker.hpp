@@ -124,6 +124,7 @@ class TestBroker {
     std::vector<User> users;           // empty: anonymous clients welcome
     bool tls = false;                  // a TLS listener, with the certificates of pki()
     bool require_certificate = false;  // TLS: clients must show a certificate signed by pki().ca()
+    bool persistence = false;          // keep retained messages across a restart (Debian's default)
   };
   explicit TestBroker(std::vector<User> users = {}) : TestBroker(Config{std::move(users)}) {}
   explicit TestBroker(const Config& config) : port_(free_port()), tls_(config.tls) {
@@ -142,7 +143,11 @@ class TestBroker {
     }
     // Without set_tcp_nodelay the lock-step ticks wait for delayed ACKs, 40 ms each (through TLS
     // a mission takes minutes instead of seconds).
-    conf << "persistence false\nset_tcp_nodelay true\n";
+    if (config.persistence)
+      conf << "persistence true\npersistence_location " << dir_.file("") << "\nautosave_interval 1\n";
+    else
+      conf << "persistence false\n";
+    conf << "set_tcp_nodelay true\n";
     const std::vector<User>& users = config.users;
     if (users.empty()) {
       conf << "allow_anonymous true\n";
@@ -180,9 +185,12 @@ class TestBroker {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
-  void stop() { process_.stop(SIGKILL); }
-  void restart() {
-    stop();
+  // SIGKILL: the broker vanishes; SIGTERM: it shuts down as a service manager stops it, and
+  // publishes every client's last will on the way.
+  void stop(int sig = SIGKILL) { process_.stop(sig); }
+  // Stopped and started again on the same port, as `systemctl restart mosquitto` does with SIGTERM.
+  void restart(int sig = SIGKILL) {
+    stop(sig);
     start();
   }
 

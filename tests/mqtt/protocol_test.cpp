@@ -1,6 +1,8 @@
 // The MQTT messages and the broker URL, without a broker.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "common/diagnostic.hpp"
 #include "hallway.hpp"
 #include "mqtt/broker.hpp"
@@ -75,6 +77,58 @@ TEST(Messages, MalformedPayloadsAreProtocolErrors) {
   // Every prefix of a valid message is refused, never a crash.
   std::string good = encode(TickMessage{1, 2, {{"E", {{"a", std::string("b")}}, 3}}, {{"gripper.open", "true"}}});
   for (std::size_t n = 0; n < good.size(); ++n) EXPECT_THROW(decode_tick(good.substr(0, n)), ProtocolError) << n;
+}
+
+// JSON nested `depth` levels: {"run":1,"tick":2,"world":{"k":[[[...]]]}} when `in_world`, else a
+// bare [[[...]]].
+std::string nested(int depth, bool in_world) {
+  std::string inner = std::string(static_cast<std::size_t>(depth), '[') + std::string(static_cast<std::size_t>(depth), ']');
+  return in_world ? R"({"run":1,"tick":2,"t_ns":0,"world":{"k":)" + inner + "}}" : inner;
+}
+
+// Anyone who can publish on the broker can send these: 100,000 levels (200 KB) made every
+// decoder's caller overflow its stack (issue 16). Refused before any document is built, saying why.
+TEST(Messages, DeepOrHugePayloadsAreRefusedNotACrash) {
+  for (bool in_world : {false, true}) {
+    std::string deep = nested(100000, in_world);
+    std::string why = "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels";
+    auto refused = [&](const std::function<void()>& f) {
+      try {
+        f();
+        return std::string("accepted");
+      } catch (const ProtocolError& e) {
+        return std::string(e.what());
+      }
+    };
+    EXPECT_NE(refused([&] { decode_clock(deep); }).find("clock: " + why), std::string::npos) << in_world;
+    EXPECT_NE(refused([&] { decode_tick(deep); }).find("tick: " + why), std::string::npos);
+    EXPECT_NE(refused([&] { decode_reply(deep); }).find("reply: " + why), std::string::npos);
+    EXPECT_NE(refused([&] { decode_command(deep, "base"); }).find("command: " + why), std::string::npos);
+    EXPECT_EQ(decode_door(deep), std::nullopt);
+    EXPECT_EQ(decode_door(R"({"state":)" + deep + "}"), std::nullopt);
+  }
+  // The limit itself: the world's value may nest to the limit (the message is one level, the
+  // world another), not one more.
+  EXPECT_NO_THROW(decode_clock(nested(kMaxJsonDepth - 2, true)));
+  EXPECT_THROW(decode_clock(nested(kMaxJsonDepth - 1, true)), ProtocolError);
+  EXPECT_NO_THROW(check_json_limits(nested(kMaxJsonDepth, false), "x"));
+  EXPECT_THROW(check_json_limits(nested(kMaxJsonDepth + 1, false), "x"), ProtocolError);
+  // Brackets inside a string are text, not depth.
+  EXPECT_NO_THROW(check_json_limits("\"" + std::string(100000, '[') + "\"", "x"));
+  // Size: up to kMaxPayloadBytes; one byte more is refused before it is read.
+  std::string big = R"({"run":1,"tick":2,"t_ns":0,"world":{"k":")";
+  big += std::string(kMaxPayloadBytes - big.size() - 3, 'x') + "\"}}";
+  ASSERT_EQ(big.size(), kMaxPayloadBytes);
+  EXPECT_NO_THROW(decode_clock(big));
+  big.insert(big.size() - 3, "x");
+  try {
+    decode_clock(big);
+    ADD_FAILURE() << "a payload over the limit was accepted";
+  } catch (const ProtocolError& e) {
+    EXPECT_NE(std::string(e.what()).find("payload of " + std::to_string(kMaxPayloadBytes + 1) + " bytes"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(decode_door(std::string(kMaxPayloadBytes + 1, ' ') + "closed"), std::nullopt);
 }
 
 TEST(WorldState, ChangesCarryOneCopyToAnother) {
