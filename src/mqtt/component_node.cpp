@@ -1,6 +1,10 @@
 #include "mqtt/component_node.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <random>
 
 #include "common/diagnostic.hpp"
 #include "mqtt/client.hpp"
@@ -10,7 +14,10 @@
 namespace midas::mqtt {
 
 struct ComponentNode::Hosted {
+  enum class Stage { Probing, Serving, Refused };
   std::string name;
+  Stage stage = Stage::Probing;
+  std::optional<std::chrono::steady_clock::time_point> probe_sent;
   std::unique_ptr<robot::Component> component;
   std::unique_ptr<Client> client;
   std::map<std::uint64_t, std::string> replies;  // request id -> the reply sent (this run)
@@ -38,10 +45,17 @@ std::unique_ptr<robot::Component> make_component(const std::string& name, robot:
   return std::make_unique<robot::SimDisplay>(std::move(sink));
 }
 
+std::string new_node_id() {
+  std::random_device rd;
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "%08x%08x", rd(), rd());
+  return buf;
+}
+
 }  // namespace
 
 ComponentNode::ComponentNode(const world::World& world, NodeOptions options)
-    : world_(world), options_(std::move(options)) {
+    : world_(world), options_(std::move(options)), node_(new_node_id()) {
   topics_.prefix = options_.prefix;
   const std::vector<std::string>& known = robot::component_names();
   for (const std::string& c : options_.components)
@@ -59,14 +73,29 @@ ComponentNode::ComponentNode(const world::World& world, NodeOptions options)
     h->client = std::make_unique<Client>(options_.broker, unique_client_id("midas-" + c),
                                          Will{topics_.availability(c), "offline", true});
     h->client->subscribe(topics_.command(c));
-    if (hosted_.empty()) h->client->subscribe(topics_.clock());
-    bool clock_listener = hosted_.empty();
-    h->client->on_message([this, raw, clock_listener](const std::string& topic, const std::string& payload) {
+    h->client->subscribe(topics_.probe(c));
+    // One connection listens to what concerns the whole node: the clock, the owner's state.
+    bool node_listener = hosted_.empty();
+    if (node_listener) {
+      h->client->subscribe(topics_.clock());
+      h->client->subscribe(topics_.executor());
+    }
+    h->client->on_message([this, raw, node_listener](const std::string& topic, const std::string& payload) {
       std::lock_guard lock(mutex_);
-      if (clock_listener && topic == topics_.clock()) on_clock(payload);
+      if (node_listener && topic == topics_.clock()) on_clock(payload);
+      else if (node_listener && topic == topics_.executor()) on_executor(payload);
+      else if (topic == topics_.probe(raw->name)) on_probe(*raw, payload);
       else on_command(*raw, payload);
     });
-    h->client->on_connect([this, raw] { raw->client->publish(topics_.availability(raw->name), "online", true); });
+    h->client->on_connect([this, raw] {
+      std::lock_guard lock(mutex_);
+      if (raw->stage == Hosted::Stage::Serving) {
+        raw->client->publish(topics_.availability(raw->name), "online", true);
+      } else if (raw->stage == Hosted::Stage::Probing) {  // (again, after a reconnection)
+        raw->probe_sent = std::chrono::steady_clock::now();
+        raw->client->publish(topics_.probe(raw->name), encode(ProbeMessage{node_, false}));
+      }
+    });
     hosted_.push_back(std::move(h));
   }
   last_state_ = world_state(*sim_);
@@ -75,24 +104,84 @@ ComponentNode::ComponentNode(const world::World& world, NodeOptions options)
 ComponentNode::~ComponentNode() { stop(); }
 
 void ComponentNode::start() {
+  if (prober_.joinable()) return;
+  stopping_ = false;
   for (auto& h : hosted_) h->client->start();
+  prober_ = std::thread([this] { watch_probes(); });
 }
 
 void ComponentNode::stop() {
+  if (prober_.joinable()) {
+    {
+      std::lock_guard lock(mutex_);
+      stopping_ = true;
+    }
+    stop_probing_.notify_all();
+    prober_.join();
+  }
   for (auto& h : hosted_) {
-    if (h->client->connected()) h->client->publish(topics_.availability(h->name), "offline", true);
+    // A refused copy never said "online": the other copy's state is not this one's to change.
+    if (h->client->connected() && h->stage == Hosted::Stage::Serving)
+      h->client->publish(topics_.availability(h->name), "offline", true);
     h->client->stop();
   }
+}
+
+void ComponentNode::watch_probes() {
+  const auto window = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(options_.probe_s));
+  std::unique_lock lock(mutex_);
+  while (!stopping_) {
+    auto now = std::chrono::steady_clock::now();
+    for (auto& h : hosted_) {
+      if (h->stage != Hosted::Stage::Probing || !h->probe_sent || now - *h->probe_sent < window) continue;
+      h->stage = Hosted::Stage::Serving;  // nobody answered: this is the only copy
+      h->client->publish(topics_.availability(h->name), "online", true);
+    }
+    stop_probing_.wait_for(lock, std::chrono::milliseconds(20));
+  }
+}
+
+void ComponentNode::on_probe(Hosted& h, const std::string& payload) {
+  ProbeMessage m;
+  try {
+    m = decode_probe(payload);
+  } catch (const ProtocolError& e) {
+    drop(h.name + ": dropped a malformed probe: " + e.what());
+    return;
+  }
+  if (m.node == node_ || h.stage == Hosted::Stage::Refused) return;  // its own, or out of the game
+  // Two copies probing at once: the smaller node id keeps its place, so that exactly one serves.
+  bool other_first = m.serving || (h.stage == Hosted::Stage::Probing && m.node < node_);
+  if (h.stage == Hosted::Stage::Probing && other_first) {
+    h.stage = Hosted::Stage::Refused;
+    if (fatal_.empty())
+      fatal_ = "another copy of the " + h.name + " (node " + m.node + ") is " + (m.serving ? "serving" : "starting") +
+               " on " + broker_text(options_.broker) + " under '" + options_.prefix +
+               "/': two copies would both execute every command; stop the other one first";
+    say(h.name + ": refused to serve: " + fatal_);
+    return;
+  }
+  if (!m.serving) h.client->publish(topics_.probe(h.name), encode(ProbeMessage{node_, h.stage == Hosted::Stage::Serving}));
+  else if (h.stage == Hosted::Stage::Serving)
+    say(h.name + ": another copy (node " + m.node + ") says it serves too");  // both past their probes
 }
 
 bool ComponentNode::connected() const {
   return std::all_of(hosted_.begin(), hosted_.end(), [](const auto& h) { return h->client->connected(); });
 }
 
+bool ComponentNode::serving() const {
+  std::lock_guard lock(mutex_);
+  return std::all_of(hosted_.begin(), hosted_.end(),
+                     [](const auto& h) { return h->stage == Hosted::Stage::Serving && h->client->connected(); });
+}
+
 std::string ComponentNode::fatal_error() const {
   for (const auto& h : hosted_)
     if (std::string e = h->client->fatal_error(); !e.empty()) return e;
-  return {};
+  std::lock_guard lock(mutex_);
+  return fatal_;
 }
 
 NodeStats ComponentNode::stats() const {
@@ -107,6 +196,13 @@ std::vector<std::uint64_t> ComponentNode::executed() const {
 
 void ComponentNode::say(const std::string& line) {
   if (options_.log) *options_.log << line << std::endl;
+}
+
+// Like drop(), for a well-formed message of another run.
+void ComponentNode::ignore(const std::string& line) {
+  ++stats_.ignored;
+  if (stats_.ignored <= 10) say(line);
+  else if (stats_.ignored % 1000 == 0) say(line + " (" + std::to_string(stats_.ignored) + " ignored so far)");
 }
 
 // Counted always; told for the first ten, then every thousandth: a flood must not flood the log.
@@ -144,7 +240,13 @@ void ComponentNode::on_command(Hosted& h, const std::string& payload) {
     drop(h.name + ": dropped a malformed command: " + e.what());
     return;
   }
-  if (m.run != run_) reset(m.run);
+  if (h.stage != Hosted::Stage::Serving) return;  // not yet (or never) this component's copy
+  if (m.command.verb == kClaimVerb) return on_claim(h, m);
+  if (m.run != run_ || run_ == 0) {
+    ignore(h.name + ": ignored " + robot::command_text(m.command) + " of run " + std::to_string(m.run) +
+           (run_ ? ": the node belongs to run " + std::to_string(run_) : ": no run has claimed the node"));
+    return;
+  }
   const std::uint64_t id = m.command.request_id;
   if (auto it = h.replies.find(id); it != h.replies.end()) {
     ++stats_.commands_repeated;
@@ -152,7 +254,7 @@ void ComponentNode::on_command(Hosted& h, const std::string& payload) {
     h.client->publish(topics_.reply(h.name), it->second);
     return;
   }
-  ReplyMessage reply{run_, id, true, {}};
+  ReplyMessage reply{run_, id, true, {}, node_};
   try {
     h.component->command(m.command);
   } catch (const robot::CommandError& e) {
@@ -167,6 +269,36 @@ void ComponentNode::on_command(Hosted& h, const std::string& payload) {
   h.client->publish(topics_.reply(h.name), text);
 }
 
+void ComponentNode::on_claim(Hosted& h, const CommandMessage& m) {
+  ReplyMessage reply{m.run, 0, true, {}, node_};
+  if (m.run == 0) {
+    reply.ok = false;
+    reply.error = "a claim needs a run id other than 0";
+  } else if (m.run != run_ && run_ != 0 && owner_active_) {
+    reply.ok = false;
+    reply.error = "the " + h.name + " belongs to run " + std::to_string(run_) +
+                  ", whose executor is still active (another `midas run` on these components?)";
+  } else {
+    if (m.run != run_) reset(m.run);  // the world file's world again; the same run keeps its world
+    owner_active_ = true;
+  }
+  if (!reply.ok) say(h.name + ": refused the claim of run " + std::to_string(m.run) + ": " + reply.error);
+  h.client->publish(topics_.reply(h.name), encode(reply));
+}
+
+void ComponentNode::on_executor(const std::string& payload) {
+  ExecutorState m;
+  try {
+    m = decode_executor(payload);
+  } catch (const ProtocolError& e) {
+    drop("executor: dropped a malformed state: " + std::string(e.what()));
+    return;
+  }
+  if (m.run != run_ || run_ == 0) return;  // another run's (a refused executor's will)
+  if (owner_active_ && !m.active) say("run " + std::to_string(run_) + ": its executor has ended; the node is free");
+  owner_active_ = m.active;
+}
+
 void ComponentNode::on_clock(const std::string& payload) {
   ClockMessage m;
   try {
@@ -175,11 +307,16 @@ void ComponentNode::on_clock(const std::string& payload) {
     drop("clock: dropped a malformed tick: " + std::string(e.what()));
     return;
   }
-  if (m.run != run_) reset(m.run);
+  if (m.run != run_ || run_ == 0) {
+    ignore("clock: ignored tick " + std::to_string(m.tick) + " of run " + std::to_string(m.run) +
+           (run_ ? ": the node belongs to run " + std::to_string(run_) : ": no run has claimed the node"));
+    return;
+  }
   if (ticked_ && m.tick <= last_tick_) {
     if (m.tick < last_tick_) return;  // an old tick, answered long ago
     ++stats_.ticks_repeated;
-    for (auto& h : hosted_) h->client->publish(topics_.tick(h->name), h->last_tick_answer);
+    for (auto& h : hosted_)
+      if (h->stage == Hosted::Stage::Serving) h->client->publish(topics_.tick(h->name), h->last_tick_answer);
     return;
   }
   try {
@@ -190,9 +327,10 @@ void ComponentNode::on_clock(const std::string& payload) {
   WorldState before = last_state_;
   for (const auto& [k, v] : m.world) before[k] = v;
   for (auto& h : hosted_) {
+    if (h->stage != Hosted::Stage::Serving) continue;  // another copy answers for it
     h->component->advance(m.t);
     WorldState after = world_state(*sim_);
-    TickMessage answer{run_, m.tick, std::move(h->pending), world_changes(before, after)};
+    TickMessage answer{run_, m.tick, std::move(h->pending), world_changes(before, after), node_};
     h->pending.clear();
     before = std::move(after);
     h->last_tick_answer = encode(answer);

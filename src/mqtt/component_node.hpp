@@ -16,12 +16,22 @@
 // Idempotence: a node remembers its answer to every request id of the current run and to the
 // last tick, and sends that answer again when a command or tick comes again (after a reconnect)
 // instead of executing it twice.
+//
+// One run at a time: a component serves only the run that claimed it (kClaimVerb); commands and
+// ticks of any other run are ignored, and another run's claim is refused while the owner is
+// active (its retained <prefix>/executor state; its last will says when it is gone).
+//
+// One copy at a time: before serving, each component asks on <prefix>/<c>/probe for probe_s
+// whether another copy of it is there; if one answers (or, two starting at once, the one with the
+// smaller node id), it refuses to serve (fatal_error()) and never says "online".
+#include <condition_variable>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <mutex>
 #include <ostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "mqtt/broker.hpp"
@@ -37,6 +47,7 @@ struct NodeOptions {
   std::vector<std::string> components = {"base", "arm", "gripper", "camera", "display"};
   robot::SimTimings timings;
   std::ostream* log = nullptr;  // one line per command executed or repeated, per run started
+  double probe_s = 1.0;         // how long to listen for another copy of a component before serving
 };
 
 struct NodeStats {
@@ -45,6 +56,7 @@ struct NodeStats {
   std::uint64_t ticks = 0;
   std::uint64_t ticks_repeated = 0;
   std::uint64_t malformed = 0;          // payloads that did not decode, dropped
+  std::uint64_t ignored = 0;            // commands and ticks of a run that does not own the node
   std::uint64_t runs = 0;
 };
 
@@ -60,9 +72,14 @@ class ComponentNode {
   void stop();
   // True once every component's connection is up.
   bool connected() const;
+  // True once every component serves: connected, and no other copy answered its probe.
+  bool serving() const;
   // A failure that retrying will not mend (Client::fatal_error) on one of the connections: a
-  // refused login, a failed TLS handshake. Empty if none.
+  // refused login, a failed TLS handshake; or another copy of a component already serving. Empty
+  // if none.
   std::string fatal_error() const;
+  // This process's copy of its components, as its answers name it.
+  const std::string& node() const { return node_; }
   NodeStats stats() const;
   // The request ids executed in the current run, in order (for tests: none twice).
   std::vector<std::uint64_t> executed() const;
@@ -70,7 +87,12 @@ class ComponentNode {
  private:
   struct Hosted;
   void on_command(Hosted& h, const std::string& payload);
+  void on_claim(Hosted& h, const CommandMessage& m);
   void on_clock(const std::string& payload);
+  void on_executor(const std::string& payload);
+  void on_probe(Hosted& h, const std::string& payload);
+  void watch_probes();  // the probe thread: a component serves once probe_s passed unanswered
+  void ignore(const std::string& line);
   void reset(std::uint64_t run);  // a new run: fresh world and components
   void say(const std::string& line);
   void drop(const std::string& line);  // a message not decoded
@@ -82,7 +104,13 @@ class ComponentNode {
   mutable std::mutex mutex_;  // one lock for everything the network threads touch
   std::unique_ptr<robot::SimWorld> sim_;
   std::vector<std::unique_ptr<Hosted>> hosted_;  // in the robot's order: base, arm, gripper, camera, display
-  std::uint64_t run_ = 0;
+  std::string node_;
+  std::uint64_t run_ = 0;         // the run that owns the node (0: none yet)
+  bool owner_active_ = false;     // its executor has not said it ended
+  std::string fatal_;             // another copy serves
+  std::thread prober_;
+  std::condition_variable stop_probing_;
+  bool stopping_ = false;
   std::uint64_t last_tick_ = 0;
   bool ticked_ = false;
   WorldState last_state_;  // this copy's state after the last tick

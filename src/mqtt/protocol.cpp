@@ -253,6 +253,7 @@ CommandMessage decode_command(std::string_view payload, std::string_view compone
 std::string encode(const ReplyMessage& m) {
   json j{{"run", m.run}, {"id", m.id}, {"ok", m.ok}};
   if (!m.ok) j["error"] = m.error;
+  if (!m.node.empty()) j["node"] = m.node;
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
@@ -264,6 +265,7 @@ ReplyMessage decode_reply(std::string_view payload) {
   m.id = field<std::uint64_t>(j, "id", what);
   m.ok = field<bool>(j, "ok", what);
   if (!m.ok) m.error = j.contains("error") ? field<std::string>(j, "error", what) : "refused";
+  if (j.contains("node")) m.node = field<std::string>(j, "node", what);
   return m;
 }
 
@@ -293,7 +295,9 @@ std::string encode(const TickMessage& m) {
     if (e.request_id) je["id"] = e.request_id;
     events.push_back(std::move(je));
   }
-  return json{{"run", m.run}, {"tick", m.tick}, {"events", std::move(events)}, {"world", world_json(m.world)}}.dump(-1, ' ', false, json::error_handler_t::replace);
+  json j{{"run", m.run}, {"tick", m.tick}, {"events", std::move(events)}, {"world", world_json(m.world)}};
+  if (!m.node.empty()) j["node"] = m.node;
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 TickMessage decode_tick(std::string_view payload) {
@@ -316,6 +320,29 @@ TickMessage decode_tick(std::string_view payload) {
     }
   }
   if (j.contains("world")) m.world = world_of(j["world"], what);
+  if (j.contains("node")) m.node = field<std::string>(j, "node", what);
+  return m;
+}
+
+std::string encode(const ExecutorState& m) {
+  return json{{"run", m.run}, {"active", m.active}}.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+ExecutorState decode_executor(std::string_view payload) {
+  const char* what = "executor";
+  json j = parse(payload, what);
+  return {field<std::uint64_t>(j, "run", what), field<bool>(j, "active", what)};
+}
+
+std::string encode(const ProbeMessage& m) {
+  return json{{"node", m.node}, {"serving", m.serving}}.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+ProbeMessage decode_probe(std::string_view payload) {
+  const char* what = "probe";
+  json j = parse(payload, what);
+  ProbeMessage m{field<std::string>(j, "node", what), field<bool>(j, "serving", what)};
+  if (m.node.empty()) throw ProtocolError("probe: empty node");
   return m;
 }
 

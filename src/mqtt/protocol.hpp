@@ -11,6 +11,8 @@
 //   <prefix>/clock                     executor -> components  {"run","tick","t_ns","world"[,"full"]}
 //   <prefix>/<component>/tick          component -> executor   {"run","tick","events","world"}
 //   <prefix>/<component>/availability  retained "online" | "offline" (the last will)
+//   <prefix>/<component>/probe         component -> component  {"node","serving"}: another copy?
+//   <prefix>/executor                  retained: {"run","active"} of the run that owns the components
 //   <prefix>/world                     retained: the world's state at the end of a run
 //   <prefix>/home/door/<door>          a door sensor: "open" | "closed" (or {"state": ...})
 #include <cstdint>
@@ -48,7 +50,9 @@ struct Topics {
   std::string reply(std::string_view c) const { return prefix + "/" + std::string(c) + "/reply"; }
   std::string tick(std::string_view c) const { return prefix + "/" + std::string(c) + "/tick"; }
   std::string availability(std::string_view c) const { return prefix + "/" + std::string(c) + "/availability"; }
+  std::string probe(std::string_view c) const { return prefix + "/" + std::string(c) + "/probe"; }
   std::string clock() const { return prefix + "/clock"; }
+  std::string executor() const { return prefix + "/executor"; }
   std::string world() const { return prefix + "/world"; }
   std::string door(std::string_view d) const { return prefix + "/home/door/" + std::string(d); }
   // "midas/base/reply" -> "base" when the topic is <prefix>/<component>/<leaf>; empty otherwise.
@@ -65,6 +69,11 @@ WorldState world_changes(const WorldState& before, const WorldState& after);
 // Sets the keys given; unknown items or doors are ignored (ProtocolError for a malformed value).
 void apply_world(robot::SimWorld& w, const WorldState& changes);
 
+// The command that makes a component belong to a run (request id 0): a component serves the
+// commands and ticks of the run that claimed it, and refuses a claim while another run that is
+// still active owns it (docs/mqtt.md, "One run at a time").
+inline constexpr const char* kClaimVerb = "claim";
+
 struct CommandMessage {
   std::uint64_t run = 0;
   robot::Command command;  // its component comes from the topic
@@ -74,6 +83,7 @@ struct ReplyMessage {
   std::uint64_t id = 0;
   bool ok = true;
   std::string error;
+  std::string node;  // which copy of the component answers (drawn at its start); may be absent
 };
 struct ClockMessage {
   std::uint64_t run = 0;
@@ -87,12 +97,29 @@ struct TickMessage {
   std::uint64_t tick = 0;
   std::vector<robot::Event> events;  // in the order emitted
   WorldState world;                  // what the component changed in this tick
+  std::string node;
+};
+// The run that owns the components, retained on <prefix>/executor; `active` false when it ended
+// (also the executor's last will), so that another run may claim them.
+struct ExecutorState {
+  std::uint64_t run = 0;
+  bool active = false;
+};
+// A component about to serve asks whether another copy of it is there; copies that serve, or are
+// about to, answer with their own.
+struct ProbeMessage {
+  std::string node;
+  bool serving = false;
 };
 
 std::string encode(const CommandMessage& m);
 std::string encode(const ReplyMessage& m);
 std::string encode(const ClockMessage& m);
 std::string encode(const TickMessage& m);
+std::string encode(const ExecutorState& m);
+std::string encode(const ProbeMessage& m);
+ExecutorState decode_executor(std::string_view payload);
+ProbeMessage decode_probe(std::string_view payload);
 CommandMessage decode_command(std::string_view payload, std::string_view component);
 ReplyMessage decode_reply(std::string_view payload);
 ClockMessage decode_clock(std::string_view payload);

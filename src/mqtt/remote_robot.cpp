@@ -48,17 +48,46 @@ RemoteRobot::RemoteRobot(const world::World& world, RemoteOptions options)
   const std::vector<std::string>& known = robot::component_names();
   for (const std::string& c : known)  // in the robot's order, whatever the order given
     if (std::find(options_.components.begin(), options_.components.end(), c) != options_.components.end())
-      peers_.push_back({c, false, {}, 0});
-  client_ = std::make_unique<Client>(options_.broker, unique_client_id("midas-executor"));
+      peers_.push_back({c, false, {}, 0, {}});
+  // The last will frees the components when this process dies without releasing them.
+  client_ = std::make_unique<Client>(options_.broker, unique_client_id("midas-executor"),
+                                     Will{topics_.executor(), encode(ExecutorState{run_, false}), true});
   client_->subscribe(options_.prefix + "/+/reply");
   client_->subscribe(options_.prefix + "/+/tick");
   client_->subscribe(options_.prefix + "/+/availability");
   client_->subscribe(options_.prefix + "/home/door/+");
   client_->on_message([this](const std::string& t, const std::string& p) { on_message(t, p); });
-  client_->on_connect([this] { arrived_.notify_all(); });
+  client_->on_connect([this] {
+    // After a reconnection: the broker sent the will on its way down (or lost the retained state).
+    if (claimed_) client_->publish(topics_.executor(), encode(ExecutorState{run_, true}), true);
+    arrived_.notify_all();
+  });
 }
 
-RemoteRobot::~RemoteRobot() { client_->stop(); }
+RemoteRobot::~RemoteRobot() {
+  release();
+  client_->stop();
+}
+
+void RemoteRobot::release() {
+  if (!claimed_.exchange(false)) return;
+  client_->publish(topics_.executor(), encode(ExecutorState{run_, false}), true);
+}
+
+RemoteStats RemoteRobot::stats() const {
+  std::lock_guard lock(mutex_);
+  RemoteStats s = stats_;
+  s.dropped = dropped_;
+  return s;
+}
+
+bool RemoteRobot::from_claimed(const std::string& component, const std::string& node, const std::string& topic) {
+  auto it = nodes_.find(component);
+  if (it == nodes_.end() || it->second.empty() || it->second == node) return true;
+  drop(topic + ": from another copy of the " + component + " (node '" + node + "'; the one that was claimed is '" +
+       it->second + "')");
+  return false;
+}
 
 void RemoteRobot::drop(const std::string& why) {
   ++dropped_;
@@ -70,16 +99,39 @@ void RemoteRobot::on_message(const std::string& topic, const std::string& payloa
   std::lock_guard lock(mutex_);
   try {
     if (std::string c = topics_.component_of(topic, "reply"); !c.empty()) {
+      // Only the reply to the request awaited from this component, from the copy that was claimed.
       ReplyMessage r = decode_reply(payload);
-      if (r.run == run_) replies_[r.id] = r;
-      else drop(topic + ": a reply of another run");
+      auto awaited = awaiting_.find(c);
+      auto last = last_reply_.find(c);
+      if (r.run != run_) {
+        drop(topic + ": a reply of another run (" + std::to_string(r.run) + ")");
+      } else if (awaited == awaiting_.end() || awaited->second != r.id) {
+        bool repeat = last != last_reply_.end() && last->second == r.id;  // a late repeat of one taken
+        if (!repeat) drop(topic + ": a reply to request #" + std::to_string(r.id) + ", which is not awaited from the " + c);
+      } else if (from_claimed(c, r.node, topic)) {
+        auto taken = replies_.find(c);
+        if (taken == replies_.end()) replies_[c] = r;
+        else if (taken->second.ok != r.ok || taken->second.error != r.error)
+          drop(topic + ": a second, different reply to request #" + std::to_string(r.id) +
+               " (another client publishes on the " + c + "'s topics; docs/mqtt.md, Security)");
+      }
     } else if (std::string c = topics_.component_of(topic, "tick"); !c.empty()) {
+      // Only the answer to the tick awaited; a late repeat of an older one is no news.
       TickMessage t = decode_tick(payload);
-      auto it = ticks_.find(c);
-      // A late repeat of an older answer must not hide the current one.
-      if (t.run != run_) drop(topic + ": an answer of another run");
-      else if (it != ticks_.end() && it->second.tick > t.tick) drop(topic + ": an answer to an older tick");
-      else ticks_[c] = std::move(t);
+      if (t.run != run_) {
+        drop(topic + ": an answer of another run (" + std::to_string(t.run) + ")");
+      } else if (t.tick > tick_awaited_) {
+        drop(topic + ": an answer to tick " + std::to_string(t.tick) + ", which was not sent yet");
+      } else if (t.tick == tick_awaited_ && from_claimed(c, t.node, topic)) {
+        auto taken = tick_payloads_.find(c);
+        if (taken == tick_payloads_.end()) {
+          tick_payloads_[c] = payload;
+          ticks_[c] = std::move(t);
+        } else if (taken->second != payload) {
+          drop(topic + ": a second, different answer to tick " + std::to_string(t.tick) +
+               " (another client publishes on the " + c + "'s topics; docs/mqtt.md, Security)");
+        }
+      }
     } else if (std::string c = topics_.component_of(topic, "availability"); !c.empty()) {
       availability_[c] = payload;
     } else if (std::string d = topics_.door_of(topic); !d.empty()) {
@@ -123,6 +175,55 @@ void RemoteRobot::start() {
                              options_.prefix + "'): " + names + "; start them with `midas component NAME --broker " +
                              broker_text(options_.broker) + "`");
   }
+  lock.unlock();
+  claim();
+}
+
+void RemoteRobot::claim() {
+  auto where = [&] { return broker_text(options_.broker) + " (topic prefix '" + options_.prefix + "')"; };
+  std::vector<std::pair<std::string, std::string>> claims;  // topic, payload
+  {
+    std::lock_guard lock(mutex_);
+    for (const Peer& p : peers_) {
+      awaiting_[p.name] = 0;
+      replies_.erase(p.name);
+      claims.emplace_back(topics_.command(p.name), encode(CommandMessage{run_, {p.name, kClaimVerb, {}, 0}}));
+    }
+  }
+  auto send_all = [&] {
+    for (const auto& [topic, payload] : claims) client_->publish(topic, payload);
+  };
+  send_all();
+  Wait w = wait([&] { return replies_.size() == peers_.size(); }, send_all);
+  std::string refused, silent;
+  {
+    std::lock_guard lock(mutex_);
+    for (const Peer& p : peers_) {
+      awaiting_.erase(p.name);
+      last_reply_[p.name] = 0;
+      auto r = replies_.find(p.name);
+      if (r == replies_.end()) silent += (silent.empty() ? "" : ", ") + p.name;
+      else if (!r->second.ok) refused += (refused.empty() ? "" : "; ") + p.name + ": " + r->second.error;
+      else nodes_[p.name] = r->second.node;  // from now on, only this copy is listened to
+    }
+    replies_.clear();
+  }
+  claimed_ = true;  // some may have taken the claim: release() frees them if this run cannot go on
+  if (w == Wait::LinkLost) {
+    release();
+    throw std::runtime_error("lost the connection to the MQTT broker at " + where() + " while claiming the components");
+  }
+  if (!refused.empty()) {
+    release();
+    throw std::runtime_error("the components on " + where() + " belong to another run: " + refused);
+  }
+  if (!silent.empty()) {
+    release();
+    throw std::runtime_error("components did not answer on " + where() + ": " + silent +
+                             " (their 'online' may be left over from processes that are gone); start them with "
+                             "`midas component NAME --broker " + broker_text(options_.broker) + "`");
+  }
+  client_->publish(topics_.executor(), encode(ExecutorState{run_, true}), true);
 }
 
 void RemoteRobot::connect(exec::Executor& executor) {
@@ -241,10 +342,27 @@ std::uint64_t RemoteRobot::send(robot::Command c) {
   }
   const std::string topic = topics_.command(c.component);
   const std::string payload = encode(CommandMessage{run_, c});
+  {
+    std::lock_guard lock(mutex_);
+    awaiting_[c.component] = id;
+    replies_.erase(c.component);
+  }
   client_->publish(topic, payload);
   bool gone = false;
-  Wait w = wait([&] { return replies_.count(id) > 0 || (gone = offline(c.component)); },
+  Wait w = wait([&] { return replies_.count(c.component) > 0 || (gone = offline(c.component)); },
                 [&] { client_->publish(topic, payload); });
+  ReplyMessage reply;
+  {
+    std::lock_guard lock(mutex_);
+    awaiting_.erase(c.component);
+    last_reply_[c.component] = id;
+    if (auto r = replies_.find(c.component); r != replies_.end()) {
+      reply = r->second;
+      replies_.erase(r);
+      w = Wait::Done;
+      gone = false;
+    }
+  }
   if (w == Wait::LinkLost) {
     lose_link();
     return id;
@@ -255,14 +373,11 @@ std::uint64_t RemoteRobot::send(robot::Command c) {
                   : "did not answer command #" + std::to_string(id) + " within " + seconds_text(options_.answer_timeout_s));
     return id;
   }
-  ReplyMessage reply;
-  {
-    std::lock_guard lock(mutex_);
-    reply = replies_[id];
-    replies_.erase(id);
-  }
   if (!reply.ok) throw robot::CommandError(reply.error);
-  if (answered(c)) p->outstanding = id;
+  if (answered(c)) {
+    p->outstanding = id;
+    p->open.insert(id);
+  }
   return id;
 }
 
@@ -271,6 +386,8 @@ void RemoteRobot::deliver(const robot::Event& e) {
   if (e.name == "Base_BumperReleased") bumper_pressed_ = false;
   for (Peer& p : peers_)
     if (e.request_id && p.outstanding == e.request_id) p.outstanding = 0;
+  for (Peer& p : peers_)
+    if (e.request_id) p.open.erase(e.request_id);
   events_.push_back({now_, e});
   if (forward_) forward_(e);
 }
@@ -287,7 +404,10 @@ bool RemoteRobot::advance(robot::Duration now) {
   {
     std::lock_guard lock(mutex_);
     doors.swap(doors_);
-    stats_.dropped = dropped_;
+    // From now on only answers to this tick are taken.
+    tick_awaited_ = tick_;
+    ticks_.clear();
+    tick_payloads_.clear();
   }
   for (const auto& [door, open] : doors) {
     if (!world_.door(door) || world_.door_open(door) == open) continue;
@@ -348,11 +468,22 @@ bool RemoteRobot::advance(robot::Duration now) {
     TickMessage& t = *a.tick;
     try {
       apply_world(world_, t.world);
-    } catch (const ProtocolError&) {
-      ++stats_.dropped;
+    } catch (const ProtocolError& e) {
+      std::lock_guard lock(mutex_);
+      drop(topics_.tick(p.name) + ": " + e.what());
     }
     for (auto& [k, v] : t.world) changes_[k] = v;
-    for (robot::Event& e : t.events) events.push_back(std::move(e));
+    for (robot::Event& e : t.events) {
+      // An event answers a command this component is carrying out, or none (a bumper, a hand).
+      if (e.request_id && !p.open.count(e.request_id)) {
+        std::lock_guard lock(mutex_);
+        drop(topics_.tick(p.name) + ": " + e.name + " names request #" + std::to_string(e.request_id) + ", which the " +
+             p.name + " is not carrying out");
+        continue;
+      }
+      if (e.request_id) p.open.erase(e.request_id);
+      events.push_back(std::move(e));
+    }
   }
   for (const robot::Event& e : events) deliver(e);
   std::vector<robot::Event> failures;

@@ -17,6 +17,13 @@
 // robot's component order (base, arm, gripper, camera, display), as SimRobot::advance does, so
 // the executor sees the same events at the same ticks as in process.
 //
+// Ownership: start() claims every component for this run (a component refuses while another
+// active run owns it: start() then throws, naming it), and publishes the run as active on
+// <prefix>/executor until the robot is destroyed (its last will says so if the process dies).
+// Only what the claimed copy of a component sends is taken: a reply for the request awaited from
+// that component, an answer to the tick awaited, events naming a request that component is
+// carrying out; anything else is dropped, counted and logged (RemoteOptions::log).
+//
 // Failures: a component that goes offline (its last will) or does not answer a command or a tick
 // within answer_timeout_s is dead for the rest of the run; the command it was carrying out (or the
 // next one sent to it) ends with the component's failure event (Base_MoveFailed,
@@ -24,6 +31,7 @@
 // for: commands and ticks are sent again once it is back (the components answer repeats from
 // memory); after reconnect_timeout_s without it (at once if the broker then refuses the login or
 // the TLS handshake) the run is stopped (Executor::request_stop) and nothing more is sent.
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <iostream>
@@ -32,6 +40,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -113,7 +122,7 @@ class RemoteRobot : public robot::CommandPort {
   // Components dead in this run, with why: "base: went offline (its last will)".
   std::vector<std::string> dead_components() const;
   const std::vector<HomeChange>& home_changes() const { return home_changes_; }
-  RemoteStats stats() const { return stats_; }
+  RemoteStats stats() const;
   std::uint64_t run_id() const { return run_; }
 
  private:
@@ -122,6 +131,7 @@ class RemoteRobot : public robot::CommandPort {
     bool dead = false;
     std::string why;
     std::uint64_t outstanding = 0;  // the command it is carrying out (0: none)
+    std::set<std::uint64_t> open;   // the commands sent to it that no event has answered yet
   };
   enum class Wait { Done, Timeout, LinkLost };
   template <class Done, class Resend>
@@ -134,6 +144,9 @@ class RemoteRobot : public robot::CommandPort {
   void fail(const Peer& p, std::uint64_t request, const std::string& reason);
   void deliver(const robot::Event& e);
   void lose_link();
+  void claim();          // in start(): every component for this run
+  void release();        // the run has ended: another may claim the components
+  bool from_claimed(const std::string& component, const std::string& node, const std::string& topic);  // under the lock
 
   RemoteOptions options_;
   Topics topics_;
@@ -144,8 +157,15 @@ class RemoteRobot : public robot::CommandPort {
   // Filled by the network thread, under mutex_.
   mutable std::mutex mutex_;
   std::condition_variable arrived_;
-  std::map<std::uint64_t, ReplyMessage> replies_;
-  std::map<std::string, TickMessage, std::less<>> ticks_;
+  std::map<std::string, std::uint64_t, std::less<>> awaiting_;  // component -> the request id awaited
+  std::map<std::string, ReplyMessage, std::less<>> replies_;     // component -> its reply to it
+  std::map<std::string, std::string, std::less<>> nodes_;        // component -> the copy that claimed it
+  std::uint64_t tick_awaited_ = 0;
+  std::map<std::string, TickMessage, std::less<>> ticks_;        // component -> its answer to tick_awaited_
+  std::map<std::string, std::string, std::less<>> tick_payloads_;
+  std::map<std::string, std::uint64_t, std::less<>> last_reply_;  // component -> the last request id answered
+  std::atomic<std::uint64_t> next_request_{1};
+  std::atomic<bool> claimed_{false};
   std::map<std::string, std::string, std::less<>> availability_;
   std::vector<std::pair<std::string, bool>> doors_;
   std::uint64_t dropped_ = 0;
@@ -156,7 +176,6 @@ class RemoteRobot : public robot::CommandPort {
   robot::EventSink forward_;
   robot::Duration now_{0};
   std::uint64_t tick_ = 0;
-  std::uint64_t next_request_ = 1;
   WorldState changes_;  // to send with the next tick
   std::vector<robot::Event> failures_;  // made up for dead components, delivered at the next advance
   bool bumper_pressed_ = false;

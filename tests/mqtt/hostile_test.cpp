@@ -99,7 +99,8 @@ std::vector<std::string> nasty_payloads(std::uint64_t run, std::uint64_t tick, s
 
 TEST_F(Hostile, MalformedDeepAndHugePayloadsOnEveryTopicCrashNothing) {
   Outcome local = in_process();
-  RemoteRobot robot(world_, options());
+  auto robot_ptr = std::make_unique<RemoteRobot>(world_, options());
+  RemoteRobot& robot = *robot_ptr;
   robot.start();
   Client hostile(parse_broker_url(broker_->url()), unique_client_id("hostile"));
   hostile.start();
@@ -126,6 +127,7 @@ TEST_F(Hostile, MalformedDeepAndHugePayloadsOnEveryTopicCrashNothing) {
   // The component processes are still serving, and said what they dropped (the first ten).
   std::string log = component_log();
   EXPECT_NE(log.find("nested deeper than " + std::to_string(kMaxJsonDepth) + " levels"), std::string::npos) << log;
+  robot_ptr.reset();  // the run ends; the same components serve the next
   RemoteRobot again(world_, options());
   EXPECT_NO_THROW(again.start());
 }

@@ -43,17 +43,28 @@ TEST(Messages, RoundTrip) {
   EXPECT_EQ(back.run, 7u);
   EXPECT_EQ(robot::command_text(back.command), robot::command_text(c));
 
-  TickMessage t{7, 12, {{"Base_MoveFailed", {{"reason", std::string("door \"hall\" closed")}, {"x", 1.25}}, 42}}, {}};
+  TickMessage t{7, 12, {{"Base_MoveFailed", {{"reason", std::string("door \"hall\" closed")}, {"x", 1.25}}, 42}}, {}, "n1"};
   t.world["base.waypoint"] = "\"pt2\"";
   TickMessage tb = decode_tick(encode(t));
   ASSERT_EQ(tb.events.size(), 1u);
   EXPECT_EQ(robot::event_text(tb.events[0]), robot::event_text(t.events[0]));
   EXPECT_EQ(std::get<double>(tb.events[0].fields.at("x")), 1.25);
   EXPECT_EQ(tb.world, t.world);
+  EXPECT_EQ(tb.node, "n1");
 
-  ReplyMessage r = decode_reply(encode(ReplyMessage{7, 42, false, "arm.move: argument 'position' is missing"}));
+  ReplyMessage r = decode_reply(encode(ReplyMessage{7, 42, false, "arm.move: argument 'position' is missing", "n1"}));
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.error, "arm.move: argument 'position' is missing");
+  EXPECT_EQ(r.node, "n1");
+
+  ExecutorState x = decode_executor(encode(ExecutorState{7, true}));
+  EXPECT_EQ(x.run, 7u);
+  EXPECT_TRUE(x.active);
+  ProbeMessage pm = decode_probe(encode(ProbeMessage{"n2", true}));
+  EXPECT_EQ(pm.node, "n2");
+  EXPECT_TRUE(pm.serving);
+  EXPECT_THROW(decode_probe(R"({"node":"","serving":true})"), ProtocolError);
+  EXPECT_THROW(decode_executor(R"({"run":-1,"active":true})"), ProtocolError);
 
   ClockMessage k{7, 3, std::chrono::milliseconds(30), true, {{"door.hall", "false"}}};
   ClockMessage kb = decode_clock(encode(k));
@@ -75,7 +86,7 @@ TEST(Messages, MalformedPayloadsAreProtocolErrors) {
   EXPECT_THROW(decode_clock(R"({"run":1,"tick":2,"t_ns":-5})"), ProtocolError);
   EXPECT_THROW(decode_reply(R"({"run":1,"id":2})"), ProtocolError);
   // Every prefix of a valid message is refused, never a crash.
-  std::string good = encode(TickMessage{1, 2, {{"E", {{"a", std::string("b")}}, 3}}, {{"gripper.open", "true"}}});
+  std::string good = encode(TickMessage{1, 2, {{"E", {{"a", std::string("b")}}, 3}}, {{"gripper.open", "true"}}, "n1"});
   for (std::size_t n = 0; n < good.size(); ++n) EXPECT_THROW(decode_tick(good.substr(0, n)), ProtocolError) << n;
 }
 

@@ -105,11 +105,13 @@ TEST_F(Remote, SeedScenarioWithEachComponentInItsOwnProcessIsAsInProcess) {
 TEST_F(Remote, AllComponentsInOneProcessIsAsInProcess) {
   Outcome local = in_process();
   start_components({"base,arm,gripper,camera,display"});
-  RemoteRobot robot(world_, options());
-  robot.start();
-  Outcome remote = testing::run_scenario(testing::table2_scenario(), robot);
-  EXPECT_EQ(remote.states, local.states);
-  EXPECT_EQ(remote.facts, local.facts);
+  {
+    RemoteRobot robot(world_, options());
+    robot.start();
+    Outcome remote = testing::run_scenario(testing::table2_scenario(), robot);
+    EXPECT_EQ(remote.states, local.states);
+    EXPECT_EQ(remote.facts, local.facts);
+  }  // the run ends: the components are free again
 
   // A second mission on the same components starts again from the world file's world.
   RemoteRobot again(world_, options());
@@ -235,7 +237,8 @@ TEST_F(Remote, RepeatedCommandIsAnsweredAgainNotExecutedTwice) {
     for (int i = 0; i < 500 && !pred(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     return pred();
   };
-  ASSERT_TRUE(until([&] { return probe.connected() && node.connected(); }));
+  ASSERT_TRUE(until([&] { return probe.connected() && node.serving(); }));
+  probe.publish(prefix_ + "/arm/command", encode(CommandMessage{99, {"arm", kClaimVerb, {}, 0}}));
   robot::Command c{"arm", "move", {{"position", std::string("ptrt")}, {"rotation", std::string("rotrt")}}, 5};
   std::string payload = encode(CommandMessage{99, c});
   probe.publish(prefix_ + "/arm/command", payload);
@@ -243,15 +246,18 @@ TEST_F(Remote, RepeatedCommandIsAnsweredAgainNotExecutedTwice) {
   probe.publish(prefix_ + "/arm/command", "{garbage");
   ASSERT_TRUE(until([&] {
     std::lock_guard lock(m);
-    return replies.size() == 2;
+    return replies.size() == 3;
   }));
   ASSERT_TRUE(until([&] { return node.stats().malformed == 1; }));
   EXPECT_EQ(node.stats().commands_executed, 1u);
   EXPECT_EQ(node.stats().commands_repeated, 1u);
   EXPECT_EQ(node.executed(), std::vector<std::uint64_t>{5});
   std::lock_guard lock(m);
-  EXPECT_EQ(replies[0], replies[1]);
-  EXPECT_TRUE(decode_reply(replies[0]).ok);
+  EXPECT_TRUE(decode_reply(replies[0]).ok);  // the claim
+  EXPECT_EQ(decode_reply(replies[0]).id, 0u);
+  EXPECT_EQ(replies[1], replies[2]);
+  EXPECT_TRUE(decode_reply(replies[1]).ok);
+  EXPECT_EQ(decode_reply(replies[1]).node, node.node());
 }
 
 TEST(RemoteAuth, UsernameAndPassword) {
@@ -261,10 +267,10 @@ TEST(RemoteAuth, UsernameAndPassword) {
   no.broker = parse_broker_url(broker.url());
   no.broker.username = "robot";
   no.broker.password = "s3cret";
-  ComponentNode node(testing::hallway(), no);
+  world::World w = testing::hallway();  // outlives the node, which keeps a reference to it
+  ComponentNode node(w, no);
   node.start();
 
-  world::World w = testing::hallway();
   RemoteOptions bad;
   bad.broker = parse_broker_url(broker.url());
   bad.broker.username = "robot";
