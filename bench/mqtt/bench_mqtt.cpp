@@ -1,9 +1,12 @@
 // Round trips through a real MQTT broker on loopback: a command and its reply (RemoteRobot::send
 // up to the component's acceptance), and one tick of the shared clock answered by 1 and by 5
 // components. Starts its own Mosquitto on a free port (or uses --broker URL) and serves the
-// components from this process, each on its own connection as `midas component` does.
+// components from this process, each on its own connection as `midas component` does. With its
+// own broker, also the time to resume after a broker restart: from the signal (SIGTERM, as a
+// service manager stops it, or SIGKILL) until the next tick is answered by all 5 components, the
+// broker started again at once on the same port.
 //
-//   build/bench/mqtt/bench_mqtt [--count N] [--broker mqtt://HOST:PORT]
+//   build/bench/mqtt/bench_mqtt [--count N] [--restarts N] [--broker mqtt://HOST:PORT]
 #include <netinet/in.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -75,38 +78,57 @@ void print(const std::vector<Row>& rows) {
 
 double micros(Clock::duration d) { return std::chrono::duration<double, std::micro>(d).count(); }
 
+pid_t start_broker(const std::string& conf, int port) {
+  pid_t pid = ::fork();
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    std::freopen("/dev/null", "w", stderr);
+    ::execl("/usr/sbin/mosquitto", "mosquitto", "-c", conf.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Until it listens.
+  for (int i = 0; i < 1000; ++i) {
+    int s = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = htons(static_cast<std::uint16_t>(port));
+    bool up = ::connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+    ::close(s);
+    if (up) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return pid;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int count = 2000;
+  int restarts = 5;
   std::string url;
   for (int i = 1; i + 1 < argc; i += 2) {
     std::string a = argv[i];
     if (a == "--count") count = std::max(10, std::atoi(argv[i + 1]));
+    else if (a == "--restarts") restarts = std::max(0, std::atoi(argv[i + 1]));
     else if (a == "--broker") url = argv[i + 1];
   }
   pid_t broker = -1;
+  int port = 0;
   std::filesystem::path dir;
+  std::string conf;
   if (url.empty()) {
     if (::access("/usr/sbin/mosquitto", X_OK) != 0) {
       std::fprintf(stderr, "bench_mqtt: no /usr/sbin/mosquitto (scripts/setup installs it), and no --broker given\n");
       return 1;
     }
-    int port = free_port();
+    port = free_port();
     dir = std::filesystem::temp_directory_path() / ("midas-bench-mqtt-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
-    std::ofstream(dir / "mosquitto.conf") << "listener " << port
-                                          << " 127.0.0.1\npersistence false\nset_tcp_nodelay true\nallow_anonymous true\n";
-    broker = ::fork();
-    if (broker == 0) {
-      ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-      std::freopen("/dev/null", "w", stderr);
-      std::string conf = (dir / "mosquitto.conf").string();
-      ::execl("/usr/sbin/mosquitto", "mosquitto", "-c", conf.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
+    conf = (dir / "mosquitto.conf").string();
+    std::ofstream(conf) << "listener " << port << " 127.0.0.1\npersistence false\nset_tcp_nodelay true\nallow_anonymous true\n";
+    broker = start_broker(conf, port);
     url = "mqtt://127.0.0.1:" + std::to_string(port);
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
   }
 
   world::World w = small_world();
@@ -157,6 +179,20 @@ int main(int argc, char** argv) {
       tick.us.push_back(micros(Clock::now() - t0));
     }
     rows.push_back(tick);
+    // A broker restart between two ticks: the signal, the broker started again, the next tick.
+    std::vector<Row> resumes = {{"resume after a broker restart, SIGTERM", {}}, {"resume after a broker restart, SIGKILL", {}}};
+    for (int i = 0; broker > 0 && i < restarts; ++i)
+      for (int k = 0; k < 2; ++k) {
+        auto t0 = Clock::now();
+        ::kill(broker, k == 0 ? SIGTERM : SIGKILL);
+        ::waitpid(broker, nullptr, 0);
+        broker = start_broker(conf, port);
+        robot.advance(std::chrono::milliseconds(10 * (count + 2 * i + k + 1)));
+        resumes[static_cast<std::size_t>(k)].us.push_back(micros(Clock::now() - t0));
+      }
+    if (!robot.dead_components().empty() || robot.link_lost())
+      std::fprintf(stderr, "bench_mqtt: a restart was taken for a death or a lost link\n");
+    if (broker > 0 && restarts > 0) rows.insert(rows.end(), resumes.begin(), resumes.end());
     node.stop();
   }
   print(rows);

@@ -4,6 +4,7 @@
 #include <mqtt_protocol.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cerrno>
@@ -189,8 +190,8 @@ void Client::handle_log(Client& c, int level, const char* text) {
   c.set_fatal("TLS handshake with the MQTT broker at " + where + " failed: " + e.reason + (hint.empty() ? "" : " (" + hint + ")"));
 }
 
-void Client::handle_message(Client& c, const std::string& topic, const std::string& payload) {
-  if (c.on_message_) c.on_message_(topic, payload);
+void Client::handle_message(Client& c, const std::string& topic, const std::string& payload, bool retained) {
+  if (c.on_message_) c.on_message_(topic, payload, retained);
 }
 
 void Client::start() {
@@ -218,7 +219,7 @@ void Client::start() {
   }
   mosquitto_message_callback_set(m, [](mosquitto*, void* self, const mosquitto_message* msg) {
     std::string payload(static_cast<const char*>(msg->payload), static_cast<std::size_t>(msg->payloadlen));
-    handle_message(*static_cast<Client*>(self), msg->topic, payload);
+    handle_message(*static_cast<Client*>(self), msg->topic, payload, msg->retain);
   });
   int rc = MOSQ_ERR_SUCCESS;
   if (will_) {
@@ -258,19 +259,26 @@ void Client::start() {
 void Client::run_network() {
   mosquitto* m = native_->mosq;
   bool linked = attempt(true);  // a connection, or its CONNACK awaited
+  // After a loss the first attempts come sooner (0.1, 0.2, 0.4, 0.8 s), then every
+  // reconnect_delay_s: a broker restarted by its service manager is back within a second.
+  auto delay = std::chrono::milliseconds(100);
+  const auto longest = std::chrono::milliseconds(1000 * broker_.reconnect_delay_s);
   while (true) {
     if (linked) {
       // After stop(), only as long as the DISCONNECT is on its way out.
       if (native_->stopping && !connected_) return;
-      if (mosquitto_loop(m, 1000, 1) == MOSQ_ERR_SUCCESS) continue;
+      if (mosquitto_loop(m, 1000, 1) == MOSQ_ERR_SUCCESS) {
+        if (connected_) delay = std::chrono::milliseconds(100);
+        continue;
+      }
       linked = false;  // lost, refused, or ended by stop()
     }
     {
       std::unique_lock lock(native_->stop_mutex);
       if (native_->stopping || !fatal_error().empty()) return;
-      native_->stop_requested.wait_for(lock, std::chrono::seconds(broker_.reconnect_delay_s),
-                                       [&] { return native_->stopping.load(); });
+      native_->stop_requested.wait_for(lock, std::min(delay, longest), [&] { return native_->stopping.load(); });
       if (native_->stopping) return;
+      delay *= 2;
     }
     linked = attempt(false);
   }

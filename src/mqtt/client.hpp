@@ -24,6 +24,9 @@ struct Will {
 class Client {
  public:
   using MessageFn = std::function<void(const std::string& topic, const std::string& payload)>;
+  // `retained`: a retained message the broker sent because of a (re)subscription, old news
+  // rather than something that just happened.
+  using RetainedMessageFn = std::function<void(const std::string& topic, const std::string& payload, bool retained)>;
   using ConnectFn = std::function<void()>;
 
   Client(const BrokerOptions& broker, std::string client_id, std::optional<Will> will = std::nullopt);
@@ -32,7 +35,10 @@ class Client {
   Client& operator=(const Client&) = delete;
 
   // Set before start().
-  void on_message(MessageFn fn) { on_message_ = std::move(fn); }
+  void on_message(MessageFn fn) {
+    on_message_ = [fn = std::move(fn)](const std::string& t, const std::string& p, bool) { fn(t, p); };
+  }
+  void on_message(RetainedMessageFn fn) { on_message_ = std::move(fn); }
   void on_connect(ConnectFn fn) { on_connect_ = std::move(fn); }
   void subscribe(std::string topic_filter) { subscriptions_.push_back(std::move(topic_filter)); }
 
@@ -67,13 +73,13 @@ class Client {
   void run_network();
   bool attempt(bool first);  // one connection attempt; false: try again later
   void set_fatal(std::string text);
-  static void handle_message(Client& c, const std::string& topic, const std::string& payload);
+  static void handle_message(Client& c, const std::string& topic, const std::string& payload, bool retained);
 
   BrokerOptions broker_;
   std::string id_;
   std::optional<Will> will_;
   std::vector<std::string> subscriptions_;
-  MessageFn on_message_;
+  RetainedMessageFn on_message_;
   ConnectFn on_connect_;
   std::unique_ptr<Native> native_;
   std::atomic<bool> connected_{false};

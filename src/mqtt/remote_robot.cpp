@@ -56,7 +56,7 @@ RemoteRobot::RemoteRobot(const world::World& world, RemoteOptions options)
   client_->subscribe(options_.prefix + "/+/tick");
   client_->subscribe(options_.prefix + "/+/availability");
   client_->subscribe(options_.prefix + "/home/door/+");
-  client_->on_message([this](const std::string& t, const std::string& p) { on_message(t, p); });
+  client_->on_message([this](const std::string& t, const std::string& p, bool retained) { on_message(t, p, retained); });
   client_->on_connect([this] {
     // After a reconnection: the broker sent the will on its way down (or lost the retained state).
     if (claimed_) client_->publish(topics_.executor(), encode(ExecutorState{run_, true}), true);
@@ -95,7 +95,7 @@ void RemoteRobot::drop(const std::string& why) {
     *options_.log << "midas: dropped MQTT message #" << dropped_ << ": " << why << std::endl;
 }
 
-void RemoteRobot::on_message(const std::string& topic, const std::string& payload) {
+void RemoteRobot::on_message(const std::string& topic, const std::string& payload, bool retained) {
   std::lock_guard lock(mutex_);
   try {
     if (std::string c = topics_.component_of(topic, "reply"); !c.empty()) {
@@ -133,7 +133,7 @@ void RemoteRobot::on_message(const std::string& topic, const std::string& payloa
         }
       }
     } else if (std::string c = topics_.component_of(topic, "availability"); !c.empty()) {
-      availability_[c] = payload;
+      availability_[c] = {payload, !retained, client_->connections(), Clock::now()};
     } else if (std::string d = topics_.door_of(topic); !d.empty()) {
       if (std::optional<bool> open = decode_door(payload)) doors_.emplace_back(d, *open);
       else drop(topic + ": neither open nor closed");
@@ -152,7 +152,7 @@ void RemoteRobot::start() {
     std::vector<std::string> out;
     for (const Peer& p : peers_) {
       auto it = availability_.find(p.name);
-      if (it == availability_.end() || it->second != "online") out.push_back(p.name);
+      if (it == availability_.end() || it->second.state != "online") out.push_back(p.name);
     }
     return out;
   };
@@ -239,9 +239,17 @@ RemoteRobot::Peer* RemoteRobot::peer(const std::string& name) {
   return nullptr;
 }
 
+// A will is news of the component's death only if it came while this side was connected, and
+// this side's connection has stayed up since for offline_grace_s. A broker that shuts down sends
+// every client's will and then closes every connection, this side's too: what it said is then no
+// news of the components, whose liveness the resent tick asks again once the broker is back (a
+// component that does not answer it within answer_timeout_s is dead). A retained "offline",
+// received on subscribing, is old news too.
 bool RemoteRobot::offline(const std::string& component) const {
   auto it = availability_.find(component);
-  return it != availability_.end() && it->second == "offline";
+  if (it == availability_.end() || it->second.state != "offline" || !it->second.fresh) return false;
+  if (!client_->connected() || client_->connections() != it->second.connection) return false;
+  return Clock::now() - it->second.at >= seconds(options_.offline_grace_s);
 }
 
 std::vector<std::string> RemoteRobot::dead_components() const {

@@ -24,7 +24,8 @@
 // that component, an answer to the tick awaited, events naming a request that component is
 // carrying out; anything else is dropped, counted and logged (RemoteOptions::log).
 //
-// Failures: a component that goes offline (its last will) or does not answer a command or a tick
+// Failures: a component that goes offline (its last will, while this side's connection stays up
+// for offline_grace_s: not a broker shutting down) or does not answer a command or a tick
 // within answer_timeout_s is dead for the rest of the run; the command it was carrying out (or the
 // next one sent to it) ends with the component's failure event (Base_MoveFailed,
 // Manus_ArmCommandFailed, Camera_ObjectNotFound) and a reason. A broker that goes away is waited
@@ -62,6 +63,9 @@ struct RemoteOptions {
   double reconnect_timeout_s = 30;  // wall clock without the broker before the run stops
   double start_timeout_s = 10;      // for start(): the broker and every component online
   double resend_s = 0.5;            // an unanswered command or tick is sent again this often
+  // A component's "offline" (its last will) counts once this side's own connection has stayed up
+  // this long after it: a broker that shuts down (SIGTERM) publishes every client's will first.
+  double offline_grace_s = 1;
   // Where dropped messages are told (malformed, too deep or too large, stale, forged): the first
   // ten, then every thousandth with the count so far. Null: counted only (RemoteStats::dropped).
   std::ostream* log = &std::cerr;
@@ -136,7 +140,7 @@ class RemoteRobot : public robot::CommandPort {
   enum class Wait { Done, Timeout, LinkLost };
   template <class Done, class Resend>
   Wait wait(Done done, Resend resend);
-  void on_message(const std::string& topic, const std::string& payload);
+  void on_message(const std::string& topic, const std::string& payload, bool retained);
   void drop(const std::string& why);  // under the lock
   Peer* peer(const std::string& name);
   bool offline(const std::string& component) const;  // under the lock
@@ -166,7 +170,13 @@ class RemoteRobot : public robot::CommandPort {
   std::map<std::string, std::uint64_t, std::less<>> last_reply_;  // component -> the last request id answered
   std::atomic<std::uint64_t> next_request_{1};
   std::atomic<bool> claimed_{false};
-  std::map<std::string, std::string, std::less<>> availability_;
+  struct Availability {
+    std::string state;           // "online", "offline", or anything a stranger published
+    bool fresh = false;          // published while this side was connected, not a retained one
+    unsigned connection = 0;     // Client::connections() when it arrived
+    std::chrono::steady_clock::time_point at;
+  };
+  std::map<std::string, Availability, std::less<>> availability_;
   std::vector<std::pair<std::string, bool>> doors_;
   std::uint64_t dropped_ = 0;
 
