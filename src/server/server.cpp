@@ -8,6 +8,7 @@
 
 #include "common/diagnostic.hpp"
 #include "server/assets.hpp"
+#include "server/request_guard.hpp"
 #include "server/views.hpp"
 
 namespace midas::server {
@@ -56,47 +57,12 @@ std::string reason_of(const InputError& e) {
   return out.empty() ? e.what() : out;
 }
 
-// Constant-time comparison: the time taken does not tell how much of a guess was right.
-bool same_secret(std::string_view a, std::string_view b) {
-  unsigned char diff = a.size() == b.size() ? 0 : 1;
-  for (std::size_t i = 0; i < a.size(); ++i) diff |= static_cast<unsigned char>(a[i] ^ (i < b.size() ? b[i] : 0));
-  return diff == 0;
-}
-
-std::string cookie_value(const std::string& cookies, std::string_view name) {
-  std::size_t pos = 0;
-  while (pos < cookies.size()) {
-    std::size_t end = cookies.find(';', pos);
-    if (end == std::string::npos) end = cookies.size();
-    std::string_view part(cookies.data() + pos, end - pos);
-    while (!part.empty() && part.front() == ' ') part.remove_prefix(1);
-    if (part.size() > name.size() && part.substr(0, name.size()) == name && part[name.size()] == '=') {
-      return std::string(part.substr(name.size() + 1));
-    }
-    pos = end + 1;
-  }
-  return {};
-}
-
-// The host part of a Host header: "localhost:8080" -> "localhost", "[::1]:80" -> "::1".
-std::string host_of(const std::string& header) {
-  if (!header.empty() && header.front() == '[') {
-    auto close = header.find(']');
-    return close == std::string::npos ? header : header.substr(1, close - 1);
-  }
-  return header.substr(0, header.find(':'));
-}
-
 bool is_json_body(const httplib::Request& req) {
   const std::string type = req.get_header_value("Content-Type");
   return type.rfind("application/json", 0) == 0;
 }
 
 }  // namespace
-
-bool is_loopback(std::string_view host) {
-  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
-}
 
 std::string make_token() {
   std::random_device random;
@@ -208,16 +174,24 @@ void Server::routes() {
                          {"Referrer-Policy", "no-referrer"},
                          {"X-Frame-Options", "DENY"}});
 
-  // Every request: the token when one is set; otherwise, on loopback, a loopback Host header, so
-  // that a web site the person visits cannot reach the robot by rebinding its own name.
+  // Every request: the token when one is set; otherwise a Host header that names this server
+  // exactly, so that a web site the person visits cannot reach the robot by rebinding its own
+  // name to 127.0.0.1. And in both modes, a request that changes something must come from the
+  // page's own origin (or from no page at all: curl), not from another site's (CSRF).
   s.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    if (options_.token.empty()) {
-      if (!is_loopback(host_of(req.get_header_value("Host")))) {
-        send_error(res, 403, "requests must name a loopback host (127.0.0.1 or localhost)");
-        return httplib::Server::HandlerResponse::Handled;
-      }
-      return httplib::Server::HandlerResponse::Unhandled;
+    const std::string host = req.get_header_value("Host");
+    if (options_.token.empty() && !host_names_this_server(host, options_.host, port_)) {
+      send_error(res, 403, "requests must name this server as 127.0.0.1:" + std::to_string(port_) +
+                               " or localhost:" + std::to_string(port_));
+      return httplib::Server::HandlerResponse::Handled;
     }
+    if (req.method != "GET" && req.method != "HEAD" &&
+        !origin_is_own(req.get_header_value("Origin"), req.has_header("Origin"), host)) {
+      send_error(res, 403, "a request from another site's page (Origin " + req.get_header_value("Origin") +
+                               ") is refused");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    if (options_.token.empty()) return httplib::Server::HandlerResponse::Unhandled;
     std::string given;
     const std::string auth = req.get_header_value("Authorization");
     if (auth.rfind("Bearer ", 0) == 0) given = auth.substr(7);

@@ -16,6 +16,7 @@
 
 #include "server/live_mission.hpp"
 #include "server/mission_backend.hpp"
+#include "server/request_guard.hpp"
 
 namespace midas::server {
 
@@ -33,8 +34,6 @@ struct ServerOptions {
   int max_streams = 8;          // concurrent /api/events streams
 };
 
-// 127.0.0.0/8, ::1 and "localhost".
-bool is_loopback(std::string_view host);
 // 32 hex digits from the system's random device.
 std::string make_token();
 

@@ -44,6 +44,10 @@ httplib::Result submit(httplib::Client& c, const std::string& goal) {
   return c.Post("/api/missions", json{{"goal", goal}}.dump(), "application/json");
 }
 
+httplib::Result submit_from(httplib::Client& c, const std::string& goal, const httplib::Headers& headers) {
+  return c.Post("/api/missions", headers, json{{"goal", goal}}.dump(), "application/json");
+}
+
 // Polls the status until the mission has finished; bounded, so that a hang fails the test.
 json wait_finished(httplib::Client& c) {
   for (int i = 0; i < 6000; ++i) {
@@ -173,13 +177,64 @@ TEST(ServerApi, OffLoopbackATokenIsMadeUp) {
   EXPECT_FALSE(midas::server::is_loopback("192.168.1.2"));
 }
 
-TEST(ServerApi, WithoutTokenOnlyLoopbackHostNamesAreServed) {
+TEST(ServerApi, WithoutTokenOnlyTheExactLoopbackNamesWithThePortAreServed) {
   Running s(1000);
   auto c = s.client();
-  auto r = c.Get("/api/status", {{"Host", "evil.example:8080"}});
-  ASSERT_TRUE(r);
+  const std::string port = ":" + std::to_string(s.port);
+  // DNS rebinding: a site's name pointed at 127.0.0.1 reaches the server with its own Host.
+  for (const std::string& host : std::vector<std::string>{"evil.example" + port, "127.evil.example" + port,
+                                                          "127.evil.example", "127.0.0.1.evil.example" + port,
+                                                          "localhost", "localhost:1", ""}) {
+    auto r = c.Get("/api/status", {{"Host", host}});
+    ASSERT_TRUE(r) << host;
+    EXPECT_EQ(r->status, 403) << host;
+    r = submit_from(c, "bring migralgine to the person", {{"Host", host}});
+    EXPECT_EQ(r->status, 403) << host;
+  }
+  EXPECT_EQ(s.mission.runs(), 0);
+  for (const std::string& host : std::vector<std::string>{"localhost" + port, "127.0.0.1" + port, "[::1]" + port}) {
+    auto r = c.Get("/api/status", {{"Host", host}});
+    ASSERT_TRUE(r) << host;
+    EXPECT_EQ(r->status, 200) << host;
+  }
+}
+
+TEST(ServerApi, AStateChangeFromAnotherSitesPageIsRefused) {
+  Running s(5);
+  auto c = s.client();
+  const std::string own = "http://127.0.0.1:" + std::to_string(s.port);
+  for (const std::string& origin :
+       std::vector<std::string>{"http://evil.example", "null", "http://localhost:" + std::to_string(s.port)}) {
+    auto r = submit_from(c, "bring migralgine to the person", {{"Origin", origin}});
+    ASSERT_TRUE(r) << origin;
+    EXPECT_EQ(r->status, 403) << origin;
+    EXPECT_NE(body_of(r)["error"].get<std::string>().find("another site"), std::string::npos);
+    r = c.Post("/api/stop", {{"Origin", origin}}, "", "application/json");
+    EXPECT_EQ(r->status, 403) << origin;
+  }
+  EXPECT_EQ(s.mission.runs(), 0);
+  // Reading is not a change: a foreign page cannot read the answer anyway (no CORS headers).
+  EXPECT_EQ(c.Get("/api/status", {{"Origin", "http://evil.example"}})->status, 200);
+  // The page's own origin starts a mission and stops it; so does a request from no page.
+  auto r = submit_from(c, "bring migralgine to the person", {{"Origin", own}});
+  ASSERT_EQ(r->status, 202) << r->body;
+  r = c.Post("/api/stop", {{"Origin", own}}, "", "application/json");
+  ASSERT_EQ(r->status, 200);
+  EXPECT_EQ(body_of(r)["stopped"], true);
+  wait_finished(c);
+  EXPECT_EQ(c.Post("/api/stop", "", "application/json")->status, 200);
+}
+
+TEST(ServerApi, WithATokenAnyHostButStillOnlyTheOwnOrigin) {
+  ServerOptions o;
+  o.token = "s3cret";
+  Running s(1000, o);
+  auto c = s.client();
+  c.set_bearer_token_auth("s3cret");
+  EXPECT_EQ(c.Get("/api/status", {{"Host", "robot.home:8080"}})->status, 200);
+  auto r = c.Post("/api/stop", {{"Host", "robot.home:8080"}, {"Origin", "http://evil.example"}}, "", "application/json");
   EXPECT_EQ(r->status, 403);
-  r = c.Get("/api/status", {{"Host", "localhost:8080"}});
+  r = c.Post("/api/stop", {{"Host", "robot.home:8080"}, {"Origin", "https://robot.home:8080"}}, "", "application/json");
   EXPECT_EQ(r->status, 200);
 }
 
