@@ -2,7 +2,11 @@
 
 #include <httplib.h>
 
+#include <sys/socket.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <stdexcept>
 
@@ -85,6 +89,13 @@ Server::~Server() { stop(); }
 
 int Server::bind() {
   auto& s = http_->server;
+  // cpp-httplib sets SO_REUSEPORT, with which a second server binds the same port and the
+  // kernel splits the connections (stops included) between the two: only SO_REUSEADDR.
+  s.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
+  errno = 0;
   if (options_.port == 0) {
     port_ = s.bind_to_any_port(options_.host);
   } else if (s.bind_to_port(options_.host, options_.port)) {
@@ -93,7 +104,14 @@ int Server::bind() {
     port_ = -1;
   }
   if (port_ <= 0) {
-    throw std::runtime_error("cannot listen on " + options_.host + ":" + std::to_string(options_.port));
+    const int why = errno;
+    std::string reason = "cannot listen on " + options_.host + ":" + std::to_string(options_.port);
+    if (why == EADDRINUSE) {
+      reason += ": address already in use (another midas serve, or another program, listens there)";
+    } else if (why != 0) {
+      reason += std::string(": ") + std::strerror(why);
+    }
+    throw std::runtime_error(reason);
   }
   return port_;
 }

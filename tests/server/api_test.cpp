@@ -238,6 +238,24 @@ TEST(ServerApi, WithATokenAnyHostButStillOnlyTheOwnOrigin) {
   EXPECT_EQ(r->status, 200);
 }
 
+// Two servers on one port would split the requests, stops included, between them at random.
+TEST(ServerApi, ASecondServerOnTheSamePortFailsWithTheReason) {
+  Running first(1000);
+  MissionDouble mission(1000);
+  ServerOptions o;
+  o.port = first.port;
+  Server second(mission, o);
+  try {
+    second.bind();
+    FAIL() << "a second server listens on port " << first.port;
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("in use"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(std::to_string(first.port)), std::string::npos) << e.what();
+  }
+  auto c = first.client();
+  EXPECT_EQ(c.Get("/api/status")->status, 200);
+}
+
 TEST(ServerApi, OnlyTheEmbeddedFilesAreServed) {
   Running s(1000);
   auto c = s.client();
