@@ -1,27 +1,21 @@
 #include "server/server.hpp"
 
-#include <httplib.h>
-
-#include <sys/socket.h>
-
-#include <cerrno>
+#include <condition_variable>
 #include <cstdio>
-#include <cstring>
+#include <deque>
+#include <functional>
+#include <map>
 #include <random>
 #include <stdexcept>
 
 #include "common/diagnostic.hpp"
 #include "server/assets.hpp"
-#include "server/request_guard.hpp"
+#include "server/net.hpp"
 #include "server/views.hpp"
 
 namespace midas::server {
 
 using nlohmann::json;
-
-struct Server::Http {
-  httplib::Server server;
-};
 
 struct SubmitAnswer {
   int status = 202;
@@ -32,14 +26,27 @@ namespace {
 
 constexpr std::size_t kMaxGoalLength = 500;
 
-void send_json(httplib::Response& res, int status, const json& body) {
-  res.status = status;
-  res.set_content(body.dump(), "application/json");
+// Every answer of the API carries these; the page's files also its Content-Security-Policy.
+void security_headers(net::Reply& r) {
+  r.headers.emplace_back("X-Content-Type-Options", "nosniff");
+  r.headers.emplace_back("Referrer-Policy", "no-referrer");
+  r.headers.emplace_back("X-Frame-Options", "DENY");
 }
 
-void send_error(httplib::Response& res, int status, const std::string& reason, json diagnostics = json::array()) {
-  send_json(res, status, {{"error", reason}, {"diagnostics", std::move(diagnostics)}});
+net::Reply json_reply(int status, const json& body) {
+  net::Reply r;
+  r.status = status;
+  r.body = body.dump();
+  security_headers(r);
+  r.headers.emplace_back("Cache-Control", "no-store");
+  return r;
 }
+
+net::Reply error_reply(int status, const std::string& reason, json diagnostics = json::array()) {
+  return json_reply(status, {{"error", reason}, {"diagnostics", std::move(diagnostics)}});
+}
+
+net::Handler::Decision answer(net::Reply r) { return {net::Handler::Next::Answer, std::move(r)}; }
 
 json diagnostics_json(const InputError& e) {
   json out = json::array();
@@ -61,12 +68,300 @@ std::string reason_of(const InputError& e) {
   return out.empty() ? e.what() : out;
 }
 
-bool is_json_body(const httplib::Request& req) {
-  const std::string type = req.get_header_value("Content-Type");
-  return type.rfind("application/json", 0) == 0;
+// A few threads for the work that waits (a goal's planning, up to plan_wait): never the
+// network thread's.
+class Workers {
+ public:
+  explicit Workers(int n) {
+    for (int i = 0; i < n; ++i) threads_.emplace_back([this] { loop(); });
+  }
+  ~Workers() { stop(); }
+  void push(std::function<void()> job) {
+    {
+      std::lock_guard lock(mutex_);
+      jobs_.push_back(std::move(job));
+    }
+    ready_.notify_one();
+  }
+  void stop() {
+    {
+      std::lock_guard lock(mutex_);
+      stopping_ = true;
+    }
+    ready_.notify_all();
+    for (auto& t : threads_) {
+      if (t.joinable()) t.join();
+    }
+  }
+
+ private:
+  void loop() {
+    for (;;) {
+      std::function<void()> job;
+      {
+        std::unique_lock lock(mutex_);
+        ready_.wait(lock, [&] { return stopping_ || !jobs_.empty(); });
+        if (jobs_.empty()) return;
+        job = std::move(jobs_.front());
+        jobs_.pop_front();
+      }
+      job();
+    }
+  }
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<std::function<void()>> jobs_;
+  bool stopping_ = false;
+  std::vector<std::thread> threads_;
+};
+
+// A live view's text for one event, and for the world.
+std::string event_text(net::View::Kind kind, const LiveEvent& e) {
+  if (kind == net::View::Kind::EventStream) {
+    return "id: " + std::to_string(e.id) + "\nevent: " + e.type + "\ndata: " + e.data.dump() + "\n\n";
+  }
+  return json{{"type", e.type}, {"id", e.id}, {"data", e.data}}.dump();
+}
+
+std::string world_text(net::View::Kind kind, const json& world) {
+  if (kind == net::View::Kind::EventStream) return "event: world\ndata: " + world.dump() + "\n\n";
+  return json{{"type", "world"}, {"data", world}}.dump();
 }
 
 }  // namespace
+
+// The server's side of the network: what each request gets, and the live views.
+struct Server::Http : net::Handler {
+  explicit Http(Server& s)
+      : server(s),
+        listener(*this, net::ListenerOptions{s.options_.max_body_bytes, 8 * 1024, s.options_.max_connections,
+                                             s.options_.request_timeout_s}),
+        workers(2) {}
+
+  Decision head(const net::Request& req) override;
+  void request(net::Request req, std::function<void(net::Reply)> respond) override;
+  void view_opened(const std::shared_ptr<net::View>& view, const net::Request& req) override;
+  void view_message(const std::shared_ptr<net::View>& view, std::string_view text) override;
+  void view_closed(net::View& view) override;
+
+  // Who may ask: nullopt when the request may go on, else the refusal.
+  std::optional<net::Reply> refusal(const net::Request& req, bool changes_state) const;
+  Decision open_view(const net::Request& req, Next kind);
+  std::optional<std::uint64_t> first_event(const net::Request& req) const;
+  json stop();
+  void broadcast();
+
+  struct ViewState {
+    std::weak_ptr<net::View> view;
+    std::uint64_t sent = 0;           // the last event id sent
+    std::uint64_t world_version = 0;  // of the last world sent
+  };
+  // Sends the events after st.sent and the world when newer; the views' lock is held.
+  static void deliver(ViewState& st, net::View& view, const PendingUpdates& u);
+
+  Server& server;
+  net::Listener listener;
+  Workers workers;
+  std::mutex views_mutex;
+  std::map<const net::View*, ViewState> views;
+  std::thread broadcaster;
+};
+
+std::optional<net::Reply> Server::Http::refusal(const net::Request& req, bool changes_state) const {
+  const auto& options = server.options_;
+  const std::string host = req.header_or("Host");
+  // Without a token, the Host must name this server exactly, so that a web site the person
+  // visits cannot reach the robot by rebinding its own name to 127.0.0.1.
+  if (options.token.empty() && !host_names_this_server(host, options.host, server.port_)) {
+    const std::string port = std::to_string(server.port_);
+    return error_reply(403, "requests must name this server as 127.0.0.1:" + port + " or localhost:" + port);
+  }
+  // In both modes, what changes something comes from the page's own origin or from no page at
+  // all (curl), not from another site's page (CSRF, and WebSockets know no same-origin policy).
+  const auto origin = req.header("Origin");
+  if (changes_state && !origin_is_own(origin.value_or(""), origin.has_value(), host)) {
+    return error_reply(403, "a request from another site's page (Origin " + origin.value_or("") + ") is refused");
+  }
+  if (options.token.empty()) return std::nullopt;
+  std::string given;
+  const std::string auth = req.header_or("Authorization");
+  if (auth.rfind("Bearer ", 0) == 0) given = auth.substr(7);
+  if (given.empty()) given = req.param("token").value_or("");
+  if (given.empty()) given = cookie_value(req.header_or("Cookie"), "midas_token");
+  if (!same_secret(given, options.token)) {
+    return error_reply(401, "this server needs its token: open the address printed at its start (?token=...)");
+  }
+  return std::nullopt;
+}
+
+json Server::Http::stop() {
+  const bool was_running = server.running_;
+  if (was_running) server.backend_.emergency_stop();
+  return {{"stopped", was_running}, {"mission", server.live_.mission_number()}};
+}
+
+std::optional<std::uint64_t> Server::Http::first_event(const net::Request& req) const {
+  std::string from = req.header_or("Last-Event-ID");
+  if (from.empty()) from = req.param("after").value_or("");
+  if (from.empty()) return server.live_.last_event_id();
+  if (from.find_first_not_of("0123456789") != std::string::npos || from.size() > 19) return std::nullopt;
+  return std::stoull(from);
+}
+
+net::Handler::Decision Server::Http::open_view(const net::Request& req, Next kind) {
+  if (!first_event(req)) return answer(error_reply(400, "after: expected an event id"));
+  std::lock_guard lock(views_mutex);
+  if (views.size() >= static_cast<std::size_t>(server.options_.max_views)) {
+    return answer(error_reply(503, "too many live views open"));
+  }
+  return {kind, {}};
+}
+
+net::Handler::Decision Server::Http::head(const net::Request& req) {
+  const bool get = req.method == "GET";
+  if (!get && req.method != "POST") return answer(error_reply(405, "only GET and POST are answered"));
+  // The live view's socket is opened by a GET but is a channel for the stop: it changes state.
+  if (auto no = refusal(req, !get || req.path == "/api/live")) return answer(std::move(*no));
+
+  net::Reply reply;
+  if (!get) {
+    // The emergency stop: at once, from the header; it needs no body (none is waited for).
+    if (req.path == "/api/stop") {
+      reply = json_reply(200, stop());
+    } else if (req.path == "/api/missions") {
+      if (req.header_or("Content-Type").rfind("application/json", 0) != 0) {
+        return answer(error_reply(415, "the body must be JSON (Content-Type: application/json)"));
+      }
+      return {Next::ReadBody, {}};
+    } else {
+      return answer(error_reply(404, "no such API route"));
+    }
+  } else if (req.path == "/api/live") {
+    return open_view(req, Next::OpenWebSocket);
+  } else if (req.path == "/api/events") {
+    return open_view(req, Next::OpenEventStream);
+  } else if (req.path == "/api/goals") {
+    reply = json_reply(200, goals_json(goal_choices(server.backend_.suggested_goals(), server.backend_.world()),
+                                       server.backend_.world()));
+  } else if (req.path == "/api/status") {
+    reply = json_reply(200, server.live_.status());
+  } else if (req.path == "/api/plan") {
+    json plan = server.live_.plan();
+    reply = plan.is_null() ? error_reply(404, "no plan yet") : json_reply(200, plan);
+  } else if (req.path == "/api/scenario") {
+    json sc = server.live_.scenario();
+    reply = sc.is_null() ? error_reply(404, "no scenario yet") : json_reply(200, sc);
+  } else if (req.path == "/api/trace") {
+    reply = json_reply(200, server.live_.trace());
+  } else if (req.path == "/api/world") {
+    json w = world_json(server.backend_.world());
+    w["live"] = server.live_.live_world();
+    reply = json_reply(200, w);
+  } else if (req.path.rfind("/api/", 0) == 0 || req.path == "/api") {
+    reply = error_reply(404, "no such API route");
+  } else if (const Asset* a = find_asset(req.path)) {
+    // The page: only the embedded files, looked up by their exact path; nothing is read from disk.
+    reply.status = 200;
+    reply.content_type = std::string(a->content_type);
+    reply.body = std::string(a->body);
+    security_headers(reply);
+    reply.headers.emplace_back("Content-Security-Policy",
+                               "default-src 'self'; img-src 'self' data:; style-src 'self'; script-src 'self'; "
+                               "connect-src 'self'; frame-ancestors 'none'");
+    reply.headers.emplace_back("Cache-Control", "no-cache");
+  } else {
+    reply = error_reply(404, "no such page");
+  }
+  // The page's own requests (scripts, styles, the live view) then carry the token as a cookie.
+  if (!server.options_.token.empty() && req.param("token")) {
+    reply.headers.emplace_back("Set-Cookie",
+                               "midas_token=" + server.options_.token + "; Path=/; HttpOnly; SameSite=Strict");
+  }
+  return answer(std::move(reply));
+}
+
+void Server::Http::request(net::Request req, std::function<void(net::Reply)> respond) {
+  // Only a goal (POST /api/missions) has a body to read.
+  json body = json::parse(req.body, nullptr, false);
+  if (body.is_discarded()) return respond(error_reply(400, "the body is not valid JSON"));
+  if (!body.is_object() || !body.contains("goal") || !body["goal"].is_string()) {
+    return respond(error_reply(400, "field goal: expected a string, as {\"goal\": \"bring migralgine to the person\"}"));
+  }
+  std::string goal = body["goal"];
+  if (goal.find_first_not_of(" \t\r\n") == std::string::npos) return respond(error_reply(422, "field goal: empty"));
+  if (goal.size() > kMaxGoalLength) {
+    return respond(error_reply(422, "field goal: longer than " + std::to_string(kMaxGoalLength) + " characters"));
+  }
+  workers.push([this, goal = std::move(goal), respond = std::move(respond)] {
+    SubmitAnswer a;
+    server.submit(goal, a);
+    respond(json_reply(a.status, a.body));
+  });
+}
+
+void Server::Http::deliver(ViewState& st, net::View& view, const PendingUpdates& u) {
+  for (const auto& e : u.events) {
+    if (e.id <= st.sent) continue;
+    view.send(event_text(view.kind(), e));
+    st.sent = e.id;
+  }
+  if (u.world_changed && u.world_version > st.world_version) {
+    view.send(world_text(view.kind(), u.world), true);
+    st.world_version = u.world_version;
+  }
+}
+
+void Server::Http::view_opened(const std::shared_ptr<net::View>& view, const net::Request& req) {
+  ViewState st{view, first_event(req).value_or(0), 0};
+  std::lock_guard lock(views_mutex);
+  // What happened since the view's first event, then (the broadcaster) what happens next.
+  deliver(st, *view, server.live_.updates_after(st.sent, 0, std::chrono::milliseconds(0)));
+  views[view.get()] = st;
+}
+
+void Server::Http::view_message(const std::shared_ptr<net::View>& view, std::string_view text) {
+  // The page sends the stop on its live view too: a path that needs no new connection.
+  json m = json::parse(text, nullptr, false);
+  if (m.is_object() && m.value("type", "") == "stop") {
+    view->send(json{{"type", "stopped"}, {"data", stop()}}.dump());
+  }
+}
+
+void Server::Http::view_closed(net::View& view) {
+  std::lock_guard lock(views_mutex);
+  views.erase(&view);
+}
+
+// One thread follows the mission and hands each view what it has not had, so that views cost
+// no thread; the world at most some twenty times a second.
+void Server::Http::broadcast() {
+  std::uint64_t after = server.live_.last_event_id();
+  std::uint64_t world_version = 0;
+  while (!server.stopping_) {
+    PendingUpdates u = server.live_.updates_after(after, world_version, std::chrono::seconds(10));
+    if (u.closed || server.stopping_) break;
+    {
+      std::lock_guard lock(views_mutex);
+      for (auto& [key, st] : views) {
+        auto view = st.view.lock();
+        if (!view) continue;
+        deliver(st, *view, u);
+        // Idle: a comment keeps an event stream open through proxies; a tick tells the page
+        // that the robot is still there (it says the connection is lost after a silence).
+        if (u.events.empty() && !u.world_changed) {
+          view->send(view->kind() == net::View::Kind::EventStream ? ": still here\n\n" : R"({"type":"tick"})");
+        }
+      }
+    }
+    if (!u.events.empty()) after = u.events.back().id;
+    world_version = u.world_version;
+    if (u.world_changed) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::lock_guard lock(views_mutex);
+  for (auto& [key, st] : views) {
+    if (auto view = st.view.lock()) view->close();
+  }
+}
 
 std::string make_token() {
   std::random_device random;
@@ -80,43 +375,20 @@ std::string make_token() {
 }
 
 Server::Server(MissionBackend& backend, ServerOptions options)
-    : backend_(backend), options_(std::move(options)), live_(backend.world()), http_(std::make_unique<Http>()) {
+    : backend_(backend), options_(std::move(options)), live_(backend.world()) {
   if (options_.token.empty() && !is_loopback(options_.host)) options_.token = make_token();
-  routes();
+  http_ = std::make_unique<Http>(*this);
 }
 
 Server::~Server() { stop(); }
 
 int Server::bind() {
-  auto& s = http_->server;
-  // cpp-httplib sets SO_REUSEPORT, with which a second server binds the same port and the
-  // kernel splits the connections (stops included) between the two: only SO_REUSEADDR.
-  s.set_socket_options([](socket_t sock) {
-    int yes = 1;
-    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
-  });
-  errno = 0;
-  if (options_.port == 0) {
-    port_ = s.bind_to_any_port(options_.host);
-  } else if (s.bind_to_port(options_.host, options_.port)) {
-    port_ = options_.port;
-  } else {
-    port_ = -1;
-  }
-  if (port_ <= 0) {
-    const int why = errno;
-    std::string reason = "cannot listen on " + options_.host + ":" + std::to_string(options_.port);
-    if (why == EADDRINUSE) {
-      reason += ": address already in use (another midas serve, or another program, listens there)";
-    } else if (why != 0) {
-      reason += std::string(": ") + std::strerror(why);
-    }
-    throw std::runtime_error(reason);
-  }
+  port_ = http_->listener.bind(options_.host, options_.port);
+  http_->broadcaster = std::thread([this] { http_->broadcast(); });
   return port_;
 }
 
-void Server::serve() { http_->server.listen_after_bind(); }
+void Server::serve() { http_->listener.run(); }
 
 int Server::start() {
   int port = bind();
@@ -132,7 +404,9 @@ void Server::stop() {
     std::lock_guard lock(runner_mutex_);
     if (runner_.joinable()) runner_.join();
   }
-  http_->server.stop();
+  if (http_->broadcaster.joinable()) http_->broadcaster.join();
+  http_->workers.stop();
+  http_->listener.stop();
   if (listener_.joinable()) listener_.join();
 }
 
@@ -177,159 +451,6 @@ void Server::submit(const std::string& goal, SubmitAnswer& answer) {
     return;
   }
   answer = {202, {{"mission", status["mission"]}, {"goal", goal}, {"phase", status["phase"]}, {"goal_pddl", status["goal_pddl"]}}};
-}
-
-void Server::routes() {
-  auto& s = http_->server;
-  s.set_payload_max_length(options_.max_body_bytes);
-  // Small answers: without this, Nagle's algorithm and delayed ACKs add 40 ms to each.
-  s.set_tcp_nodelay(true);
-  s.set_read_timeout(std::chrono::seconds(5));
-  s.set_keep_alive_timeout(5);
-  const auto threads = static_cast<std::size_t>(options_.max_streams) + 8;
-  s.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
-  s.set_default_headers({{"X-Content-Type-Options", "nosniff"},
-                         {"Referrer-Policy", "no-referrer"},
-                         {"X-Frame-Options", "DENY"}});
-
-  // Every request: the token when one is set; otherwise a Host header that names this server
-  // exactly, so that a web site the person visits cannot reach the robot by rebinding its own
-  // name to 127.0.0.1. And in both modes, a request that changes something must come from the
-  // page's own origin (or from no page at all: curl), not from another site's (CSRF).
-  s.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    const std::string host = req.get_header_value("Host");
-    if (options_.token.empty() && !host_names_this_server(host, options_.host, port_)) {
-      send_error(res, 403, "requests must name this server as 127.0.0.1:" + std::to_string(port_) +
-                               " or localhost:" + std::to_string(port_));
-      return httplib::Server::HandlerResponse::Handled;
-    }
-    if (req.method != "GET" && req.method != "HEAD" &&
-        !origin_is_own(req.get_header_value("Origin"), req.has_header("Origin"), host)) {
-      send_error(res, 403, "a request from another site's page (Origin " + req.get_header_value("Origin") +
-                               ") is refused");
-      return httplib::Server::HandlerResponse::Handled;
-    }
-    if (options_.token.empty()) return httplib::Server::HandlerResponse::Unhandled;
-    std::string given;
-    const std::string auth = req.get_header_value("Authorization");
-    if (auth.rfind("Bearer ", 0) == 0) given = auth.substr(7);
-    if (given.empty() && req.has_param("token")) given = req.get_param_value("token");
-    if (given.empty()) given = cookie_value(req.get_header_value("Cookie"), "midas_token");
-    if (!same_secret(given, options_.token)) {
-      send_error(res, 401, "this server needs its token: open the address printed at its start (?token=...)");
-      return httplib::Server::HandlerResponse::Handled;
-    }
-    // The page's own requests (scripts, styles) then carry it as a cookie.
-    if (req.has_param("token")) {
-      res.set_header("Set-Cookie", "midas_token=" + options_.token + "; Path=/; HttpOnly; SameSite=Strict");
-    }
-    return httplib::Server::HandlerResponse::Unhandled;
-  });
-  s.set_error_handler([](const httplib::Request&, httplib::Response& res) {
-    if (!res.body.empty()) return;
-    switch (res.status) {
-      case 413: send_error(res, 413, "the request body is too large"); break;
-      case 404: send_error(res, 404, "no such page"); break;
-      case 400: send_error(res, 400, "malformed request"); break;
-      default: send_error(res, res.status, "request failed"); break;
-    }
-  });
-  s.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
-    send_error(res, 500, "internal error");
-  });
-
-  s.Get("/api/goals", [this](const httplib::Request&, httplib::Response& res) {
-    send_json(res, 200, goals_json(goal_choices(backend_.suggested_goals(), backend_.world()), backend_.world()));
-  });
-  s.Post("/api/missions", [this](const httplib::Request& req, httplib::Response& res) {
-    if (!is_json_body(req)) return send_error(res, 415, "the body must be JSON (Content-Type: application/json)");
-    json body = json::parse(req.body, nullptr, false);
-    if (body.is_discarded()) return send_error(res, 400, "the body is not valid JSON");
-    if (!body.is_object() || !body.contains("goal") || !body["goal"].is_string()) {
-      return send_error(res, 400, "field goal: expected a string, as {\"goal\": \"bring migralgine to the person\"}");
-    }
-    const std::string goal = body["goal"];
-    if (goal.find_first_not_of(" \t\r\n") == std::string::npos) return send_error(res, 422, "field goal: empty");
-    if (goal.size() > kMaxGoalLength) {
-      return send_error(res, 422, "field goal: longer than " + std::to_string(kMaxGoalLength) + " characters");
-    }
-    SubmitAnswer answer;
-    submit(goal, answer);
-    send_json(res, answer.status, answer.body);
-  });
-  s.Get("/api/status", [this](const httplib::Request&, httplib::Response& res) { send_json(res, 200, live_.status()); });
-  s.Get("/api/plan", [this](const httplib::Request&, httplib::Response& res) {
-    json plan = live_.plan();
-    if (plan.is_null()) return send_error(res, 404, "no plan yet");
-    send_json(res, 200, plan);
-  });
-  s.Get("/api/scenario", [this](const httplib::Request&, httplib::Response& res) {
-    json sc = live_.scenario();
-    if (sc.is_null()) return send_error(res, 404, "no scenario yet");
-    send_json(res, 200, sc);
-  });
-  s.Get("/api/trace", [this](const httplib::Request&, httplib::Response& res) { send_json(res, 200, live_.trace()); });
-  s.Get("/api/world", [this](const httplib::Request&, httplib::Response& res) {
-    json w = world_json(backend_.world());
-    w["live"] = live_.live_world();
-    send_json(res, 200, w);
-  });
-  s.Post("/api/stop", [this](const httplib::Request&, httplib::Response& res) {
-    const bool was_running = running_;
-    if (was_running) backend_.emergency_stop();
-    send_json(res, 200, {{"stopped", was_running}, {"mission", live_.mission_number()}});
-  });
-  s.Get("/api/events", [this](const httplib::Request& req, httplib::Response& res) {
-    if (streams_.fetch_add(1) >= options_.max_streams) {
-      streams_.fetch_sub(1);
-      return send_error(res, 503, "too many live streams open");
-    }
-    std::uint64_t after = live_.last_event_id();
-    std::string from = req.get_header_value("Last-Event-ID");
-    if (from.empty() && req.has_param("after")) from = req.get_param_value("after");
-    if (!from.empty()) {
-      try {
-        after = std::stoull(from);
-      } catch (const std::exception&) {
-        streams_.fetch_sub(1);
-        return send_error(res, 400, "after: expected an event id");
-      }
-    }
-    res.set_header("Cache-Control", "no-store");
-    res.set_chunked_content_provider(
-        "text/event-stream",
-        [this, after, world_version = std::uint64_t{0}](std::size_t, httplib::DataSink& sink) mutable {
-          PendingUpdates u = live_.updates_after(after, world_version, std::chrono::seconds(10));
-          if (u.closed || stopping_) {
-            sink.done();
-            return true;
-          }
-          std::string out;
-          for (const auto& e : u.events) {
-            out += "id: " + std::to_string(e.id) + "\nevent: " + e.type + "\ndata: " + e.data.dump() + "\n\n";
-            after = e.id;
-          }
-          if (u.world_changed) out += "event: world\ndata: " + u.world.dump() + "\n\n";
-          world_version = u.world_version;
-          if (out.empty()) out = ": still here\n\n";
-          if (!sink.write(out.data(), out.size())) return false;
-          // A moving robot changes the world every tick: at most some twenty pictures a second.
-          std::this_thread::sleep_for(std::chrono::milliseconds(50));
-          return true;
-        },
-        [this](bool) { streams_.fetch_sub(1); });
-  });
-  s.Get("/api/.*", [](const httplib::Request&, httplib::Response& res) { send_error(res, 404, "no such API route"); });
-  // The page: only the embedded files, looked up by their exact path; nothing is read from disk.
-  s.Get(".*", [](const httplib::Request& req, httplib::Response& res) {
-    const Asset* a = find_asset(req.path);
-    if (!a) return send_error(res, 404, "no such page");
-    res.set_header("Content-Security-Policy",
-                   "default-src 'self'; img-src 'self' data:; style-src 'self'; script-src 'self'; "
-                   "connect-src 'self'; frame-ancestors 'none'");
-    res.set_header("Cache-Control", "no-cache");
-    res.set_content(std::string(a->body), std::string(a->content_type));
-  });
 }
 
 }  // namespace midas::server

@@ -1,6 +1,7 @@
 #pragma once
-// `midas serve`: the page and its JSON API over HTTP (docs/web.md). One mission object, one run
-// at a time on a thread of its own; a second goal submitted while one runs is refused (409).
+// `midas serve`: the page and its JSON API over HTTP, its live view over a WebSocket
+// (docs/web.md). One mission object, one run at a time on a thread of its own; a second goal
+// submitted while one runs is refused (409). The network is net::Listener's (Boost.Beast).
 //
 //   midas::server::Server server(backend, options);
 //   int port = server.bind();   // throws std::runtime_error when the address cannot be bound
@@ -31,7 +32,14 @@ struct ServerOptions {
   std::size_t max_body_bytes = 16 * 1024;
   // How long a submit waits for the plan before answering 202 with phase "planning".
   std::chrono::milliseconds plan_wait{std::chrono::seconds(10)};
-  int max_streams = 8;          // concurrent /api/events streams
+  // Live views open at once (the page's WebSockets and /api/events streams; 503 beyond). A
+  // view costs a socket, not a thread, and the stop never waits for one.
+  int max_views = 64;
+  // Open connections at most; beyond, the oldest that is not a live view is closed to make
+  // room (net::ListenerOptions).
+  std::size_t max_connections = 1000;
+  // How long a request's header and body may take, and a connection may stay idle.
+  int request_timeout_s = 5;
 };
 
 // 32 hex digits from the system's random device.
@@ -65,7 +73,6 @@ class Server {
   LiveMission live_;
   std::unique_ptr<Http> http_;
   int port_ = 0;
-  std::atomic<int> streams_{0};
   std::atomic<bool> stopping_{false};
   std::mutex runner_mutex_;
   std::thread runner_;

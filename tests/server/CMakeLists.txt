@@ -1,7 +1,9 @@
 # The server's API over real HTTP on an ephemeral loopback port, with a mission double; and
 # serve_double, the double behind a server on its own, for the browser tests (tests/web).
+# The tests' HTTP client is cpp-httplib's; the WebSocket client Boost.Beast's, as the server.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED cpp-httplib)
+find_package(Boost 1.81 REQUIRED CONFIG COMPONENTS headers)
 
 add_library(server_mission_double STATIC mission_double.cpp)
 target_compile_options(server_mission_double PRIVATE ${MIDAS_WARNINGS})
@@ -14,7 +16,7 @@ target_compile_options(serve_double PRIVATE ${MIDAS_WARNINGS})
 target_link_libraries(serve_double PRIVATE server_mission_double)
 
 midas_add_test(server_tests
-  SOURCES api_test.cpp views_test.cpp request_guard_test.cpp
-  DEPS server_mission_double nlohmann_json::nlohmann_json ${HTTPLIB_LINK_LIBRARIES})
+  SOURCES api_test.cpp views_test.cpp request_guard_test.cpp hostile_test.cpp
+  DEPS server_mission_double nlohmann_json::nlohmann_json ${HTTPLIB_LINK_LIBRARIES} Boost::headers)
 target_compile_options(server_tests PRIVATE ${HTTPLIB_CFLAGS_OTHER})
 add_dependencies(server_tests serve_double)
