@@ -1,6 +1,8 @@
 // The page of `midas serve`: the person's goal in three steps, what the robot is doing, the
 // emergency stop; and for the engineer the plan, the automaton, the map and the trace, live
-// over Server-Sent Events (/api/events). No framework; docs/web.md describes the API.
+// over a WebSocket (/api/live: it holds none of the browser's six HTTP connections per host,
+// so no number of open tabs keeps the stop from being sent). The page says at once when it has
+// lost the robot, and finds it again by itself. No framework; docs/web.md describes the API.
 "use strict";
 
 const SVG = "http://www.w3.org/2000/svg";
@@ -26,24 +28,70 @@ const view = {
 
 // --- Talking to the server -------------------------------------------------------------------
 
-async function api(path, options = {}) {
-  const res = await fetch(path, { credentials: "same-origin", ...options });
-  let body = null;
-  try { body = await res.json(); } catch (_) { body = null; }
-  return { status: res.status, body };
+// status 0: the request did not reach the server (or had no answer within `timeout` ms).
+async function api(path, options = {}, timeout = 0) {
+  const abort = new AbortController();
+  const timer = timeout ? setTimeout(() => abort.abort(), timeout) : null;
+  try {
+    const res = await fetch(path, { credentials: "same-origin", signal: abort.signal, ...options });
+    let body = null;
+    try { body = await res.json(); } catch (_) { body = null; }
+    return { status: res.status, body };
+  } catch (_) {
+    return { status: 0, body: null };
+  } finally {
+    if (timer) clearTimeout(timer);
+  }
 }
 
-function post(path, body) {
-  return api(path, { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
+function post(path, body, timeout = 0) {
+  return api(path, { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) }, timeout);
 }
 
 // --- The emergency stop ----------------------------------------------------------------------
 
-async function emergencyStop() {
-  $("doing").textContent = "Stopping the robot…";
-  const r = await post("/api/stop", {});
-  if (r.status !== 200) $("doing").textContent = "The stop did not reach the robot: " + (r.body && r.body.error);
+// How long the stop may take to be confirmed before the page says it could not be sent.
+const STOP_CONFIRM_MS = 2000;
+const OWN_STOP_BUTTON = "Press the robot's own stop button.";
+
+// The stop goes two ways at once: on the live view's socket (already open: needs no new
+// connection) and as POST /api/stop; the first answer confirms it.
+function emergencyStop() {
+  const box = $("stop-status");
+  const attempt = ++stopAttempts;
+  box.dataset.state = "sending";
+  box.textContent = "Stopping the robot…";
+  let settled = false;
+  const confirmed = (answer) => {
+    if (settled || attempt !== stopAttempts) return;
+    settled = true;
+    box.dataset.state = "sent";
+    box.textContent = answer && answer.stopped === false ? "Stop sent: the robot had no task running."
+      : "Stop sent: the robot is stopping.";
+  };
+  const failed = (why) => {
+    if (settled || attempt !== stopAttempts) return;
+    settled = true;
+    box.dataset.state = "failed";
+    box.textContent = "The stop could not be sent (" + why + "). " + OWN_STOP_BUTTON;
+  };
+  pendingStop = confirmed;
+  const sentOnSocket = live.socket && live.socket.readyState === WebSocket.OPEN;
+  if (sentOnSocket) live.socket.send(JSON.stringify({ type: "stop" }));
+  post("/api/stop", {}, STOP_CONFIRM_MS).then((r) => {
+    if (r.status === 200) return confirmed(r.body);
+    if (r.status === 0) {
+      // Only the socket can still confirm it, and only if it was open.
+      if (!sentOnSocket || !live.connected) failed("the page has lost the robot");
+      return;
+    }
+    failed((r.body && r.body.error) || "answer " + r.status);
+  });
+  setTimeout(() => failed("no answer from the robot"), STOP_CONFIRM_MS);
 }
+
+let stopAttempts = 0;
+let pendingStop = null;
 
 // --- The person's three steps: what, where, confirm ---------------------------------------
 
@@ -108,7 +156,8 @@ async function submitGoal(request) {
   error.hidden = true;
   const r = await post("/api/missions", { goal: request });
   if (r.status === 202) return true;
-  error.textContent = (r.body && r.body.error) || "The robot did not take the goal (" + r.status + ").";
+  error.textContent = (r.body && r.body.error) ||
+    (r.status === 0 ? "The goal did not reach the robot: the page has lost it." : "The robot did not take the goal (" + r.status + ").");
   error.hidden = false;
   return false;
 }
@@ -428,10 +477,97 @@ async function loadTrace() {
   if (r.status === 200) r.body.lines.forEach(addTrace);
 }
 
+// --- The connection ----------------------------------------------------------------------------
+
+// The live view's socket, and whether the page has the robot.
+const live = { socket: null, connected: false, lastMessage: 0, retry: 0, timer: null };
+// No message (not even the idle tick, every 10 s) for this long: the robot is lost.
+const SILENCE_MS = 25000;
+
+function showConnection(connected) {
+  live.connected = connected;
+  document.body.dataset.connection = connected ? "up" : "lost";
+  const box = $("connection");
+  if (connected) {
+    box.hidden = true;
+    return;
+  }
+  box.textContent = "The page has lost the robot: it cannot show what the robot does, and the emergency stop " +
+    "cannot be sent from here. " + OWN_STOP_BUTTON + " The page reconnects by itself.";
+  box.hidden = false;
+  $("doing").textContent = "Not connected to the robot.";
+  const stop = $("stop-status");
+  if (stop.dataset.state === "sending") {
+    stop.dataset.state = "failed";
+    stop.textContent = "The stop could not be sent (the page has lost the robot). " + OWN_STOP_BUTTON;
+  }
+}
+
+function lost() {
+  if (live.socket) {
+    live.socket.onclose = live.socket.onerror = live.socket.onmessage = null;
+    try { live.socket.close(); } catch (_) { /* already closed */ }
+    live.socket = null;
+  }
+  showConnection(false);
+  // Again soon, then every few seconds: the server may be restarting.
+  const wait = Math.min(500 * 2 ** live.retry, 3000);
+  live.retry += 1;
+  clearTimeout(live.timer);
+  live.timer = setTimeout(connect, wait);
+}
+
+// (Re)connects: the whole view from the API, then the live view from the status's event.
+async function connect() {
+  clearTimeout(live.timer);
+  if (!view.world) {
+    if (!(await loadStatic())) return lost();
+  }
+  // A restarted server counts its events from 1 again.
+  view.lastEvent = 0;
+  const after = await refreshAll();
+  if (after === null) return lost();
+  listen(after);
+}
+
+setInterval(() => {
+  if (live.connected && Date.now() - live.lastMessage > SILENCE_MS) lost();
+}, 1000);
+
+// The live view's messages as events of their type ("state", "world", ...), so that each is
+// handled as the event stream's were.
+function openLive(after) {
+  const target = new EventTarget();
+  const scheme = location.protocol === "https:" ? "wss:" : "ws:";
+  const socket = new WebSocket(`${scheme}//${location.host}/api/live?after=${after}`);
+  live.socket = socket;
+  socket.onopen = () => {
+    live.retry = 0;
+    live.lastMessage = Date.now();
+    showConnection(true);
+  };
+  socket.onmessage = (m) => {
+    live.lastMessage = Date.now();
+    let msg = null;
+    try { msg = JSON.parse(m.data); } catch (_) { return; }
+    if (msg.type === "stopped") {
+      if (pendingStop) pendingStop(msg.data);
+      return;
+    }
+    if (msg.type === "tick") return;
+    target.dispatchEvent(new MessageEvent(msg.type, {
+      data: JSON.stringify(msg.data), lastEventId: msg.id === undefined ? "" : String(msg.id) }));
+  };
+  socket.onclose = socket.onerror = () => { if (live.socket === socket) lost(); };
+  return target;
+}
+
 // --- Live updates ----------------------------------------------------------------------------
 
+// Returns the status's event id, or null when the server did not answer.
 async function refreshAll() {
   const status = await api("/api/status");
+  if (status.status === 0) return null;
   const hasPlan = status.status === 200 && status.body.has_plan;
   const [plan, scenario] = hasPlan ? await Promise.all([api("/api/plan"), api("/api/scenario")]) : [{}, {}];
   // A "plan" event that arrived while the status was on its way is newer than a status without a
@@ -449,7 +585,7 @@ async function refreshAll() {
 }
 
 function listen(after) {
-  const source = new EventSource("/api/events?after=" + after);
+  const source = openLive(after);
   // Every listener first records the event's id (see applyStatus).
   const seen = (e) => { if (e.lastEventId) view.lastEvent = Math.max(view.lastEvent, Number(e.lastEventId)); };
   source.addEventListener("mission", (e) => {
@@ -509,6 +645,23 @@ async function refreshStatus() {
 
 // --- Start -----------------------------------------------------------------------------------
 
+// The goals and the world: once, from the first server that answers.
+async function loadStatic() {
+  const [goals, world] = await Promise.all([api("/api/goals"), api("/api/world")]);
+  if (goals.status !== 200 || world.status !== 200) {
+    $("doing").textContent = goals.status === 0 ? "Not connected to the robot."
+      : "The page cannot reach the robot (" + goals.status + ").";
+    return false;
+  }
+  view.goals = goals.body.goals;
+  view.items = goals.body.items;
+  view.world = world.body;
+  view.live = world.body.live;
+  renderWhat();
+  drawAutomaton();
+  return true;
+}
+
 async function start() {
   $("stop").addEventListener("click", emergencyStop);
   document.addEventListener("keydown", (e) => {
@@ -524,19 +677,7 @@ async function start() {
     submitGoal($("goal-input").value);
   });
 
-  const [goals, world] = await Promise.all([api("/api/goals"), api("/api/world")]);
-  if (goals.status !== 200 || world.status !== 200) {
-    $("doing").textContent = "The page cannot reach the robot (" + goals.status + ").";
-    return;
-  }
-  view.goals = goals.body.goals;
-  view.items = goals.body.items;
-  view.world = world.body;
-  view.live = world.body.live;
-  renderWhat();
-  drawAutomaton();
-  const after = await refreshAll();
-  listen(after);
+  await connect();
   document.body.dataset.ready = "true";
 }
 
