@@ -630,7 +630,9 @@ function listen(after) {
     const r = view.live.robot;
     const last = view.trail[view.trail.length - 1];
     if (!last || last[0] !== r.x || last[1] !== r.y) view.trail.push([r.x, r.y]);
-    drawMap();
+    // A tab in the background draws the map when it is shown again: twenty maps a second in
+    // every open tab would take the machine's time from the one the person uses.
+    if (!document.hidden) drawMap();
   });
   source.addEventListener("finished", (e) => { seen(e); refreshStatus(); loadTrace(); });
   source.addEventListener("error", (e) => {
@@ -664,6 +666,7 @@ async function loadStatic() {
 
 async function start() {
   $("stop").addEventListener("click", emergencyStop);
+  document.addEventListener("visibilitychange", () => { if (!document.hidden && view.world) drawMap(); });
   document.addEventListener("keydown", (e) => {
     if (e.key === "Escape") { e.preventDefault(); emergencyStop(); }
   });

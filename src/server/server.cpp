@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <deque>
 #include <functional>
+#include <limits>
 #include <map>
 #include <random>
 #include <stdexcept>
@@ -333,13 +334,26 @@ void Server::Http::view_closed(net::View& view) {
 }
 
 // One thread follows the mission and hands each view what it has not had, so that views cost
-// no thread; the world at most some twenty times a second.
+// no thread. Events go at once; the world at most some twenty times a second: while the next
+// picture is not due, only an event wakes the thread (a stop's PlanFailed must not wait behind
+// a picture of the world).
 void Server::Http::broadcast() {
+  using clock = std::chrono::steady_clock;
+  constexpr auto kWorldEvery = std::chrono::milliseconds(50);
   std::uint64_t after = server.live_.last_event_id();
-  std::uint64_t world_version = 0;
+  std::uint64_t world_sent = 0;
+  auto world_due_at = clock::now();
   while (!server.stopping_) {
-    PendingUpdates u = server.live_.updates_after(after, world_version, std::chrono::seconds(10));
+    const auto now = clock::now();
+    const bool world_due = now >= world_due_at;
+    const auto wait = world_due ? std::chrono::milliseconds(std::chrono::seconds(10))
+                                : std::chrono::duration_cast<std::chrono::milliseconds>(world_due_at - now) +
+                                      std::chrono::milliseconds(1);
+    PendingUpdates u = server.live_.updates_after(
+        after, world_due ? world_sent : std::numeric_limits<std::uint64_t>::max(), wait);
     if (u.closed || server.stopping_) break;
+    const bool idle = world_due && u.events.empty() && !u.world_changed;
+    if (u.events.empty() && !u.world_changed && !idle) continue;  // the world has become due
     {
       std::lock_guard lock(views_mutex);
       for (auto& [key, st] : views) {
@@ -348,14 +362,14 @@ void Server::Http::broadcast() {
         deliver(st, *view, u);
         // Idle: a comment keeps an event stream open through proxies; a tick tells the page
         // that the robot is still there (it says the connection is lost after a silence).
-        if (u.events.empty() && !u.world_changed) {
-          view->send(view->kind() == net::View::Kind::EventStream ? ": still here\n\n" : R"({"type":"tick"})");
-        }
+        if (idle) view->send(view->kind() == net::View::Kind::EventStream ? ": still here\n\n" : R"({"type":"tick"})");
       }
     }
     if (!u.events.empty()) after = u.events.back().id;
-    world_version = u.world_version;
-    if (u.world_changed) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (u.world_changed) {
+      world_sent = u.world_version;
+      world_due_at = clock::now() + kWorldEvery;
+    }
   }
   std::lock_guard lock(views_mutex);
   for (auto& [key, st] : views) {
