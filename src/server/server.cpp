@@ -340,7 +340,10 @@ void Server::Http::view_closed(net::View& view) {
 void Server::Http::broadcast() {
   using clock = std::chrono::steady_clock;
   constexpr auto kWorldEvery = std::chrono::milliseconds(50);
-  std::uint64_t after = server.live_.last_event_id();
+  // From the first event, not from the last one when this thread starts: a thread started late
+  // (a loaded machine) would otherwise never hand a view that opened early the mission's first
+  // events. Each view skips what it has had.
+  std::uint64_t after = 0;
   std::uint64_t world_sent = 0;
   auto world_due_at = clock::now();
   while (!server.stopping_) {

@@ -8,7 +8,7 @@ import assert from "node:assert/strict";
 import { openPage, startServer } from "./browser.mjs";
 
 const GOAL = "bring migralgine to the person";
-const TABS = 8;
+const TABS = Number(process.env.MIDAS_WEB_TABS || 8);
 
 test(`${TABS} tabs open: every one loads and follows, Escape in the last stops the robot`, async () => {
   const server = await startServer(0, 2);
@@ -31,6 +31,8 @@ test(`${TABS} tabs open: every one loads and follows, Escape in the last stops t
     await last.keyboard.press("Escape");
     // ...and the stop, pressed in the last, reaches the robot: every tab shows it stopped.
     await last.waitForSelector('#stop-status[data-state="sent"]', { timeout: 30000 });
+    // The robot was still driving: the stop found a task to stop.
+    assert.match(await last.textContent("#stop-status"), /the robot is stopping/);
     for (const t of tabs) {
       await t.waitForFunction(() => document.body.dataset.outcome === "stopped", null, { timeout: 30000, polling: 100 });
     }
