@@ -37,8 +37,8 @@ components:
       Base_MoveFailed: {summary: no route or a closed door on it, failure: true, observes: {door_closed: door}}
       Base_ApproachFulfilled: {summary: the object lies within the arm's reach}
       Base_ApproachFailed: {summary: the base could not get close enough, failure: true, observes: {door_closed: door}}
-      Base_BumperPressed: {summary: the bumper touches something}
-      Base_BumperReleased: {summary: the bumper is free again}
+      Base_BumperPressed: {summary: the bumper touches something, simulates: bumper_pressed}
+      Base_BumperReleased: {summary: the bumper is free again, simulates: bumper_released}
     latches:
       Base_IsBumperPressed: {set_by: Base_BumperPressed, reset_by: Base_BumperReleased,
                              summary: the base's bumper touches something}
@@ -83,17 +83,19 @@ components:
         summary: opens the gripper
         args:
           - {param: GripperAction, field: action, one_of: [SOPEN_GRIPPER_FULL]}
+        simulates: {SOPEN_GRIPPER_FULL: open}
         answers: [Manus_ArmCommandFulfilled, Manus_ArmCommandFailed]
       close:
         handler: CommandGripperClose
         summary: closes the gripper (ON_OBJECT - on the object between the jaws)
         args:
           - {param: GripperAction, field: action, one_of: [SCLOSE_GRIPPER_FULL, SCLOSE_GRIPPER_ON_OBJECT]}
+        simulates: {SCLOSE_GRIPPER_FULL: close, SCLOSE_GRIPPER_ON_OBJECT: close_on_object}
         answers: [Manus_ArmCommandFulfilled, Manus_ArmCommandFailed]
     events:
       Manus_ArmCommandFulfilled: {summary: the gripper did what it was told}
       Manus_ArmCommandFailed: {summary: the gripper failed, failure: true, observes: retry}
-      User_ObjectTaken: {summary: the person took the object from the open gripper}
+      User_ObjectTaken: {summary: the person took the object from the open gripper, simulates: taken}
 
   camera:
     simulation: camera

@@ -53,8 +53,11 @@ class DescriptionReader {
     c.where = yaml_.at(key);
     if (!is_name(c.name)) yaml_.report(key, "component name " + quoted(c.name) + " is not a plain name");
     if (!yaml_.mapping(body, "component " + quoted(c.name))) return c;
-    yaml_.keys(body, {"simulation", "commands", "events", "latches"}, "component " + quoted(c.name));
+    yaml_.keys(body, {"simulation", "settings", "commands", "events", "latches"}, "component " + quoted(c.name));
     c.simulation = yaml_.text(body["simulation"], "simulation").value_or("");
+    if (yaml_.mapping(body["settings"], "settings"))
+      for (auto it = body["settings"].begin(); it != body["settings"].end(); ++it)
+        if (auto v = yaml_.number(it->second, "setting " + it->first.Scalar())) c.settings.emplace_back(it->first.Scalar(), *v);
     if (yaml_.mapping(body["commands"], "commands"))
       for (auto it = body["commands"].begin(); it != body["commands"].end(); ++it)
         c.commands.push_back(command(c, it->first, it->second));
@@ -74,7 +77,13 @@ class DescriptionReader {
     std::string what = "command " + c.name + "." + cmd.verb;
     if (!is_name(cmd.verb)) yaml_.report(key, what + ": the verb is not a plain name");
     if (!yaml_.mapping(body, what)) return cmd;
-    yaml_.keys(body, {"handler", "summary", "args", "answers", "stop", "drives_to"}, what);
+    yaml_.keys(body, {"handler", "summary", "args", "answers", "stop", "drives_to", "simulates"}, what);
+    if (const YAML::Node sim = body["simulates"]; sim && sim.IsMap()) {
+      for (auto it = sim.begin(); it != sim.end(); ++it)
+        if (auto b = yaml_.text(it->second, "simulates")) cmd.simulates_by_word.emplace_back(it->first.Scalar(), *b);
+    } else {
+      cmd.simulates = yaml_.text(sim, "simulates").value_or("");
+    }
     cmd.handler = yaml_.text(body["handler"], "handler").value_or("");
     cmd.summary = yaml_.text(body["summary"], "summary").value_or("");
     cmd.stop = yaml_.boolean(body["stop"], "stop").value_or(false);
@@ -110,9 +119,10 @@ class DescriptionReader {
       yaml_.report(n, what + ": an argument is {param: Name, field: name, type: TYPE} or {..., one_of: [WORD, ...]}");
       return a;
     }
-    yaml_.keys(n, {"param", "field", "type", "one_of"}, what + "'s argument");
+    yaml_.keys(n, {"param", "field", "carries", "type", "one_of"}, what + "'s argument");
     a.param = yaml_.text(n["param"], "param").value_or("");
     a.field = yaml_.text(n["field"], "field").value_or(a.param);
+    a.carries = yaml_.text(n["carries"], "carries").value_or(a.field);
     if (a.param.empty()) yaml_.report(n, what + ": an argument without 'param' (the handler's parameter name)");
     std::string type = yaml_.text(n["type"], "type").value_or("");
     if (n["one_of"]) {
@@ -148,8 +158,9 @@ class DescriptionReader {
     if (!is_name(e.name)) yaml_.report(key, what + ": not a plain name");
     if (!body || body.IsNull()) return e;
     if (!yaml_.mapping(body, what)) return e;
-    yaml_.keys(body, {"summary", "failure", "observes"}, what);
+    yaml_.keys(body, {"summary", "failure", "observes", "simulates"}, what);
     e.summary = yaml_.text(body["summary"], "summary").value_or("");
+    e.simulates = yaml_.text(body["simulates"], "simulates").value_or("");
     e.failure = yaml_.boolean(body["failure"], "failure").value_or(false);
     const YAML::Node obs = body["observes"];
     if (!obs) return e;

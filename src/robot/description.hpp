@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "common/diagnostic.hpp"
@@ -34,6 +35,9 @@ struct ArgType {
 struct CommandArg {
   std::string param;  // as scenarios call the handler: CommandBaseMoveTo(Target=pt2)
   std::string field;  // as the component reads the command: base.move_to(target=pt2)
+  // What the field carries for the simulated component (docs/robot.md: each kind's roles, e.g.
+  // `target`, `object`); default: the field's name.
+  std::string carries;
   ArgType type;
   SourceLocation where;
 };
@@ -48,6 +52,10 @@ struct CommandSpec {
   // The base drives to the waypoint in this field: stopped on the way, the robot plans from a
   // point between its last waypoint and this one. Empty for other commands.
   std::string drives_to;
+  // Which of its simulated component's behaviours the command is (docs/robot.md); default: the
+  // verb. Or chosen by the word of its one word argument: {WORD: behaviour, ...}.
+  std::string simulates;
+  std::vector<std::pair<std::string, std::string>> simulates_by_word;
   SourceLocation where;
 };
 
@@ -69,6 +77,9 @@ struct EventSpec {
   std::string summary;  // when it is sent
   bool failure = false;  // the action failed; the report quotes its `reason` field
   Observation observes;
+  // For an event that answers no command: what the simulated component sends it for
+  // (`bumper_pressed`, `taken`, docs/robot.md).
+  std::string simulates;
   SourceLocation where;
 };
 
@@ -89,6 +100,8 @@ struct ComponentSpec {
   std::vector<CommandSpec> commands;
   std::vector<EventSpec> events;
   std::vector<LatchSpec> latches;
+  // Figures for the simulated component (`ready_after_s` of an appliance, docs/robot.md).
+  std::vector<std::pair<std::string, double>> settings;
   SourceLocation where;
 
   const CommandSpec* command(std::string_view verb) const;
