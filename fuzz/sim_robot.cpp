@@ -49,7 +49,7 @@ const std::vector<std::string> kFaults = {"door-closed=hall", "door-opened=hall"
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const world::World world = robot::testing::corridor();
   static const world::RoutePlanner planner(world);
-  robot::SimRobot sim(world, planner);
+  robot::SimRobot sim(midas::testing::sam_robot(), world, planner);
   std::map<std::uint64_t, int> answers;
   sim.connect([&](const robot::Event& e) {
     if (e.request_id && ++answers[e.request_id] > 1) std::abort();

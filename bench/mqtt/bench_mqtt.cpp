@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "../../tests/support/sam_robot.hpp"
 #include "mqtt/component_node.hpp"
 #include "mqtt/remote_robot.hpp"
 
@@ -113,6 +114,7 @@ int main(int argc, char** argv) {
   std::vector<Row> rows;
   {
     mqtt::NodeOptions no;
+    no.robot = midas::testing::sam_robot();
     no.broker = mqtt::parse_broker_url(url);
     no.prefix = "bench1";
     no.components = {"display"};
@@ -141,6 +143,7 @@ int main(int argc, char** argv) {
   }
   {
     mqtt::NodeOptions no;
+    no.robot = midas::testing::sam_robot();
     no.broker = mqtt::parse_broker_url(url);
     no.prefix = "bench5";
     mqtt::ComponentNode node(w, no);

@@ -22,16 +22,19 @@ components:
           - {param: Heading, field: heading, type: angle}
         answers: [Base_MoveFulfilled, Base_MoveFailed]
         drives_to: target
+        simulates: drive_to
       approach:
         handler: CommandBaseApproach
         summary: drives the base closer until the object lies within the arm's reach (0 m if it does)
         args:
           - {param: Object, field: object, type: item}
         answers: [Base_ApproachFulfilled, Base_ApproachFailed]
+        simulates: approach_item
       stop:
         handler: CommandBaseStop
         summary: stops the base at once
         stop: true
+        simulates: halt
     events:
       Base_MoveFulfilled: {summary: the base stands at the target}
       Base_MoveFailed: {summary: no route or a closed door on it, failure: true, observes: {door_closed: door}}
@@ -53,23 +56,27 @@ components:
           - {param: Position, field: position, type: point3D}
           - {param: Rotation, field: rotation, type: rotation3D}
         answers: [Manus_ArmCommandFulfilled, Manus_ArmCommandFailed]
+        simulates: move_to_pose
       move_until_barrier:
         handler: CommandArmMoveUntilBarrier
         summary: moves the gripper forward until the object crosses the optical barrier (MaxDistance mm at most)
         args:
           - {param: Object, field: object, type: item}
-          - {param: MaxDistance, field: max_distance_mm, type: integer}
+          - {param: MaxDistance, field: max_distance_mm, carries: stroke_mm, type: integer}
         answers: [Manus_OpticalBarrierCrossed, Manus_ArmCommandFailed]
+        simulates: reach_until_barrier
       open_door:
         handler: CommandArmOpenDoor
         summary: pushes the door's handle open (the base within reach of it)
         args:
           - {param: Door, field: door, type: door}
         answers: [Manus_ArmCommandFulfilled, Manus_ArmCommandFailed]
+        simulates: push_door
       stop:
         handler: CommandArmStop
         summary: stops the arm at once
         stop: true
+        simulates: halt
     events:
       Manus_ArmCommandFulfilled: {summary: the arm or the gripper did what it was told}
       Manus_OpticalBarrierCrossed: {summary: an object is between the jaws}
@@ -83,14 +90,14 @@ components:
         summary: opens the gripper
         args:
           - {param: GripperAction, field: action, one_of: [SOPEN_GRIPPER_FULL]}
-        simulates: {SOPEN_GRIPPER_FULL: open}
+        simulates: {SOPEN_GRIPPER_FULL: release}
         answers: [Manus_ArmCommandFulfilled, Manus_ArmCommandFailed]
       close:
         handler: CommandGripperClose
         summary: closes the gripper (ON_OBJECT - on the object between the jaws)
         args:
           - {param: GripperAction, field: action, one_of: [SCLOSE_GRIPPER_FULL, SCLOSE_GRIPPER_ON_OBJECT]}
-        simulates: {SCLOSE_GRIPPER_FULL: close, SCLOSE_GRIPPER_ON_OBJECT: close_on_object}
+        simulates: {SCLOSE_GRIPPER_FULL: grip, SCLOSE_GRIPPER_ON_OBJECT: grip_object}
         answers: [Manus_ArmCommandFulfilled, Manus_ArmCommandFailed]
     events:
       Manus_ArmCommandFulfilled: {summary: the gripper did what it was told}
@@ -107,6 +114,7 @@ components:
           - {param: Scene, field: scene, type: scene}
           - {param: Object, field: object, type: item}
         answers: [Camera_ObjectRecognized, Camera_ObjectNotFound]
+        simulates: look_for
     events:
       Camera_ObjectRecognized: {summary: the object is in the scene}
       Camera_ObjectNotFound: {summary: the object is not in the scene, failure: true, observes: {item_not_found: object}}
@@ -119,6 +127,7 @@ components:
         args:
           - {param: Text, field: text, type: text}
           - {param: Type, field: type, type: word}
+        simulates: show_line
 
   home:               # the home's own devices: door contact sensors
     simulation: home

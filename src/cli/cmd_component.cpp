@@ -14,8 +14,10 @@
 #include "cli/command.hpp"
 #include "cli/network_commands.hpp"
 #include "common/diagnostic.hpp"
+#include "common/files.hpp"
 #include "mqtt/broker.hpp"
 #include "mqtt/component_node.hpp"
+#include "robot/description.hpp"
 #include "world/world_file.hpp"
 
 namespace {
@@ -34,9 +36,14 @@ struct Options {
   bool quiet = false;
 };
 
-std::vector<std::string> component_list(const std::string& text) {
-  if (text == "all") return {"base", "arm", "gripper", "camera", "display"};
+// `all`: every component of the description that takes commands.
+std::vector<std::string> component_list(const std::string& text, const robot::RobotDescription& robot) {
   std::vector<std::string> out;
+  if (text == "all") {
+    for (const robot::ComponentSpec& c : robot.components)
+      if (!c.commands.empty()) out.push_back(c.name);
+    return out;
+  }
   std::stringstream in(text);
   for (std::string c; std::getline(in, c, ',');) out.push_back(c);
   return out;
@@ -46,7 +53,9 @@ int run(const Options& o) {
   mqtt::NodeOptions no;
   no.broker = mqtt::broker_options(o.broker, o.settings);
   no.prefix = o.prefix;
-  no.components = component_list(o.name);
+  std::string robot_file = o.dir + "/robot.yaml";
+  no.robot = robot::read_robot_description(read_file(robot_file), robot_file);
+  no.components = component_list(o.name, no.robot);
   if (!o.quiet) no.log = &std::cout;
   world::World world = world::load_world(o.dir + "/world.yaml");
   mqtt::ComponentNode node(world, no);

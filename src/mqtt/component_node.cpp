@@ -20,22 +20,17 @@ struct ComponentNode::Hosted {
 
 namespace {
 
-std::unique_ptr<robot::Component> make_component(const std::string& name, robot::SimWorld& w,
-                                                 const world::RoutePlanner& planner,
+std::unique_ptr<robot::Component> make_component(const robot::RobotDescription& robot, const std::string& name,
+                                                 robot::SimWorld& w, const world::RoutePlanner& planner,
                                                  const robot::SimTimings& timings, robot::EventSink sink) {
-  if (name == "base")
-    return std::make_unique<robot::SimBase>(
-        w, [&planner](world::Point2 a, world::Point2 b, const std::set<std::string>& closed) {
-          return planner.route(a, b, closed);
-        },
-        timings, std::move(sink),
-        [&planner](world::Point2 from, world::Point2 target, double within, const std::set<std::string>& closed) {
-          return planner.approach(from, target, within, closed);
-        });
-  if (name == "arm") return std::make_unique<robot::SimArm>(w, timings, std::move(sink));
-  if (name == "gripper") return std::make_unique<robot::SimGripper>(w, timings, std::move(sink));
-  if (name == "camera") return std::make_unique<robot::SimCamera>(w, timings, std::move(sink));
-  return std::make_unique<robot::SimDisplay>(std::move(sink));
+  robot::SimEnvironment env;
+  env.routes = [&planner](world::Point2 a, world::Point2 b, const std::set<std::string>& closed) {
+    return planner.route(a, b, closed);
+  };
+  env.approaches = [&planner](world::Point2 from, world::Point2 target, double within,
+                              const std::set<std::string>& closed) { return planner.approach(from, target, within, closed); };
+  env.timings = &timings;
+  return robot::make_sim_component(robot::sim_spec(*robot.component(name), robot), w, env, std::move(sink));
 }
 
 }  // namespace
@@ -43,10 +38,15 @@ std::unique_ptr<robot::Component> make_component(const std::string& name, robot:
 ComponentNode::ComponentNode(const world::World& world, NodeOptions options)
     : world_(world), options_(std::move(options)) {
   topics_.prefix = options_.prefix;
-  const std::vector<std::string>& known = robot::component_names();
+  std::vector<std::string> known;  // the description's components, in its order
+  std::string names;
+  for (const robot::ComponentSpec& c : options_.robot.components) {
+    known.push_back(c.name);
+    names += c.name + ", ";
+  }
   for (const std::string& c : options_.components)
     if (std::find(known.begin(), known.end(), c) == known.end())
-      throw InputError(Diagnostic{{"component", 0, 0}, "unknown component '" + c + "' (known: base, arm, gripper, camera, display, all)"});
+      throw InputError(Diagnostic{{"component", 0, 0}, "unknown component '" + c + "' (known: " + names + "all)"});
   routes_ = std::make_unique<world::RoutePlanner>(world_);
   sim_ = std::make_unique<robot::SimWorld>(world_);
   // In the robot's order, whatever the order given, so that a tick's answers are made as in process.
@@ -55,7 +55,8 @@ ComponentNode::ComponentNode(const world::World& world, NodeOptions options)
     auto h = std::make_unique<Hosted>();
     h->name = c;
     Hosted* raw = h.get();
-    h->component = make_component(c, *sim_, *routes_, options_.timings, [raw](const robot::Event& e) { raw->pending.push_back(e); });
+    h->component = make_component(options_.robot, c, *sim_, *routes_, options_.timings,
+                                  [raw](const robot::Event& e) { raw->pending.push_back(e); });
     h->client = std::make_unique<Client>(options_.broker, unique_client_id("midas-" + c),
                                          Will{topics_.availability(c), "offline", true});
     h->client->subscribe(topics_.command(c));
@@ -116,7 +117,7 @@ void ComponentNode::reset(std::uint64_t run) {
   sim_ = std::make_unique<robot::SimWorld>(world_);
   for (auto& h : hosted_) {
     Hosted* raw = h.get();
-    h->component = make_component(h->name, *sim_, *routes_, options_.timings,
+    h->component = make_component(options_.robot, h->name, *sim_, *routes_, options_.timings,
                                   [raw](const robot::Event& e) { raw->pending.push_back(e); });
     h->replies.clear();
     h->pending.clear();

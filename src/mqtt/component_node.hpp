@@ -36,6 +36,7 @@ struct NodeOptions {
   std::string prefix = "midas";
   std::vector<std::string> components = {"base", "arm", "gripper", "camera", "display"};
   robot::SimTimings timings;
+  robot::RobotDescription robot;  // the robot.yaml whose components it simulates (`components` name them)
   std::ostream* log = nullptr;  // one line per command executed or repeated, per run started
 };
 
@@ -50,7 +51,7 @@ struct NodeStats {
 
 class ComponentNode {
  public:
-  // Throws InputError (field "component") for an unknown component name. `world` must outlive the node.
+  // Throws InputError (field "component") for a component name the description lacks. `world` must outlive the node.
   ComponentNode(const world::World& world, NodeOptions options);
   ~ComponentNode();
   ComponentNode(const ComponentNode&) = delete;

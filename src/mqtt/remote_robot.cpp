@@ -45,9 +45,8 @@ std::string failure_event(std::string_view component, std::string_view verb) {
 RemoteRobot::RemoteRobot(const world::World& world, RemoteOptions options)
     : options_(std::move(options)), world_(world), run_(new_run_id()) {
   topics_.prefix = options_.prefix;
-  const std::vector<std::string>& known = robot::component_names();
-  for (const std::string& c : known)  // in the robot's order, whatever the order given
-    if (std::find(options_.components.begin(), options_.components.end(), c) != options_.components.end())
+  for (const std::string& c : options_.components)  // in the robot's order, as the options give it
+    if (std::none_of(peers_.begin(), peers_.end(), [&](const Peer& p) { return p.name == c; }))
       peers_.push_back({c, false, {}, 0});
   client_ = std::make_unique<Client>(options_.broker, unique_client_id("midas-executor"));
   client_->subscribe(options_.prefix + "/+/reply");

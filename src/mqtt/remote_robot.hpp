@@ -5,7 +5,7 @@
 //
 //   midas::mqtt::RemoteRobot robot(world, {.broker = parse_broker_url("mqtt://127.0.0.1:1883")});
 //   robot.start();                                        // waits for every component to be online
-//   midas::robot::register_sam_handlers(handlers, robot);
+//   midas::robot::register_command_handlers(handlers, description, robot, objects);
 //   midas::robot::RunObserver observer(robot, &progress);
 //   midas::exec::Executor executor(compiled, {.listener = &observer});
 //   robot.connect(executor);

@@ -1,5 +1,5 @@
 #pragma once
-// What the SAM handlers and a run's observer need of a robot, wherever its components run: in
+// What the command handlers and a run's observer need of a robot, wherever its components run: in
 // this process (SimRobot) or in other processes behind an MQTT broker (mqtt::RemoteRobot). The
 // handlers send commands through it; the observer reads the logs and the world for its reports.
 #include <cstdint>
@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "robot/component.hpp"
+#include "robot/description.hpp"
 #include "robot/faults.hpp"
 
 namespace midas::robot {
@@ -44,7 +45,7 @@ class CommandPort {
   // and their events go out. True when the world changed in this tick (for a viewer: redraw).
   virtual bool advance(Duration now) = 0;
 
-  // The bumper as last reported by the base's events (what Base_IsBumperPressed() returns).
+  // The bumper as last reported by the base's events (its bumper_pressed / bumper_released).
   virtual bool bumper_pressed() const = 0;
   // The ground truth as this side knows it: the world itself in process, the components' last
   // published state for remote ones.
@@ -55,8 +56,11 @@ class CommandPort {
   virtual const std::vector<LoggedCommand>& commands() const = 0;
   virtual const std::vector<LoggedEvent>& events() const = 0;
   virtual const std::vector<AppliedFault>& applied_faults() const = 0;
-  // The commands no event has answered yet (in the order sent); stop commands need no answer.
-  std::vector<LoggedCommand> unanswered() const;
+  // The robot description its components follow, when this side has one (nullptr otherwise).
+  virtual const RobotDescription* robot_description() const { return nullptr; }
+  // The commands no event has answered yet (in the order sent). With a description, commands
+  // that have no answers (stops, the display's) are left out.
+  std::vector<LoggedCommand> unanswered(const RobotDescription* description = nullptr) const;
 };
 
 }  // namespace midas::robot

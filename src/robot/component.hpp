@@ -7,7 +7,7 @@
 //   Events out:  {name, named fields, request id of the command it answers (0: none)}
 //
 // A command starts an action and returns at once; its end comes back later as an event named in
-// docs/handlers.md (Base_MoveFulfilled, Manus_ArmCommandFailed, ...). Components share nothing
+// the robot description (robot.yaml: each command's answers). Components share nothing
 // but the simulated world's ground truth (sim_world.hpp), which stands for physics.
 //
 // Time: a component is advanced by the run's clock (advance(now) once per tick, after the
@@ -34,8 +34,8 @@ using FieldValue = std::variant<std::string, std::int64_t, bool, double>;
 using Fields = std::map<std::string, FieldValue, std::less<>>;
 
 struct Command {
-  std::string component;  // "base", "arm", "gripper", "camera", "display"
-  std::string verb;       // "move_to", "stop", ...; docs/robot.md lists each component's verbs
+  std::string component;  // a component of the robot description (robot.yaml)
+  std::string verb;       // one of its commands; docs/robot.md: what the simulated kinds do
   Fields args;
   std::uint64_t request_id = 0;
 };
@@ -112,7 +112,7 @@ bool boolean_arg(const Command& c, std::string_view name);
 
 // "base.move_to(target=pt2, heading=abm) #3": for logs and reports.
 std::string command_text(const Command& c);
-// "Base_MoveFailed(reason=\"...\") #3"
+// "Wheels_Blocked(reason=\"...\") #3"
 std::string event_text(const Event& e);
 std::string field_text(const FieldValue& v);
 

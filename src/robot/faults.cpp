@@ -19,6 +19,7 @@ constexpr KindInfo kKinds[] = {
     {Fault::Kind::ObjectMissing, "object-missing", "ITEM"}, {Fault::Kind::ObjectMoved, "object-moved", "ITEM:SCENE"},
     {Fault::Kind::Silent, "silent", "COMPONENT"},
     {Fault::Kind::Bumper, "bumper", nullptr},              {Fault::Kind::EmergencyStop, "emergency-stop", nullptr},
+    {Fault::Kind::DoorStuck, "door-stuck", "DOOR"},
 };
 
 [[noreturn]] void fail(const SourceLocation& where, std::string_view text, const std::string& what) {
@@ -49,11 +50,6 @@ std::string fault_usage() {
     if (i.arg) out += std::string("=") + i.arg;
   }
   return out;
-}
-
-const std::vector<std::string>& component_names() {
-  static const std::vector<std::string> names = {"base", "arm", "gripper", "camera", "display"};
-  return names;
 }
 
 Fault parse_fault(std::string_view text, const SourceLocation& where) {
@@ -96,7 +92,7 @@ Fault parse_fault(std::string_view text, const SourceLocation& where) {
   return f;
 }
 
-void check_fault(const Fault& f, const world::World& w, const SourceLocation& where) {
+void check_fault(const Fault& f, const world::World& w, const SourceLocation& where, const RobotDescription* robot) {
   auto known = [](const auto& v, const std::string& name) {
     for (const auto& x : v)
       if (x.name == name) return true;
@@ -105,6 +101,7 @@ void check_fault(const Fault& f, const world::World& w, const SourceLocation& wh
   switch (f.kind) {
     case Fault::Kind::DoorClosed:
     case Fault::Kind::DoorOpened:
+    case Fault::Kind::DoorStuck:
       if (!known(w.doors, f.arg)) fail(where, f.text, "unknown door '" + f.arg + "' (known: " + names_of(w.doors) + ")");
       break;
     case Fault::Kind::ObjectMoved:
@@ -114,27 +111,34 @@ void check_fault(const Fault& f, const world::World& w, const SourceLocation& wh
     case Fault::Kind::ObjectMissing:
       if (!known(w.items, f.arg)) fail(where, f.text, "unknown item '" + f.arg + "' (known: " + names_of(w.items) + ")");
       break;
-    case Fault::Kind::Silent: {
-      bool ok = false;
-      std::string all;
-      for (const std::string& c : component_names()) {
-        ok = ok || c == f.arg;
-        all += (all.empty() ? "" : ", ") + c;
+    case Fault::Kind::Silent:
+      if (robot && !robot->component(f.arg)) {
+        std::string all;
+        for (const ComponentSpec& c : robot->components) all += (all.empty() ? "" : ", ") + c.name;
+        fail(where, f.text, "unknown component '" + f.arg + "' (known: " + (all.empty() ? "none" : all) + ")");
       }
-      if (!ok) fail(where, f.text, "unknown component '" + f.arg + "' (known: " + all + ")");
+      break;
+    case Fault::Kind::ArmFails:
+    case Fault::Kind::Bumper: {
+      const char* kind = f.kind == Fault::Kind::ArmFails ? "arm" : "base";
+      bool has = !robot;
+      if (robot)
+        for (const ComponentSpec& c : robot->components) has = has || c.simulation == kind;
+      if (!has) fail(where, f.text, "the robot " + robot->name + " has no " + kind);
       break;
     }
     default: break;
   }
 }
 
-std::vector<Fault> parse_faults(const std::vector<world::FaultText>& listed, const world::World& world) {
+std::vector<Fault> parse_faults(const std::vector<world::FaultText>& listed, const world::World& world,
+                                const RobotDescription* robot) {
   std::vector<Fault> out;
   std::vector<Diagnostic> problems;
   for (const world::FaultText& t : listed) {
     try {
       Fault f = parse_fault(t.text, t.where);
-      check_fault(f, world, t.where);
+      check_fault(f, world, t.where, robot);
       out.push_back(std::move(f));
     } catch (const InputError& e) {
       problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
@@ -145,16 +149,17 @@ std::vector<Fault> parse_faults(const std::vector<world::FaultText>& listed, con
 }
 
 std::vector<Fault> parse_faults(const std::vector<std::string>& texts, const world::World& world,
-                                const SourceLocation& where) {
+                                const SourceLocation& where, const RobotDescription* robot) {
   std::vector<world::FaultText> listed;
   for (const std::string& t : texts) listed.push_back({t, where});
-  return parse_faults(listed, world);
+  return parse_faults(listed, world, robot);
 }
 
-std::vector<Fault> run_faults(const world::World& world, const std::vector<std::string>& command_line) {
+std::vector<Fault> run_faults(const world::World& world, const std::vector<std::string>& command_line,
+                              const RobotDescription* robot) {
   std::vector<world::FaultText> listed = world.faults;
   for (const std::string& t : command_line) listed.push_back({t, {"--fault", 0, 0}});
-  return parse_faults(listed, world);
+  return parse_faults(listed, world, robot);
 }
 
 }  // namespace midas::robot

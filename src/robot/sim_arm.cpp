@@ -1,4 +1,4 @@
-// The simulated MANUS arm and its gripper.
+// The simulated arm with named poses, and its gripper with an optical barrier.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -34,11 +34,13 @@ std::string base_at(const SimWorld& w) {
 
 // --- Arm
 
-SimArm::SimArm(SimWorld& world, const SimTimings& timings, EventSink sink)
-    : Component("arm", std::move(sink)), world_(world), timings_(timings) {}
+SimArm::SimArm(SimSpec spec, SimWorld& world, const SimTimings& timings, EventSink sink)
+    : Component(spec.name, std::move(sink)), spec_(std::move(spec)), world_(world), timings_(timings) {}
 
 void SimArm::on_command(const Command& c) {
-  if (c.verb == "stop") {
+  const SimCommand& sc = spec_.command(c);
+  const std::string& behaviour = spec_.behaviour(sc, c);
+  if (behaviour == "halt") {
     // Stops where the last tick left it: a move cut short leaves the arm between poses.
     if (motion_ && motion_->started && !motion_->barrier && !motion_->fail) {
       world_.arm_position.clear();
@@ -50,22 +52,25 @@ void SimArm::on_command(const Command& c) {
   }
   Motion m;
   m.request = c.request_id;
-  if (c.verb == "move") {
-    m.position = string_arg(c, "position");
-    m.rotation = string_arg(c, "rotation");
-  } else if (c.verb == "move_until_barrier") {
+  m.command = &sc;
+  if (behaviour == "move_to_pose") {
+    m.position = spec_.text(c, sc, "position");
+    m.rotation = spec_.text(c, sc, "rotation");
+  } else if (behaviour == "reach_until_barrier") {
     m.barrier = true;
-    m.object = string_arg(c, "object");
-    std::int64_t mm = integer_arg(c, "max_distance_mm");
-    if (mm <= 0) throw CommandError("arm.move_until_barrier: max_distance_mm must be positive (" + std::to_string(mm) + ")");
+    m.object = spec_.text(c, sc, "object");
+    std::string field = spec_.field(sc, "stroke_mm");
+    std::int64_t mm = integer_arg(c, field);
+    if (mm <= 0)
+      throw CommandError(name() + "." + c.verb + ": " + field + " must be positive (" + std::to_string(mm) + ")");
     m.max_distance_m = static_cast<double>(mm) / 1000.0;
-  } else if (c.verb == "open_door") {
-    m.door = string_arg(c, "door");
+  } else if (behaviour == "push_door") {
+    m.door = spec_.text(c, sc, "door");
   } else {
-    throw CommandError("arm: unknown verb '" + c.verb + "' (known: move, move_until_barrier, open_door, stop)");
+    throw CommandError(name() + "." + c.verb + ": an arm does not " + behaviour);
   }
   if (motion_)  // one command at a time: the running one goes on
-    answer_later({"Manus_ArmCommandFailed", {{"reason", busy_reason("arm", motion_->request)}}, m.request});
+    answer_later(spec_.failure(sc, busy_reason(name(), motion_->request), m.request));
   else
     motion_ = std::move(m);
 }
@@ -138,6 +143,8 @@ void SimArm::begin(Motion& m, Duration now) {
     double away = std::hypot(world_.robot_pose.at.x - c.x, world_.robot_pose.at.y - c.y);
     if (!d->openable) {
       m.fail = "the arm cannot open the " + m.door;
+    } else if (world_.door_stuck(m.door)) {
+      m.fail = "the " + m.door + " is stuck: it does not open";
     } else if (away > d->handle_reach_m + 1e-9) {
       char buf[96];
       std::snprintf(buf, sizeof buf, "the %s's handle is out of reach (%.2f m away, reach %.2f m)", m.door.c_str(), away,
@@ -177,7 +184,7 @@ void SimArm::on_advance(Duration now) {
     // A failure known before moving (unknown pose, out of reach, fault) is answered at once; a
     // blind move learns of its failure at the end of its stroke.
     if (m.fail && m.duration == Duration{0}) {
-      Event e{"Manus_ArmCommandFailed", {{"reason", *m.fail}}, m.request};
+      Event e = spec_.failure(*m.command, *m.fail, m.request);
       motion_.reset();
       emit(std::move(e));
       return;
@@ -198,21 +205,21 @@ void SimArm::on_advance(Duration now) {
   if (t < 1.0) return;
   Event e;
   if (m.fail) {
-    e = {"Manus_ArmCommandFailed", {{"reason", *m.fail}}, m.request};
+    e = spec_.failure(*m.command, *m.fail, m.request);
   } else if (!m.door.empty()) {
     world_.set_door(m.door, true);
     world_.doors_believed_closed.erase(m.door);
-    e = {"Manus_ArmCommandFulfilled", {{"door", m.door}}, m.request};
+    e = spec_.success(*m.command, {{"door", m.door}}, m.request);
   } else if (m.barrier) {
     world_.between_jaws = m.object;
     world_.touch();
-    e = {"Manus_OpticalBarrierCrossed", {{"object", m.object}}, m.request};
+    e = spec_.success(*m.command, {{"object", m.object}}, m.request);
   } else {
     world_.arm_position = m.position;
     world_.arm_rotation = m.rotation;
     world_.arm_xyz = m.to;
     world_.touch();
-    e = {"Manus_ArmCommandFulfilled", {{"position", m.position}, {"rotation", m.rotation}}, m.request};
+    e = spec_.success(*m.command, {{"position", m.position}, {"rotation", m.rotation}}, m.request);
   }
   motion_.reset();
   emit(std::move(e));
@@ -220,27 +227,24 @@ void SimArm::on_advance(Duration now) {
 
 // --- Gripper
 
-SimGripper::SimGripper(SimWorld& world, const SimTimings& timings, EventSink sink)
-    : Component("gripper", std::move(sink)), world_(world), timings_(timings) {}
+SimGripper::SimGripper(SimSpec spec, SimWorld& world, const SimTimings& timings, EventSink sink)
+    : Component(spec.name, std::move(sink)), spec_(std::move(spec)), world_(world), timings_(timings) {}
 
 void SimGripper::on_command(const Command& c) {
   Action a;
   a.request = c.request_id;
-  const std::string& action = string_arg(c, "action");
-  if (c.verb == "open") {
-    if (action != "SOPEN_GRIPPER_FULL")
-      throw CommandError("gripper.open: unknown action '" + action + "' (known: SOPEN_GRIPPER_FULL)");
+  const SimCommand& sc = spec_.command(c);
+  a.command = &sc;
+  const std::string& behaviour = spec_.behaviour(sc, c);  // the action's word checked there
+  if (behaviour == "release") {
     a.open = true;
-  } else if (c.verb == "close") {
-    if (action != "SCLOSE_GRIPPER_FULL" && action != "SCLOSE_GRIPPER_ON_OBJECT")
-      throw CommandError("gripper.close: unknown action '" + action +
-                         "' (known: SCLOSE_GRIPPER_FULL, SCLOSE_GRIPPER_ON_OBJECT)");
-    a.on_object = action == "SCLOSE_GRIPPER_ON_OBJECT";
+  } else if (behaviour == "grip" || behaviour == "grip_object") {
+    a.on_object = behaviour == "grip_object";
   } else {
-    throw CommandError("gripper: unknown verb '" + c.verb + "' (known: open, close)");
+    throw CommandError(name() + "." + c.verb + ": a gripper does not " + behaviour);
   }
   if (action_)
-    answer_later({"Manus_ArmCommandFailed", {{"reason", busy_reason("gripper", action_->request)}}, a.request});
+    answer_later(spec_.failure(sc, busy_reason(name(), action_->request), a.request));
   else
     action_ = std::move(a);
 }
@@ -264,7 +268,7 @@ void SimGripper::finish(Action& a) {
   const std::string& at = world_.robot_waypoint;
   if (world_.arm_at(robot.arm.hand_over) && !at.empty() && at == world_.world().person.waypoint) {
     world_.give_to_person(item);
-    emit({"User_ObjectTaken", {{"object", item}}, 0});
+    if (std::string taken = spec_.event("taken"); !taken.empty()) emit({std::move(taken), {{"object", item}}, 0});
     return;
   }
   // It lands where the gripper is.
@@ -287,9 +291,9 @@ void SimGripper::on_advance(Duration now) {
   }
   if (now - a.start < from_seconds(timings_.gripper_s)) return;
   finish(a);
-  Event e = a.fail ? Event{"Manus_ArmCommandFailed", {{"reason", *a.fail}}, a.request}
-                   : Event{"Manus_ArmCommandFulfilled", {{"gripper", std::string(world_.gripper_open ? "open" : "closed")}},
-                           a.request};
+  Event e = a.fail ? spec_.failure(*a.command, *a.fail, a.request)
+                   : spec_.success(*a.command, {{"jaws", std::string(world_.gripper_open ? "open" : "closed")}},
+                                   a.request);
   action_.reset();
   emit(std::move(e));
 }

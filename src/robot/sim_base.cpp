@@ -74,8 +74,10 @@ std::string blocker_text(const world::Approach& a, const ItemState& item) {
 
 }  // namespace
 
-SimBase::SimBase(SimWorld& world, RouteFn routes, const SimTimings& timings, EventSink sink, ApproachFn approaches)
-    : Component("base", std::move(sink)),
+SimBase::SimBase(SimSpec spec, SimWorld& world, RouteFn routes, const SimTimings& timings, EventSink sink,
+                 ApproachFn approaches)
+    : Component(spec.name, std::move(sink)),
+      spec_(std::move(spec)),
       world_(world),
       routes_(std::move(routes)),
       approaches_(std::move(approaches)),
@@ -84,22 +86,27 @@ SimBase::SimBase(SimWorld& world, RouteFn routes, const SimTimings& timings, Eve
 void SimBase::set_bumper(bool pressed) { bumper_ = pressed; }
 
 void SimBase::on_command(const Command& c) {
-  if (c.verb == "move_to") {
+  const SimCommand& sc = spec_.command(c);
+  const std::string& behaviour = spec_.behaviour(sc, c);
+  if (behaviour == "drive_to") {
     Move m;
     m.request = c.request_id;
-    m.target = string_arg(c, "target");
-    m.heading = string_arg(c, "heading");
+    m.command = &sc;
+    m.target = spec_.text(c, sc, "target");
+    // A base told no heading arrives facing the waypoint's way.
+    m.heading = sc.fields.count("heading") ? spec_.text(c, sc, "heading") : world_.world().robot.heading;
     move_ = std::move(m);  // a new goal replaces the old one, as a navigation stack does
-  } else if (c.verb == "approach") {
+  } else if (behaviour == "approach_item") {
     Move m;
     m.request = c.request_id;
-    m.object = string_arg(c, "object");
+    m.command = &sc;
+    m.object = spec_.text(c, sc, "object");
     move_ = std::move(m);
-  } else if (c.verb == "stop") {
+  } else if (behaviour == "halt") {
     // Stops where the last tick left it: no motion is simulated between ticks.
     move_.reset();
   } else {
-    throw CommandError("base: unknown verb '" + c.verb + "' (known: move_to, approach, stop)");
+    throw CommandError(name() + "." + c.verb + ": a base does not " + behaviour);
   }
 }
 
@@ -214,8 +221,8 @@ void SimBase::check_doors(Move& m) {
 }
 
 Event SimBase::failed(const Move& m, std::string reason) const {
-  if (!m.object.empty()) return {"Base_ApproachFailed", {{"reason", std::move(reason)}, {"object", m.object}}, m.request};
-  return {"Base_MoveFailed", {{"reason", std::move(reason)}, {"target", m.target}}, m.request};
+  if (!m.object.empty()) return spec_.failure(*m.command, std::move(reason), m.request, {{"object", m.object}});
+  return spec_.failure(*m.command, std::move(reason), m.request, {{"target", m.target}});
 }
 
 Point2 SimBase::point_at(const Move& m, double distance, double* heading) const {
@@ -237,7 +244,8 @@ Point2 SimBase::point_at(const Move& m, double distance, double* heading) const 
 void SimBase::on_advance(Duration now) {
   if (bumper_ != bumper_sent_) {
     bumper_sent_ = bumper_;
-    emit({bumper_ ? "Base_BumperPressed" : "Base_BumperReleased", {}, 0});
+    std::string event = spec_.event(bumper_ ? "bumper_pressed" : "bumper_released");
+    if (!event.empty()) emit({std::move(event), {}, 0});
   }
   if (!move_) return;
   Move& m = *move_;
@@ -267,7 +275,7 @@ void SimBase::on_advance(Duration now) {
     Event e = failed(m, "the door " + m.blocked_by + " is closed on the " +
                             (m.object.empty() ? "route to " + m.target : "way to the " + m.object) + "; stopped at " +
                             point_text(world_.robot_pose.at));
-    e.fields["door"] = m.blocked_by;
+    e.fields[m.command->observed.empty() ? std::string("door") : m.command->observed] = m.blocked_by;
     move_.reset();
     emit(std::move(e));
     return;
@@ -279,7 +287,7 @@ void SimBase::on_advance(Duration now) {
         world_.robot_pose.theta = std::atan2(item->at->y - world_.robot_pose.at.y, item->at->x - world_.robot_pose.at.x);
       world_.touch();
     }
-    Event e{"Base_ApproachFulfilled", {{"object", m.object}, {"distance_m", m.along.back()}}, m.request};
+    Event e = spec_.success(*m.command, {{"object", m.object}, {"distance_m", m.along.back()}}, m.request);
     move_.reset();
     emit(std::move(e));
     return;
@@ -288,7 +296,7 @@ void SimBase::on_advance(Duration now) {
   world_.robot_pose = goal->pose;
   world_.robot_waypoint = goal->name;
   world_.touch();
-  Event e{"Base_MoveFulfilled", {{"target", m.target}, {"distance_m", m.along.back()}}, m.request};
+  Event e = spec_.success(*m.command, {{"target", m.target}, {"distance_m", m.along.back()}}, m.request);
   move_.reset();
   emit(std::move(e));
 }

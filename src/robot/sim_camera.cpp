@@ -1,23 +1,30 @@
-// The simulated arm cameras and the person's display.
+// The simulated camera and the person's display.
 #include <chrono>
 
 #include "robot/sim_components.hpp"
 
 namespace midas::robot {
 
-SimCamera::SimCamera(SimWorld& world, const SimTimings& timings, EventSink sink)
-    : Component("camera", std::move(sink)), world_(world), timings_(timings) {}
+SimCamera::SimCamera(SimSpec spec, SimWorld& world, const SimTimings& timings, EventSink sink)
+    : Component(spec.name, std::move(sink)), spec_(std::move(spec)), world_(world), timings_(timings) {}
+
+namespace {
+// The failure's field that names the item not found: the one its event observes.
+std::string object_field(const SimCommand& sc) { return sc.observed.empty() ? std::string("object") : sc.observed; }
+}  // namespace
 
 void SimCamera::on_command(const Command& c) {
-  if (c.verb != "recognize") throw CommandError("camera: unknown verb '" + c.verb + "' (known: recognize)");
+  const SimCommand& sc = spec_.command(c);
+  const std::string& behaviour = spec_.behaviour(sc, c);
+  if (behaviour != "look_for") throw CommandError(name() + "." + c.verb + ": a camera does not " + behaviour);
   Look l;
   l.request = c.request_id;
-  l.scene = string_arg(c, "scene");
-  l.object = string_arg(c, "object");
+  l.command = &sc;
+  l.scene = spec_.text(c, sc, "scene");
+  l.object = spec_.text(c, sc, "object");
   if (look_)
-    answer_later({"Camera_ObjectNotFound",
-                  {{"reason", "camera busy with command #" + std::to_string(look_->request)}, {"object", l.object}},
-                  l.request});
+    answer_later(spec_.failure(sc, name() + " busy with command #" + std::to_string(look_->request), l.request,
+                               {{object_field(sc), l.object}}));
   else
     look_ = std::move(l);
 }
@@ -47,16 +54,18 @@ void SimCamera::on_advance(Duration now) {
   } else if (item->missing) {
     miss = "the " + l.object + " is not in the " + l.scene;
   }
-  Event e = miss ? Event{"Camera_ObjectNotFound", {{"reason", *miss}, {"object", l.object}}, l.request}
-                 : Event{"Camera_ObjectRecognized", {{"object", l.object}, {"scene", l.scene}}, l.request};
+  Event e = miss ? spec_.failure(*l.command, *miss, l.request, {{object_field(*l.command), l.object}})
+                 : spec_.success(*l.command, {{"object", l.object}, {"scene", l.scene}}, l.request);
   look_.reset();
   emit(std::move(e));
 }
 
 void SimDisplay::on_command(const Command& c) {
-  if (c.verb != "show") throw CommandError("display: unknown verb '" + c.verb + "' (known: show)");
-  auto type = c.args.find("type");
-  lines_.push_back({now_, type == c.args.end() ? std::string("INFO") : field_text(type->second), string_arg(c, "text")});
+  const SimCommand& sc = spec_.command(c);
+  const std::string& behaviour = spec_.behaviour(sc, c);
+  if (behaviour != "show_line") throw CommandError(name() + "." + c.verb + ": a display does not " + behaviour);
+  auto type = c.args.find(spec_.field(sc, "type"));
+  lines_.push_back({now_, type == c.args.end() ? std::string("INFO") : field_text(type->second), spec_.text(c, sc, "text")});
 }
 
 }  // namespace midas::robot

@@ -7,7 +7,7 @@ namespace {
 
 class SimLink final : public RobotLink {
  public:
-  explicit SimLink(const RobotSetup& s) : robot_(s.world, s.routes) { robot_.add_faults(s.faults); }
+  explicit SimLink(const RobotSetup& s) : robot_(s.description, s.world, s.routes) { robot_.add_faults(s.faults); }
   CommandPort& port() override { return robot_; }
 
  private:

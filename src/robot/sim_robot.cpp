@@ -13,22 +13,28 @@ std::string time_text(Duration d) {
   return buf;
 }
 
-bool is_failure(std::string_view event) {
-  return event == "Base_MoveFailed" || event == "Base_ApproachFailed" || event == "Manus_ArmCommandFailed" ||
-         event == "Camera_ObjectNotFound" || event == "User_EmergencyStop" || event == "Base_BumperPressed";
+std::string names_text(const std::vector<Component*>& components) {
+  std::string out;
+  for (const Component* c : components) out += (out.empty() ? "" : ", ") + c->name();
+  return out.empty() ? "none" : out;
 }
 
 }  // namespace
 
-SimRobot::SimRobot(const world::World& world, RouteFn routes, SimTimings timings, ApproachFn approaches)
-    : timings_(timings), world_(world) {
+SimRobot::SimRobot(const RobotDescription& description, const world::World& world, RouteFn routes, SimTimings timings,
+                   ApproachFn approaches)
+    : description_(description), timings_(timings), world_(world) {
+  if (std::vector<Diagnostic> problems = check_simulation(description_); !problems.empty())
+    throw InputError(std::move(problems));
   EventSink sink = [this](const Event& e) { on_event(e); };
-  base_ = std::make_unique<SimBase>(world_, std::move(routes), timings_, sink, std::move(approaches));
-  arm_ = std::make_unique<SimArm>(world_, timings_, sink);
-  gripper_ = std::make_unique<SimGripper>(world_, timings_, sink);
-  camera_ = std::make_unique<SimCamera>(world_, timings_, sink);
-  display_ = std::make_unique<SimDisplay>(sink);
-  routes_ = {base_.get(), arm_.get(), gripper_.get(), camera_.get(), display_.get()};
+  SimEnvironment env{std::move(routes), std::move(approaches), &timings_};
+  for (const ComponentSpec& c : description_.components) specs_.push_back(sim_spec(c, description_));
+  for (const SimSpec& spec : specs_) {
+    sims_.push_back(make_sim_component(spec, world_, env, sink));
+    routes_.push_back(sims_.back().get());
+    if (std::string e = spec.event("bumper_pressed"); !e.empty()) bumper_on_.insert(e);
+    if (std::string e = spec.event("bumper_released"); !e.empty()) bumper_off_.insert(e);
+  }
 }
 
 EventSink SimRobot::sink() {
@@ -43,7 +49,7 @@ void SimRobot::replace(std::unique_ptr<Component> c) {
       return;
     }
   }
-  throw CommandError("no component '" + c->name() + "' to replace (known: base, arm, gripper, camera, display)");
+  throw CommandError("no component '" + c->name() + "' to replace (known: " + names_text(routes_) + ")");
 }
 
 void SimRobot::connect(exec::Executor& executor) {
@@ -59,9 +65,26 @@ Component* SimRobot::component(std::string_view name) {
   return nullptr;
 }
 
+Component* SimRobot::simulated(std::string_view name) {
+  for (const auto& c : sims_)
+    if (c->name() == name) return c.get();
+  return nullptr;
+}
+
+// A door sensor's report, from each component that sends it (the home's).
+void SimRobot::door_news(const std::string& role, const std::string& door) {
+  for (const SimSpec& spec : specs_) {
+    std::string name = spec.event(role);
+    if (name.empty()) continue;
+    const EventSpec* e = description_.event(name);
+    std::string field = e && !e->observes.field.empty() ? e->observes.field : std::string("door");
+    on_event({name, {{field, door}, {"source", std::string("sensor")}}, 0});
+  }
+}
+
 std::uint64_t SimRobot::send(Command c) {
   Component* target = component(c.component);
-  if (!target) throw CommandError("no component '" + c.component + "' (known: base, arm, gripper, camera, display)");
+  if (!target) throw CommandError("no component '" + c.component + "' (known: " + names_text(routes_) + ")");
   c.request_id = next_request_++;
   commands_.push_back({now(), c});
   target->command(c);
@@ -87,18 +110,24 @@ void SimRobot::apply(const Fault& f) {
   switch (f.kind) {
     case Fault::Kind::DoorClosed:
       world_.set_door(f.arg, false);
-      if (const world::Door* d = world_.door(f.arg); d && d->sensor)
-        on_event({"Home_DoorClosed", {{"door", f.arg}, {"source", std::string("sensor")}}, 0});
+      if (const world::Door* d = world_.door(f.arg); d && d->sensor) door_news("door_closed", f.arg);
       break;
     case Fault::Kind::DoorOpened:
       world_.set_door(f.arg, true);
       // Someone opened it: the robot knows only if the door's sensor tells it.
       if (const world::Door* d = world_.door(f.arg); d && d->sensor) {
         world_.doors_believed_closed.erase(f.arg);
-        on_event({"Home_DoorOpened", {{"door", f.arg}, {"source", std::string("sensor")}}, 0});
+        door_news("door_opened", f.arg);
       }
       break;
-    case Fault::Kind::ArmFails: arm_->fail_next("fault " + f.text + ": the arm failed"); break;
+    case Fault::Kind::DoorStuck:
+      world_.stuck_doors.insert(f.arg);
+      world_.touch();
+      break;
+    case Fault::Kind::ArmFails:
+      for (const auto& c : sims_)
+        if (auto* arm = dynamic_cast<SimArm*>(c.get())) arm->fail_next("fault " + f.text + ": the arm failed");
+      break;
     case Fault::Kind::ObjectMissing:
       if (ItemState* i = world_.item(f.arg)) {
         i->missing = true;
@@ -109,14 +138,20 @@ void SimRobot::apply(const Fault& f) {
     case Fault::Kind::Silent:
       if (Component* c = component(f.arg)) c->set_silent(true);
       break;
-    case Fault::Kind::Bumper: base_->set_bumper(true); break;
-    case Fault::Kind::EmergencyStop: on_event({"User_EmergencyStop", {{"fault", f.text}}, 0}); break;
+    case Fault::Kind::Bumper:
+      for (const auto& c : sims_)
+        if (auto* base = dynamic_cast<SimBase*>(c.get())) base->set_bumper(true);
+      break;
+    case Fault::Kind::EmergencyStop:
+      if (!description_.emergency_event.empty()) on_event({description_.emergency_event, {{"fault", f.text}}, 0});
+      break;
   }
 }
 
 bool SimRobot::advance(Duration now) {
   now_ = std::max(now_, now);
-  if (emergency_pressed_.exchange(false)) on_event({"User_EmergencyStop", {{"source", std::string("button")}}, 0});
+  if (emergency_pressed_.exchange(false) && !description_.emergency_event.empty())
+    on_event({description_.emergency_event, {{"source", std::string("button")}}, 0});
   std::size_t due = 0;
   while (due < pending_faults_.size() && pending_faults_[due].at <= now_) apply(pending_faults_[due++]);
   pending_faults_.erase(pending_faults_.begin(), pending_faults_.begin() + static_cast<std::ptrdiff_t>(due));
@@ -127,18 +162,22 @@ bool SimRobot::advance(Duration now) {
 }
 
 void SimRobot::on_event(const Event& e) {
-  if (e.name == "Base_BumperPressed") bumper_pressed_ = true;
-  if (e.name == "Base_BumperReleased") bumper_pressed_ = false;
+  if (bumper_on_.count(e.name)) bumper_pressed_ = true;
+  if (bumper_off_.count(e.name)) bumper_pressed_ = false;
   events_.push_back({now_, e});
   if (forward_) forward_(e);
 }
 
-std::vector<LoggedCommand> CommandPort::unanswered() const {
+std::vector<LoggedCommand> CommandPort::unanswered(const RobotDescription* description) const {
   const std::vector<LoggedCommand>& commands_ = commands();
   const std::vector<LoggedEvent>& events_ = events();
   std::vector<LoggedCommand> out;
   for (const LoggedCommand& c : commands_) {
-    if (c.command.verb == "stop" || c.command.component == "display") continue;
+    if (description) {
+      const ComponentSpec* component = description->component(c.command.component);
+      const CommandSpec* spec = component ? component->command(c.command.verb) : nullptr;
+      if (spec && (spec->stop || spec->answers.empty())) continue;  // nothing to wait for
+    }
     bool answered = std::any_of(events_.begin(), events_.end(),
                                 [&](const LoggedEvent& e) { return e.event.request_id == c.command.request_id; });
     // A later move of the same component replaces (base) or is refused (arm): either way this
@@ -161,9 +200,31 @@ void RunObserver::agent_ended(const exec::AgentOutcome& outcome, Duration time) 
 }
 
 void RunObserver::message(std::string_view agent, std::string_view kind, std::string_view type, std::string_view text) {
-  if (kind == "display")
-    robot_.send("display", "show", {{"text", std::string(text)}, {"type", std::string(type)}});
+  // The executor's messages go to the description's display, by its command that shows a line.
+  const ComponentSpec* display = description_ ? description_->component(description_->display) : nullptr;
+  if (kind == "display" && display) {
+    for (const CommandSpec& c : display->commands) {
+      if ((c.simulates.empty() ? c.verb : c.simulates) != "show_line") continue;
+      Fields f;
+      for (const CommandArg& a : c.args) {
+        const std::string& role = a.carries.empty() ? a.field : a.carries;
+        if (role == "text") f[a.field] = std::string(text);
+        if (role == "type") f[a.field] = std::string(type);
+      }
+      robot_.send(display->name, c.verb, std::move(f));
+      break;
+    }
+  }
   if (next_) next_->message(agent, kind, type, text);
+}
+
+// An event that explains a failure: a failure of the description, its emergency stop, a bumper
+// pressed; without a description, any event with a reason.
+bool RunObserver::is_failure(const Event& e) const {
+  if (!description_) return e.fields.count("reason") > 0;
+  if (e.name == description_->emergency_event) return true;
+  const EventSpec* spec = description_->event(e.name);
+  return spec && (spec->failure || spec->simulates == "bumper_pressed");
 }
 
 std::string RunObserver::failure_report() const { return report(failures()); }
@@ -218,7 +279,7 @@ std::vector<RunObserver::Failure> RunObserver::find_failures(const std::vector<e
     } else {
       const LoggedEvent* cause = nullptr;
       for (const LoggedEvent& e : robot_.events())
-        if (e.at >= t0 && e.at <= t1 && is_failure(e.event.name)) cause = &e;
+        if (e.at >= t0 && e.at <= t1 && is_failure(e.event)) cause = &e;
       if (cause) {
         f.cause = cause->event.name;
         auto reason = cause->event.fields.find("reason");
@@ -229,7 +290,7 @@ std::vector<RunObserver::Failure> RunObserver::find_failures(const std::vector<e
       } else {
         f.cause = "time-out in the state";
         std::string waiting;
-        for (const LoggedCommand& c : robot_.unanswered())
+        for (const LoggedCommand& c : robot_.unanswered(description_))
           if (c.at >= t0 && c.at <= t1) waiting += (waiting.empty() ? "" : ", ") + command_text(c.command);
         if (!waiting.empty()) f.cause += ": no answer to " + waiting;
       }
@@ -255,10 +316,20 @@ std::string RunObserver::report(const std::vector<Failure>& failures) const {
   const SimWorld& w = robot_.world();
   char pose[96];
   std::snprintf(pose, sizeof pose, "(%.2f, %.2f)", w.robot_pose.at.x, w.robot_pose.at.y);
+  // What the robot has: an arm and a gripper, or a tray (without a description: an arm and a gripper).
+  auto has = [this](std::string_view kind) {
+    if (!description_) return kind != "tray";
+    for (const ComponentSpec& c : description_->components)
+      if (c.simulation == kind) return true;
+    return false;
+  };
   out += "  the base is " + (w.robot_waypoint.empty() ? std::string("between waypoints at ") + pose
-                                                       : "at " + w.robot_waypoint) +
-         (w.arm_position.empty() ? ", the arm between poses" : ", the arm at " + w.arm_position + " " + w.arm_rotation) +
-         (w.held.empty() ? ", the gripper holds nothing" : ", the gripper holds the " + w.held) + "\n";
+                                                       : "at " + w.robot_waypoint);
+  if (has("arm"))
+    out += w.arm_position.empty() ? ", the arm between poses" : ", the arm at " + w.arm_position + " " + w.arm_rotation;
+  if (has("gripper")) out += w.held.empty() ? ", the gripper holds nothing" : ", the gripper holds the " + w.held;
+  if (has("tray")) out += w.held.empty() ? ", the tray carries nothing" : ", the tray carries the " + w.held;
+  out += "\n";
   return out;
 }
 

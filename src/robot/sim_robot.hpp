@@ -1,22 +1,25 @@
 #pragma once
-// The simulated SAM robot: the ground truth, the five simulated components, the faults, and the
-// wiring to the executor. `midas run` uses it like this:
+// A simulated robot: the ground truth, one generic simulated component for each component of the
+// robot description (its `simulation` kind, docs/robot.md), the faults, and the wiring to the
+// executor. `midas run` uses it like this:
 //
 //   midas::world::RoutePlanner planner(world);
-//   midas::robot::SimRobot robot(world, planner);
-//   robot.add_faults(midas::robot::parse_faults(fault_texts, world, {"--fault", 0, 0}));
+//   midas::robot::SimRobot robot(description, world, planner);     // robot.yaml, world.yaml
+//   robot.add_faults(midas::robot::parse_faults(fault_texts, world, {"--fault", 0, 0}, &description));
 //   auto handlers = midas::exec::HandlerRegistry::with_builtins();
-//   midas::robot::register_sam_handlers(handlers, robot);           // sam_handlers.hpp
+//   midas::robot::register_command_handlers(handlers, description, robot, objects);  // command_handlers.hpp
 //   auto compiled = midas::exec::compile(scenario, handlers);
 //   midas::robot::RunObserver observer(robot, &progress);           // display + report
 //   midas::exec::Executor executor(compiled, {.listener = &observer, ...});
 //   robot.connect(executor);                                         // events -> post_event
 //   while (executor.step()) robot.advance(executor.now());
-//   robot.world().where("migralgine"); robot.world().holds("(position migralgine pt5)");
+//   robot.world().where("cup"); robot.world().holds("(position cup pt5)");
 //   observer.failure_report();                                       // when it failed
 #include <atomic>
 #include <memory>
 #include <optional>
+#include <set>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,6 +27,7 @@
 #include "exec/executor.hpp"
 #include "robot/command_port.hpp"
 #include "robot/component.hpp"
+#include "robot/description.hpp"
 #include "robot/faults.hpp"
 #include "robot/sim_components.hpp"
 #include "robot/sim_world.hpp"
@@ -33,12 +37,15 @@ namespace midas::robot {
 
 class SimRobot : public CommandPort {
  public:
-  // `world` (and `routes`' planner) must outlive the robot. Without `approaches` the base cannot
-  // move closer to an item out of the arm's reach.
-  SimRobot(const world::World& world, RouteFn routes, SimTimings timings = {}, ApproachFn approaches = {});
-  SimRobot(const world::World& world, const world::RoutePlanner& planner, SimTimings timings = {})
+  // `world` (and `routes`' planner) must outlive the robot; the description is copied. Throws
+  // InputError with every problem of the description's simulation keys (check_simulation).
+  // Without `approaches` the base cannot move closer to an item out of the arm's reach.
+  SimRobot(const RobotDescription& description, const world::World& world, RouteFn routes, SimTimings timings = {},
+           ApproachFn approaches = {});
+  SimRobot(const RobotDescription& description, const world::World& world, const world::RoutePlanner& planner,
+           SimTimings timings = {})
       : SimRobot(
-            world,
+            description, world,
             [&planner](world::Point2 a, world::Point2 b, const std::set<std::string>& closed) {
               return planner.route(a, b, closed);
             },
@@ -60,12 +67,12 @@ class SimRobot : public CommandPort {
   std::uint64_t send(std::string component, std::string verb, Fields args = {});
 
   // Once per tick, after the executor's step, with its time: applies the faults that are due, then
-  // advances every component (base, arm, gripper, camera, display). True when the ground truth
-  // changed since the previous advance (for a viewer: redraw).
+  // advances every component, in the description's order. True when the ground truth changed
+  // since the previous advance (for a viewer: redraw).
   bool advance(Duration now) override;
 
   // Thread-safe (a web request, a signal handler's flag): the person presses the emergency stop.
-  // User_EmergencyStop is sent at the next advance, as from the robot's stop button.
+  // The description's emergency event is sent at the next advance, as from the robot's stop button.
   void press_emergency_stop() { emergency_pressed_.store(true); }
   // The component that receives the commands for `name` (nullptr for none).
   Component* component(std::string_view name);
@@ -82,20 +89,27 @@ class SimRobot : public CommandPort {
   // Puts another component (a driver for the real one, a bridge to a remote process, a test
   // double) in place of the simulated one of the same name: commands go to it, it is advanced
   // each tick, faults apply to it; give it sink() as its event sink. base(), arm(), ... still
-  // return the simulated ones. Throws CommandError for a name that is none of the five.
+  // return the simulated ones. Throws CommandError for a name that is none of the description's.
   void replace(std::unique_ptr<Component> component);
   EventSink sink();
 
   SimWorld& world() { return world_; }
   const SimWorld& world() const override { return world_; }
   const SimTimings& timings() const { return timings_; }
-  SimBase& base() { return *base_; }
-  SimArm& arm() { return *arm_; }
-  SimGripper& gripper() { return *gripper_; }
-  SimCamera& camera() { return *camera_; }
-  SimDisplay& display() { return *display_; }
+  const RobotDescription& description() const { return description_; }
+  const RobotDescription* robot_description() const override { return &description_; }
+  // The first simulated component of each kind; std::logic_error when the robot has none.
+  SimBase& base() { return first<SimBase>("base"); }
+  SimArm& arm() { return first<SimArm>("arm"); }
+  SimGripper& gripper() { return first<SimGripper>("gripper"); }
+  SimCamera& camera() { return first<SimCamera>("camera"); }
+  SimDisplay& display() { return first<SimDisplay>("display"); }
+  SimTray& tray() { return first<SimTray>("tray"); }
+  SimDoorActuator& door_actuator() { return first<SimDoorActuator>("door"); }
+  // The simulated component of that name (not its replacement); nullptr for none.
+  Component* simulated(std::string_view name);
 
-  // The bumper as last reported by the base's events (what Base_IsBumperPressed() returns).
+  // The bumper as last reported by the base's events (its bumper_pressed / bumper_released).
   bool bumper_pressed() const override { return bumper_pressed_; }
 
   const std::vector<LoggedCommand>& commands() const override { return commands_; }
@@ -104,15 +118,21 @@ class SimRobot : public CommandPort {
  private:
   void on_event(const Event& e);
   void apply(const Fault& f);
+  void door_news(const std::string& role, const std::string& door);
+  template <class T>
+  T& first(const char* kind) {
+    for (const auto& c : sims_)
+      if (auto* t = dynamic_cast<T*>(c.get())) return *t;
+    throw std::logic_error(std::string("the robot ") + description_.name + " has no simulated " + kind);
+  }
 
+  RobotDescription description_;
   SimTimings timings_;
   SimWorld world_;
-  std::unique_ptr<SimBase> base_;
-  std::unique_ptr<SimArm> arm_;
-  std::unique_ptr<SimGripper> gripper_;
-  std::unique_ptr<SimCamera> camera_;
-  std::unique_ptr<SimDisplay> display_;
+  std::vector<SimSpec> specs_;                     // one per component, in the description's order
+  std::vector<std::unique_ptr<Component>> sims_;   // the simulated components, in that order
   std::vector<Component*> routes_;  // who gets each component's commands, in advance order
+  std::set<std::string, std::less<>> bumper_on_, bumper_off_;  // the bases' bumper events
   std::vector<std::unique_ptr<Component>> replacements_;
   EventSink forward_;
   const exec::Executor* clock_ = nullptr;
@@ -137,8 +157,15 @@ class RunObserver : public exec::ExecutionListener {
     Duration at{0};
   };
   // `failed_state`: the final state a failure leads to (the translator's PlanFailed).
-  explicit RunObserver(CommandPort& robot, exec::ExecutionListener* next = nullptr, std::string failed_state = "PlanFailed")
-      : robot_(robot), next_(next), failed_state_(std::move(failed_state)) {}
+  // `description`: which events are failures, where the messages are shown; by default the
+  // robot's own (robot.robot_description()). Without one, an event with a `reason` is a failure
+  // and nothing is shown.
+  explicit RunObserver(CommandPort& robot, exec::ExecutionListener* next = nullptr, std::string failed_state = "PlanFailed",
+                       const RobotDescription* description = nullptr)
+      : robot_(robot),
+        next_(next),
+        failed_state_(std::move(failed_state)),
+        description_(description ? description : robot.robot_description()) {}
 
   void state_entered(std::string_view agent, std::string_view state, std::uint64_t tick, Duration time) override;
   void agent_ended(const exec::AgentOutcome& outcome, Duration time) override;
@@ -147,8 +174,9 @@ class RunObserver : public exec::ExecutionListener {
   const std::vector<StateVisit>& visits() const { return visits_; }
 
   // Why an agent failed: the plan's state it was in, when, and the cause in words
-  // ("Base_MoveFailed: the door hall is closed on the route to pt4; ...", "time-out in the state:
-  // no answer to camera.recognize(...) #6", "User_EmergencyStop", or the handler's error).
+  // (the failure event and its reason: "Wheels_Blocked: the door hall is closed on the route to
+  // stove; ...", "time-out in the state: no answer to tray.present(...) #6", the emergency event,
+  // or the handler's error).
   struct Failure {
     std::string agent;
     std::string state;  // the state before the failed state (or the one it was in)
@@ -172,10 +200,12 @@ class RunObserver : public exec::ExecutionListener {
  private:
   std::vector<Failure> find_failures(const std::vector<exec::AgentOutcome>& agents) const;
   std::string report(const std::vector<Failure>& failures) const;
+  bool is_failure(const Event& e) const;
 
   CommandPort& robot_;
   exec::ExecutionListener* next_;
   std::string failed_state_;
+  const RobotDescription* description_;
   std::vector<StateVisit> visits_;
   std::vector<exec::AgentOutcome> ended_;
 };

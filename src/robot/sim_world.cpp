@@ -16,7 +16,7 @@ const T* find_named(const std::vector<T>& v, std::string_view name) {
   return nullptr;
 }
 
-// "(position  migralgine pt5)" -> "position migralgine pt5", lower case: PDDL names ignore case.
+// "(position  Cup pt5)" -> "position cup pt5", lower case: PDDL names ignore case.
 std::string normal_fact(std::string_view text) {
   std::string out;
   bool space = false;

@@ -106,6 +106,9 @@ class SimWorld {
   void set_door(std::string_view door, bool open);
   std::set<std::string> closed_doors() const;
   std::uint64_t doors_version() const { return doors_version_; }
+  // Fault door-stuck: the door does not move, whoever tries to open or close it.
+  std::set<std::string, std::less<>> stuck_doors;
+  bool door_stuck(std::string_view door) const { return stuck_doors.count(door) > 0; }
   // What the robot's map says, not the ground truth: the doors it believes closed (the world
   // file's, plus those its base found closed, minus those its arm opened). The base routes with
   // these, so that it learns of a door closed since only by driving up to it.
@@ -121,7 +124,7 @@ class SimWorld {
   // (position ?o ?pt), (in-scene ?o ?s), (person-holds ?o). A missing item has no position (nobody
   // knows where it is); between poses the arm has no arm-pose.
   std::vector<std::string> init_facts() const;
-  // Whether a ground fact holds, written as in PDDL: "(position migralgine pt5)".
+  // Whether a ground fact holds, written as in PDDL: "(position cup pt5)".
   bool holds(std::string_view fact) const;
 
  private:

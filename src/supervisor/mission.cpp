@@ -31,7 +31,7 @@ Mission::Mission(const std::string& robot_dir, MissionOptions options) : impl_(s
   m.pkg = package::load_robot_package(robot_dir);
   m.slot_values = package::slot_values(m.pkg, package::home_problem(m.pkg, "(and)"));
   m.home_values = package::home_values(m.pkg);
-  m.faults = robot::run_faults(m.world, m.options.faults);  // the world file's and --fault's
+  m.faults = robot::run_faults(m.world, m.options.faults, &m.robot);  // the world file's and --fault's
   m.routes = std::make_unique<world::RoutePlanner>(m.world);
   // Faults the robot cannot take are refused now, at their place, rather than at the run.
   if (m.options.robot && !m.options.robot->injects_faults()) {

@@ -339,7 +339,7 @@ MissionRun::Execution MissionRun::execute(const Attempt& a, int attempt) {
   exec::CompiledScenario compiled = exec::compile(a.plan.scenario, handlers);
   std::vector<std::string> messages;
   ObserverBridge bridge(observer_, a.plan.scenario, messages, offset_);
-  robot::RunObserver run_observer(*robot_, &bridge);
+  robot::RunObserver run_observer(*robot_, &bridge, "PlanFailed", &m_.robot);  // remote robots have no description of their own
   exec::ExecOptions eopts;
   // Real time at another speed (midas serve --speed): the simulated clock, paced by this loop.
   const bool paced = m_.options.realtime && m_.options.time_scale != 1 && m_.options.time_scale > 0;

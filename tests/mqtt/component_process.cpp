@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "../support/sam_robot.hpp"
 #include "hallway.hpp"
 #include "mqtt/component_node.hpp"
 
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, [](int) { stop_requested = 1; });
   midas::world::World world = midas::mqtt::testing::hallway();
   midas::mqtt::NodeOptions options;
+  options.robot = midas::testing::sam_robot();
   options.broker.port = std::stoi(argv[1]);
   options.prefix = argv[2];
   options.components.clear();

@@ -11,7 +11,9 @@
 #include "exec/compiled.hpp"
 #include "exec/executor.hpp"
 #include "plan/plan_io.hpp"
-#include "robot/sam_handlers.hpp"
+#include "robot/command_handlers.hpp"
+#include "robot/sim_robot.hpp"
+#include "../support/sam_robot.hpp"
 #include "translate/handler_library.hpp"
 #include "translate/translator.hpp"
 
@@ -42,9 +44,9 @@ template <class Robot>
 Outcome run_scenario(const scenario::Scenario& sc, Robot& robot,
                      const std::function<void(exec::Executor&)>& after_tick = {}) {
   exec::HandlerRegistry handlers = exec::HandlerRegistry::with_builtins();
-  robot::register_sam_handlers(handlers, robot);
+  robot::register_command_handlers(handlers, midas::testing::sam_robot(), robot);
   exec::CompiledScenario compiled = exec::compile(sc, handlers);
-  robot::RunObserver observer(robot);
+  robot::RunObserver observer(robot, nullptr, "PlanFailed", &midas::testing::sam_robot());
   exec::ExecOptions options;
   options.max_ticks = 100000;  // 1000 s simulated
   options.listener = &observer;

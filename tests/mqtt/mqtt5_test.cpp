@@ -49,10 +49,11 @@ class Mqtt5 : public ::testing::Test {
 
 TEST_F(Mqtt5, SeedScenarioThroughTlsSpeaksMqtt5AndIsAsInProcess) {
   world::RoutePlanner planner(world_);
-  robot::SimRobot sim(world_, planner);
+  robot::SimRobot sim(midas::testing::sam_robot(), world_, planner);
   testing::Outcome local = testing::run_scenario(testing::table2_scenario(), sim);
 
   NodeOptions no;
+  no.robot = midas::testing::sam_robot();
   no.broker = v5("s3cret");
   ComponentNode components(world_, no);
   components.start();

@@ -63,7 +63,7 @@ class Remote : public ::testing::Test {
   static Outcome in_process() {
     world::World w = testing::hallway();
     world::RoutePlanner planner(w);
-    robot::SimRobot robot(w, planner);
+    robot::SimRobot robot(midas::testing::sam_robot(), w, planner);
     return testing::run_scenario(testing::table2_scenario(), robot);
   }
 
@@ -217,6 +217,7 @@ TEST_F(Remote, DoorSensorReportingClosedIsAWorldChange) {
 
 TEST_F(Remote, RepeatedCommandIsAnsweredAgainNotExecutedTwice) {
   NodeOptions no;
+  no.robot = midas::testing::sam_robot();
   no.broker = parse_broker_url(broker_->url());
   no.prefix = prefix_;
   no.components = {"arm"};
@@ -258,6 +259,7 @@ TEST(RemoteAuth, UsernameAndPassword) {
   REQUIRE_MOSQUITTO();
   TestBroker broker(std::vector<TestBroker::User>{{"robot", "s3cret"}});
   NodeOptions no;
+  no.robot = midas::testing::sam_robot();
   no.broker = parse_broker_url(broker.url());
   no.broker.username = "robot";
   no.broker.password = "s3cret";
@@ -303,6 +305,7 @@ TEST(RemoteStart, MissingComponentsAreNamed) {
   TestBroker broker;
   world::World w = testing::hallway();
   NodeOptions no;
+  no.robot = midas::testing::sam_robot();
   no.broker = parse_broker_url(broker.url());
   no.components = {"base", "arm", "gripper"};
   ComponentNode node(w, no);

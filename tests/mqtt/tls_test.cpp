@@ -62,6 +62,7 @@ class Tls : public ::testing::Test {
   }
   NodeOptions node(const BrokerOptions& b) const {
     NodeOptions o;
+    o.robot = midas::testing::sam_robot();
     o.broker = b;
     o.prefix = "midas-tls";
     return o;
@@ -75,7 +76,7 @@ class Tls : public ::testing::Test {
 
 TEST_F(Tls, SeedScenarioThroughTlsWithThePasswordIsAsInProcess) {
   world::RoutePlanner planner(world_);
-  robot::SimRobot sim(world_, planner);
+  robot::SimRobot sim(midas::testing::sam_robot(), world_, planner);
   testing::Outcome local = testing::run_scenario(testing::table2_scenario(), sim);
 
   BrokerOptions b = login(kPassword, broker_->pki().ca());
@@ -98,7 +99,7 @@ TEST_F(Tls, SeedScenarioThroughTlsWithThePasswordIsAsInProcess) {
 // client's own thread must reconnect as over plain TCP.
 TEST_F(Tls, BrokerRestartMidMissionIsSurvived) {
   world::RoutePlanner planner(world_);
-  robot::SimRobot sim(world_, planner);
+  robot::SimRobot sim(midas::testing::sam_robot(), world_, planner);
   testing::Outcome local = testing::run_scenario(testing::table2_scenario(), sim);
 
   BrokerOptions b = login(kPassword, broker_->pki().ca());

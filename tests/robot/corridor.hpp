@@ -11,6 +11,7 @@
 #include "robot/sim_robot.hpp"
 #include "world/route.hpp"
 #include "world/world_model.hpp"
+#include "../support/sam_robot.hpp"
 #include "../support/table2_world.hpp"
 
 namespace midas::robot::testing {
@@ -39,7 +40,8 @@ inline double to_seconds(Duration d) { return std::chrono::duration<double>(d).c
 
 // A SimRobot on its own, on a 10 ms simulated clock, recording the events it sends.
 struct Bench {
-  explicit Bench(world::World w = corridor()) : world(std::move(w)), planner(world), robot(world, planner) {
+  explicit Bench(world::World w = corridor())
+      : world(std::move(w)), planner(world), robot(::midas::testing::sam_robot(), world, planner) {
     robot.connect([this](const Event& e) { received.push_back({now, e}); });
     robot.advance(now);
   }

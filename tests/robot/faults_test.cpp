@@ -13,7 +13,7 @@ std::string error_of(const std::string& text) {
   world::World w = testing::corridor();
   try {
     Fault f = parse_fault(text, kWhere);
-    check_fault(f, w, kWhere);
+    check_fault(f, w, kWhere, &::midas::testing::sam_robot());
   } catch (const InputError& e) {
     return e.format();
   }
@@ -54,7 +54,7 @@ TEST(Faults, RefuseWhatIsMalformed) {
 TEST(Faults, RefuseNamesTheWorldDoesNotKnow) {
   EXPECT_NE(error_of("door-closed=kitchen").find("unknown door 'kitchen' (known: hall)"), std::string::npos);
   EXPECT_NE(error_of("object-missing=aspirin").find("unknown item 'aspirin' (known: migralgine)"), std::string::npos);
-  EXPECT_NE(error_of("silent=wheels").find("unknown component 'wheels' (known: base, arm, gripper, camera, display)"),
+  EXPECT_NE(error_of("silent=wheels").find("unknown component 'wheels' (known: base, arm, gripper, camera, display, home, person)"),
             std::string::npos);
   EXPECT_EQ(error_of("silent=gripper"), "");
 }

@@ -1,5 +1,6 @@
-// The SAM handlers bound to the simulated robot: every call of examples/sam/handlers.yaml
-// resolves, word arguments are checked against the world, and a call becomes a command.
+// The handlers of examples/sam/robot.yaml bound to the simulated robot: every call of
+// examples/sam/handlers.yaml resolves, word arguments are checked against the world, and a call
+// becomes a command.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -15,12 +16,12 @@ using testing::ScenarioRun;
 TEST(SamHandlers, RegistersTheDocumentedHandlers) {
   world::World w = testing::corridor();
   world::RoutePlanner planner(w);
-  SimRobot robot(w, planner);
+  SimRobot robot(::midas::testing::sam_robot(), w, planner);
   exec::HandlerRegistry handlers = exec::HandlerRegistry::with_builtins();
   std::size_t builtins = handlers.size();
-  register_sam_handlers(handlers, robot);
-  EXPECT_EQ(handlers.size(), builtins + sam_handler_names().size());
-  for (const std::string& name : sam_handler_names()) EXPECT_NE(handlers.find(name), nullptr) << name;
+  testing::register_sam(handlers, robot);
+  EXPECT_EQ(handlers.size(), builtins + ::midas::testing::sam_robot().handler_names().size());
+  for (const std::string& name : ::midas::testing::sam_robot().handler_names()) EXPECT_NE(handlers.find(name), nullptr) << name;
   const exec::HandlerSpec* move = handlers.find("CommandBaseMoveTo");
   ASSERT_EQ(move->params.size(), 2u);
   EXPECT_EQ(move->params[0].name, "Target");
@@ -45,7 +46,7 @@ TEST(SamHandlers, EveryCallOfTheTable2ScenarioResolves) {
     for (const auto& s : seq.states) note(s);
     if (seq.all_states) note(*seq.all_states);
   }
-  for (const std::string& name : sam_handler_names())
+  for (const std::string& name : ::midas::testing::sam_robot().handler_names())
     if (name != "CommandArmOpenDoor") {  // Table 2 opens no door (replan_test.cpp's plans do)
       EXPECT_TRUE(called.count(name)) << name << " is registered but the scenario never calls it";
     }
@@ -56,9 +57,9 @@ TEST(SamHandlers, RefuseAtLoadAPlaceTheWorldDoesNotHave) {
   plan::Plan plan = plan::read_plan("0: (move-mobile-base pt1 pt9 ptrt rotrt abm) [1]\n", "bad.plan");
   world::World w = testing::corridor();
   world::RoutePlanner planner(w);
-  SimRobot robot(w, planner);
+  SimRobot robot(::midas::testing::sam_robot(), w, planner);
   exec::HandlerRegistry handlers = exec::HandlerRegistry::with_builtins();
-  register_sam_handlers(handlers, robot);
+  testing::register_sam(handlers, robot);
   std::string lib_file = testing::example("handlers.yaml");
   auto library = translate::read_handler_library(read_file(lib_file), lib_file);
   auto problems = exec::check(translate::translate(plan, library, "bad.plan"), handlers);
@@ -69,9 +70,9 @@ TEST(SamHandlers, RefuseAtLoadAPlaceTheWorldDoesNotHave) {
 TEST(SamHandlers, ACallBecomesACommand) {
   world::World w = testing::corridor();
   world::RoutePlanner planner(w);
-  SimRobot robot(w, planner);
+  SimRobot robot(::midas::testing::sam_robot(), w, planner);
   exec::HandlerRegistry handlers = exec::HandlerRegistry::with_builtins();
-  register_sam_handlers(handlers, robot);
+  testing::register_sam(handlers, robot);
   scenario::Scenario sc;
   sc.name = "one call";
   scenario::Sequence seq;

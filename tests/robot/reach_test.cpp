@@ -244,10 +244,10 @@ TEST(ReachScenario, AnItemThatCannotBeApproachedFailsTheRunNamingIt) {
 TEST(ReachScenario, WithoutTheApproachTheArmsMoveFails) {
   world::World w = far_pill(1.5);
   world::RoutePlanner planner(w);
-  SimRobot robot(w, planner);
+  SimRobot robot(::midas::testing::sam_robot(), w, planner);
   RunObserver observer(robot);
   exec::HandlerRegistry handlers = exec::HandlerRegistry::with_builtins();
-  register_sam_handlers(handlers, robot);
+  testing::register_sam(handlers, robot);
   std::string file = testing::example("handlers.yaml");
   std::string yaml = read_file(file);
   std::size_t from = yaml.find("      - name: approach\n");
