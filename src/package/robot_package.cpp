@@ -7,6 +7,7 @@
 #include "common/files.hpp"
 #include "exec/registry.hpp"
 #include "pddl/parser.hpp"
+#include "robot/sim_spec.hpp"
 #include "world/extract.hpp"
 #include "world/world_file.hpp"
 
@@ -130,6 +131,9 @@ std::vector<Diagnostic> check_robot_package(const RobotPackage& p) {
   std::vector<Diagnostic> out;
   const robot::RobotDescription& robot = p.robot;
   const std::string lib_file = p.library.file.empty() ? std::string("handlers.yaml") : p.library.file;
+
+  // The simulation keys of robot.yaml: what `midas run` builds its simulated components from.
+  for (Diagnostic& d : robot::check_simulation(robot)) out.push_back(std::move(d));
 
   // Operators: each one of the domain has handlers, and the library describes no other.
   for (const pddl::Action& a : p.domain.actions)
