@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "corridor.hpp"
+#include "common/files.hpp"
 #include "robot/faults.hpp"
 
 namespace midas::robot {
@@ -57,6 +58,30 @@ TEST(Faults, RefuseNamesTheWorldDoesNotKnow) {
   EXPECT_NE(error_of("silent=wheels").find("unknown component 'wheels' (known: base, arm, gripper, camera, display, home, person)"),
             std::string::npos);
   EXPECT_EQ(error_of("silent=gripper"), "");
+}
+
+// The components a fault names are the description's: another robot's are refused, and a fault
+// that acts on an arm is refused for a robot without one.
+TEST(Faults, NameTheComponentsOfTheDescription) {
+  std::string file = std::string(MIDAS_SOURCE_DIR) + "/examples/caddy/robot.yaml";
+  RobotDescription caddy = read_robot_description(read_file(file), file);
+  world::World w = testing::corridor();
+  auto error = [&](const std::string& text) {
+    try {
+      parse_faults({text}, w, kWhere, &caddy);
+    } catch (const InputError& e) {
+      return e.format();
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error("silent=tray"), "");
+  EXPECT_NE(error("silent=camera").find("unknown component 'camera' (known: wheels, tray, kitchen_door, kettle, screen, owner)"),
+            std::string::npos)
+      << error("silent=camera");
+  EXPECT_NE(error("arm-fails").find("the robot caddy has no arm"), std::string::npos) << error("arm-fails");
+  EXPECT_EQ(error("bumper"), "");
+  EXPECT_EQ(parse_fault("door-stuck=hall@4", kWhere).kind, Fault::Kind::DoorStuck);
+  EXPECT_NE(error("door-stuck=kitchen").find("unknown door 'kitchen' (known: hall)"), std::string::npos);
 }
 
 TEST(Faults, ParseAllReportsEveryProblem) {
