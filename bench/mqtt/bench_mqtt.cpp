@@ -24,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "../../tests/support/sam_robot.hpp"
 #include "mqtt/component_node.hpp"
 #include "mqtt/remote_robot.hpp"
 
@@ -135,6 +136,7 @@ int main(int argc, char** argv) {
   std::vector<Row> rows;
   {
     mqtt::NodeOptions no;
+    no.robot = midas::testing::sam_robot();
     no.broker = mqtt::parse_broker_url(url);
     no.prefix = "bench1";
     no.components = {"display"};
@@ -163,6 +165,7 @@ int main(int argc, char** argv) {
   }
   {
     mqtt::NodeOptions no;
+    no.robot = midas::testing::sam_robot();
     no.broker = mqtt::parse_broker_url(url);
     no.prefix = "bench5";
     mqtt::ComponentNode node(w, no);
