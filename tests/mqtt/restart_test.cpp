@@ -13,6 +13,7 @@
 #include "broker.hpp"
 #include "hallway.hpp"
 #include "mission.hpp"
+#include "../support/sam_robot.hpp"
 #include "mqtt/remote_robot.hpp"
 #include "robot/sim_robot.hpp"
 #include "world/route.hpp"
@@ -69,7 +70,7 @@ class BrokerRestart : public ::testing::TestWithParam<Restart> {
 TEST_P(BrokerRestart, IsNoComponentsDeathAndTheMissionEndsAsInProcess) {
   world::World w = testing::hallway();
   world::RoutePlanner planner(w);
-  robot::SimRobot sim(w, planner);
+  robot::SimRobot sim(midas::testing::sam_robot(), w, planner);
   Outcome local = testing::run_scenario(testing::table2_scenario(), sim);
 
   RemoteRobot robot(world_, options());
