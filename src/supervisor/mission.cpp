@@ -10,6 +10,7 @@
 #include "translate/handler_library.hpp"
 #include "world/world_file.hpp"
 #include "package/robot_package.hpp"
+#include "package/typed_problem.hpp"
 
 namespace midas::supervisor {
 
@@ -54,7 +55,7 @@ std::vector<std::string> Mission::suggested_goals() const {
   for (const pddl::Atom& a : home.init) init.insert(pddl::to_string(m.domain, home, a));
   auto open = [&](const std::string& goal) {
     try {
-      pddl::Problem p = package::home_problem(m.pkg, goal);
+      pddl::Problem p = package::with_goal(m.domain, home, goal);
       return std::any_of(p.goal.begin(), p.goal.end(), [&](const pddl::Literal& l) {
         return init.count(pddl::to_string(m.domain, p, l.atom)) == static_cast<std::size_t>(l.negated);
       });
