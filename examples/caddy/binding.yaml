@@ -6,14 +6,15 @@
 # its value. Read by the home graph's binding (branch home-graph), not yet by `midas run`.
 #
 # The vocabulary has no appliances yet: the kettle, where it stands and its state are written as
-# rows here (VALUES) until it has (home:Appliance, home:standsOn, home:isOn).
+# rows here (BIND) until it has (home:Appliance, home:standsOn, home:isOn). Rasqal reads no
+# EXISTS: an absence is OPTIONAL with !BOUND.
 
 objects:
   waypoint: SELECT ?x WHERE { ?x a home:Waypoint }
   door: SELECT ?x WHERE { ?x a home:Door }
   item: SELECT ?x WHERE { ?x a home:Item }
   place: SELECT ?x WHERE { ?x a home:Scene }
-  appliance: SELECT ?x WHERE { VALUES ?x { home:kettle } }
+  appliance: SELECT ?x WHERE { BIND (home:kettle AS ?x) }
 
 predicates:
   robot-at: SELECT ?w WHERE { home:robot home:atWaypoint ?w }
@@ -30,14 +31,14 @@ predicates:
   door-closed: SELECT ?d WHERE { ?d a home:Door ; home:isOpen false }
   # openable: the robot can have it opened (for caddy, the home's motor opens it).
   motorised: SELECT ?d WHERE { ?d a home:Door ; home:openable true }
-  tray-empty: ASK { FILTER NOT EXISTS { home:robot home:holds ?o } }
+  tray-empty: ASK { home:robot a home:Robot OPTIONAL { home:robot home:holds ?o } FILTER (!BOUND(?o)) }
   on-tray: SELECT ?o WHERE { home:robot home:holds ?o }
   lies-on: SELECT ?o ?s WHERE { ?o a home:Item ; home:inScene ?s }
   place-at: SELECT ?s ?w WHERE { ?s a home:Scene ; home:atWaypoint ?w }
   person-at: SELECT ?w WHERE { home:person home:servedAt ?w }
   person-has: SELECT ?o WHERE { home:person home:holds ?o }
-  appliance-at: SELECT ?k ?s WHERE { VALUES (?k ?s) { (home:kettle home:worktop) } }
-  switched-off: SELECT ?k WHERE { VALUES ?k { home:kettle } }
+  appliance-at: SELECT ?k ?s WHERE { BIND (home:kettle AS ?k) BIND (home:worktop AS ?s) }
+  switched-off: SELECT ?k WHERE { BIND (home:kettle AS ?k) }
 
 functions:
   drive-time: SELECT ?from ?to ?t WHERE { ?r a home:Route ; home:from ?from ; home:to ?to ; home:driveTime ?t }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <set>
 
 #include "common/files.hpp"
 #include "exec/compiled.hpp"
@@ -20,6 +21,9 @@
 #include "robot/sim_robot.hpp"
 #include "translate/handler_library.hpp"
 #include "translate/translator.hpp"
+#include "world/binding.hpp"
+#include "world/extract.hpp"
+#include "world/home_graph.hpp"
 #include "world/route.hpp"
 #include "world/world_file.hpp"
 
@@ -236,6 +240,30 @@ TEST(Caddy, SimulationKeysAreChecked) {
   world::World w = world::load_world(caddy("world.yaml"));
   world::RoutePlanner planner(w);
   EXPECT_THROW(SimRobot robot(bad, w, planner), InputError);
+}
+
+// binding.yaml over the bungalow's home graph gives problem.pddl's objects and facts, the routes
+// aside (those come from the map: which pairs, through which door, and their drive times).
+TEST(Caddy, ItsBindingGivesTheHandWrittenProblem) {
+  Caddy c;
+  world::Connectivity routes = world::connect_waypoints(c.world, c.planner, std::set<std::string>{});
+  world::HomeGraph graph = world::HomeGraph::from_world(c.world, routes);
+  pddl::Problem bound = world::bind(c.domain, graph, world::load_binding(caddy("binding.yaml")));
+  pddl::Problem written = pddl::parse_problem(c.domain, problem_text(), "problem.pddl");
+  auto facts = [&](const pddl::Problem& p) {
+    std::set<std::string> out;
+    for (const auto& o : p.objects) out.insert(o.name + " - " + c.domain.types[o.types.at(0)].name);
+    for (const auto& a : p.init) {
+      std::string f = pddl::to_string(c.domain, p, a);
+      if (f.rfind("(route", 0) != 0) out.insert(f);
+    }
+    return out;
+  };
+  EXPECT_EQ(facts(bound), facts(written));
+  bool through_the_door = false;
+  for (const auto& a : bound.init)
+    through_the_door = through_the_door || pddl::to_string(c.domain, bound, a) == "(route-through hallway stove kitchen-door)";
+  EXPECT_TRUE(through_the_door);
 }
 
 }  // namespace
