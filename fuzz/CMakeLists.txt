@@ -5,6 +5,7 @@ foreach(src IN LISTS fuzz_sources)
   get_filename_component(name ${src} NAME_WE)
   add_executable(fuzz_${name} ${src})
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(fuzz_${name} PRIVATE MIDAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(name STREQUAL "mqtt_messages")  # the decoders only: a build of it needs no planner or server
     target_link_libraries(fuzz_${name} PRIVATE midas::mqtt)
     continue()

@@ -2,6 +2,7 @@
 add_executable(mqtt_test_component component_process.cpp)
 target_compile_options(mqtt_test_component PRIVATE ${MIDAS_WARNINGS})
 target_link_libraries(mqtt_test_component PRIVATE midas::mqtt)
+target_compile_definitions(mqtt_test_component PRIVATE MIDAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # examples/sam/robot.yaml
 
 midas_add_test(mqtt_test
   SOURCES protocol_test.cpp remote_test.cpp cli_test.cpp tls_test.cpp mqtt5_test.cpp replan_test.cpp

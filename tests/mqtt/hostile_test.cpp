@@ -51,15 +51,17 @@ class Hostile : public ::testing::Test {
   static Outcome in_process() {
     world::World w = testing::hallway();
     world::RoutePlanner planner(w);
-    robot::SimRobot robot(w, planner);
+    robot::SimRobot robot(midas::testing::sam_robot(), w, planner);
     return testing::run_scenario(testing::table2_scenario(), robot);
   }
   // Every topic of the protocol under the prefix.
   std::vector<std::string> topics() const {
     Topics t{prefix_};
     std::vector<std::string> out = {t.clock(), t.world(), t.door("hall"), t.door("nowhere")};
-    for (const std::string& c : robot::component_names())
+    for (const robot::ComponentSpec& spec : midas::testing::sam_robot().components) {
+      const std::string& c = spec.name;
       for (const std::string& s : {t.command(c), t.reply(c), t.tick(c), t.availability(c)}) out.push_back(s);
+    }
     return out;
   }
 

@@ -62,7 +62,7 @@ class Ownership : public ::testing::Test {
   static Outcome in_process() {
     world::World w = testing::hallway();
     world::RoutePlanner planner(w);
-    robot::SimRobot robot(w, planner);
+    robot::SimRobot robot(midas::testing::sam_robot(), w, planner);
     return testing::run_scenario(testing::table2_scenario(), robot);
   }
 
@@ -162,6 +162,7 @@ TEST_F(Ownership, ASecondCopyOfAComponentRefusesToServe) {
     probe.start();  // the first copies serve
   }
   NodeOptions no;
+  no.robot = midas::testing::sam_robot();
   no.broker = parse_broker_url(broker_->url());
   no.prefix = prefix_;
   no.components = {"base"};
@@ -201,6 +202,7 @@ TEST(OwnershipRace, OfTwoCopiesStartedAtOnceOneServes) {
   TestBroker broker;
   world::World w = testing::hallway();
   NodeOptions no;
+  no.robot = midas::testing::sam_robot();
   no.broker = parse_broker_url(broker.url());
   no.components = {"arm"};
   ComponentNode a(w, no), b(w, no);

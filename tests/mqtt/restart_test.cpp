@@ -69,7 +69,7 @@ class BrokerRestart : public ::testing::TestWithParam<Restart> {
 TEST_P(BrokerRestart, IsNoComponentsDeathAndTheMissionEndsAsInProcess) {
   world::World w = testing::hallway();
   world::RoutePlanner planner(w);
-  robot::SimRobot sim(w, planner);
+  robot::SimRobot sim(midas::testing::sam_robot(), w, planner);
   Outcome local = testing::run_scenario(testing::table2_scenario(), sim);
 
   RemoteRobot robot(world_, options());

@@ -10,12 +10,7 @@ namespace midas::testing {
 
 inline const robot::RobotDescription& sam_robot() {
   static const robot::RobotDescription d = [] {
-#ifdef MIDAS_SOURCE_DIR
     std::string file = std::string(MIDAS_SOURCE_DIR) + "/examples/sam/robot.yaml";
-#else  // a fuzz target: from this header's place in the tree
-    std::string here = __FILE__;
-    std::string file = here.substr(0, here.rfind('/')) + "/../../examples/sam/robot.yaml";
-#endif
     return robot::read_robot_description(read_file(file), file);
   }();
   return d;
