@@ -451,6 +451,9 @@ MissionRun::Execution MissionRun::execute(const Attempt& a, int attempt) {
   report_.messages.insert(report_.messages.end(), messages.begin(), messages.end());
 
   x.result = executor.result();
+  // Every action completed: the plan's state holds the last ones' effects too.
+  if (!x.result.agents.empty() && x.result.agents.front().state == translate::kCompletedState)
+    for (; f.done < a.plan.plan.steps.size(); ++f.done) f.progress.apply(f.done);
   x.interrupted = f.interrupted;
   x.changed = f.changed;
   x.facts = f.progress.facts();
@@ -542,10 +545,17 @@ std::string MissionRun::shorter_plan(Following& f) const {
 
 // The goal is checked in the world, not in the plan.
 AttemptEnd MissionRun::ending(const Attempt& a, const Execution& x) const {
+  // A goal fact the binding observes is checked in the world; one it does not (the person was
+  // told, the cup presented) is known only from the actions carried out: in the plan's state.
   bool reached = true;
   std::set<std::string> now = world_facts();
-  for (const pddl::Literal& l : a.problem.goal)
-    if (now.count(pddl::to_string(m_.domain, a.problem, l.atom)) == static_cast<std::size_t>(l.negated)) reached = false;
+  std::set<std::string> done(x.facts.begin(), x.facts.end());
+  for (const pddl::Literal& l : a.problem.goal) {
+    std::string fact = pddl::to_string(m_.domain, a.problem, l.atom);
+    bool observed = unobserved(m_.pkg.binding, {fact}).empty();
+    bool holds = observed ? now.count(fact) > 0 : done.count(fact) > 0;
+    if (holds == l.negated) reached = false;
+  }
   if (reached) return AttemptEnd::GoalReached;
   if (m_.stop_requested || link_lost()) return AttemptEnd::Stopped;
   if (x.result.reason == exec::EndReason::StopRequested && x.interrupted.empty()) return AttemptEnd::Stopped;
