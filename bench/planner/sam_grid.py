@@ -28,7 +28,7 @@ def main():
                 "    abm - angle",
                 "    " + " ".join(f"scene{i}" for i in range(a.items)) + " - scene",
                 "    " + " ".join(f"item{i}" for i in range(a.items)) + " - item"]
-    init = ["(mobile-base w0-0 abm)", "(arm-pose ptrest rotrest)", "(not-clamp-open)",
+    init = ["(mobile-base w0-0 abm)", "(arm-pose ptrest rotrest)", "(not-clamp-open)", "(clamp-empty)",
             "(arm-transport ptrt rotrt)", "(arm-drop ptrd rotrd)", "(= (total-cost) 0)"]
     goal = []
     for i in range(a.items):

@@ -36,6 +36,7 @@ predicates:
   clamp-open: ASK { home:robot home:gripperOpen true }
   not-clamp-open: ASK { home:robot home:gripperOpen false }
   clamp-holds: SELECT ?o WHERE { home:robot home:holds ?o }
+  clamp-empty: ASK { home:robot a home:Robot . OPTIONAL { home:robot home:holds ?o } FILTER (!BOUND(?o)) }
   position: SELECT ?o ?pt WHERE { ?o a home:Item ; home:atWaypoint ?pt }
   scene-at: SELECT ?s ?pt WHERE { ?s a home:Scene ; home:atWaypoint ?pt }
   in-scene: SELECT ?o ?s WHERE { ?o a home:Item ; home:inScene ?s }

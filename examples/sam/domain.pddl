@@ -24,6 +24,8 @@
 ;    (path-through ?from ?to ?door) and needs the door open; the arm can push a door open from a
 ;    waypoint next to its handle (door-handle), which costs the door's opening time. So the
 ;    planner chooses between opening a door and driving round by the time each takes.
+;  - Only an empty clamp opens (clamp-empty): the seed lets open-clamp run on a held item, and a
+;    two-item plan then "grasped" the second item with the first still in the clamp.
 ; The seed's "strict STRIPS" encoding (not-clamp-open instead of a negated clamp-open) is kept.
 (define (domain sam)
   (:requirements :strips :typing :action-costs)
@@ -44,6 +46,7 @@
     (clamp-open)
     (not-clamp-open)
     (clamp-holds ?o - item)
+    (clamp-empty)                                   ; the clamp holds nothing
     (position ?o - item ?pt - point2D)
     (scene-at ?s - scene ?pt - point2D)             ; the base works at scene ?s from ?pt
     (in-scene ?o - item ?s - scene)                 ; ?o lies in scene ?s
@@ -102,16 +105,18 @@
     :precondition (and (arm-pose ?pt1 ?rot1) (arm-transport ?pt2 ?rot2))
     :effect (and (not (arm-pose ?pt1 ?rot1)) (arm-pose ?pt2 ?rot2) (increase (total-cost) 1)))
 
+  ; Only an empty clamp opens: opening it on an item would let the item fall where the plan
+  ; does not know it.
   (:action open-clamp
     :parameters ()
-    :precondition (not-clamp-open)
+    :precondition (and (not-clamp-open) (clamp-empty))
     :effect (and (not (not-clamp-open)) (clamp-open) (increase (total-cost) 1)))
 
   (:action drop-object
     :parameters (?o - item ?pt - point2D ?a - angle ?pt2 - point3D ?rot2 - rotation3D)
     :precondition (and (clamp-holds ?o) (mobile-base ?pt ?a)
                        (arm-drop ?pt2 ?rot2) (arm-pose ?pt2 ?rot2))
-    :effect (and (not (clamp-holds ?o)) (not (not-clamp-open))
+    :effect (and (not (clamp-holds ?o)) (clamp-empty) (not (not-clamp-open))
                  (clamp-open) (position ?o ?pt) (increase (total-cost) 1)))
 
   (:action close-clamp
@@ -132,7 +137,7 @@
                        (approach-x-y-z ?o ?pt) (approach-rx-ry-rz ?o ?r)
                        (position ?o ?pto) (mobile-base ?pto ?a) (in-scene ?o ?s)
                        (clamp-open) (evt-optical-barrier-crossed))
-    :effect (and (not-clamp-open) (not (clamp-open)) (clamp-holds ?o)
+    :effect (and (not-clamp-open) (not (clamp-open)) (clamp-holds ?o) (not (clamp-empty))
                  (not (evt-optical-barrier-crossed)) (not (position ?o ?pto))
                  (not (in-scene ?o ?s)) (not (evt-selected-object ?o))
                  (increase (total-cost) 1)))
@@ -152,12 +157,12 @@
     :parameters (?o - item ?p - point2D ?a - angle ?pt - point3D ?rot - rotation3D)
     :precondition (and (clamp-holds ?o) (mobile-base ?p ?a) (person-at ?p)
                        (arm-hand-over ?pt ?rot) (arm-pose ?pt ?rot))
-    :effect (and (not (clamp-holds ?o)) (person-holds ?o) (not (not-clamp-open)) (clamp-open)
+    :effect (and (not (clamp-holds ?o)) (clamp-empty) (person-holds ?o) (not (not-clamp-open)) (clamp-open)
                  (increase (total-cost) 1)))
 
   (:action place-object-in-scene
     :parameters (?o - item ?s - scene ?p - point2D ?a - angle ?pt - point3D ?rot - rotation3D)
     :precondition (and (clamp-holds ?o) (scene-at ?s ?p) (mobile-base ?p ?a)
                        (approach-x-y-z ?s ?pt) (approach-rx-ry-rz ?s ?rot) (arm-pose ?pt ?rot))
-    :effect (and (not (clamp-holds ?o)) (in-scene ?o ?s) (position ?o ?p)
+    :effect (and (not (clamp-holds ?o)) (clamp-empty) (in-scene ?o ?s) (position ?o ?p)
                  (not (not-clamp-open)) (clamp-open) (increase (total-cost) 1))))

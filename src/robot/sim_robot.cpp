@@ -190,11 +190,16 @@ std::vector<LoggedCommand> CommandPort::unanswered(const RobotDescription* descr
 // --- RunObserver
 
 void RunObserver::state_entered(std::string_view agent, std::string_view state, std::uint64_t, Duration time) {
-  visits_.push_back({std::string(agent), std::string(state), time});
+  visits_.push_back({std::string(agent), std::string(state), run_start_ + time});
 }
 
 void RunObserver::agent_ended(const exec::AgentOutcome& outcome, Duration) {
   ended_.push_back(outcome);
+}
+
+void RunObserver::event_delivered(const exec::Moment& at, std::string_view name, bool, bool) {
+  if (description_ && !description_->emergency_event.empty() && name == description_->emergency_event)
+    emergencies_.push_back(run_start_ + at.time);
 }
 
 void RunObserver::message(const exec::Moment&, std::string_view kind, std::string_view type, std::string_view text) {
@@ -277,11 +282,15 @@ std::vector<RunObserver::Failure> RunObserver::find_failures(const std::vector<e
       const LoggedEvent* cause = nullptr;
       for (const LoggedEvent& e : robot_.events())
         if (e.at >= t0 && e.at <= t1 && is_failure(e.event)) cause = &e;
+      auto stop = std::find_if(emergencies_.begin(), emergencies_.end(),
+                               [&](Duration at) { return at >= t0 && at <= t1; });
       if (cause) {
         f.cause = cause->event.name;
         auto reason = cause->event.fields.find("reason");
         if (reason != cause->event.fields.end()) f.cause += ": " + field_text(reason->second);
         f.cause += " (at " + time_text(cause->at) + ")";
+      } else if (stop != emergencies_.end()) {
+        f.cause = description_->emergency_event + ": the emergency stop was requested (at " + time_text(*stop) + ")";
       } else if (o.status == exec::AgentStatus::Stopped) {
         f.cause = "the run was stopped";
       } else {

@@ -158,15 +158,20 @@ class RunObserver : public exec::ExecutionObserver {
   // `failed_state`: the final state a failure leads to (the translator's PlanFailed).
   // `description`: which events are failures, where the messages are shown; by default the
   // robot's own (robot.robot_description()). Without one, an event with a `reason` is a failure
-  // and nothing is shown.
+  // and nothing is shown. `run_start`: the robot's time at the executor's time 0 (a replan's
+  // executor starts at 0 while the robot's clock goes on), so that states and events compare.
   explicit RunObserver(CommandPort& robot, std::string failed_state = "PlanFailed",
-                       const RobotDescription* description = nullptr)
+                       const RobotDescription* description = nullptr, Duration run_start = Duration{0})
       : robot_(robot),
         failed_state_(std::move(failed_state)),
-        description_(description ? description : robot.robot_description()) {}
+        description_(description ? description : robot.robot_description()),
+        run_start_(run_start) {}
 
   void state_entered(std::string_view agent, std::string_view state, std::uint64_t tick, Duration time) override;
   void agent_ended(const exec::AgentOutcome& outcome, Duration time) override;
+  // The emergency event posted by the supervisor (a stop from the page, the API, Ctrl-C) is
+  // not one of the robot's events: it is remembered here to explain the failure it caused.
+  void event_delivered(const exec::Moment& at, std::string_view name, bool external, bool awaited) override;
   void message(const exec::Moment& at, std::string_view kind, std::string_view type, std::string_view text) override;
 
   const std::vector<StateVisit>& visits() const { return visits_; }
@@ -203,6 +208,8 @@ class RunObserver : public exec::ExecutionObserver {
   CommandPort& robot_;
   std::string failed_state_;
   const RobotDescription* description_;
+  Duration run_start_{0};
+  std::vector<Duration> emergencies_;  // when the emergency event was delivered (robot time)
   std::vector<StateVisit> visits_;
   std::vector<exec::AgentOutcome> ended_;
 };

@@ -77,6 +77,12 @@ std::string words(std::string name) {
   return name;
 }
 
+std::string goal_missed_text(const std::vector<std::string>& unmet) {
+  std::string facts;
+  for (const std::string& f : unmet) facts += (facts.empty() ? "" : ", ") + f;
+  return "every action of the plan was carried out, yet the goal does not hold: " + facts;
+}
+
 std::string list_words(const std::vector<std::string>& names) {
   std::string out;
   for (std::size_t i = 0; i < names.size(); ++i)
@@ -399,7 +405,7 @@ MissionRun::Execution MissionRun::execute(const Attempt& a, int attempt) {
   exec::CompiledScenario compiled = exec::compile(a.plan.scenario, handlers);
   std::vector<std::string> messages;
   ObserverBridge bridge(observer_, a.plan.scenario, messages, unshown_, [this] { return display_alive(); }, offset_);
-  robot::RunObserver run_observer(*robot_, "PlanFailed", &m_.robot);  // remote robots have no description of their own
+  robot::RunObserver run_observer(*robot_, "PlanFailed", &m_.robot, offset_);  // remote robots have no description of their own
   exec::ExecOptions eopts;
   // Real time at another speed (midas serve --speed): the simulated clock, paced by this loop.
   const bool paced = m_.options.realtime && m_.options.time_scale != 1 && m_.options.time_scale > 0;
@@ -553,26 +559,46 @@ std::string MissionRun::shorter_plan(Following& f) const {
 }
 
 // The goal is checked in the world, not in the plan.
-AttemptEnd MissionRun::ending(const Attempt& a, const Execution& x) const {
+std::vector<std::string> MissionRun::unmet_goal(const Attempt& a, const Execution& x) const {
   // A goal fact the binding observes is checked in the world; one it does not (the person was
   // told, the cup presented) is known only from the actions carried out: in the plan's state.
-  bool reached = true;
+  std::vector<std::string> unmet;
   std::set<std::string> now = world_facts();
   std::set<std::string> done(x.facts.begin(), x.facts.end());
   for (const pddl::Literal& l : a.problem.goal) {
     std::string fact = pddl::to_string(m_.domain, a.problem, l.atom);
     bool observed = unobserved(m_.pkg.binding, {fact}).empty();
     bool holds = observed ? now.count(fact) > 0 : done.count(fact) > 0;
-    if (holds == l.negated) reached = false;
+    if (holds == l.negated) unmet.push_back(l.negated ? "not " + fact : fact);
   }
+  return unmet;
+}
+
+AttemptEnd MissionRun::ending(const Attempt& a, const Execution& x) {
+  unmet_ = unmet_goal(a, x);
+  bool reached = unmet_.empty();
   if (reached) return AttemptEnd::GoalReached;
   if (m_.stop_requested || link_lost()) return AttemptEnd::Stopped;
   if (x.result.reason == exec::EndReason::StopRequested && x.interrupted.empty()) return AttemptEnd::Stopped;
   if (!x.interrupted.empty()) return AttemptEnd::WorldChanged;
+  if (emergency_pressed(x)) return AttemptEnd::Stopped;  // the robot's own stop button: no replan
   if (x.refused) return AttemptEnd::Refused;
   for (std::size_t i = x.first_event; i < robot_->events().size(); ++i)
     if (is_failure(m_.robot, robot_->events()[i].event.name)) return AttemptEnd::ActionFailed;
+  // The plan ran to its end, every action answered, and the world still differs from the goal:
+  // the domain promised what the robot did not do (its effects are wrong or incomplete).
+  if (x.result.reason == exec::EndReason::AllAgentsEnded && !x.result.agents.empty() &&
+      x.result.agents.front().state == translate::kCompletedState)
+    return AttemptEnd::GoalMissed;
   return AttemptEnd::Unexplained;
+}
+
+// The package's emergency event came from the robot during the attempt (its stop button).
+bool MissionRun::emergency_pressed(const Execution& x) const {
+  if (m_.robot.emergency_event.empty()) return false;
+  for (std::size_t i = x.first_event; i < robot_->events().size(); ++i)
+    if (robot_->events()[i].event.name == m_.robot.emergency_event) return true;
+  return false;
 }
 
 // The report after an attempt: the outcome so far, where and why it went wrong.
@@ -584,15 +610,18 @@ void MissionRun::record(AttemptEnd end, const Execution& x) {
     report_.failed_state.clear();
     return;
   }
-  report_.outcome = m_.stop_requested ? MissionOutcome::Stopped : MissionOutcome::GoalNotReached;
+  report_.outcome = m_.stop_requested || emergency_pressed(x) ? MissionOutcome::Stopped : MissionOutcome::GoalNotReached;
   report_.cause = x.failure_report;
   report_.failed_state = x.refused ? x.refused_state : x.last_state;
   if (!x.interrupted.empty()) report_.cause = x.interrupted + "; the robot stopped in " + report_.failed_state;
   if (link_lost()) report_.cause = link_->link_error() + (report_.cause.empty() ? "" : "\n" + report_.cause);
-  if (report_.cause.empty() && x.result.reason == exec::EndReason::StopRequested && x.interrupted.empty())
+  if (end == AttemptEnd::GoalMissed) report_.cause = goal_missed_text(unmet_);
+  // The executor was stopped by the supervisor: by the time limit only when nothing else asked.
+  if (x.result.reason == exec::EndReason::StopRequested && x.interrupted.empty() && !m_.stop_requested &&
+      !link_lost() && offset_ >= m_.options.max_duration)
     report_.cause = "the mission took longer than its limit of " +
                     std::to_string(std::chrono::duration_cast<std::chrono::seconds>(m_.options.max_duration).count()) +
-                    " s";
+                    " s" + (report_.cause.empty() ? "" : "\n" + report_.cause);
 }
 
 // What the end of an attempt teaches: the belief updated, and the reason to plan again in words;
@@ -602,6 +631,12 @@ std::optional<std::string> MissionRun::lesson(AttemptEnd end, const Execution& x
   if (end == AttemptEnd::WorldChanged || end == AttemptEnd::Refused) {
     carried_ = unobserved(m_.pkg.binding, x.facts);
     return x.changed.empty() ? report_.cause : x.changed;
+  }
+  if (end == AttemptEnd::GoalMissed) {
+    // A new plan from the world as it is now may still reach it; the replan limit ends a domain
+    // whose effects the robot never makes true.
+    carried_ = unobserved(m_.pkg.binding, x.facts);
+    return report_.cause;
   }
   if (end != AttemptEnd::ActionFailed) return std::nullopt;
   if (!link_->dead_components().empty()) return std::nullopt;  // no plan does without a component

@@ -27,6 +27,7 @@ enum class AttemptEnd {
   WorldChanged,  // a door sensor's report broke the rest of the plan while a drive ran: it stopped
   Refused,       // an action's preconditions no longer held when it was to start
   ActionFailed,  // a component answered with a failure (an event robot.yaml marks `failure: true`)
+  GoalMissed,    // every action was carried out, yet part of the goal does not hold in the world
   Unexplained,   // the run ended otherwise: a time-out, a silent component
 };
 
@@ -70,7 +71,10 @@ class MissionRun {
   Execution execute(const Attempt& a, int attempt);
   void take_door_news(Following& f, exec::Executor& executor);
   std::string shorter_plan(Following& f) const;
-  AttemptEnd ending(const Attempt& a, const Execution& x) const;
+  AttemptEnd ending(const Attempt& a, const Execution& x);  // also fills unmet_
+  // The goal's literals that do not hold at the end of an attempt, as "(pred obj ...)" ("not ..." when negated).
+  std::vector<std::string> unmet_goal(const Attempt& a, const Execution& x) const;
+  bool emergency_pressed(const Execution& x) const;
   void record(AttemptEnd end, const Execution& x);
   std::optional<std::string> lesson(AttemptEnd end, const Execution& x);
   bool replan_limit_reached(const std::string& reason);
@@ -111,6 +115,7 @@ class MissionRun {
   // What the actions done taught the robot that the world model does not record (the camera
   // recognised the chosen item), kept across a replan that no failure caused.
   std::vector<std::string> carried_;
+  std::vector<std::string> unmet_;  // the goal literals that did not hold at the end of the last attempt
   std::vector<std::string> unshown_;  // messages for a display that had died
 };
 

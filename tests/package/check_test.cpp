@@ -30,7 +30,7 @@ TEST(PackageCheck, EveryProblemOfEveryFileAtItsPlace) {
   package::RobotPackage p = package::load_robot_package(sam.dir());
   std::string all = text_of(package::check_robot_package(p));
   const std::string d = sam.dir() + "/";
-  EXPECT_NE(all.find(d + "domain.pddl:105:"), std::string::npos) << all;
+  EXPECT_NE(all.find(d + "domain.pddl:110:"), std::string::npos) << all;
   EXPECT_NE(all.find("error: operator 'open-clamp' of the domain has no handlers in " + d + "handlers.yaml"),
             std::string::npos) << all;
   EXPECT_NE(all.find("error: handlers for 'open-clamps', which is no operator of " + d + "domain.pddl"),

@@ -93,6 +93,7 @@ TEST(SamProblem, AnItemInTheClampAtTheStart) {
   Facts f = facts_of(w, "bring the cup to me");
   EXPECT_TRUE(f.init.count("(clamp-holds cup)"));
   EXPECT_TRUE(f.init.count("(not-clamp-open)"));
+  EXPECT_FALSE(f.init.count("(clamp-empty)"));  // the clamp cannot be opened to grasp another
   EXPECT_FALSE(f.init.count("(position cup d)"));
   planner::PlannerResult r = plan(w, "bring the cup to me");
   ASSERT_EQ(r.outcome, planner::SearchOutcome::PlanFound);

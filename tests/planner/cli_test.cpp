@@ -37,7 +37,7 @@ const std::string kSam = "examples/sam/domain.pddl examples/sam/problem.pddl";
 // A SAM problem with a 400-waypoint corridor, too long for blind search within a megabyte:
 // "DOMAIN PROBLEM" arguments.
 std::string long_corridor_problem() {
-  std::string init = "(mobile-base w0 abm) (arm-pose ptrt rotrt) (not-clamp-open) (arm-transport ptrt rotrt)"
+  std::string init = "(mobile-base w0 abm) (arm-pose ptrt rotrt) (not-clamp-open) (clamp-empty) (arm-transport ptrt rotrt)"
                      " (arm-drop ptrd rotrd) (approach-x-y-z it pto) (approach-rx-ry-rz it roto)"
                      " (approach-x-y-z sc pts) (approach-rx-ry-rz sc rots) (usr-selected-zone sc it) (position it w0)"
                      " (scene-at sc w0) (in-scene it sc)";

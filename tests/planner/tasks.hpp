@@ -95,7 +95,7 @@ struct Carry {
 inline PddlPair sam_grid(int w, int h, const std::vector<Carry>& items) {
   auto wp = [](Cell c) { return "w" + std::to_string(c.x) + "-" + std::to_string(c.y); };
   std::string points, poses = "ptrest ptrt ptrd", rots = "rotrest rotrt rotrd", scenes, names;
-  std::string init = "(mobile-base w0-0 abm) (arm-pose ptrest rotrest) (not-clamp-open) (arm-transport ptrt rotrt) "
+  std::string init = "(mobile-base w0-0 abm) (arm-pose ptrest rotrest) (not-clamp-open) (clamp-empty) (arm-transport ptrt rotrt) "
                      "(arm-drop ptrd rotrd) (= (total-cost) 0)";
   std::string goal;
   for (int y = 0; y < h; ++y)

@@ -62,7 +62,7 @@ TEST(SimWorld, StartsAsTheWorldSays) {
   const SimWorld& w = b.robot.world();
   EXPECT_EQ(w.robot_waypoint, "pt1");
   EXPECT_EQ(w.where("migralgine"), "in the table (at pt2)");
-  EXPECT_EQ(midas::testing::sam_facts(w), (std::vector<std::string>{"(arm-pose ptr3 rotr3)", "(in-scene migralgine table)",
+  EXPECT_EQ(midas::testing::sam_facts(w), (std::vector<std::string>{"(arm-pose ptr3 rotr3)", "(clamp-empty)", "(in-scene migralgine table)",
                                                        "(mobile-base pt1 abm)", "(not-clamp-open)",
                                                        "(position migralgine pt2)"}));
   EXPECT_TRUE(midas::testing::holds(w, "(position  MIGRALGINE pt2)"));

@@ -167,8 +167,9 @@ TEST(Mission, AGoalBehindAClosedDoorIsProvedUnreachable) {
 // --- Faults, with no replan allowed: each ends in PlanFailed with the state and the cause named,
 // the robot stopped.
 
-void expect_failed(const MissionReport& r, const std::string& state_prefix, const std::string& cause_part) {
-  EXPECT_EQ(r.outcome, MissionOutcome::GoalNotReached);
+void expect_failed(const MissionReport& r, const std::string& state_prefix, const std::string& cause_part,
+                   MissionOutcome outcome = MissionOutcome::GoalNotReached) {
+  EXPECT_EQ(r.outcome, outcome);
   EXPECT_EQ(r.final_state, "PlanFailed");
   EXPECT_EQ(r.failed_state.rfind(state_prefix, 0), 0u) << r.failed_state;
   EXPECT_NE(r.cause.find(cause_part), std::string::npos) << r.cause;
@@ -204,7 +205,7 @@ TEST(MissionFaults, ASilentBaseEndsByTheStatesTimeOut) {
 TEST(MissionFaults, TheEmergencyStopStopsTheRobotWhereItIs) {
   Recorder rec;
   MissionReport r = run("bring migralgine to the person", {"emergency-stop@40"}, &rec);
-  expect_failed(r, "move-through-door pt2 pt3 kitchen-door", "User_EmergencyStop");
+  expect_failed(r, "move-through-door pt2 pt3 kitchen-door", "User_EmergencyStop", MissionOutcome::Stopped);
   // At 40 s the base drives from pt2 through the kitchen door to pt3 (3.5, 4.0): it stops at
   // once, short of pt3 (and far from pt4).
   EXPECT_GT(std::hypot(rec.last_x - 3.5, rec.last_y - 4.0), 0.3);
@@ -262,7 +263,7 @@ TEST_F(WorldFileFaults, AFaultInTheWorldFileEndsAsThatFaultDoes) {
 TEST_F(WorldFileFaults, TheWorldFilesFaultsAndTheCommandLinesHappenTogether) {
   append("faults:\n  - emergency-stop@40\n");
   MissionReport r = run("bring migralgine to the person", {"door-closed=bedroom-door@5"});
-  expect_failed(r, "move-through-door pt2 pt3 kitchen-door", "User_EmergencyStop");
+  expect_failed(r, "move-through-door pt2 pt3 kitchen-door", "User_EmergencyStop", MissionOutcome::Stopped);
   EXPECT_NE(r.cause.find("fault door-closed=bedroom-door@5 took effect at 5.000 s"), std::string::npos) << r.cause;
   EXPECT_NE(r.cause.find("fault emergency-stop@40 took effect at 40.000 s"), std::string::npos) << r.cause;
 }

@@ -404,4 +404,46 @@ TEST(Replan, AnApproachStoppedByAClosedDoorIsReplannedLikeAFailedDrive) {
   EXPECT_FALSE(rec.visited("open-door"));
 }
 
+// Two items to one place: the clamp holds one item at a time, so each is fetched on its own trip
+// and both end where asked (the domain once let the clamp open on a held item, which the
+// simulated gripper then dropped where it stood).
+TEST(Replan, TwoItemsToOnePlaceBothArrive) {
+  Recorder rec;
+  MissionReport r = run(kSam, "(and (position migralgine pt5) (position glass pt5))", {}, rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  EXPECT_TRUE(r.replans.empty()) << r.replans.front().reason;
+  EXPECT_TRUE(has(r.final_facts, "(position migralgine pt5)"));
+  EXPECT_TRUE(has(r.final_facts, "(position glass pt5)"));
+}
+
+// A domain that promises what the robot does not do (here the old SAM domain, whose open-clamp
+// kept a held item in the clamp while the simulated gripper let it fall): the plan runs to its
+// end with the goal unmet. That is a reason to plan again from the world as it is, with the unmet
+// goal fact named; here the new plan proves that nothing can pick the fallen tablets up again.
+TEST(Replan, AGoalUnmetAtThePlansEndIsPlannedAgain) {
+  SamCopy sam;
+  sam.replace_in("domain.pddl", "(and (not-clamp-open) (clamp-empty))", "(not-clamp-open)");
+  Recorder rec;
+  MissionReport r = run(sam.dir(), "(and (position migralgine pt5) (position glass pt5))", {}, rec);
+  ASSERT_EQ(r.replans.size(), 1u) << r.cause;
+  EXPECT_EQ(r.replans[0].reason,
+            "every action of the plan was carried out, yet the goal does not hold: (position migralgine pt5)");
+  ASSERT_EQ(rec.failed_replans.size(), 1u);
+  EXPECT_EQ(r.outcome, MissionOutcome::Unsolvable) << r.cause;
+  EXPECT_TRUE(has(r.final_facts, "(position glass pt5)"));
+  EXPECT_FALSE(has(r.final_facts, "(position migralgine pt5)"));
+}
+
+// After a replan, a failure is explained by the event that caused it, at its time: the
+// executor's clock starts again at each plan while the robot's goes on.
+TEST(Replan, AnEmergencyAfterAReplanIsReportedAsTheCause) {
+  Recorder rec;
+  MissionReport r = run(kSam, "bring migralgine to the person", {"arm-fails@20", "emergency-stop@30"}, rec);
+  ASSERT_EQ(r.replans.size(), 1u) << r.cause;
+  EXPECT_EQ(r.outcome, MissionOutcome::Stopped);
+  EXPECT_FALSE(contains(r.cause, "time-out")) << r.cause;
+  EXPECT_FALSE(contains(r.cause, "longer than its limit")) << r.cause;
+  EXPECT_TRUE(contains(r.cause, "(at 30")) << r.cause;
+}
+
 }  // namespace

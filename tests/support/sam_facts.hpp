@@ -1,7 +1,7 @@
 #pragma once
 // SAM's dynamic facts (examples/sam/domain.pddl) read off a simulated world, for tests that check
 // where things ended up in SAM's own words: (mobile-base ?pt ?a), (arm-pose ?pt ?r),
-// (clamp-open)/(not-clamp-open), (clamp-holds ?o), (position ?o ?pt), (in-scene ?o ?s),
+// (clamp-open)/(not-clamp-open), (clamp-holds ?o)/(clamp-empty), (position ?o ?pt), (in-scene ?o ?s),
 // (person-holds ?o). The simulator itself knows no domain: this is the tests' reading of it.
 #include <algorithm>
 #include <cctype>
@@ -20,7 +20,7 @@ inline std::vector<std::string> sam_facts(const robot::SimWorld& w) {
   if (!at.empty()) facts.push_back("(mobile-base " + at + " " + w.world().robot.heading + ")");
   if (!w.arm_position.empty()) facts.push_back("(arm-pose " + w.arm_position + " " + w.arm_rotation + ")");
   facts.push_back(w.gripper_open ? "(clamp-open)" : "(not-clamp-open)");
-  if (!w.held.empty()) facts.push_back("(clamp-holds " + w.held + ")");
+  facts.push_back(w.held.empty() ? "(clamp-empty)" : "(clamp-holds " + w.held + ")");
   for (const auto& [name, s] : w.items()) {
     if (s.missing) continue;
     switch (s.place) {

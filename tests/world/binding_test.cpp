@@ -121,7 +121,7 @@ TEST(Binding, AfterUpdatesOnlyTheirFactsChange) {
             (std::set<std::string>{"(door-open living-door)", "(mobile-base pt1 abm)", "(arm-pose ptr3 rotr3)",
                                    "(position migralgine pt2)", "(in-scene migralgine table)",
                                    "(usr-selected-zone table migralgine)", "(position book pt6)", "(in-scene book shelf)",
-                                   "(usr-selected-zone shelf book)"}));
+                                   "(usr-selected-zone shelf book)", "(clamp-empty)"}));
 }
 
 TEST(Binding, BaseBetweenTwoWaypointsStandsOnAVirtualOne) {

@@ -20,6 +20,7 @@
     (mobile-base a abm)
     (arm-pose ptr3 rotr3)
     (not-clamp-open)
+    (clamp-empty)
     (arm-transport ptrt rotrt)
     (arm-drop ptrd rotrd)
     (arm-hand-over ptrh rotrh)

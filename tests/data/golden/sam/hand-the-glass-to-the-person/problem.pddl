@@ -60,6 +60,7 @@
     (approach-rx-ry-rz shelf rotr4)
     (approach-rx-ry-rz table rotr1)
     (not-clamp-open)
+    (clamp-empty)
     (position book pt6)
     (position glass pt7)
     (position migralgine pt2)
