@@ -128,10 +128,7 @@ Executor::PendingEvent Executor::make_event(std::string_view name, bool external
 void Executor::raise(std::string_view event) { raised_.push_back(make_event(event, false)); }
 
 RunResult Executor::run() {
-  while (!finished_) {
-    if (started_ && options_.clock == ClockKind::RealTime) wait_for_next_tick();
-    step();
-  }
+  while (!finished_) step();
   return result();
 }
 
@@ -141,6 +138,9 @@ bool Executor::step() {
     start();
     return !finished_;
   }
+  // Real time: every caller of step() (run(), the supervisor's loop) waits for the tick here,
+  // rather than spinning through ticks as fast as it can.
+  if (options_.clock == ClockKind::RealTime) wait_for_next_tick();
   if (stop_.load(std::memory_order_relaxed)) {
     stop_all();
     finish(EndReason::StopRequested);

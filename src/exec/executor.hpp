@@ -157,7 +157,8 @@ class Executor {
 
   // Runs until every agent has ended, a stop request, or max_ticks.
   RunResult run();
-  // One tick (the first call is tick 0, the start). False once the run is over.
+  // One tick (the first call is tick 0, the start). False once the run is over. With the real-time
+  // clock it first waits for the tick's time (or, with wake_on_event, for a posted event).
   bool step();
   bool finished() const { return finished_; }
 
