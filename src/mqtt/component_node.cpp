@@ -8,6 +8,7 @@
 
 #include "common/diagnostic.hpp"
 #include "mqtt/client.hpp"
+#include "robot/sim_world.hpp"
 #include "robot/faults.hpp"
 #include "world/route.hpp"
 
@@ -27,6 +28,15 @@ struct ComponentNode::Hosted {
 };
 
 namespace {
+
+// The other processes' changes to the simulated world (a message's keys), applied whole or, when
+// one of them is malformed (ProtocolError), not at all.
+void take_changes(robot::SimWorld& sim, const WorldState& changes) {
+  if (changes.empty()) return;
+  robot::RobotState s = sim.state();
+  apply_world(s, changes);
+  sim.assign(s);
+}
 
 std::unique_ptr<robot::Component> make_component(const robot::RobotDescription& robot, const std::string& name,
                                                  robot::SimWorld& w, const world::RoutePlanner& planner,
@@ -102,7 +112,7 @@ ComponentNode::ComponentNode(const world::World& world, NodeOptions options)
     });
     hosted_.push_back(std::move(h));
   }
-  last_state_ = world_state(*sim_);
+  last_state_ = world_state(sim_->state());
 }
 
 ComponentNode::~ComponentNode() { stop(); }
@@ -233,7 +243,7 @@ void ComponentNode::reset(std::uint64_t run) {
   ticked_ = false;
   last_tick_ = 0;
   last_t_ = robot::Duration{0};
-  last_state_ = world_state(*sim_);
+  last_state_ = world_state(sim_->state());
   executed_.clear();
   say("run " + std::to_string(run) + ": the world as the world file describes it");
 }
@@ -331,7 +341,7 @@ void ComponentNode::on_clock(const std::string& payload) {
     return;
   }
   try {
-    apply_world(*sim_, m.world);
+    take_changes(*sim_, m.world);
   } catch (const ProtocolError& e) {
     drop("clock: " + std::string(e.what()));
   }
@@ -349,7 +359,7 @@ void ComponentNode::on_clock(const std::string& payload) {
     for (Hosted* h : awake) h->component->advance(m.from + m.step * static_cast<std::int64_t>(k));
   if (!m.home.empty()) {
     try {
-      apply_world(*sim_, m.home);
+      take_changes(*sim_, m.home);
     } catch (const ProtocolError& e) {
       drop("clock: " + std::string(e.what()));
     }
@@ -357,7 +367,7 @@ void ComponentNode::on_clock(const std::string& payload) {
   }
   for (Hosted* h : awake) {
     h->component->advance(m.t);
-    WorldState after = world_state(*sim_);
+    WorldState after = world_state(sim_->state());
     TickMessage answer{run_, m.tick, std::move(h->pending), world_changes(before, after), node_};
     h->pending.clear();
     // Awake while it may send something unasked (a command in progress, an appliance warming up).

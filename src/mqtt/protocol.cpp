@@ -147,25 +147,26 @@ std::string Topics::door_of(std::string_view topic) const {
 
 // --- World state
 
-WorldState world_state(const robot::SimWorld& w) {
+WorldState world_state(const robot::RobotState& w) {
+  auto text = [](const json& v) { return v.dump(-1, ' ', false, json::error_handler_t::replace); };
   WorldState s;
-  s["base.pose"] = json::array({w.robot_pose.at.x, w.robot_pose.at.y, w.robot_pose.theta}).dump(-1, ' ', false, json::error_handler_t::replace);
-  s["base.waypoint"] = json(w.robot_waypoint).dump(-1, ' ', false, json::error_handler_t::replace);
-  s["base.distance_m"] = json(w.distance_driven_m).dump(-1, ' ', false, json::error_handler_t::replace);
-  s["arm.position"] = json(w.arm_position).dump(-1, ' ', false, json::error_handler_t::replace);
-  s["arm.rotation"] = json(w.arm_rotation).dump(-1, ' ', false, json::error_handler_t::replace);
-  s["arm.xyz"] = json::array({w.arm_xyz.x, w.arm_xyz.y, w.arm_xyz.z}).dump(-1, ' ', false, json::error_handler_t::replace);
-  s["arm.between_jaws"] = json(w.between_jaws).dump(-1, ' ', false, json::error_handler_t::replace);
-  s["gripper.open"] = json(w.gripper_open).dump(-1, ' ', false, json::error_handler_t::replace);
-  s["gripper.held"] = json(w.held).dump(-1, ' ', false, json::error_handler_t::replace);
-  for (const auto& [name, item] : w.items())
-    s["item." + name] = json{{"place", std::string(robot::place_name(item.place))},
-                             {"scene", item.scene},
-                             {"waypoint", item.waypoint},
-                             {"missing", item.missing},
-                             {"at", item.at ? json::array({item.at->x, item.at->y}) : json(nullptr)}}
-                            .dump(-1, ' ', false, json::error_handler_t::replace);
-  for (const world::Door& d : w.world().doors) s["door." + d.name] = json(w.door_open(d.name)).dump(-1, ' ', false, json::error_handler_t::replace);
+  s["base.pose"] = text(json::array({w.pose.at.x, w.pose.at.y, w.pose.theta}));
+  s["base.waypoint"] = text(w.waypoint);
+  s["base.nearest_waypoint"] = text(w.nearest_waypoint);
+  s["base.distance_m"] = text(w.distance_driven_m);
+  s["arm.position"] = text(w.arm_position);
+  s["arm.rotation"] = text(w.arm_rotation);
+  s["arm.xyz"] = text(json::array({w.arm_xyz.x, w.arm_xyz.y, w.arm_xyz.z}));
+  s["arm.between_jaws"] = text(w.between_jaws);
+  s["gripper.open"] = text(w.gripper_open);
+  s["gripper.held"] = text(w.held);
+  for (const auto& [name, item] : w.items)
+    s["item." + name] = text(json{{"place", std::string(robot::place_name(item.place))},
+                                  {"scene", item.scene},
+                                  {"waypoint", item.waypoint},
+                                  {"missing", item.missing},
+                                  {"at", item.at ? json::array({item.at->x, item.at->y}) : json(nullptr)}});
+  for (const auto& [door, open] : w.doors) s["door." + door] = text(open);
   return s;
 }
 
@@ -178,14 +179,16 @@ WorldState world_changes(const WorldState& before, const WorldState& after) {
   return out;
 }
 
-void apply_world(robot::SimWorld& w, const WorldState& changes) {
+void apply_world(robot::RobotState& w, const WorldState& changes) {
   for (const auto& [key, text] : changes) {
     json v = parse_value(text, "world: key '" + key + "'");
     try {
       if (key == "base.pose") {
-        w.robot_pose = {{v.at(0).get<double>(), v.at(1).get<double>()}, v.at(2).get<double>()};
+        w.pose = {{v.at(0).get<double>(), v.at(1).get<double>()}, v.at(2).get<double>()};
       } else if (key == "base.waypoint") {
-        w.robot_waypoint = v.get<std::string>();
+        w.waypoint = v.get<std::string>();
+      } else if (key == "base.nearest_waypoint") {
+        w.nearest_waypoint = v.get<std::string>();
       } else if (key == "base.distance_m") {
         w.distance_driven_m = v.get<double>();
       } else if (key == "arm.position") {
@@ -201,8 +204,9 @@ void apply_world(robot::SimWorld& w, const WorldState& changes) {
       } else if (key == "gripper.held") {
         w.held = v.get<std::string>();
       } else if (key.starts_with("item.")) {
-        robot::ItemState* item = w.item(std::string_view(key).substr(5));
-        if (!item) continue;
+        auto known = w.items.find(std::string_view(key).substr(5));
+        if (known == w.items.end()) continue;
+        robot::ItemState* item = &known->second;
         std::string place = v.at("place").get<std::string>();
         if (place == "scene") item->place = robot::ItemPlace::Scene;
         else if (place == "waypoint") item->place = robot::ItemPlace::Waypoint;
@@ -217,16 +221,15 @@ void apply_world(robot::SimWorld& w, const WorldState& changes) {
           item->at = at->is_null() ? std::nullopt
                                    : std::optional<world::Point2>(world::Point2{at->at(0).get<double>(), at->at(1).get<double>()});
       } else if (key.starts_with("door.")) {
-        std::string_view door = std::string_view(key).substr(5);
-        if (!w.door(door)) continue;
-        bool open = v.get<bool>();
-        if (w.door_open(door) != open) w.set_door(door, open);
+        auto door = w.doors.find(std::string_view(key).substr(5));
+        if (door == w.doors.end()) continue;
+        door->second = v.get<bool>();
       }
     } catch (const json::exception&) {
       throw ProtocolError("world: key '" + key + "' has a malformed value " + text);
     }
   }
-  if (!changes.empty()) w.touch();
+  if (!changes.empty()) ++w.revision;
 }
 
 std::string encode_world(const WorldState& w) { return world_json(w).dump(-1, ' ', false, json::error_handler_t::replace); }

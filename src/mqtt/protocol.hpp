@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "robot/component.hpp"
-#include "robot/sim_world.hpp"
+#include "robot/robot_state.hpp"
 
 namespace midas::mqtt {
 
@@ -67,10 +67,10 @@ struct Topics {
 // The world's changing state as flat keys ("base.waypoint", "item.<name>", "door.<name>", ...)
 // with JSON-text values, so that a change is the set of keys whose value changed.
 using WorldState = std::map<std::string, std::string, std::less<>>;
-WorldState world_state(const robot::SimWorld& w);
+WorldState world_state(const robot::RobotState& w);
 WorldState world_changes(const WorldState& before, const WorldState& after);
 // Sets the keys given; unknown items or doors are ignored (ProtocolError for a malformed value).
-void apply_world(robot::SimWorld& w, const WorldState& changes);
+void apply_world(robot::RobotState& w, const WorldState& changes);
 
 // The command that makes a component belong to a run (request id 0): a component serves the
 // commands and ticks of the run that claimed it, and refuses a claim while another run that is

@@ -51,7 +51,7 @@ std::string failure_event(const robot::RobotDescription& robot, std::string_view
 }
 
 RemoteRobot::RemoteRobot(const world::World& world, RemoteOptions options)
-    : options_(std::move(options)), world_(world), run_(new_run_id()) {
+    : options_(std::move(options)), state_(robot::initial_state(world)), run_(new_run_id()) {
   topics_.prefix = options_.prefix;
   if (options_.robot.components.empty())
     throw std::invalid_argument("RemoteOptions::robot: a robot description with components is required");
@@ -444,7 +444,7 @@ void RemoteRobot::deliver(const robot::Event& e) {
 bool RemoteRobot::advance(robot::Duration now) {
   now_ = std::max(now_, now);
   if (lost_) return false;  // the simulated components do not move without the clock
-  const std::uint64_t revision = world_.revision();
+  const std::uint64_t revision = state_.revision;
 
   // Home devices first: a door a sensor reports is part of the world the components see now.
   std::vector<std::pair<std::string, bool>> doors;
@@ -458,8 +458,10 @@ bool RemoteRobot::advance(robot::Duration now) {
   for (Peer* p : gone) kill(*p, "went offline (its last will)");
   WorldState home;
   for (const auto& [door, open] : doors) {
-    if (!world_.door(door) || world_.door_open(door) == open) continue;
-    world_.set_door(door, open);
+    auto known = state_.doors.find(door);
+    if (known == state_.doors.end() || known->second == open) continue;
+    known->second = open;
+    ++state_.revision;
     home["door." + door] = open ? "true" : "false";
     home_changes_.push_back({now_, door, open});
     // As the robot description's door-sensor events say it (no event for it: nobody listens).
@@ -489,7 +491,7 @@ bool RemoteRobot::advance(robot::Duration now) {
     send_tick(now_, home);
   }
   deliver_failures();
-  return world_.revision() != revision;
+  return state_.revision != revision;
 }
 
 void RemoteRobot::catch_up() {
@@ -521,7 +523,7 @@ void RemoteRobot::send_tick(robot::Duration t, const WorldState& home) {
   std::vector<Peer*> awake;
   for (Peer& p : peers_)
     if (!p.dead && (p.awake || first || !options_.skip_idle)) awake.push_back(&p);
-  ClockMessage clock{run_, tick_, t, first, first ? world_state(world_) : std::move(changes_)};
+  ClockMessage clock{run_, tick_, t, first, first ? world_state(state_) : std::move(changes_)};
   changes_.clear();
   clock.awake.emplace();
   for (const Peer* p : awake) clock.awake->push_back(p->name);
@@ -581,7 +583,7 @@ void RemoteRobot::send_tick(robot::Duration t, const WorldState& home) {
     p.awake = tm.busy;
     p.quiet = tm.quiet;
     try {
-      apply_world(world_, tm.world);
+      apply_world(state_, tm.world);
     } catch (const ProtocolError& e) {
       std::lock_guard lock(mutex_);
       drop(topics_.tick(p.name) + ": " + e.what());
@@ -604,7 +606,7 @@ void RemoteRobot::send_tick(robot::Duration t, const WorldState& home) {
 
 void RemoteRobot::publish_world() {
   catch_up();  // the world as it is now, not as of the last tick sent
-  client_->publish(topics_.world(), encode_world(world_state(world_)), true);
+  client_->publish(topics_.world(), encode_world(world_state(state_)), true);
 }
 
 }  // namespace midas::mqtt

@@ -10,7 +10,7 @@
 //   midas::exec::Executor executor(compiled, {.observers = {&observer, &progress}});
 //   robot.connect(executor);
 //   while (executor.step()) robot.advance(executor.now());
-//   robot.world().holds("(position ITEM PLACE)");         // the components' world, as they published it
+//   robot.state().held;                                   // the robot as its components reported it
 //
 // Determinism: each advance publishes a clock tick and waits until every live component has
 // answered it with the events and world changes of that tick; the events are then posted in the
@@ -50,7 +50,7 @@
 #include "mqtt/protocol.hpp"
 #include "robot/command_port.hpp"
 #include "robot/robot_link.hpp"
-#include "robot/sim_world.hpp"
+#include "robot/robot_state.hpp"
 
 namespace midas::mqtt {
 
@@ -127,7 +127,7 @@ class RemoteRobot : public robot::CommandPort {
   void publish_world();
 
   bool bumper_pressed() const override { return bumper_pressed_; }
-  const robot::SimWorld& world() const override { return world_; }
+  const robot::RobotState& state() const override { return state_; }
   robot::Duration now() const override;
   const std::vector<robot::LoggedCommand>& commands() const override { return commands_; }
   const std::vector<robot::LoggedEvent>& events() const override { return events_; }
@@ -179,7 +179,7 @@ class RemoteRobot : public robot::CommandPort {
 
   RemoteOptions options_;
   Topics topics_;
-  robot::SimWorld world_;
+  robot::RobotState state_;  // the world file's start, then the components' reports
   std::unique_ptr<Client> client_;
   std::uint64_t run_ = 0;
 

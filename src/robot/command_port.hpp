@@ -1,7 +1,7 @@
 #pragma once
 // What the command handlers and a run's observer need of a robot, wherever its components run: in
 // this process (SimRobot) or in other processes behind an MQTT broker (mqtt::RemoteRobot). The
-// handlers send commands through it; the observer reads the logs and the world for its reports.
+// handlers send commands through it; the observer reads the logs and the state for its reports.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -9,10 +9,9 @@
 #include "robot/component.hpp"
 #include "robot/description.hpp"
 #include "robot/faults.hpp"
+#include "robot/robot_state.hpp"
 
 namespace midas::robot {
-
-class SimWorld;
 
 struct LoggedCommand {
   Duration at{0};
@@ -47,9 +46,9 @@ class CommandPort {
 
   // The bumper as last reported by the base's events (its bumper_pressed / bumper_released).
   virtual bool bumper_pressed() const = 0;
-  // The ground truth as this side knows it: the world itself in process, the components' last
-  // published state for remote ones.
-  virtual const SimWorld& world() const = 0;
+  // The robot and the home as this side knows them, as plain data: the simulation's truth in
+  // process, the components' last reports for remote ones.
+  virtual const RobotState& state() const = 0;
   // The run's time: of the last advance, or the executor's.
   virtual Duration now() const = 0;
 

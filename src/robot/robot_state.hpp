@@ -58,4 +58,10 @@ struct RobotState {
   bool door_open(std::string_view door) const;  // an unknown door is open
 };
 
+// The robot and the home as the world file puts them at the start: the base at its start
+// waypoint, the arm at rest with the gripper closed (holding what the file says), the items where
+// they lie, the doors as given. What a robot reached over the network is believed to be until
+// its components report, and what the simulation starts from.
+RobotState initial_state(const world::World& world);
+
 }  // namespace midas::robot

@@ -82,6 +82,11 @@ void SimRobot::door_news(const std::string& role, const std::string& door) {
   }
 }
 
+const RobotState& SimRobot::state() const {
+  if (!state_ || state_->revision != world_.revision()) state_ = world_.state();
+  return *state_;
+}
+
 std::uint64_t SimRobot::send(Command c) {
   Component* target = component(c.component);
   if (!target) throw CommandError("no component '" + c.component + "' (known: " + names_text(routes_) + ")");
@@ -319,9 +324,9 @@ std::string RunObserver::report(const std::vector<Failure>& failures) const {
   }
   for (const AppliedFault& f : robot_.applied_faults())
     out += "  fault " + f.fault.text + " took effect at " + time_text(f.at) + "\n";
-  const SimWorld& w = robot_.world();
+  const RobotState& w = robot_.state();
   char pose[96];
-  std::snprintf(pose, sizeof pose, "(%.2f, %.2f)", w.robot_pose.at.x, w.robot_pose.at.y);
+  std::snprintf(pose, sizeof pose, "(%.2f, %.2f)", w.pose.at.x, w.pose.at.y);
   // What the robot has: an arm and a gripper, or a tray (without a description: an arm and a gripper).
   auto has = [this](std::string_view kind) {
     if (!description_) return kind != "tray";
@@ -329,8 +334,7 @@ std::string RunObserver::report(const std::vector<Failure>& failures) const {
       if (c.simulation == kind) return true;
     return false;
   };
-  out += "  the base is " + (w.robot_waypoint.empty() ? std::string("between waypoints at ") + pose
-                                                       : "at " + w.robot_waypoint);
+  out += "  the base is " + (w.waypoint.empty() ? std::string("between waypoints at ") + pose : "at " + w.waypoint);
   if (has("arm"))
     out += w.arm_position.empty() ? ", the arm between poses" : ", the arm at " + w.arm_position + " " + w.arm_rotation;
   if (has("gripper")) out += w.held.empty() ? ", the gripper holds nothing" : ", the gripper holds the " + w.held;

@@ -94,7 +94,9 @@ class SimRobot : public CommandPort {
   EventSink sink();
 
   SimWorld& world() { return world_; }
-  const SimWorld& world() const override { return world_; }
+  const SimWorld& world() const { return world_; }
+  // The simulation's truth as plain data, taken again whenever the world has changed.
+  const RobotState& state() const override;
   const SimTimings& timings() const { return timings_; }
   const RobotDescription& description() const { return description_; }
   const RobotDescription* robot_description() const override { return &description_; }
@@ -129,6 +131,7 @@ class SimRobot : public CommandPort {
   RobotDescription description_;
   SimTimings timings_;
   SimWorld world_;
+  mutable std::optional<RobotState> state_;  // world_.state() at state_->revision
   std::vector<SimSpec> specs_;                     // one per component, in the description's order
   std::vector<std::unique_ptr<Component>> sims_;   // the simulated components, in that order
   std::vector<Component*> routes_;  // who gets each component's commands, in advance order

@@ -18,21 +18,7 @@ const T* find_named(const std::vector<T>& v, std::string_view name) {
 
 }  // namespace
 
-std::string_view place_name(ItemPlace p) {
-  switch (p) {
-    case ItemPlace::Scene: return "scene";
-    case ItemPlace::Waypoint: return "waypoint";
-    case ItemPlace::Held: return "held";
-    case ItemPlace::Person: return "person";
-  }
-  return "?";
-}
-
 SimWorld::SimWorld(const world::World& w) : world_(&w) {
-  if (const world::Waypoint* start = waypoint(w.robot.start)) {
-    robot_pose = start->pose;
-    robot_waypoint = start->name;
-  }
   using K = KnownArmPose::Kind;
   poses_.push_back({K::Rest, "", w.robot.arm.rest});
   poses_.push_back({K::Transport, "", w.robot.arm.transport});
@@ -40,34 +26,52 @@ SimWorld::SimWorld(const world::World& w) : world_(&w) {
   poses_.push_back({K::HandOver, "", w.robot.arm.hand_over});
   for (const world::Scene& s : w.scenes) poses_.push_back({K::SceneApproach, s.name, s.approach});
   for (const world::Item& i : w.items) poses_.push_back({K::ItemApproach, i.name, i.approach});
-  arm_position = w.robot.arm.rest.position;
-  arm_rotation = w.robot.arm.rest.rotation;
-  arm_xyz = w.robot.arm.rest.xyz;
+  RobotState start = initial_state(w);
+  robot_pose = start.pose;
+  robot_waypoint = start.waypoint;
+  arm_position = start.arm_position;
+  arm_rotation = start.arm_rotation;
+  arm_xyz = start.arm_xyz;
+  held = start.held;
+  items_ = std::move(start.items);
+  doors_ = std::move(start.doors);
+  for (const auto& [door, open] : doors_)
+    if (!open) doors_believed_closed.insert(door);
+}
 
-  for (const world::Item& i : w.items) {
-    ItemState s;
-    s.name = i.name;
-    if (!i.scene.empty()) {
-      s.place = ItemPlace::Scene;
-      s.scene = i.scene;
-      const world::Scene* sc = scene(i.scene);
-      s.waypoint = sc ? sc->waypoint : i.waypoint;
-    } else {
-      s.place = ItemPlace::Waypoint;
-      s.waypoint = i.waypoint;
-    }
-    if (i.name == w.robot.holding) {  // in the clamp from the start
-      s.place = ItemPlace::Held;
-      s.waypoint.clear();
-      held = i.name;
-    }
-    if (s.place != ItemPlace::Held) s.at = world::item_point(w, i);
-    items_.emplace(i.name, std::move(s));
-  }
-  for (const world::Door& d : w.doors) {
-    doors_[d.name] = d.open;
-    if (!d.open) doors_believed_closed.insert(d.name);
-  }
+RobotState SimWorld::state() const {
+  RobotState s;
+  s.pose = robot_pose;
+  s.waypoint = robot_waypoint;
+  s.nearest_waypoint = nearest_waypoint();
+  s.distance_driven_m = distance_driven_m;
+  s.arm_position = arm_position;
+  s.arm_rotation = arm_rotation;
+  s.arm_xyz = arm_xyz;
+  s.between_jaws = between_jaws;
+  s.gripper_open = gripper_open;
+  s.held = held;
+  s.items.insert(items_.begin(), items_.end());
+  s.doors.insert(doors_.begin(), doors_.end());
+  s.revision = revision_;
+  return s;
+}
+
+void SimWorld::assign(const RobotState& s) {
+  robot_pose = s.pose;
+  robot_waypoint = s.waypoint;
+  distance_driven_m = s.distance_driven_m;
+  arm_position = s.arm_position;
+  arm_rotation = s.arm_rotation;
+  arm_xyz = s.arm_xyz;
+  between_jaws = s.between_jaws;
+  gripper_open = s.gripper_open;
+  held = s.held;
+  for (const auto& [name, item] : s.items)
+    if (ItemState* mine = this->item(name)) *mine = item;
+  for (const auto& [door, open] : s.doors)
+    if (doors_.count(door) && door_open(door) != open) set_door(door, open);
+  touch();
 }
 
 const world::Waypoint* SimWorld::waypoint(std::string_view name) const { return find_named(world_->waypoints, name); }

@@ -1,8 +1,8 @@
 #pragma once
 // The simulated robot's ground truth: where the robot, its arm, the items and the doors really
 // are. It stands for physics: the simulated components read and change it, nothing else does.
-// The supervisor reads the robot's state from it (never the domain's facts: the binding writes
-// those from the home graph).
+// The supervisor reads the robot's state from it as plain data (state(): a RobotState, what a
+// real robot would report), never the domain's facts: the binding writes those from the home graph.
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -11,33 +11,10 @@
 #include <string_view>
 #include <vector>
 
+#include "robot/robot_state.hpp"
 #include "world/world_model.hpp"
 
 namespace midas::robot {
-
-// Where an item is.
-enum class ItemPlace {
-  Scene,     // lies in a scene (and so at the scene's waypoint)
-  Waypoint,  // lies at a waypoint, in no scene (put down with the drop pose)
-  Held,      // in the gripper
-  Person,    // the person took it from the gripper
-};
-std::string_view place_name(ItemPlace p);  // "scene", "waypoint", "held", "person"
-
-struct ItemState {
-  std::string name;
-  ItemPlace place = ItemPlace::Waypoint;
-  std::string scene;     // ItemPlace::Scene
-  std::string waypoint;  // Scene (the scene's) and Waypoint; empty otherwise
-  // Where it lies on the floor plane, in the map frame (Scene and Waypoint): how far the arm must
-  // reach for it. Nullopt when held or with the person.
-  std::optional<world::Point2> at;
-  // Fault object-missing: the item is not where everyone believes (scene and waypoint above):
-  // the camera does not see it and the optical barrier does not cross it.
-  bool missing = false;
-  // Fault object-moved: the item lies in another scene than the world file says (scene and
-  // waypoint above are the truth; the robot still believes the world file until it looks).
-};
 
 // A named arm pose of the world: one of the robot's four or the approach pose of a scene or item.
 struct KnownArmPose {
@@ -113,6 +90,12 @@ class SimWorld {
   // file's, plus those its base found closed, minus those its arm opened). The base routes with
   // these, so that it learns of a door closed since only by driving up to it.
   std::set<std::string> doors_believed_closed;
+
+  // --- As plain data: what a real robot would report of itself (RobotState), and back (a
+  // simulated component in another process takes the others' changes; doors and items it does
+  // not know are left alone).
+  RobotState state() const;
+  void assign(const RobotState& s);
 
   // --- Changes. Whoever changes a field above calls touch() (the methods here do it themselves),
   // so that a viewer redraws only when something moved.

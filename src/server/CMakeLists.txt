@@ -12,7 +12,7 @@ add_custom_command(OUTPUT ${web_assets_cpp}
   COMMENT "Embedding web/ into the midas binary")
 
 set(server_sources server.cpp net.cpp request_guard.cpp live_mission.cpp views.cpp mission_backend.cpp
-                   sim_snapshot.cpp ${web_assets_cpp})
+                   state_snapshot.cpp ${web_assets_cpp})
 set(server_deps midas::supervisor midas::robot midas::world midas::scenario midas::plan midas::common
                 nlohmann_json::nlohmann_json)
 

@@ -55,7 +55,7 @@ class LiveMission : public supervisor::MissionObserver {
   void planned(const supervisor::MissionPlan& plan) override;
   void state_entered(std::string_view state, std::string_view note, supervisor::Duration time) override;
   void message(std::string_view kind, std::string_view text, supervisor::Duration time) override;
-  void world_changed(const robot::SimWorld& world, supervisor::Duration time) override;
+  void world_changed(const robot::RobotState& state, supervisor::Duration time) override;
   void finished(const supervisor::MissionReport& report) override;
   // What world_changed records; a test double calls it directly.
   void world_snapshot(const WorldSnapshot& world, supervisor::Duration time);

@@ -8,7 +8,7 @@
 #include "world/world_model.hpp"
 
 namespace midas::robot {
-class SimWorld;
+struct RobotState;
 }
 
 namespace midas::server {
@@ -37,7 +37,6 @@ struct WorldSnapshot {
   std::vector<DoorSnapshot> doors;
 };
 
-// Defined with the robot stage (sim_snapshot.cpp).
-WorldSnapshot snapshot_of(const robot::SimWorld& world);
+WorldSnapshot snapshot_of(const robot::RobotState& state);
 
 }  // namespace midas::server

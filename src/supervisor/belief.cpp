@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "robot/sim_world.hpp"
+#include "robot/robot_state.hpp"
 
 namespace midas::supervisor {
 namespace {
@@ -95,7 +95,7 @@ std::string Belief::not_found(const std::string& item, const world::World& world
 }
 
 PlanningState planning_state(const world::World& world, const world::Connectivity& paths, const Belief& belief,
-                             const robot::SimWorld& seen, const std::string& last_waypoint,
+                             const robot::RobotState& seen, const std::string& last_waypoint,
                              const std::string& move_target, bool truth) {
   PlanningState st;
   st.closed_doors = belief.closed_doors;
@@ -104,7 +104,7 @@ PlanningState planning_state(const world::World& world, const world::Connectivit
   st.gripper_open = seen.gripper_open;
   st.holding = seen.held;
   using Where = PlanningState::Item::Where;
-  for (const auto& [name, item] : seen.items()) {
+  for (const auto& [name, item] : seen.items) {
     PlanningState::Item it{name, Where::Nowhere, "", ""};
     bool known = truth || belief.handled.count(name) || item.place != robot::ItemPlace::Scene;
     if (item.place == robot::ItemPlace::Held) it.where = Where::Held;
@@ -123,8 +123,8 @@ PlanningState planning_state(const world::World& world, const world::Connectivit
     }
     st.items.push_back(std::move(it));
   }
-  if (!seen.robot_waypoint.empty()) {
-    st.base_at = seen.robot_waypoint;
+  if (!seen.waypoint.empty()) {
+    st.base_at = seen.waypoint;
     return st;
   }
   // Between waypoints: a virtual waypoint on the connection it was driving along.
@@ -132,17 +132,17 @@ PlanningState planning_state(const world::World& world, const world::Connectivit
   for (const world::Connection& c : paths.paths)
     if (c.from == last_waypoint && c.to == move_target) on = &c;
   if (!on || on->route.size() < 2) {
-    st.base_at = seen.nearest_waypoint();
+    st.base_at = seen.nearest_waypoint;
     return st;
   }
   world::VirtualWaypoint here;
   while (world.waypoint(here.name)) here.name += "-";
-  double at = along(on->route, seen.robot_pose.at);
+  double at = along(on->route, seen.pose.at);
   double length = on->length_m;
   std::vector<world::Point2> back = cut(on->route, 0, at), ahead = cut(on->route, at, length);
   std::reverse(back.begin(), back.end());
-  back.front() = seen.robot_pose.at;
-  ahead.front() = seen.robot_pose.at;
+  back.front() = seen.pose.at;
+  ahead.front() = seen.pose.at;
   for (auto* leg : {&back, &ahead}) {
     world::Connection c;
     c.from = here.name;
@@ -154,7 +154,7 @@ PlanningState planning_state(const world::World& world, const world::Connectivit
     if (c.doors.size() <= 1) here.links.push_back(std::move(c));
   }
   for (const world::Door& d : world.doors)
-    if (world::reaches_handle(d, seen.robot_pose.at)) here.handles.push_back(d.name);
+    if (world::reaches_handle(d, seen.pose.at)) here.handles.push_back(d.name);
   st.here = std::move(here);
   return st;
 }

@@ -15,7 +15,7 @@
 #include "world/world_model.hpp"
 
 namespace midas::robot {
-class SimWorld;
+struct RobotState;
 }
 
 namespace midas::supervisor {
@@ -62,7 +62,7 @@ struct PlanningState {
 // stopped between waypoints stands on a virtual waypoint linked to both ends of the connection it
 // was driving along, from `last_waypoint` towards `move_target`.
 PlanningState planning_state(const world::World& world, const world::Connectivity& paths, const Belief& belief,
-                             const robot::SimWorld& seen, const std::string& last_waypoint,
+                             const robot::RobotState& seen, const std::string& last_waypoint,
                              const std::string& move_target, bool truth = false);
 
 // Writes the state into the home graph (the doors, the base, the arm, the gripper, every item).

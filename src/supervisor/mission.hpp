@@ -31,7 +31,7 @@
 #include "world/world_model.hpp"
 
 namespace midas::robot {
-class SimWorld;
+struct RobotState;
 }
 
 namespace midas::supervisor {
@@ -143,7 +143,7 @@ class MissionObserver {
   virtual void message(std::string_view /*kind*/, std::string_view /*text*/, Duration /*time*/) {}
   // Called after every tick with the world as it is now (100 times per simulated second with the
   // default tick): copy what you need, and throttle what you send on.
-  virtual void world_changed(const robot::SimWorld& /*world*/, Duration /*time*/) {}
+  virtual void world_changed(const robot::RobotState& /*robot*/, Duration /*time*/) {}
   virtual void finished(const MissionReport& /*report*/) {}
 };
 

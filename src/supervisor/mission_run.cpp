@@ -201,7 +201,7 @@ MissionRun::MissionRun(Mission::Impl& mission, std::string_view goal, MissionObs
     if (is_home_news(m_.robot, e.name)) home_news_.push_back(e);
     if (current_) current_->post_event(e.name);
   });
-  last_waypoint_ = robot_->world().robot_waypoint;
+  last_waypoint_ = robot_->state().waypoint;
 }
 
 MissionReport MissionRun::run() {
@@ -253,7 +253,7 @@ void MissionRun::start_replan(int attempt, const std::string& reason) {
 // The state to plan from: the robot's actual situation, the belief, and what the actions done
 // taught it.
 PlanningState MissionRun::next_state() const {
-  PlanningState st = planning_state(m_.world, m_.connectivity(), belief_, robot_->world(), last_waypoint_,
+  PlanningState st = planning_state(m_.world, m_.connectivity(), belief_, robot_->state(), last_waypoint_,
                                     last_move_target(m_.robot, *robot_));
   st.carried = carried_;
   return st;
@@ -269,7 +269,7 @@ std::set<std::string> MissionRun::bound_facts(const PlanningState& st) const {
 }
 
 std::set<std::string> MissionRun::world_facts() const {
-  return bound_facts(planning_state(m_.world, m_.connectivity(), belief_, robot_->world(), last_waypoint_,
+  return bound_facts(planning_state(m_.world, m_.connectivity(), belief_, robot_->state(), last_waypoint_,
                                     last_move_target(m_.robot, *robot_), true));
 }
 
@@ -356,7 +356,7 @@ std::optional<std::string> MissionRun::wait_for_door(const std::string& door) {
       opened = opened || (open && d == door);
     }
     home_news_.clear();
-    observer_.world_changed(robot_->world(), offset_);
+    observer_.world_changed(robot_->state(), offset_);
     if (opened) {
       mark_observed();
       return "the " + door + " was reported open";
@@ -446,8 +446,8 @@ MissionRun::Execution MissionRun::execute(const Attempt& a, int attempt) {
     }
     first_tick = false;
     robot_->advance(offset_ + executor.now());
-    const robot::SimWorld& w = robot_->world();
-    if (!w.robot_waypoint.empty()) last_waypoint_ = w.robot_waypoint;
+    const robot::RobotState& w = robot_->state();
+    if (!w.waypoint.empty()) last_waypoint_ = w.waypoint;
     if (!w.held.empty()) belief_.handled.insert(w.held);
     take_door_news(f, executor);
     observer_.world_changed(w, offset_ + executor.now());
@@ -492,7 +492,7 @@ MissionRun::Execution MissionRun::execute(const Attempt& a, int attempt) {
 // on); any other action finishes, and the next is refused at its entry: the robot replans as
 // soon as it safely can.
 void MissionRun::take_door_news(Following& f, exec::Executor& executor) {
-  const robot::SimWorld& w = robot_->world();
+  const robot::RobotState& w = robot_->state();
   for (const robot::Event& e : home_news_) {
     const robot::Observation& seen = m_.robot.event(e.name)->observes;
     std::string door = field(e, seen.field.c_str());
@@ -515,7 +515,7 @@ void MissionRun::take_door_news(Following& f, exec::Executor& executor) {
     auto [blocked, why] = f.progress.first_blocked(f.running);
     if (blocked < 0 || !f.broken.empty()) continue;
     f.broken = f.changed + " (" + why + ")";
-    if (w.robot_waypoint.empty() || blocked == static_cast<int>(f.running)) {
+    if (w.waypoint.empty() || blocked == static_cast<int>(f.running)) {
       stop_drive();
       f.interrupted = f.changed;
       executor.request_stop();
@@ -524,7 +524,7 @@ void MissionRun::take_door_news(Following& f, exec::Executor& executor) {
   home_news_.clear();
   // A door reopened while the base drives (a detour, say): weigh a new plan from where it is now.
   // Otherwise the weighing waits for the next action's start (an arm is not stopped halfway).
-  if (f.reopened.empty() || !f.broken.empty() || !w.robot_waypoint.empty()) return;
+  if (f.reopened.empty() || !f.broken.empty() || !w.waypoint.empty()) return;
   mark_observed();  // the weighing counts in the replan's latency
   f.broken = shorter_plan(f);
   if (f.broken.empty()) return;
@@ -540,7 +540,7 @@ void MissionRun::take_door_news(Following& f, exec::Executor& executor) {
 std::string MissionRun::shorter_plan(Following& f) const {
   std::set<std::string> doors = std::move(f.reopened);
   f.reopened.clear();
-  PlanningState now = planning_state(m_.world, m_.connectivity(), belief_, robot_->world(), last_waypoint_,
+  PlanningState now = planning_state(m_.world, m_.connectivity(), belief_, robot_->state(), last_waypoint_,
                                      last_move_target(m_.robot, *robot_));
   now.carried = unobserved(m_.pkg.binding, f.progress.facts());
   PlanningState before = now;
@@ -655,7 +655,7 @@ std::optional<std::string> MissionRun::lesson(AttemptEnd end, const Execution& x
   if (seen.kind == Seen::ItemNotFound && !named.empty()) {
     const std::string& item = named;
     std::string was = belief_.item_scene[item];
-    std::string next = belief_.not_found(item, m_.world, m_.connectivity(), robot_->world().nearest_waypoint());
+    std::string next = belief_.not_found(item, m_.world, m_.connectivity(), robot_->state().nearest_waypoint);
     std::string reason = "the " + item + " is not on the " + (was.empty() ? std::string("scene") : was);
     if (!next.empty()) reason += "; looking on the " + next;
     return reason;
@@ -695,7 +695,7 @@ void MissionRun::stop_drive() {
 // return_to_pose: SAM's transport pose).
 void MissionRun::return_to_pose() {
   const robot::RobotDescription::FixedCommand& back = m_.robot.return_to_pose;
-  if (back.component.empty() || !robot_->world().arm_position.empty()) return;
+  if (back.component.empty() || !robot_->state().arm_position.empty()) return;
   robot::Fields fields;
   for (const auto& [k, v] : back.fields) fields.emplace(k, v);
   std::size_t from = robot_->events().size();
@@ -760,7 +760,7 @@ MissionReport MissionRun::finish() {
   report_dead();
   link_->publish_world();
   report_.simulated = offset_;
-  report_.distance_driven_m = robot_->world().distance_driven_m;
+  report_.distance_driven_m = robot_->state().distance_driven_m;
   if (executed_) {
     // The world at the end, as the domain's facts that actions change (the binding's view of it).
     std::set<int> dynamic = dynamic_predicates(m_.domain);

@@ -77,7 +77,7 @@ Outcome run_scenario(const scenario::Scenario& sc, Robot& robot,
   for (const auto& v : observer.visits())
     out.states.push_back(v.agent + ":" + v.state + "@" +
                          std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(v.at).count()));
-  out.facts = midas::testing::sam_facts(robot.world());
+  out.facts = midas::testing::sam_facts(robot.state());
   for (const auto& e : robot.events()) out.events.push_back(e.event.name);
   out.failure = observer.failure_report();
   return out;

@@ -145,22 +145,28 @@ TEST(Messages, DeepOrHugePayloadsAreRefusedNotACrash) {
 
 TEST(WorldState, ChangesCarryOneCopyToAnother) {
   world::World w = testing::hallway();
-  robot::SimWorld a(w), b(w);
+  robot::SimWorld sim_a(w), b(w);
+  robot::RobotState a = sim_a.state();
   b.robot_waypoint = "";
   b.robot_pose = {{1.2345678901234, 0.8}, 0.1};
   b.distance_driven_m = 0.4321;
   b.set_door("hall", false);
   b.gripper_open = true;
   b.grip("migralgine");
-  WorldState changes = world_changes(world_state(a), world_state(b));
+  WorldState changes = world_changes(world_state(a), world_state(b.state()));
   EXPECT_TRUE(changes.count("door.hall"));
   EXPECT_TRUE(changes.count("item.migralgine"));
   EXPECT_FALSE(changes.count("arm.position"));
   apply_world(a, changes);
-  EXPECT_EQ(world_state(a), world_state(b));
+  EXPECT_EQ(world_state(a), world_state(b.state()));
   EXPECT_EQ(midas::testing::sam_facts(a), midas::testing::sam_facts(b));
   EXPECT_FALSE(a.door_open("hall"));
-  EXPECT_EQ(a.robot_pose.at.x, 1.2345678901234);  // doubles travel exactly
+  EXPECT_EQ(a.pose.at.x, 1.2345678901234);  // doubles travel exactly
+  EXPECT_EQ(a.nearest_waypoint, b.nearest_waypoint());
+  // A simulated component's process takes them into its own world.
+  sim_a.assign(a);
+  EXPECT_EQ(world_state(sim_a.state()), world_state(b.state()));
+  EXPECT_FALSE(sim_a.door_open("hall"));
 
   EXPECT_THROW(apply_world(a, {{"base.pose", "[1]"}}), ProtocolError);
   EXPECT_THROW(apply_world(a, {{"item.migralgine", R"({"place":"moon","scene":"","waypoint":"","missing":false})"}}),
@@ -171,14 +177,15 @@ TEST(WorldState, ChangesCarryOneCopyToAnother) {
 // Where an item lies travels too: the arm's process judges its reach from it.
 TEST(WorldState, WhereAnItemLiesTravels) {
   world::World w = testing::hallway();
-  robot::SimWorld a(w), b(w);
+  robot::SimWorld b(w);
+  robot::RobotState a = robot::SimWorld(w).state();
   b.put_at_waypoint("migralgine", "pt4", world::Point2{5.25, 0.75});
-  apply_world(a, world_changes(world_state(a), world_state(b)));
+  apply_world(a, world_changes(world_state(a), world_state(b.state())));
   ASSERT_TRUE(a.item("migralgine")->at.has_value());
   EXPECT_EQ(a.item("migralgine")->at->x, 5.25);
   EXPECT_EQ(a.item("migralgine")->at->y, 0.75);
   b.grip("migralgine");  // held: it lies nowhere
-  apply_world(a, world_changes(world_state(a), world_state(b)));
+  apply_world(a, world_changes(world_state(a), world_state(b.state())));
   EXPECT_FALSE(a.item("migralgine")->at.has_value());
   // A peer that does not send it leaves it as it was; a malformed one is refused.
   apply_world(a, {{"item.migralgine", R"({"place":"waypoint","scene":"","waypoint":"pt1","missing":false})"}});

@@ -89,7 +89,7 @@ TEST_F(Remote, SeedScenarioWithEachComponentInItsOwnProcessIsAsInProcess) {
   EXPECT_EQ(remote.states, local.states);
   EXPECT_EQ(remote.events, local.events);
   EXPECT_EQ(remote.facts, local.facts);
-  EXPECT_TRUE(midas::testing::holds(robot.world(), "(position migralgine pt5)"));
+  EXPECT_TRUE(midas::testing::holds(robot.state(), "(position migralgine pt5)"));
   EXPECT_TRUE(robot.dead_components().empty());
   // The migralgine lies out of the arm's reach from pt2 (hallway.hpp): the base's approach went
   // through the broker, and the arm, in another process, reached it from where the base stopped.
@@ -157,7 +157,7 @@ TEST_F(Remote, BrokerRestartMidMissionLosesAndDoublesNoCommand) {
     // Twice: while the base drives to pt2, and while the arm moves in front of the table (by the
     // commands in progress: between events the executor's copy of the world is not kept moving).
     bool moving = testing::carrying_out(robot, "base", "move_to") && restarts == 0;
-    bool arm_moving = testing::carrying_out(robot, "arm", "move") && restarts == 1 && robot.world().robot_waypoint == "pt2";
+    bool arm_moving = testing::carrying_out(robot, "arm", "move") && restarts == 1 && robot.state().waypoint == "pt2";
     if (moving || arm_moving) {
       broker_->restart();
       ++restarts;
@@ -193,7 +193,7 @@ TEST_F(Remote, BrokerGoneForGoodStopsTheRunSafely) {
   EXPECT_EQ(out.result.reason, exec::EndReason::StopRequested);
   ASSERT_FALSE(out.result.agents.empty());
   EXPECT_EQ(out.result.agents.front().status, exec::AgentStatus::Stopped);
-  EXPECT_FALSE(midas::testing::holds(robot.world(), "(position migralgine pt5)"));
+  EXPECT_FALSE(midas::testing::holds(robot.state(), "(position migralgine pt5)"));
 }
 
 TEST_F(Remote, DoorSensorReportingClosedIsAWorldChange) {
@@ -212,14 +212,14 @@ TEST_F(Remote, DoorSensorReportingClosedIsAWorldChange) {
       sensor.publish(prefix_ + "/home/door/hall", "closed");
       published = true;
       // The next ticks take microseconds of wall clock: let the sensor's message arrive first.
-      testing::eventually([&] { return robot.home_changes().size() == 1 || !robot.world().door_open("hall"); });
+      testing::eventually([&] { return robot.home_changes().size() == 1 || !robot.state().door_open("hall"); });
     }
   });
   ASSERT_TRUE(published);
   ASSERT_EQ(robot.home_changes().size(), 1u);
   EXPECT_EQ(robot.home_changes()[0].door, "hall");
   EXPECT_FALSE(robot.home_changes()[0].open);
-  EXPECT_FALSE(robot.world().door_open("hall"));
+  EXPECT_FALSE(robot.state().door_open("hall"));
   EXPECT_EQ(out.final_state(), "PlanFailed");
   EXPECT_NE(out.failure.find("Base_MoveFailed"), std::string::npos) << out.failure;
 }

@@ -80,7 +80,7 @@ TEST_P(BrokerRestart, IsNoComponentsDeathAndTheMissionEndsAsInProcess) {
   Outcome out = testing::run_scenario(testing::table2_scenario(), robot, [&](exec::Executor&) {
     // Twice: while the base drives to pt2, and while the arm moves in front of the table.
     bool driving = testing::carrying_out(robot, "base", "move_to") && restarts == 0;
-    bool arm_moving = testing::carrying_out(robot, "arm", "move") && restarts == 1 && robot.world().robot_waypoint == "pt2";
+    bool arm_moving = testing::carrying_out(robot, "arm", "move") && restarts == 1 && robot.state().waypoint == "pt2";
     if (driving || arm_moving) {
       broker_->restart(GetParam().signal);
       ++restarts;

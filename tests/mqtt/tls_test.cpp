@@ -93,7 +93,7 @@ TEST_F(Tls, SeedScenarioThroughTlsWithThePasswordIsAsInProcess) {
   EXPECT_EQ(out.final_state(), "PlanCompleted") << out.failure;
   EXPECT_EQ(out.states, local.states);
   EXPECT_EQ(out.facts, local.facts);
-  EXPECT_TRUE(midas::testing::holds(robot.world(), "(position migralgine pt5)"));
+  EXPECT_TRUE(midas::testing::holds(robot.state(), "(position migralgine pt5)"));
   EXPECT_TRUE(robot.dead_components().empty());
   EXPECT_EQ(components.stats().commands_executed, robot.commands().size());
 }
@@ -187,7 +187,7 @@ TEST_F(Tls, BrokerThatStartsRefusingTheLoginMidRunStopsTheRunAtOnce) {
       << robot.link_error();
   EXPECT_NE(robot.link_error().find("the run was stopped"), std::string::npos) << robot.link_error();
   EXPECT_EQ(out.result.reason, exec::EndReason::StopRequested);
-  EXPECT_FALSE(midas::testing::holds(robot.world(), "(position migralgine pt5)"));
+  EXPECT_FALSE(midas::testing::holds(robot.state(), "(position migralgine pt5)"));
   EXPECT_TRUE(eventually([&] { return !components.fatal_error().empty(); }));
 }
 

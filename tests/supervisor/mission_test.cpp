@@ -50,9 +50,9 @@ struct Recorder : supervisor::MissionObserver {
   void state_entered(std::string_view state, std::string_view, supervisor::Duration) override {
     states.emplace_back(state);
   }
-  void world_changed(const robot::SimWorld& w, supervisor::Duration) override {
-    last_x = w.robot_pose.at.x;
-    last_y = w.robot_pose.at.y;
+  void world_changed(const robot::RobotState& w, supervisor::Duration) override {
+    last_x = w.pose.at.x;
+    last_y = w.pose.at.y;
   }
   void finished(const MissionReport&) override { ++finished_calls; }
 };

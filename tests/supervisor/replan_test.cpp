@@ -47,12 +47,12 @@ struct Recorder : supervisor::MissionObserver {
   void state_entered(std::string_view state, std::string_view, supervisor::Duration) override {
     states.emplace_back(state);
   }
-  void world_changed(const robot::SimWorld& w, supervisor::Duration) override {
-    last_x = w.robot_pose.at.x;
-    last_y = w.robot_pose.at.y;
+  void world_changed(const robot::RobotState& w, supervisor::Duration) override {
+    last_x = w.pose.at.x;
+    last_y = w.pose.at.y;
     closed_now.clear();
-    for (const world::Door& d : w.world().doors)
-      if (!w.door_open(d.name)) closed_doors.insert(d.name), closed_now.insert(d.name);
+    for (const auto& [door, open] : w.doors)
+      if (!open) closed_doors.insert(door), closed_now.insert(door);
   }
   std::set<std::string> closed_doors;  // seen closed at some tick
   std::set<std::string> closed_now;    // closed at the last tick

@@ -2,7 +2,8 @@
 // SAM's dynamic facts (examples/sam/domain.pddl) read off a simulated world, for tests that check
 // where things ended up in SAM's own words: (mobile-base ?pt ?a), (arm-pose ?pt ?r),
 // (clamp-open)/(not-clamp-open), (clamp-holds ?o)/(clamp-empty), (position ?o ?pt), (in-scene ?o ?s),
-// (person-holds ?o). The simulator itself knows no domain: this is the tests' reading of it.
+// (person-holds ?o), from the robot's state as plain data (what any robot reports) or from the
+// simulation. The robot itself knows no domain: this is the tests' reading of it.
 #include <algorithm>
 #include <cctype>
 #include <string>
@@ -14,14 +15,15 @@
 namespace midas::testing {
 
 // The facts that hold now, sorted. A missing item has no position; between poses, no arm-pose.
-inline std::vector<std::string> sam_facts(const robot::SimWorld& w) {
+// `heading`: the world file's (SAM's is abm).
+inline std::vector<std::string> sam_facts(const robot::RobotState& w, const std::string& heading = "abm") {
   std::vector<std::string> facts;
-  std::string at = w.nearest_waypoint();
-  if (!at.empty()) facts.push_back("(mobile-base " + at + " " + w.world().robot.heading + ")");
+  const std::string& at = w.nearest_waypoint;
+  if (!at.empty()) facts.push_back("(mobile-base " + at + " " + heading + ")");
   if (!w.arm_position.empty()) facts.push_back("(arm-pose " + w.arm_position + " " + w.arm_rotation + ")");
   facts.push_back(w.gripper_open ? "(clamp-open)" : "(not-clamp-open)");
   facts.push_back(w.held.empty() ? "(clamp-empty)" : "(clamp-holds " + w.held + ")");
-  for (const auto& [name, s] : w.items()) {
+  for (const auto& [name, s] : w.items) {
     if (s.missing) continue;
     switch (s.place) {
       case robot::ItemPlace::Scene:
@@ -36,6 +38,8 @@ inline std::vector<std::string> sam_facts(const robot::SimWorld& w) {
   std::sort(facts.begin(), facts.end());
   return facts;
 }
+
+inline std::vector<std::string> sam_facts(const robot::SimWorld& w) { return sam_facts(w.state(), w.world().robot.heading); }
 
 // A fact as compared: lower case, single spaces, no parentheses.
 inline std::string normal_fact(std::string_view text) {
@@ -54,11 +58,12 @@ inline std::string normal_fact(std::string_view text) {
 }
 
 // Whether a ground fact holds, written as in PDDL: "(position migralgine pt5)".
-inline bool holds(const robot::SimWorld& w, std::string_view fact) {
+inline bool holds(const robot::RobotState& w, std::string_view fact) {
   std::string want = normal_fact(fact);
   for (const std::string& f : sam_facts(w))
     if (normal_fact(f) == want) return true;
   return false;
 }
+inline bool holds(const robot::SimWorld& w, std::string_view fact) { return holds(w.state(), fact); }
 
 }  // namespace midas::testing
