@@ -29,7 +29,7 @@ extern "C" void on_component_stop_signal(int) { g_stop = 1; }
 
 struct Options {
   std::string name;
-  std::string dir = "examples/sam";
+  std::string dir;
   std::string broker;
   mqtt::BrokerSettings settings;
   std::string prefix = "midas";
@@ -94,7 +94,8 @@ const cli::Registrar reg{
        auto o = std::make_shared<Options>();
        app.add_option("name", o->name, "A component of the robot's robot.yaml, a list (base,arm) or all")->required();
        app.add_option("--broker", o->broker, "The MQTT broker: mqtt://HOST:PORT or mqtts://HOST:PORT")->required();
-       app.add_option("--robot", o->dir, "The robot's directory, whose world.yaml the components simulate (default examples/sam)");
+       app.add_option("--robot", o->dir, "The robot package's folder, whose components and home are simulated, e.g. examples/sam")
+           ->required();
        cli::add_broker_settings_flags(app, o->settings);
        app.add_option("--topic-prefix", o->prefix, "Root of the MQTT topics (default midas)");
        app.add_flag("-q,--quiet", o->quiet, "Do not print a line per command");

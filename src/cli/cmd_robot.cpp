@@ -43,9 +43,9 @@ cli::Runner setup(CLI::App& app) {
   app.require_subcommand(1);
   auto dir = std::make_shared<std::string>();
   CLI::App* check = app.add_subcommand("check", "check a robot package: every problem of its files, at once");
-  check->add_option("DIR", *dir, "the package's folder (examples/sam)")->required();
+  check->add_option("DIR", *dir, "the package's folder")->required();
   CLI::App* examples = app.add_subcommand("examples", "print the requests the package understands, one per line");
-  examples->add_option("DIR", *dir, "the package's folder (examples/sam)")->required();
+  examples->add_option("DIR", *dir, "the package's folder")->required();
   return [check, examples, dir]() -> int {
     package::RobotPackage pkg = load(*dir);
     if (check->parsed()) {

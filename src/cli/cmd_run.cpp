@@ -37,7 +37,7 @@ std::string stamp(supervisor::Duration t) {
 }
 
 struct Options {
-  std::string dir = "examples/sam";
+  std::string dir;
   std::string goal;
   std::vector<std::string> faults;
   std::string trace;
@@ -188,7 +188,7 @@ const cli::Registrar reg{
     {"run", "Carry out a goal on the simulated robot: extract, plan, translate, execute, check",
      [](CLI::App& app) {
        auto o = std::make_shared<Options>();
-       app.add_option("robot", o->dir, "The robot's directory: domain.pddl, handlers.yaml, world.yaml (default examples/sam)");
+       app.add_option("robot", o->dir, "The robot package's folder (docs/robot-package.md), e.g. examples/sam")->required();
        app.add_option("--goal", o->goal,
                       "What to do: \"bring ITEM to the person\", \"hand ITEM to the person\", \"put ITEM on SCENE\", "
                       "or a PDDL goal in parentheses")

@@ -67,11 +67,11 @@ TEST_F(RunCli, ReopenSavingDecidesWhetherADoorReportedOpenTurnsTheRobotBack) {
 }
 
 TEST_F(RunCli, NegativeWaitsAndSavingsAreRefusedNamingTheFlag) {
-  CliResult wait = midas("run" + kBring + " --door-wait -1");
+  CliResult wait = midas("run examples/sam" + kBring + " --door-wait -1");
   EXPECT_EQ(wait.status, 2);
   EXPECT_TRUE(contains(wait.err, "--door-wait: error: must be 0 or more seconds")) << wait.err;
   EXPECT_EQ(wait.out, "");  // refused before the mission starts
-  CliResult saving = midas("run" + kBring + " --reopen-saving -5");
+  CliResult saving = midas("run examples/sam" + kBring + " --reopen-saving -5");
   EXPECT_EQ(saving.status, 2);
   EXPECT_TRUE(contains(saving.err, "--reopen-saving: error: must be 0 or more seconds")) << saving.err;
   EXPECT_EQ(saving.out, "");
@@ -79,7 +79,7 @@ TEST_F(RunCli, NegativeWaitsAndSavingsAreRefusedNamingTheFlag) {
 
 TEST_F(RunCli, AMissionLimitPastAYearIsRefusedRatherThanOverflowed) {
   for (const char* minutes : {"inf", "1e300", "0"}) {
-    CliResult r = midas("run" + kBring + " --max-minutes " + minutes);
+    CliResult r = midas("run examples/sam" + kBring + " --max-minutes " + minutes);
     EXPECT_EQ(r.status, 2) << minutes;
     EXPECT_TRUE(contains(r.err, "--max-minutes: error: must be a positive number of minutes")) << r.err;
     EXPECT_EQ(r.out, "");

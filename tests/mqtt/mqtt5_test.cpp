@@ -89,7 +89,7 @@ TEST_F(Mqtt5, RefusedLoginCarriesTheMqtt5Reason) {
 TEST_F(Mqtt5, ComponentAndRunReachTheGoal) {
   std::string flags = " --broker " + broker_->url() + " --cafile " + broker_->pki().ca() +
                       " --username robot --mqtt-version 5 --topic-prefix midas5";
-  testing::ChildProcess components({MIDAS_BINARY, "component", "all", "-q", "--broker", broker_->url(), "--cafile",
+  testing::ChildProcess components({MIDAS_BINARY, "component", "all", "--robot", MIDAS_SOURCE_DIR "/examples/sam", "-q", "--broker", broker_->url(), "--cafile",
                                     broker_->pki().ca(), "--username", "robot", "--password", "s3cret",
                                     "--mqtt-version", "5", "--topic-prefix", "midas5"},
                                    broker_->dir().file("component.out"));

@@ -138,7 +138,7 @@ TEST_F(Ownership, AKilledExecutorFreesTheComponents) {
   ChildProcess executor({MIDAS_BINARY, "run", std::string(MIDAS_SOURCE_DIR) + "/examples/sam", "--goal",
                          "bring migralgine to the person", "--broker", broker_->url(), "--topic-prefix", "owned-cli"},
                         broker_->dir().file("run.out"));
-  ChildProcess components({MIDAS_BINARY, "component", "all", "--broker", broker_->url(), "--topic-prefix", "owned-cli"},
+  ChildProcess components({MIDAS_BINARY, "component", "all", "--robot", MIDAS_SOURCE_DIR "/examples/sam", "--broker", broker_->url(), "--topic-prefix", "owned-cli"},
                           broker_->dir().file("component.out"));
   auto text = [&](const std::string& f) {
     std::ifstream in(broker_->dir().file(f));
@@ -150,7 +150,7 @@ TEST_F(Ownership, AKilledExecutorFreesTheComponents) {
   executor.stop(SIGKILL);
   ASSERT_TRUE(eventually([&] { return text("component.out").find("its executor has ended") != std::string::npos; }))
       << text("component.out");
-  testing::CliRun r = testing::midas("run --goal 'bring migralgine to the person' --topic-prefix owned-cli --broker " +
+  testing::CliRun r = testing::midas("run examples/sam --goal 'bring migralgine to the person' --topic-prefix owned-cli --broker " +
                                      broker_->url());
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("goal reached: (position migralgine pt5)"), std::string::npos) << r.out;

@@ -315,7 +315,7 @@ class TlsCli : public Tls {
            (password.empty() ? "" : " --password " + password);
   }
   void start_components() {
-    components_.start({MIDAS_BINARY, "component", "all", "-q", "--broker", url(), "--cafile", broker_->pki().ca(),
+    components_.start({MIDAS_BINARY, "component", "all", "--robot", MIDAS_SOURCE_DIR "/examples/sam", "-q", "--broker", url(), "--cafile", broker_->pki().ca(),
                        "--username", kUser, "--password", kPassword, "--topic-prefix", "midas-tls"},
                       broker_->dir().file("component.out"));
   }
@@ -341,7 +341,7 @@ TEST_F(TlsCli, WrongPasswordExitsNonZeroWithTheRefusal) {
             std::string::npos)
       << run.out;
   // `midas component` would otherwise wait for the broker until stopped (timeout: status 124).
-  CliRun component = midas("component all --topic-prefix midas-tls" + login_flags("wrong", broker_->pki().ca()));
+  CliRun component = midas("component all --robot examples/sam --topic-prefix midas-tls" + login_flags("wrong", broker_->pki().ca()));
   EXPECT_EQ(component.status, 1) << component.out;
   EXPECT_NE(component.out.find("midas component: error: the MQTT broker at " + url() + " refused the username/password"),
             std::string::npos)
@@ -354,7 +354,7 @@ TEST_F(TlsCli, ForeignCaExitsNonZeroWithTheTlsError) {
   EXPECT_NE(r.out.find("midas run: error: TLS handshake with the MQTT broker at " + url() + " failed: certificate verify failed"),
             std::string::npos)
       << r.out;
-  CliRun component = midas("component base" + login_flags(kPassword, broker_->pki().other_ca()));
+  CliRun component = midas("component base --robot examples/sam" + login_flags(kPassword, broker_->pki().other_ca()));
   EXPECT_EQ(component.status, 1) << component.out;
   EXPECT_NE(component.out.find("TLS handshake with the MQTT broker at " + url() + " failed"), std::string::npos)
       << component.out;
@@ -368,7 +368,7 @@ TEST_F(TlsCli, MissingCaFileIsAnInputErrorNamingTheFlagAndTheFile) {
             std::string::npos)
       << r.out;
   EXPECT_EQ(r.out.find("plan:"), std::string::npos) << "planned before checking the options: " << r.out;
-  CliRun component = midas("component all" + login_flags(kPassword, missing));
+  CliRun component = midas("component all --robot examples/sam" + login_flags(kPassword, missing));
   EXPECT_EQ(component.status, 2) << component.out;
   EXPECT_NE(component.out.find("--cafile: error: cannot read the CA file"), std::string::npos) << component.out;
 }
