@@ -72,19 +72,24 @@ TEST(ServerApi, GoalsOfTheWorldWithItemsByNameAndIcon) {
   EXPECT_EQ(r->get_header_value("Content-Type"), "application/json");
   json g = body_of(r);
   bool found = false;
+  int puts = 0;  // the double offers "put ITEM in SCENE" for every scene but the item's own
+  const std::string put = "put migralgine in ";
   for (const auto& goal : g["goals"]) {
-    if (goal["request"] == "bring migralgine to the person") {
+    const std::string request = goal["request"].get<std::string>();
+    if (request == "bring migralgine to the person") {
       found = true;
       EXPECT_EQ(goal["item"], "migralgine");
       EXPECT_EQ(goal["place_kind"], "person");
       EXPECT_EQ(goal["label"], "Bring it to me");
     }
-    if (goal["request"] == "put migralgine in shelf") {
-      EXPECT_EQ(goal["place_kind"], "scene");
-      EXPECT_EQ(goal["label"], "Put it in the shelf");
+    if (request.rfind(put, 0) == 0) {
+      ++puts;
+      EXPECT_EQ(goal["place_kind"], "scene") << request;
+      EXPECT_EQ(goal["label"], "Put it in the " + request.substr(put.size())) << request;
     }
   }
   EXPECT_TRUE(found);
+  EXPECT_GT(puts, 0);
   ASSERT_EQ(g["items"].size(), 2u);
   EXPECT_EQ(g["items"][0]["label"], "migraine tablets");
   EXPECT_FALSE(g["items"][0]["icon"].get<std::string>().empty());
