@@ -70,7 +70,7 @@ components:
         simulates: swing_open
     events:
       Door_Opened: {summary: the door stands open}
-      Door_Jammed: {summary: the motor ran and the door did not move, failure: true, observes: {door_closed: door}}
+      Door_Jammed: {summary: the motor ran and the door did not move, failure: true, observes: {door_stuck: door}}
 
   kettle:               # the kettle's smart plug
     simulation: appliance

@@ -167,13 +167,14 @@ class DescriptionReader {
     static const std::map<std::string, Observation::Kind, std::less<>> kinds = {
         {"door_closed", Observation::Kind::DoorClosed},
         {"door_open", Observation::Kind::DoorOpen},
+        {"door_stuck", Observation::Kind::DoorStuck},
         {"item_not_found", Observation::Kind::ItemNotFound},
         {"retry", Observation::Kind::Retry}};
     auto kind_of = [&](const YAML::Node& k) -> std::optional<Observation::Kind> {
       auto it = kinds.find(k.Scalar());
       if (it != kinds.end()) return it->second;
       yaml_.report(k, what + ": observes " + quoted(k.Scalar()) +
-                          " is none of door_closed, door_open, item_not_found (each with the event's field) or retry");
+                          " is none of door_closed, door_open, door_stuck, item_not_found (each with the event's field) or retry");
       return std::nullopt;
     };
     if (obs.IsScalar()) {

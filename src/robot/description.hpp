@@ -65,6 +65,7 @@ struct Observation {
     None,
     DoorClosed,    // the door in `field` is closed (a drive met it, its sensor says so)
     DoorOpen,      // the door in `field` is open (its sensor says so)
+    DoorStuck,     // the door in `field` is closed and does not open (its motor ran, the arm pulled)
     ItemNotFound,  // the item in `field` is not where it was believed
     Retry,         // the action failed, but a plan from the robot's actual state may do it
   };

@@ -99,6 +99,7 @@ PlanningState planning_state(const world::World& world, const world::Connectivit
                              const std::string& move_target, bool truth) {
   PlanningState st;
   st.closed_doors = belief.closed_doors;
+  st.stuck_doors = belief.stuck_doors;
   st.arm_position = seen.arm_position;
   st.arm_rotation = seen.arm_rotation;
   st.gripper_open = seen.gripper_open;
@@ -161,6 +162,7 @@ PlanningState planning_state(const world::World& world, const world::Connectivit
 
 void write_state(world::HomeGraph& graph, const world::World& world, const PlanningState& st) {
   for (const world::Door& door : world.doors) graph.set_door_open(door.name, !st.closed_doors.count(door.name));
+  for (const world::Door& door : world.doors) graph.set_door_openable(world, door.name, !st.stuck_doors.count(door.name));
   if (st.here) graph.set_base_between(*st.here);
   else graph.set_base_at(st.base_at);
   if (!st.arm_position.empty()) graph.set_arm_pose(st.arm_position, st.arm_rotation);

@@ -24,6 +24,7 @@ struct Belief {
   explicit Belief(const world::World& world);  // as the world file describes the home
 
   std::set<std::string> closed_doors;
+  std::set<std::string> stuck_doors;  // found not to open (closed too): no plan opens them
   std::map<std::string, std::string> item_scene;           // believed scene ("": nowhere known)
   std::map<std::string, std::vector<std::string>> not_in;  // scenes looked in, in vain
   std::set<std::string> handled;                           // items the gripper has held
@@ -51,6 +52,7 @@ struct PlanningState {
   };
   std::vector<Item> items;
   std::set<std::string> closed_doors;  // believed closed; the other doors open
+  std::set<std::string> stuck_doors;   // believed closed for good: not openable
   // Facts of the plan's state that the home graph does not hold, known from the actions carried
   // out (the camera recognised the chosen item): kept for the next plan.
   std::vector<std::string> carried;

@@ -652,6 +652,11 @@ std::optional<std::string> MissionRun::lesson(AttemptEnd end, const Execution& x
     belief_.closed_doors.insert(named);
     return "the " + named + " is closed";
   }
+  if (seen.kind == Seen::DoorStuck && !named.empty()) {
+    belief_.closed_doors.insert(named);
+    belief_.stuck_doors.insert(named);
+    return "the " + named + " is stuck: it does not open";
+  }
   if (seen.kind == Seen::ItemNotFound && !named.empty()) {
     const std::string& item = named;
     std::string was = belief_.item_scene[item];

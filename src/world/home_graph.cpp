@@ -766,6 +766,19 @@ void HomeGraph::set_door_open(std::string_view door, bool open) {
   impl_->add(door, kIsOpen, impl_->boolean(open));
 }
 
+void HomeGraph::set_door_openable(const World& world, std::string_view door, bool openable) {
+  using namespace vocabulary;
+  impl_->require(door, kDoor, "door");
+  const Door* d = world.door(door);
+  const bool can = openable && d && d->openable;
+  impl_->remove(door, kOpenable);
+  impl_->add(door, kOpenable, impl_->boolean(can));
+  impl_->remove(door, kHandleReachableFrom);
+  if (can)
+    for (const Waypoint& p : world.waypoints)
+      if (reaches_handle(*d, p.pose.at)) impl_->link(door, kHandleReachableFrom, p.name);
+}
+
 namespace {
 // Drops the virtual waypoints (home:isVirtual true) with their routes and handle links.
 void drop_virtual(HomeGraph::Impl& m) {

@@ -84,6 +84,10 @@ class HomeGraph {
 
   // A door reported open or closed (a sensor, or the base that met it).
   void set_door_open(std::string_view door, bool open);
+  // Whether the door can be opened as now believed: the world file's `openable`, or not once it
+  // was found stuck (its motor ran, or the arm pulled, and it did not move); a door that cannot
+  // be opened has its handle reachable from no waypoint.
+  void set_door_openable(const World& world, std::string_view door, bool openable);
   // The base stands at a waypoint (any virtual waypoint is dropped with its links).
   void set_base_at(std::string_view waypoint);
   // The base stopped between two waypoints: a virtual waypoint (VirtualWaypoint::name) linked to the

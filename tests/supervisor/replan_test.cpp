@@ -446,4 +446,20 @@ TEST(Replan, AnEmergencyAfterAReplanIsReportedAsTheCause) {
   EXPECT_TRUE(contains(r.cause, "(at 30")) << r.cause;
 }
 
+// The caddy package: the home's motorised kitchen door is stuck (Door_Jammed observes
+// door_stuck). The replan believes it closed for good, so the new plan goes round through the
+// dining room instead of opening it again until the replan limit.
+TEST(Replan, ADoorFoundStuckIsNotOpenedAgain) {
+  Recorder rec;
+  MissionReport r = run(std::string(MIDAS_SOURCE_DIR) + "/examples/caddy", "help me make tea",
+                        {"door-stuck=kitchen-door"}, rec);
+  EXPECT_EQ(r.outcome, MissionOutcome::GoalReached) << r.cause;
+  ASSERT_EQ(r.replans.size(), 1u) << r.cause;
+  EXPECT_EQ(r.replans[0].reason, "the kitchen-door is stuck: it does not open");
+  EXPECT_EQ(std::count_if(rec.states.begin(), rec.states.end(),
+                          [](const std::string& s) { return s.rfind("open-door", 0) == 0; }),
+            1);
+  EXPECT_TRUE(rec.visited("drive dining stove")) << "the long way, through the dining room";
+}
+
 }  // namespace
