@@ -102,7 +102,8 @@ TEST_F(ScxmlChart, IsAnScxmlDocumentWithTheDatamodel) {
   EXPECT_STREQ(root_.attribute("version").value(), "1.0");
   EXPECT_STREQ(root_.attribute("datamodel").value(), "ecmascript");
   auto data = doc_.select_nodes("/scxml/datamodel/data");
-  ASSERT_EQ(data.size(), 7u);
+  ASSERT_EQ(data.size(), 8u);  // the scenario's 7 and the bookkeeping
+  EXPECT_STREQ(data[7].node().attribute("id").value(), "isen");
   EXPECT_STREQ(data[0].node().attribute("expr").value(), "'Display message'");
   EXPECT_STREQ(data[1].node().attribute("expr").value(), "[11, 22, 33, 44, 55, 66, 77, 88, 99]");
   EXPECT_STREQ(data[4].node().attribute("expr").value(), "314159");
@@ -114,8 +115,8 @@ TEST_F(ScxmlChart, EveryTargetAndInitialExists) {
     ++transitions;
     EXPECT_TRUE(ids_.count(n.node().attribute("target").value())) << n.node().attribute("target").value();
   }
-  // 5 in the sequence, 2 from AllStates, and AllStates' end of the agent.
-  EXPECT_EQ(transitions, 8u);
+  // 5 in the sequence, 2 from AllStates, the agent's end and the chart's.
+  EXPECT_EQ(transitions, 9u);
   for (pugi::xpath_node n : doc_.select_nodes("//*[@initial]")) {
     std::string initial = n.node().attribute("initial").value();
     EXPECT_TRUE(n.node().find_child_by_attribute("id", initial.c_str())) << initial;
@@ -126,38 +127,121 @@ TEST_F(ScxmlChart, EveryTargetAndInitialExists) {
   }
 }
 
-TEST_F(ScxmlChart, AgentIsAParallelOfItsSequenceAndAllStates) {
-  pugi::xml_node agent = root_.child("parallel");
+TEST(Scxml, NameIsAnNmtokenAndTheOriginalIsKept) {
+  Scenario s = table3();
+  s.name = "sam scenario";
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(write_scxml(s).c_str()));
+  EXPECT_STREQ(doc.document_element().attribute("name").value(), "sam_scenario");
+  EXPECT_STREQ(doc.document_element().attribute("isen:name").value(), "sam scenario");
+  s.name = "sam.scenario-2";
+  ASSERT_TRUE(doc.load_string(write_scxml(s).c_str()));
+  EXPECT_STREQ(doc.document_element().attribute("name").value(), "sam.scenario-2");
+  EXPECT_FALSE(doc.document_element().attribute("isen:name"));
+}
+
+TEST_F(ScxmlChart, AgentHoldsItsRunAndItsEnd) {
+  pugi::xml_node agent = root_.child("state").child("parallel").child("state");
   ASSERT_TRUE(agent);
   EXPECT_STREQ(agent.attribute("id").value(), "Automate1");
-  auto regions = agent.children("state");
-  std::vector<pugi::xml_node> r(regions.begin(), regions.end());
-  ASSERT_EQ(r.size(), 2u);
-  EXPECT_STREQ(r[0].attribute("isen:sequence").value(), "Collection1");
-  EXPECT_STREQ(r[0].attribute("initial").value(), "arm-position-for-transportation_ptr3_rotr3_ptrt_rotrt");
-  EXPECT_STREQ(r[1].attribute("isen:name").value(), "AllStates");
-  pugi::xml_node end = r[1].find_child_by_attribute("transition", "target", "end");
+  EXPECT_STREQ(agent.attribute("initial").value(), "Automate1.run");
+  pugi::xml_node run = agent.child("state");
+  EXPECT_STREQ(run.attribute("id").value(), "Automate1.run");
+  EXPECT_STREQ(run.attribute("isen:sequence").value(), "Collection1");
+  EXPECT_STREQ(run.attribute("initial").value(), "arm-position-for-transportation_ptr3_rotr3_ptrt_rotrt");
+  pugi::xml_node end = agent.find_child_by_attribute("transition", "event", "done.state.Automate1.run");
   ASSERT_TRUE(end);
-  EXPECT_EQ(std::string(end.attribute("event").value()), "done.state." + std::string(r[0].attribute("id").value()));
+  EXPECT_STREQ(end.attribute("target").value(), "Automate1.ended");
+  EXPECT_STREQ(end.attribute("type").value(), "internal");
+  EXPECT_TRUE(agent.find_child_by_attribute("final", "id", "Automate1.ended"));
   EXPECT_TRUE(root_.find_child_by_attribute("final", "id", "end"));
+}
+
+TEST_F(ScxmlChart, EventsWaitForTheTickAndEngineEventsAreNotTakenForThem) {
+  pugi::xml_node top = root_.child("state");
+  std::vector<pugi::xml_node> t(top.children("transition").begin(), top.children("transition").end());
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_STREQ(t[0].attribute("event").value(), "*");
+  EXPECT_STREQ(t[0].attribute("cond").value(), "_event.type === 'external' && _event.name !== 'isen.tick'");
+  EXPECT_STREQ(t[1].attribute("event").value(), "isen.tick");
+  EXPECT_STREQ(t[2].attribute("cond").value(), "_event.type !== 'external'");
+  // No transition of the chart waits for an ISEN event by name: `done` cannot match done.state.*.
+  for (pugi::xpath_node n : doc_.select_nodes("//transition[@event]")) {
+    std::string e = n.node().attribute("event").value();
+    EXPECT_TRUE(e == "*" || e == "isen.tick" || e.rfind("done.state.", 0) == 0) << e;
+  }
+}
+
+TEST_F(ScxmlChart, AllStatesStepsFirstAndItsTransitionsKeepTheAgent) {
+  pugi::xml_node run = doc_.select_node("//state[@id='Automate1.run']").node();
+  pugi::xml_node step = run.find_child_by_attribute("transition", "isen:step", "AllStates");
+  ASSERT_TRUE(step);
+  EXPECT_STREQ(step.attribute("cond").value(), "isen.due('Automate1', 'all')");
+  EXPECT_STREQ(step.child_value("script"), "isen.phase = 'state'; WatchDog({}); ");
+  pugi::xml_node chain = step.child("if");
+  EXPECT_STREQ(chain.attribute("cond").value(), "isen.take('User_EmergencyStop')");
+  EXPECT_STREQ(chain.child("elseif").attribute("cond").value(), "seen = IsSeen({What: 'a <b> & \\'c\\''})");
+  EXPECT_STREQ(chain.child_value("script"), "CommandArmStop({}); isen.fire('Automate1.run#1');");
+  pugi::xml_node stop = run.find_child_by_attribute("transition", "cond", "isen.fired === 'Automate1.run#1'");
+  ASSERT_TRUE(stop);
+  EXPECT_STREQ(stop.attribute("type").value(), "internal");
+  EXPECT_STREQ(stop.attribute("target").value(), "open-gripper-holding-object_soda-can_pt15_abm_ptrd_rotrd");
+  EXPECT_STREQ(stop.child_value("script"), "isen.fired = '';");  // into a final state: the end ends the turn
 }
 
 TEST_F(ScxmlChart, HandlersAndTriggersMapToScxml) {
   pugi::xml_node move = doc_.select_node("//state[@isen:name='move-mobile-base pt1 pt2 ptrt rotrt abm']").node();
   ASSERT_TRUE(move);
-  EXPECT_STREQ(move.child("onentry").child_value("script"), "on_entry21({});on_entry22({});on_entry23({});");
-  EXPECT_STREQ(move.child("onexit").child_value("script"), "on_exit2({});");
-  pugi::xml_node tick = move.find_child_by_attribute("transition", "event", "isen.tick");
-  ASSERT_TRUE(tick);
-  EXPECT_STREQ(tick.attribute("type").value(), "internal");
-  EXPECT_FALSE(tick.attribute("target"));
-  EXPECT_STREQ(tick.child_value("script"), "on_do2({});");
-  // The FINAL_STATE that waits for an event cannot be an SCXML <final>; it stays a <state>.
+  EXPECT_STREQ(move.child("onentry").child_value("script"), "on_entry21({}); on_entry22({}); on_entry23({}); ");
+  EXPECT_STREQ(move.child("onexit").child_value("script"), "on_exit2({}); ");
+  pugi::xml_node step = move.find_child_by_attribute("transition", "isen:step", "state");
+  ASSERT_TRUE(step);
+  EXPECT_FALSE(step.attribute("target"));
+  EXPECT_STREQ(step.attribute("cond").value(), "isen.due('Automate1', 'state')");
+  EXPECT_STREQ(step.child_value("script"), "on_do2({}); ");
+  pugi::xml_node chain = step.child("if");
+  EXPECT_STREQ(chain.attribute("cond").value(), "isen.take('event3')");
+  EXPECT_TRUE(chain.child("else"));
+  pugi::xml_node go = move.find_child_by_attribute("transition", "cond", "isen.fired === 'move-mobile-base_pt1_pt2_ptrt_rotrt_abm#1'");
+  ASSERT_TRUE(go);
+  EXPECT_STREQ(go.attribute("target").value(), "arm-position-in-front-of-scene_table_ptrt_rotrt_ptr1_rotr1");
+  EXPECT_FALSE(go.attribute("type"));
+  EXPECT_STREQ(go.child_value("script"), "isen.next();");
+  // A FINAL_STATE is a <final> even with a trigger: entering it ends the agent.
   pugi::xml_node last = doc_.select_node("//*[@isen:name='open-gripper-holding-object soda-can pt15 abm ptrd rotrd']").node();
-  EXPECT_STREQ(last.name(), "state");
-  EXPECT_STREQ(last.attribute("isen:type").value(), "FINAL_STATE");
-  pugi::xml_node cond = doc_.select_node("//transition[@cond]").node();
-  EXPECT_STREQ(cond.attribute("cond").value(), "seen = IsSeen({What: 'a <b> & \\'c\\''})");
+  EXPECT_STREQ(last.name(), "final");
+  EXPECT_FALSE(last.child("transition"));
+}
+
+TEST(Scxml, TheTickEventIsReserved) {
+  Scenario s = table3();
+  s.sequences[0].states[0].triggers[0].event = "isen.tick";
+  s.sequences[0].states[0].triggers[0].where = {"t.xml", 3, 7};
+  try {
+    write_scxml(s);
+    FAIL() << "an event named isen.tick was written";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.format().find("t.xml:3:7: error: state 'arm-position-for-transportation ptr3 rotr3 ptrt rotrt' waits for "
+                              "the event 'isen.tick', which the SCXML view reserves"),
+              std::string::npos)
+        << e.format();
+  }
+}
+
+TEST(Scxml, TheBookkeepingTakesAFreeName) {
+  Scenario s = table3();
+  s.variables.push_back(Variable{"isen", ValueType::Integer, std::int64_t{1}, false, {}});
+  std::string text = write_scxml(s);
+  EXPECT_NE(text.find("<data id=\"isen_2\" expr=\"({queue"), std::string::npos);
+  EXPECT_NE(text.find("isen_2.due('Automate1', 'state')"), std::string::npos);
+}
+
+TEST(Scxml, AgentsStepInPriorityOrder) {
+  Scenario s = table3();
+  s.agents.push_back(Agent{"Early", s.agents[0].start_sequence, 0, {}});
+  std::string text = write_scxml(s);
+  EXPECT_NE(text.find("running: ['Early', 'Automate1']"), std::string::npos);
+  EXPECT_LT(text.find("isen:agent=\"Early\""), text.find("isen:agent=\"Automate1\""));
 }
 
 TEST(Scxml, StateIdsNeverTakeADataId) {
