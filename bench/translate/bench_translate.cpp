@@ -114,8 +114,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   const Inputs& in = inputs(actions);
-  std::printf("scenario bench: %zu actions -> %zu states, ISEN XML %.1f KiB\n", actions,
-              in.scenario.sequences[0].states.size() + 1, static_cast<double>(in.xml.size()) / 1024.0);
+  std::printf("scenario bench: %zu actions -> %zu states, ISEN XML %.1f KiB, SCXML %.1f KiB\n", actions,
+              in.scenario.sequences[0].states.size() + 1, static_cast<double>(in.xml.size()) / 1024.0,
+              static_cast<double>(midas::scenario::write_scxml(in.scenario).size()) / 1024.0);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

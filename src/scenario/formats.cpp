@@ -10,7 +10,7 @@ const std::vector<ScenarioFormat>& scenario_formats() {
   static const std::vector<ScenarioFormat> formats = {
       {"isen", "the seed's ISEN XML, which midas exec and midas run read", write_isen_xml},
       {"dot", "Graphviz, drawn as IsenEdit draws the automaton (dot -Tsvg)", write_dot},
-      {"scxml", "W3C SCXML, for other state-chart tools", write_scxml},
+      {"scxml", "W3C SCXML, which standard engines (Qt 6's) run as midas exec does", write_scxml},
   };
   return formats;
 }

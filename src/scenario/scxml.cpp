@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 #include <unordered_map>
+#include <unordered_set>
 
 #include <pugixml.hpp>
 
@@ -87,19 +88,19 @@ void script(pugi::xml_node parent, const std::string& text) {
 //   queue   the ISEN events received since the last tick; events: those of this tick;
 //   turn    the agents still to step in this tick; phase: 'all' (AllStates' step is due) or
 //           'state' (the current state's); used: the event AllStates' trigger took this step;
-//   fired   the trigger whose transition is to be taken, '<state id>#<n>'.
+//   fired   the number of the trigger whose transition is to be taken; 0: none.
 std::string runtime_expr(const std::vector<std::string>& running) {
   std::string list;
   for (const auto& id : running) list += (list.empty() ? "" : ", ") + js_string(id);
   return "({queue: [], events: [], running: [" + list +
-         "], turn: [], phase: 'all', used: -1, fired: '',\n"
+         "], turn: [], phase: 'all', used: -1, fired: 0,\n"
          "  tick: function () { this.events = this.queue; this.queue = []; this.turn = this.running.slice(); "
-         "this.phase = 'all'; this.used = -1; this.fired = ''; },\n"
-         "  due: function (agent, phase) { return this.turn[0] === agent && this.phase === phase && this.fired === ''; },\n"
+         "this.phase = 'all'; this.used = -1; this.fired = 0; },\n"
+         "  due: function (agent, phase) { return this.turn[0] === agent && this.phase === phase && this.fired === 0; },\n"
          "  take: function (name) { for (var i = 0; i < this.events.length; ++i) "
          "if (i !== this.used && this.events[i] === name) { this.used = i; return true; } return false; },\n"
          "  fire: function (trigger) { this.fired = trigger; },\n"
-         "  next: function () { this.turn.shift(); this.phase = 'all'; this.used = -1; this.fired = ''; },\n"
+         "  next: function () { this.turn.shift(); this.phase = 'all'; this.used = -1; this.fired = 0; },\n"
          "  ended: function (agent) { this.running.splice(this.running.indexOf(agent), 1); this.next(); }})";
 }
 
@@ -237,7 +238,12 @@ class ScxmlWriter {
     // Ids first: transitions may lead forward.
     std::unordered_map<std::string, std::string> ids;
     std::string run_id = ids_.make(agent_id + ".run");
-    for (const auto& st : seq->states) ids.emplace(st.name, ids_.make(st.name));
+    finals_.clear();
+    trigger_ids_.clear();
+    for (const auto& st : seq->states) {
+      ids.emplace(st.name, ids_.make(st.name));
+      if (st.kind == StateKind::Final) finals_.insert(st.name);
+    }
     n.append_attribute("initial").set_value(run_id.c_str());
 
     pugi::xml_node run = n.append_child("state");
@@ -251,8 +257,8 @@ class ScxmlWriter {
     if (!all.on_exit.empty()) script(run.append_child("onexit"), calls_text(all.on_exit));
     Agenda agenda{agent_id, run_id, true};
     step(run, all, agenda, ids);
-    transitions(run, all, agenda, *seq, ids);
-    for (const auto& st : seq->states) state(run, st, agent_id, *seq, ids);
+    transitions(run, all, agenda, ids);
+    for (const auto& st : seq->states) state(run, st, agent_id, ids);
 
     pugi::xml_node end = n.append_child("transition");
     end.append_attribute("event").set_value(("done.state." + run_id).c_str());
@@ -271,7 +277,7 @@ class ScxmlWriter {
     bool all_states = false;
   };
 
-  void state(pugi::xml_node parent, const State& st, const std::string& agent_id, const Sequence& seq,
+  void state(pugi::xml_node parent, const State& st, const std::string& agent_id,
              const std::unordered_map<std::string, std::string>& ids) {
     const std::string& id = ids.at(st.name);
     // A FINAL_STATE ends the agent as soon as it is entered: its ON_DO and triggers never run.
@@ -286,10 +292,16 @@ class ScxmlWriter {
     if (final) return;
     Agenda agenda{agent_id, id, false};
     step(n, st, agenda, ids);
-    transitions(n, st, agenda, seq, ids);
+    transitions(n, st, agenda, ids);
   }
 
-  static std::string trigger_id(const Agenda& agenda, std::size_t i) { return agenda.owner + "#" + std::to_string(i + 1); }
+  // Each trigger that leads somewhere has a number of its own in the chart (two agents running
+  // one sequence have their own); 0 is none.
+  std::string trigger_id(const Trigger& t) {
+    auto it = trigger_ids_.find(&t);
+    if (it == trigger_ids_.end()) it = trigger_ids_.emplace(&t, ++triggers_).first;
+    return std::to_string(it->second);
+  }
 
   static bool leads(const Trigger& t, const std::unordered_map<std::string, std::string>& ids) {
     return !t.next_state.empty() && ids.count(t.next_state);
@@ -320,7 +332,7 @@ class ScxmlWriter {
       if (i > 0) branch = chain.append_child("elseif");
       branch.append_attribute("cond").set_value(cond.c_str());
       std::string then = calls_text(tr.actions);
-      if (leads(tr, ids)) then += rt_ + ".fire('" + trigger_id(agenda, i) + "');";
+      if (leads(tr, ids)) then += rt_ + ".fire(" + trigger_id(tr) + ");";
       else if (!agenda.all_states) then += next;
       script(chain, then);
     }
@@ -332,26 +344,27 @@ class ScxmlWriter {
 
   // One eventless transition per trigger that leads somewhere, taken once the step chose it.
   // From AllStates it is internal: the agent's run (AllStates' ON_ENTRY and ON_EXIT) stays.
-  void transitions(pugi::xml_node n, const State& st, const Agenda& agenda, const Sequence& seq,
+  void transitions(pugi::xml_node n, const State& st, const Agenda& agenda,
                    const std::unordered_map<std::string, std::string>& ids) {
     for (std::size_t i = 0; i < st.triggers.size(); ++i) {
       const Trigger& tr = st.triggers[i];
       if (!leads(tr, ids)) continue;
       pugi::xml_node t = n.append_child("transition");
-      t.append_attribute("cond").set_value((rt_ + ".fired === '" + trigger_id(agenda, i) + "'").c_str());
+      t.append_attribute("cond").set_value((rt_ + ".fired === " + trigger_id(tr)).c_str());
       t.append_attribute("target").set_value(ids.at(tr.next_state).c_str());
       if (agenda.all_states) t.append_attribute("type").set_value("internal");
       if (!tr.note.empty()) t.append_attribute("isen:note").set_value(tr.note.c_str());
       // Into a final state the turn ends when the agent has ended (done.state.<run>).
-      const State* to = seq.find(tr.next_state);
-      bool final = to && to->kind == StateKind::Final;
-      script(t, final ? rt_ + ".fired = '';" : rt_ + ".next();");
+      script(t, finals_.count(tr.next_state) ? rt_ + ".fired = 0;" : rt_ + ".next();");
     }
   }
 
   const Scenario& s_;
   Ids ids_;
   std::string rt_;
+  std::unordered_set<std::string> finals_;  // the final states of the agent's sequence
+  std::unordered_map<const Trigger*, std::size_t> trigger_ids_;  // of the agent being written
+  std::size_t triggers_ = 0;
 };
 
 }  // namespace

@@ -181,12 +181,12 @@ TEST_F(ScxmlChart, AllStatesStepsFirstAndItsTransitionsKeepTheAgent) {
   pugi::xml_node chain = step.child("if");
   EXPECT_STREQ(chain.attribute("cond").value(), "isen.take('User_EmergencyStop')");
   EXPECT_STREQ(chain.child("elseif").attribute("cond").value(), "seen = IsSeen({What: 'a <b> & \\'c\\''})");
-  EXPECT_STREQ(chain.child_value("script"), "CommandArmStop({}); isen.fire('Automate1.run#1');");
-  pugi::xml_node stop = run.find_child_by_attribute("transition", "cond", "isen.fired === 'Automate1.run#1'");
+  EXPECT_STREQ(chain.child_value("script"), "CommandArmStop({}); isen.fire(1);");
+  pugi::xml_node stop = run.find_child_by_attribute("transition", "cond", "isen.fired === 1");
   ASSERT_TRUE(stop);
   EXPECT_STREQ(stop.attribute("type").value(), "internal");
   EXPECT_STREQ(stop.attribute("target").value(), "open-gripper-holding-object_soda-can_pt15_abm_ptrd_rotrd");
-  EXPECT_STREQ(stop.child_value("script"), "isen.fired = '';");  // into a final state: the end ends the turn
+  EXPECT_STREQ(stop.child_value("script"), "isen.fired = 0;");  // into a final state: the end ends the turn
 }
 
 TEST_F(ScxmlChart, HandlersAndTriggersMapToScxml) {
@@ -202,7 +202,9 @@ TEST_F(ScxmlChart, HandlersAndTriggersMapToScxml) {
   pugi::xml_node chain = step.child("if");
   EXPECT_STREQ(chain.attribute("cond").value(), "isen.take('event3')");
   EXPECT_TRUE(chain.child("else"));
-  pugi::xml_node go = move.find_child_by_attribute("transition", "cond", "isen.fired === 'move-mobile-base_pt1_pt2_ptrt_rotrt_abm#1'");
+  // Triggers are numbered through the chart: AllStates' two, the first state's, then this one.
+  EXPECT_NE(std::string(chain.child_value("script")).find("isen.fire(4);"), std::string::npos);
+  pugi::xml_node go = move.find_child_by_attribute("transition", "cond", "isen.fired === 4");
   ASSERT_TRUE(go);
   EXPECT_STREQ(go.attribute("target").value(), "arm-position-in-front-of-scene_table_ptrt_rotrt_ptr1_rotr1");
   EXPECT_FALSE(go.attribute("type"));

@@ -53,7 +53,7 @@ scxml_case(table3 SCENARIO examples/sam/table3.xml
 scxml_case(table2 SCENARIO tests/data/sam-table2-scenario.xml
            RUN exec tests/data/sam-table2-scenario.xml --stub-unknown --event Manus_ArmCommandFulfilled@100
                --event Base_MoveFulfilled@200 --event Manus_ArmCommandFulfilled@300 --event Camera_ObjectRecognized@400
-               --event Manus_ArmCommandFailed@500)
+               --event Base_ApproachFailed@500)
 scxml_case(pick SCENARIO tests/data/exec/pick.xml RUN exec tests/data/exec/pick.xml --event Go@100)
 scxml_case(pick_emergency SCENARIO tests/data/exec/pick.xml RUN exec tests/data/exec/pick.xml --event Emergency@50)
 set(first tests/data/scxml/all-states-first.xml)
