@@ -35,6 +35,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (!(again == s)) std::abort();
   (void)write_dot(s);
-  (void)write_scxml(s);
+  try {
+    (void)write_scxml(s);
+  } catch (const InputError&) {
+    // The SCXML view refuses only an event named as its tick.
+    bool waits_for_tick = false;
+    for (const Sequence& seq : s.sequences) {
+      for (const State& st : seq.states)
+        for (const Trigger& t : st.triggers) waits_for_tick |= t.event == kScxmlTickEvent;
+      if (seq.all_states)
+        for (const Trigger& t : seq.all_states->triggers) waits_for_tick |= t.event == kScxmlTickEvent;
+    }
+    if (!waits_for_tick) std::abort();
+  }
   return 0;
 }

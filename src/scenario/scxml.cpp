@@ -5,10 +5,9 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include <pugixml.hpp>
-
 #include "common/diagnostic.hpp"
 #include "scenario/values.hpp"
+#include "scenario/xml_out.hpp"
 
 namespace midas::scenario {
 namespace {
@@ -79,10 +78,6 @@ std::string calls_text(const std::vector<HandlerCall>& calls) {
   return text;
 }
 
-void script(pugi::xml_node parent, const std::string& text) {
-  if (!text.empty()) parent.append_child("script").text().set(text.c_str());
-}
-
 // The executor's bookkeeping, one ECMAScript object (`rt` is its data id, `running` the agents'
 // ids in stepping order):
 //   queue   the ISEN events received since the last tick; events: those of this tick;
@@ -93,88 +88,106 @@ std::string runtime_expr(const std::vector<std::string>& running) {
   std::string list;
   for (const auto& id : running) list += (list.empty() ? "" : ", ") + js_string(id);
   return "({queue: [], events: [], running: [" + list +
-         "], turn: [], phase: 'all', used: -1, fired: 0,\n"
-         "  tick: function () { this.events = this.queue; this.queue = []; this.turn = this.running.slice(); "
-         "this.phase = 'all'; this.used = -1; this.fired = 0; },\n"
-         "  due: function (agent, phase) { return this.turn[0] === agent && this.phase === phase && this.fired === 0; },\n"
-         "  take: function (name) { for (var i = 0; i < this.events.length; ++i) "
-         "if (i !== this.used && this.events[i] === name) { this.used = i; return true; } return false; },\n"
-         "  fire: function (trigger) { this.fired = trigger; },\n"
-         "  next: function () { this.turn.shift(); this.phase = 'all'; this.used = -1; this.fired = 0; },\n"
-         "  ended: function (agent) { this.running.splice(this.running.indexOf(agent), 1); this.next(); }})";
+         "], turn: [], phase: 'all', used: -1, fired: 0, "
+         "tick: function () { this.events = this.queue; this.queue = []; this.turn = this.running.slice(); "
+         "this.phase = 'all'; this.used = -1; this.fired = 0; }, "
+         "due: function (agent, phase) { return this.turn[0] === agent && this.phase === phase && this.fired === 0; }, "
+         "take: function (name) { for (var i = 0; i < this.events.length; ++i) "
+         "if (i !== this.used && this.events[i] === name) { this.used = i; return true; } return false; }, "
+         "fire: function (trigger) { this.fired = trigger; }, "
+         "next: function () { this.turn.shift(); this.phase = 'all'; this.used = -1; this.fired = 0; }, "
+         "ended: function (agent) { this.running.splice(this.running.indexOf(agent), 1); this.next(); }})";
 }
 
 class ScxmlWriter {
  public:
-  explicit ScxmlWriter(const Scenario& s) : s_(s) {}
+  explicit ScxmlWriter(const Scenario& s) : s_(s), x_(4096) {}
 
   std::string write() {
     refuse_tick_events();
-    pugi::xml_document doc;
-    pugi::xml_node decl = doc.append_child(pugi::node_declaration);
-    decl.append_attribute("version").set_value("1.0");
-    decl.append_attribute("encoding").set_value("UTF-8");
-    pugi::xml_node root = doc.append_child("scxml");
-    root.append_attribute("xmlns").set_value(kScxmlNamespace);
-    root.append_attribute("xmlns:isen").set_value(kIsenScxmlNamespace);
-    root.append_attribute("version").set_value("1.0");
-    root.append_attribute("datamodel").set_value("ecmascript");
-    if (!s_.name.empty()) {
-      std::string token = nmtoken(s_.name);
-      root.append_attribute("name").set_value(token.c_str());
-      if (token != s_.name) root.append_attribute("isen:name").set_value(s_.name.c_str());
-    }
     // Data and state ids share one id space in SCXML: data take the variables' names as they are
     // (scripts refer to them), so they are reserved before any state is named.
     for (const char* fixed : {"scenario", "agents", "end"}) ids_.make(fixed);
     for (const auto& v : s_.variables) ids_.make(v.name);
     rt_ = runtime_name();
-    root.append_attribute("initial").set_value("scenario");
-    pugi::xml_node dm = root.append_child("datamodel");
-    for (const auto& v : s_.variables) {
-      pugi::xml_node d = dm.append_child("data");
-      d.append_attribute("id").set_value(v.name.c_str());
-      d.append_attribute("expr").set_value(js_value(v.initial).c_str());
-      if (v.constant) d.append_attribute("isen:constant").set_value("true");
+    std::vector<AgentIds> agents;
+    std::vector<std::string> running;
+    for (const Agent* a : stepping_order()) {
+      AgentIds ids{a, ids_.make(a->name), {}, {}};
+      ids.run = ids_.make(ids.id + ".run");
+      ids.ended = ids_.make(ids.id + ".ended");
+      const Sequence* seq = s_.find_sequence(a->start_sequence);
+      if (seq && seq->initial()) running.push_back(ids.id);
+      agents.push_back(std::move(ids));
     }
 
-    pugi::xml_node top = root.append_child("state");
-    top.append_attribute("id").set_value("scenario");
+    x_.raw("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    x_.open("scxml");
+    x_.attr("xmlns", kScxmlNamespace);
+    x_.attr("xmlns:isen", kIsenScxmlNamespace);
+    x_.attr("version", "1.0");
+    x_.attr("datamodel", "ecmascript");
+    if (!s_.name.empty()) {
+      std::string token = nmtoken(s_.name);
+      x_.attr("name", token);
+      if (token != s_.name) x_.attr("isen:name", s_.name);
+    }
+    x_.attr("initial", "scenario");
+    x_.open("datamodel");
+    for (const auto& v : s_.variables) {
+      x_.open("data");
+      x_.attr("id", v.name);
+      x_.attr("expr", js_value(v.initial));
+      if (v.constant) x_.attr("isen:constant", "true");
+      x_.close();
+    }
+    x_.open("data");
+    x_.attr("id", rt_);
+    x_.attr("expr", runtime_expr(running));
+    x_.close();
+    x_.close();
+
+    x_.open("state");
+    x_.attr("id", "scenario");
     // ISEN events wait in the queue for the tick; the engine's internal and platform events
     // (done.state.*, error.*) are not ISEN events, whatever their names.
-    pugi::xml_node queue = top.append_child("transition");
-    queue.append_attribute("event").set_value("*");
-    queue.append_attribute("cond").set_value(
-        ("_event.type === 'external' && _event.name !== '" + std::string(kScxmlTickEvent) + "'").c_str());
-    script(queue, rt_ + ".queue.push(_event.name);");
-    pugi::xml_node tick = top.append_child("transition");
-    tick.append_attribute("event").set_value(kScxmlTickEvent);
-    tick.append_attribute("cond").set_value("_event.type === 'external'");
-    script(tick, rt_ + ".tick();");
-    pugi::xml_node done = top.append_child("transition");
-    done.append_attribute("event").set_value("done.state.agents");
-    done.append_attribute("cond").set_value("_event.type !== 'external'");
-    done.append_attribute("target").set_value("end");
-
-    pugi::xml_node agents = top.append_child("parallel");
-    agents.append_attribute("id").set_value("agents");
-    std::vector<std::string> running;
-    for (const Agent* a : stepping_order()) agent(agents, *a, running);
-    root.append_child("final").append_attribute("id").set_value("end");
-
-    pugi::xml_node rt = dm.append_child("data");
-    rt.append_attribute("id").set_value(rt_.c_str());
-    rt.append_attribute("expr").set_value(runtime_expr(running).c_str());
-
-    struct Out : pugi::xml_writer {
-      std::string text;
-      void write(const void* data, std::size_t size) override { text.append(static_cast<const char*>(data), size); }
-    } out;
-    doc.save(out, "  ", pugi::format_indent, pugi::encoding_utf8);
-    return std::move(out.text);
+    x_.open("transition");
+    x_.attr("event", "*");
+    x_.attr("cond", "_event.type === 'external' && _event.name !== '" + std::string(kScxmlTickEvent) + "'");
+    script(rt_ + ".queue.push(_event.name);");
+    x_.close();
+    x_.open("transition");
+    x_.attr("event", kScxmlTickEvent);
+    x_.attr("cond", "_event.type === 'external'");
+    script(rt_ + ".tick();");
+    x_.close();
+    x_.open("transition");
+    x_.attr("event", "done.state.agents");
+    x_.attr("cond", "_event.type !== 'external'");
+    x_.attr("target", "end");
+    x_.close();
+    x_.open("parallel");
+    x_.attr("id", "agents");
+    for (const AgentIds& a : agents) agent(a);
+    x_.close();
+    x_.close();
+    x_.open("final");
+    x_.attr("id", "end");
+    x_.close();
+    x_.close();
+    return x_.take();
   }
 
  private:
+  struct AgentIds {
+    const Agent* agent;
+    std::string id, run, ended;
+  };
+
+  void script(const std::string& text) {
+    if (!text.empty()) x_.text_element("script", text);
+  }
+
   void refuse_tick_events() const {
     std::vector<Diagnostic> problems;
     auto visit = [&](const State& st) {
@@ -221,78 +234,89 @@ class ScxmlWriter {
     return order;
   }
 
-  void agent(pugi::xml_node parent, const Agent& a, std::vector<std::string>& running) {
-    const Sequence* seq = s_.find_sequence(a.start_sequence);
-    pugi::xml_node n = parent.append_child("state");
-    std::string agent_id = ids_.make(a.name);
-    n.append_attribute("id").set_value(agent_id.c_str());
-    n.append_attribute("isen:agent").set_value(a.name.c_str());
-    n.append_attribute("isen:start_priority").set_value(a.start_priority);
-    std::string ended_id = ids_.make(agent_id + ".ended");
+  void agent(const AgentIds& a) {
+    const Sequence* seq = s_.find_sequence(a.agent->start_sequence);
     const State* init = seq ? seq->initial() : nullptr;
+    x_.open("state");
+    x_.attr("id", a.id);
+    x_.attr("isen:agent", a.agent->name);
+    x_.attr("isen:start_priority", std::to_string(a.agent->start_priority));
     if (!init) {  // nothing to run (the reader refuses such a scenario)
-      n.append_child("final").append_attribute("id").set_value(ended_id.c_str());
+      x_.open("final");
+      x_.attr("id", a.ended);
+      x_.close();
+      x_.close();
       return;
     }
-    running.push_back(agent_id);
+    x_.attr("initial", a.run);
     // Ids first: transitions may lead forward.
     std::unordered_map<std::string, std::string> ids;
-    std::string run_id = ids_.make(agent_id + ".run");
     finals_.clear();
     trigger_ids_.clear();
     for (const auto& st : seq->states) {
       ids.emplace(st.name, ids_.make(st.name));
       if (st.kind == StateKind::Final) finals_.insert(st.name);
     }
-    n.append_attribute("initial").set_value(run_id.c_str());
 
-    pugi::xml_node run = n.append_child("state");
-    run.append_attribute("id").set_value(run_id.c_str());
-    run.append_attribute("isen:sequence").set_value(seq->name.c_str());
-    run.append_attribute("isen:name").set_value(kAllStates);
-    run.append_attribute("initial").set_value(ids[init->name].c_str());
+    x_.open("state");
+    x_.attr("id", a.run);
+    x_.attr("isen:sequence", seq->name);
+    x_.attr("isen:name", kAllStates);
+    x_.attr("initial", ids[init->name]);
     const State none;
     const State& all = seq->all_states ? *seq->all_states : none;
-    if (!all.on_entry.empty()) script(run.append_child("onentry"), calls_text(all.on_entry));
-    if (!all.on_exit.empty()) script(run.append_child("onexit"), calls_text(all.on_exit));
-    Agenda agenda{agent_id, run_id, true};
-    step(run, all, agenda, ids);
-    transitions(run, all, agenda, ids);
-    for (const auto& st : seq->states) state(run, st, agent_id, ids);
+    calls("onentry", all.on_entry);
+    calls("onexit", all.on_exit);
+    Agenda agenda{a.id, true};
+    step(all, agenda, ids);
+    transitions(all, agenda, ids);
+    for (const auto& st : seq->states) state(st, a.id, ids);
+    x_.close();
 
-    pugi::xml_node end = n.append_child("transition");
-    end.append_attribute("event").set_value(("done.state." + run_id).c_str());
-    end.append_attribute("cond").set_value("_event.type !== 'external'");
-    end.append_attribute("target").set_value(ended_id.c_str());
-    end.append_attribute("type").set_value("internal");
-    script(end, rt_ + ".ended(" + js_string(agent_id) + ");");
-    n.append_child("final").append_attribute("id").set_value(ended_id.c_str());
+    x_.open("transition");
+    x_.attr("event", "done.state." + a.run);
+    x_.attr("cond", "_event.type !== 'external'");
+    x_.attr("target", a.ended);
+    x_.attr("type", "internal");
+    script(rt_ + ".ended(" + js_string(a.id) + ");");
+    x_.close();
+    x_.open("final");
+    x_.attr("id", a.ended);
+    x_.close();
+    x_.close();
   }
 
-  // Whose step a transition belongs to: the agent, the SCXML state holding the triggers, and
-  // whether that is AllStates (the agent's run) or the current state.
+  // <onentry> / <onexit> with one script of the calls, if any.
+  void calls(const char* block, const std::vector<HandlerCall>& list) {
+    if (list.empty()) return;
+    x_.open(block);
+    script(calls_text(list));
+    x_.close();
+  }
+
+  // Whose step a transition belongs to: the agent, and whether it is AllStates' (the agent's
+  // run) or the current state's.
   struct Agenda {
     std::string agent;
-    std::string owner;
     bool all_states = false;
   };
 
-  void state(pugi::xml_node parent, const State& st, const std::string& agent_id,
-             const std::unordered_map<std::string, std::string>& ids) {
-    const std::string& id = ids.at(st.name);
+  void state(const State& st, const std::string& agent_id, const std::unordered_map<std::string, std::string>& ids) {
     // A FINAL_STATE ends the agent as soon as it is entered: its ON_DO and triggers never run.
     bool final = st.kind == StateKind::Final;
-    pugi::xml_node n = parent.append_child(final ? "final" : "state");
-    n.append_attribute("id").set_value(id.c_str());
-    n.append_attribute("isen:name").set_value(st.name.c_str());
-    if (st.kind == StateKind::Initial) n.append_attribute("isen:type").set_value("INITIAL_STATE");
-    if (!st.note.empty()) n.append_attribute("isen:note").set_value(st.note.c_str());
-    if (!st.on_entry.empty()) script(n.append_child("onentry"), calls_text(st.on_entry));
-    if (!st.on_exit.empty()) script(n.append_child("onexit"), calls_text(st.on_exit));
-    if (final) return;
-    Agenda agenda{agent_id, id, false};
-    step(n, st, agenda, ids);
-    transitions(n, st, agenda, ids);
+    x_.open(final ? "final" : "state");
+    x_.attr("id", ids.at(st.name));
+    x_.attr("isen:name", st.name);
+    if (st.kind == StateKind::Initial) x_.attr("isen:type", "INITIAL_STATE");
+    if (!st.note.empty()) x_.attr("isen:note", st.note);
+    calls("onentry", st.on_entry);
+    calls("onexit", st.on_exit);
+    if (!final) {
+      Agenda agenda{agent_id, false};
+      step(st, agenda, ids);
+      transitions(st, agenda, ids);
+    }
+    x_.close();
   }
 
   // Each trigger that leads somewhere has a number of its own in the chart (two agents running
@@ -310,56 +334,58 @@ class ScxmlWriter {
   // The step of AllStates or of the current state: its ON_DO, then its triggers in declared
   // order; the first that holds runs its actions here (before any ON_EXIT, as the executor does)
   // and, when it leads somewhere, names itself in `fired` for the transition below.
-  void step(pugi::xml_node n, const State& st, const Agenda& agenda,
-            const std::unordered_map<std::string, std::string>& ids) {
-    pugi::xml_node t = n.append_child("transition");
-    t.append_attribute("cond").set_value(
-        (rt_ + ".due(" + js_string(agenda.agent) + ", '" + (agenda.all_states ? "all" : "state") + "')").c_str());
-    t.append_attribute("isen:step").set_value(agenda.all_states ? "AllStates" : "state");
+  void step(const State& st, const Agenda& agenda, const std::unordered_map<std::string, std::string>& ids) {
+    x_.open("transition");
+    x_.attr("cond", rt_ + ".due(" + js_string(agenda.agent) + ", '" + (agenda.all_states ? "all" : "state") + "')");
+    x_.attr("isen:step", agenda.all_states ? "AllStates" : "state");
     std::string head = agenda.all_states ? rt_ + ".phase = 'state'; " : std::string();
-    script(t, head + calls_text(st.on_do));
+    script(head + calls_text(st.on_do));
     const std::string next = rt_ + ".next();";
     if (st.triggers.empty()) {
-      if (!agenda.all_states) script(t, next);
+      if (!agenda.all_states) script(next);
+      x_.close();
       return;
     }
-    pugi::xml_node chain = t.append_child("if");
-    pugi::xml_node branch = chain;
+    x_.open("if");
     for (std::size_t i = 0; i < st.triggers.size(); ++i) {
       const Trigger& tr = st.triggers[i];
       std::string cond = tr.kind == Trigger::Kind::Event ? rt_ + ".take(" + js_string(tr.event) + ")"
                                                          : ecmascript_call(tr.condition);
-      if (i > 0) branch = chain.append_child("elseif");
-      branch.append_attribute("cond").set_value(cond.c_str());
+      if (i > 0) x_.open("elseif");
+      x_.attr("cond", cond);
+      if (i > 0) x_.close();
       std::string then = calls_text(tr.actions);
       if (leads(tr, ids)) then += rt_ + ".fire(" + trigger_id(tr) + ");";
       else if (!agenda.all_states) then += next;
-      script(chain, then);
+      script(then);
     }
     if (!agenda.all_states) {
-      chain.append_child("else");
-      script(chain, next);
+      x_.open("else");
+      x_.close();
+      script(next);
     }
+    x_.close();
+    x_.close();
   }
 
   // One eventless transition per trigger that leads somewhere, taken once the step chose it.
   // From AllStates it is internal: the agent's run (AllStates' ON_ENTRY and ON_EXIT) stays.
-  void transitions(pugi::xml_node n, const State& st, const Agenda& agenda,
-                   const std::unordered_map<std::string, std::string>& ids) {
-    for (std::size_t i = 0; i < st.triggers.size(); ++i) {
-      const Trigger& tr = st.triggers[i];
+  void transitions(const State& st, const Agenda& agenda, const std::unordered_map<std::string, std::string>& ids) {
+    for (const Trigger& tr : st.triggers) {
       if (!leads(tr, ids)) continue;
-      pugi::xml_node t = n.append_child("transition");
-      t.append_attribute("cond").set_value((rt_ + ".fired === " + trigger_id(tr)).c_str());
-      t.append_attribute("target").set_value(ids.at(tr.next_state).c_str());
-      if (agenda.all_states) t.append_attribute("type").set_value("internal");
-      if (!tr.note.empty()) t.append_attribute("isen:note").set_value(tr.note.c_str());
+      x_.open("transition");
+      x_.attr("cond", rt_ + ".fired === " + trigger_id(tr));
+      x_.attr("target", ids.at(tr.next_state));
+      if (agenda.all_states) x_.attr("type", "internal");
+      if (!tr.note.empty()) x_.attr("isen:note", tr.note);
       // Into a final state the turn ends when the agent has ended (done.state.<run>).
-      script(t, finals_.count(tr.next_state) ? rt_ + ".fired = 0;" : rt_ + ".next();");
+      script(finals_.count(tr.next_state) ? rt_ + ".fired = 0;" : rt_ + ".next();");
+      x_.close();
     }
   }
 
   const Scenario& s_;
+  XmlOut x_;
   Ids ids_;
   std::string rt_;
   std::unordered_set<std::string> finals_;  // the final states of the agent's sequence
