@@ -46,6 +46,8 @@ scxml_case(sam_put RUN run examples/sam -q --tick-ms 100 --goal "put the glass o
 scxml_case(sam_bumper RUN run examples/sam -q --tick-ms 100 --goal "bring migralgine to the person" --fault bumper@20)
 scxml_case(sam_emergency RUN run examples/sam -q --tick-ms 100 --goal "bring migralgine to the person" --fault emergency-stop@30)
 scxml_case(caddy_tea RUN run examples/caddy -q --tick-ms 100 --goal "help me make tea")
+scxml_case(caddy_take RUN run examples/caddy -q --tick-ms 100 --goal "take cup to dining-table")
+scxml_case(caddy_door RUN run examples/caddy -q --tick-ms 100 --goal "open kitchen-door")
 # The tests' scenario files, with built-in handlers and stubs (midas exec --stub-unknown).
 scxml_case(table3 SCENARIO examples/sam/table3.xml
            RUN exec examples/sam/table3.xml --stub-unknown --event event2@10 --event event3@20 --event event4@30
