@@ -18,6 +18,20 @@ class Heuristic {
   virtual ~Heuristic() = default;
   // The estimate for `state`, or kDeadEnd when the goal is unreachable from it (even relaxed).
   virtual Cost evaluate(const Word* state) = 0;
+
+  // Estimates for the states that macro moves reach from `state` (navigation.hpp), which differ
+  // from it only in where one navigation variable stands; `h` is what evaluate(state) returned.
+  // False when the heuristic has none to give: the search then bounds such a state by h - cost.
+  virtual bool prepare_moved(const Word* state, Cost h) {
+    (void)state, (void)h;
+    return false;
+  }
+  // After prepare_moved(): an admissible estimate of that state with `variable` at `place` (a
+  // place index), or kDeadEnd when no plan starts there.
+  virtual Cost moved(int variable, int place) {
+    (void)variable, (void)place;
+    return 0;
+  }
 };
 
 // The registry of heuristics: one row per heuristic, in heuristics.cpp. The CLI's choices and

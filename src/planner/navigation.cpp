@@ -1,8 +1,10 @@
 #include "planner/navigation.hpp"
 
 #include <algorithm>
+#include <map>
 #include <numeric>
 #include <queue>
+#include <tuple>
 
 namespace midas::planner {
 namespace {
@@ -78,12 +80,48 @@ Navigation::Navigation(const Task& task)
       else if (needs == 0) place_free.push_back(o);
     }
     if (!valid || moves.empty()) continue;
+    // Operators that need a place but are the same at every place (facing a scene that lies at
+    // every waypoint): the same preconditions besides the place, the same effects and cost. They
+    // count as place-free (the header): the copy at the run's start does what the one at its end
+    // would.
+    std::vector<int> place(facts, -1);
+    for (std::size_t i = 0; i < group.size(); ++i) place[group[i]] = static_cast<int>(i);
+    using Signature = std::tuple<std::vector<FactId>, std::vector<FactId>, std::vector<FactId>, std::vector<FactId>, Cost>;
+    std::map<Signature, std::vector<OperatorId>> by_signature;
+    for (OperatorId o = 0; o < ops; ++o) {
+      const Operator& op = task.operators[o];
+      if (count_in(op.pre) != 1 || count_in(op.add) > 0 || count_in(op.del) > 0) continue;
+      Signature sig{{}, op.pre_neg, op.add, op.del, op.cost};
+      for (FactId f : op.pre)
+        if (!in_group(f)) std::get<0>(sig).push_back(f);
+      std::sort(std::get<0>(sig).begin(), std::get<0>(sig).end());
+      std::sort(std::get<1>(sig).begin(), std::get<1>(sig).end());
+      std::sort(std::get<2>(sig).begin(), std::get<2>(sig).end());
+      std::sort(std::get<3>(sig).begin(), std::get<3>(sig).end());
+      by_signature[sig].push_back(o);
+    }
+    std::vector<std::vector<OperatorId>> everywhere;  // per family, its operator at each place
+    std::vector<char> in_family(ops, 0);
+    for (const auto& [sig, members] : by_signature) {
+      std::vector<OperatorId> at(group.size(), -1);
+      std::size_t covered = 0;
+      for (OperatorId o : members) {
+        for (FactId f : task.operators[o].pre)
+          if (in_group(f) && at[place[f]] < 0) at[place[f]] = o, ++covered;
+      }
+      if (covered != group.size()) continue;
+      for (OperatorId o : members) in_family[o] = 1;
+      everywhere.push_back(std::move(at));
+    }
     // Every move asks the same of the facts that place-free operators change (see the header).
     std::vector<char> changeable(facts, 0);
-    for (OperatorId o : place_free) {
+    auto changes = [&](OperatorId o) {
       for (FactId f : task.operators[o].add) changeable[f] = 1;
       for (FactId f : task.operators[o].del) changeable[f] = 1;
-    }
+    };
+    for (OperatorId o : place_free) changes(o);
+    for (const auto& family : everywhere)
+      for (OperatorId o : family) changes(o);
     auto asks = [&](const Operator& op) {
       std::vector<FactId> pos, neg;
       for (FactId f : op.pre)
@@ -100,8 +138,6 @@ Navigation::Navigation(const Task& task)
 
     Variable v;
     v.places = group;
-    std::vector<int> place(facts, -1);
-    for (std::size_t i = 0; i < group.size(); ++i) place[group[i]] = static_cast<int>(i);
     std::vector<std::vector<Edge>> out(group.size());
     for (OperatorId o : moves) out[place[task.operators[o].del[0]]].push_back({place[task.operators[o].add[0]], o});
     // Worth it only where some route from the start takes kMinimumRoute moves or more.
@@ -127,6 +163,7 @@ Navigation::Navigation(const Task& task)
       v.edges_begin.push_back(static_cast<int>(v.edges.size()));
     }
     v.place_free = place_free;
+    v.everywhere = std::move(everywhere);
     // What each place-needing operator, and the goal, needs besides the place.
     auto add_need = [&](int at, OperatorId o, const std::vector<FactId>& pre) {
       Need n{at, o, 0, static_cast<int>(v.need_facts.size()), 0, static_cast<int>(v.trial_facts.size()), 0};
@@ -149,7 +186,7 @@ Navigation::Navigation(const Task& task)
     for (OperatorId o : moves) is_move[o] = 1;
     for (OperatorId o = 0; o < ops; ++o) {
       const Operator& op = task.operators[o];
-      if (is_move[o]) continue;  // another variable's move that needs a place here is a need too
+      if (is_move[o] || in_family[o]) continue;  // another variable's move that needs a place here is a need too
       for (FactId f : op.pre)
         if (in_group(f)) add_need(place[f], o, op.pre);
     }
@@ -189,15 +226,17 @@ bool Navigation::enabled(const Word* state, const Operator& move, FactId from) c
 
 // Marks in reached_ the facts that operators needing no place of `v` can make true from `state`,
 // ignoring deletions and negative preconditions (so it never misses one).
-void Navigation::reachable_without_moving(const Variable& v, const Word* state) {
+void Navigation::reachable_without_moving(const Variable& v, const Word* state, int here) {
   const int facts = task_.num_facts();
   for (FactId f = 0; f < facts; ++f) reached_[f] = test(state, f) ? 1 : 0;
   // Few place-free operators in the domains that have navigation: a fixpoint over them is cheap.
   bool grew = true;
-  for (OperatorId o : v.place_free) not_fired_[o] = 1;
+  free_here_ = v.place_free;
+  for (const auto& family : v.everywhere) free_here_.push_back(family[here]);
+  for (OperatorId o : free_here_) not_fired_[o] = 1;
   while (grew) {
     grew = false;
-    for (OperatorId o : v.place_free) {
+    for (OperatorId o : free_here_) {
       if (!not_fired_[o]) continue;
       const Operator& op = task_.operators[o];
       if (!std::all_of(op.pre.begin(), op.pre.end(), [&](FactId f) { return reached_[f]; })) continue;
@@ -246,7 +285,7 @@ void Navigation::macros(const Word* state, std::vector<MacroMove>& out) {
     const Variable& v = variables_[index];
     int here = current_place(index, state);
     if (here < 0) continue;
-    reachable_without_moving(v, state);
+    reachable_without_moving(v, state, here);
     const int n = static_cast<int>(v.places.size());
     std::fill(target_.begin(), target_.begin() + n, 0);
     bool any = false;

@@ -16,6 +16,11 @@
 // needs every move to ask the same of the facts that place-free operators change, which detection
 // checks (otherwise the variable is not compressed). A final run that no goal needs is dropped.
 // Each run can so be replaced by one macro move to a target at no more cost.
+//
+// An operator that needs a place but has a copy at every place, the same but for that place (the
+// arm facing a scene that lies at every waypoint), counts as place-free: in a block moved before
+// the run, its copy at the run's start does what it did at the run's end. Without this, every
+// place would be a target of every state.
 #include <cstdint>
 #include <vector>
 
@@ -41,6 +46,8 @@ class Navigation {
   int places(int variable) const { return static_cast<int>(variables_[variable].places.size()); }
   // A move of a navigation variable: the search replaces these by macro moves.
   bool is_move(OperatorId o) const { return move_of_[o] >= 0; }
+  // The variable whose move `o` is, or -1.
+  int move_variable(OperatorId o) const { return move_of_[o]; }
   // The variable a fact is a place of, or -1, and its index among the variable's places.
   int variable_of(FactId f) const { return variable_of_[f]; }
   int place_of(FactId f) const { return place_of_[f]; }
@@ -72,13 +79,17 @@ class Navigation {
     std::vector<int> edges_begin;               // per place, into edges
     std::vector<Edge> edges;
     std::vector<OperatorId> place_free;         // operators that need no place of this variable
+    // Families of operators that are the same at every place but for the place they need: per
+    // family, its operator at each place. They count as place-free.
+    std::vector<std::vector<OperatorId>> everywhere;
     std::vector<Need> needs;                    // grouped by `removed`
     std::vector<FactId> need_facts, trial_facts;
     std::vector<std::vector<Cost>> static_rows;  // static_distance, per source place, filled on demand
   };
 
   bool enabled(const Word* state, const Operator& move, FactId from) const;
-  void reachable_without_moving(const Variable& v, const Word* state);
+  // From `state`, where the variable stands at place `here`.
+  void reachable_without_moving(const Variable& v, const Word* state, int here);
   void dijkstra(const Variable& v, const Word* state, int source);
   template <typename Usable>
   void cheapest_routes(const Variable& v, int source, Usable usable, Cost* distance, int* via) const;
@@ -94,6 +105,7 @@ class Navigation {
   // Scratch space for one state.
   std::vector<char> reached_;
   std::vector<char> not_fired_;  // per place-free operator, in reachable_without_moving
+  std::vector<OperatorId> free_here_;  // the place-free operators, and each family's at the place
   std::vector<Cost> distance_;
   std::vector<int> via_;         // place -> edge index that reached it
   std::vector<char> target_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <optional>
 
 #include "planner/adl.hpp"
 #include "planner/mutex.hpp"
@@ -37,9 +38,10 @@ PlannerResult solve(const pddl::Domain& domain, const pddl::Problem& problem, co
   // (so permuting objects of a type maps them onto themselves); an ADL goal may name objects
   // anywhere in its formula, which the check does not read.
   if (problem.has_adl_goal) search_options.symmetry = false;
+  std::optional<Mutexes> mutexes;  // kept for the route bound
   if (options.mutexes && !adl && !task.trivially_unsolvable) {
     auto t1 = Clock::now();
-    if (auto mutexes = Mutexes::compute(task)) {
+    if ((mutexes = Mutexes::compute(task))) {
       result.mutexes_computed = true;
       result.mutex_pairs = mutexes->mutex_pairs();
       if (auto pair = mutexes->goal_mutex(task)) {
@@ -86,7 +88,7 @@ PlannerResult solve(const pddl::Domain& domain, const pddl::Problem& problem, co
   // could serve, moves that cost nothing to the inner heuristic and visits that nobody must make
   // give less. Whichever says more of the initial state is kept.
   if (navigation && find_heuristic(options.heuristic)->under_route_bound) {
-    auto route = std::make_unique<RouteBound>(task, *navigation, options.heuristic);
+    auto route = std::make_unique<RouteBound>(task, *navigation, options.heuristic, mutexes ? &*mutexes : nullptr);
     std::vector<Word> init(static_cast<std::size_t>((task.num_facts() + 63) / 64), 0);
     for (FactId f : task.init) set(init.data(), f);
     if (route->evaluate(init.data()) >= heuristic->evaluate(init.data())) {

@@ -12,24 +12,86 @@ constexpr std::size_t kMaxLandmarks = 64;
 // path through k places takes 2^k * k^2 steps).
 constexpr std::size_t kMaxTourPlaces = 12;
 
-Task without_move_costs(const Task& task, const Navigation& navigation) {
+bool contains(const std::vector<FactId>& v, FactId f) { return std::find(v.begin(), v.end(), f) != v.end(); }
+
+// Moves, and the achievers of enablers (which add nothing else), are the walk's to count.
+Task without_travel_costs(const Task& task, const Navigation& navigation, const std::vector<FactId>& enablers) {
   Task t = task;
-  for (OperatorId o = 0; o < static_cast<OperatorId>(t.operators.size()); ++o)
-    if (navigation.is_move(o)) t.operators[o].cost = 0;
+  for (OperatorId o = 0; o < static_cast<OperatorId>(t.operators.size()); ++o) {
+    Operator& op = t.operators[o];
+    if (navigation.is_move(o) || (op.add.size() == 1 && contains(enablers, op.add[0]))) op.cost = 0;
+  }
   t.unit_cost = false;
   return t;
 }
 
 }  // namespace
 
-RouteBound::RouteBound(const Task& task, Navigation& navigation, const std::string& inner)
+std::vector<RouteBound::Enabler> RouteBound::find_enablers(const Task& task, const Navigation& navigation) {
+  std::vector<Enabler> found;
+  const auto ops = static_cast<OperatorId>(task.operators.size());
+  for (int v = 0; v < navigation.variables(); ++v) {
+    std::vector<FactId> common;
+    bool first = true;
+    for (OperatorId o = 0; o < ops; ++o) {
+      if (navigation.move_variable(o) != v) continue;
+      std::vector<FactId> pre;
+      for (FactId f : task.operators[o].pre)
+        if (navigation.variable_of(f) != v) pre.push_back(f);
+      if (first) common = pre, first = false;
+      else common.erase(std::remove_if(common.begin(), common.end(), [&](FactId f) { return !contains(pre, f); }),
+                        common.end());
+    }
+    for (FactId y : common) {
+      bool pure = true;
+      Cost cheapest = kDeadEnd;
+      for (OperatorId o = 0; o < ops && pure; ++o) {
+        const Operator& op = task.operators[o];
+        if (!contains(op.add, y)) continue;
+        pure = op.add.size() == 1 && !navigation.is_move(o);
+        cheapest = std::min(cheapest, op.cost);
+      }
+      bool known = std::any_of(found.begin(), found.end(), [&](const Enabler& e) { return e.fact == y; });
+      if (pure && !known && cheapest != kDeadEnd && cheapest > 0 && found.size() < 64) found.push_back({y, v, cheapest});
+    }
+  }
+  return found;
+}
+
+RouteBound::RouteBound(const Task& task, Navigation& navigation, const std::string& inner, const Mutexes* mutexes)
     : task_(task),
       navigation_(navigation),
-      free_moves_(without_move_costs(task, navigation)),
+      enablers_(find_enablers(task, navigation)),
+      free_moves_(without_travel_costs(task, navigation, [&] {
+        std::vector<FactId> facts;
+        for (const Enabler& e : enablers_) facts.push_back(e.fact);
+        return facts;
+      }())),
       inner_(make_heuristic(inner, free_moves_)),
       r_(task),
       reach_(r_, task.num_facts()),
-      index_(task.num_facts(), -1) {}
+      index_(task.num_facts(), -1) {
+  // What leaves an enabler false: deleting it without adding it, or needing it false, or needing a
+  // fact that never holds with it.
+  undoes_.assign(task.operators.size(), 0);
+  for (std::size_t o = 0; o < task.operators.size(); ++o) {
+    const Operator& op = task.operators[o];
+    for (std::size_t b = 0; b < enablers_.size(); ++b) {
+      FactId y = enablers_[b].fact;
+      if (contains(op.add, y)) continue;
+      bool undone = contains(op.del, y) || contains(op.pre_neg, y) ||
+                    (mutexes && std::any_of(op.pre.begin(), op.pre.end(), [&](FactId p) { return p != y && mutexes->mutex(p, y); }));
+      if (undone) undoes_[o] |= std::uint64_t{1} << b;
+    }
+  }
+}
+
+Cost RouteBound::enablers_false(int variable, const Word* state) const {
+  Cost sum = 0;
+  for (const Enabler& e : enablers_)
+    if (e.variable == variable && !test(state, e.fact)) sum += e.cost;
+  return sum;
+}
 
 // A fact not true now that every plan makes true: the goal's, and then the preconditions shared by
 // every operator that could add a landmark first (its preconditions reachable without it). Such a
@@ -39,6 +101,7 @@ bool RouteBound::find_landmarks(const Word* state) {
   landmarks_.clear();
   before_.clear();
   needs_place_.clear();
+  left_false_.clear();
   auto add = [&](FactId f) {
     if (index_[f] >= 0) return index_[f];
     if (landmarks_.size() >= kMaxLandmarks) return -1;
@@ -46,6 +109,7 @@ bool RouteBound::find_landmarks(const Word* state) {
     landmarks_.push_back(f);
     before_.push_back(0);
     needs_place_.push_back(-1);
+    left_false_.push_back(0);
     return index_[f];
   };
   for (FactId g : task_.goal)
@@ -56,12 +120,14 @@ bool RouteBound::find_landmarks(const Word* state) {
     const FactId fact = landmarks_[i];
     reach_.block(fact);
     int first_achievers = 0;
+    std::uint64_t undone = ~std::uint64_t{0};
     shared_.clear();
     for (int a = r_.achievers_begin[fact]; a < r_.achievers_begin[fact + 1]; ++a) {
       int o = r_.achievers[a];
       bool possible = true;
       for (int j = r_.pre_begin[o]; j < r_.pre_begin[o + 1] && possible; ++j) possible = reach_.reached(r_.pre[j]);
       if (!possible) continue;
+      undone &= o < static_cast<int>(undoes_.size()) ? undoes_[o] : 0;
       const auto& pre = task_.operators[o].pre;
       if (first_achievers++ == 0) {
         shared_ = pre;
@@ -72,6 +138,7 @@ bool RouteBound::find_landmarks(const Word* state) {
       }
     }
     if (first_achievers == 0) return false;  // not even the relaxation reaches it
+    left_false_[i] = undone;
     for (FactId f : shared_) {
       // A place shared by every first achiever: the robot stands there when `fact` is first achieved.
       if (navigation_.variable_of(f) >= 0) needs_place_[i] = f;
@@ -93,9 +160,17 @@ bool RouteBound::find_landmarks(const Word* state) {
   return true;
 }
 
-// The cheapest walk from `here` through the visits, in an order that keeps every known ordering
-// (a visit with `last` set ends the walk): a shortest Hamiltonian path by dynamic programming.
-Cost RouteBound::shortest_tour(int variable, int here, const std::vector<Visit>& visits) {
+// The walk from place `from` to `to` where leaving `from` first costs `leave` (the enablers).
+Cost RouteBound::step(int variable, int from, int to, Cost leave) {
+  if (from == to) return 0;
+  Cost d = navigation_.static_distance(variable, from, to);
+  return d == kDeadEnd ? kDeadEnd : d + leave;
+}
+
+// The cheapest walk from `here` (where driving off first costs `start`) through the visits, in an
+// order that keeps every known ordering (a visit with `last` set ends the walk): a shortest
+// Hamiltonian path by dynamic programming.
+Cost RouteBound::shortest_tour(int variable, int here, Cost start, const std::vector<Visit>& visits) {
   const std::size_t k = visits.size();
   if (k == 0) return 0;
   if (k > kMaxTourPlaces) {
@@ -106,22 +181,69 @@ Cost RouteBound::shortest_tour(int variable, int here, const std::vector<Visit>&
   const std::size_t full = (std::size_t{1} << k) - 1;
   tour_.assign((full + 1) * k, kDeadEnd);
   for (std::size_t j = 0; j < k; ++j)
-    if (visits[j].after == 0) tour_[(std::size_t{1} << j) * k + j] = navigation_.static_distance(variable, here, visits[j].place);
+    if (visits[j].after == 0) tour_[(std::size_t{1} << j) * k + j] = step(variable, here, visits[j].place, start);
   for (std::size_t mask = 1; mask <= full; ++mask)
     for (std::size_t j = 0; j < k; ++j) {
       Cost at = tour_[mask * k + j];
       if (at == kDeadEnd || !(mask >> j & 1)) continue;
       for (std::size_t n = 0; n < k; ++n) {
         if (mask >> n & 1 || (visits[n].after & ~mask) != 0) continue;
-        Cost step = navigation_.static_distance(variable, visits[j].place, visits[n].place);
-        if (step == kDeadEnd) continue;
+        Cost walk = step(variable, visits[j].place, visits[n].place, visits[j].leave);
+        if (walk == kDeadEnd) continue;
         Cost& next = tour_[(mask | std::size_t{1} << n) * k + n];
-        next = std::min(next, at + step);
+        next = std::min(next, at + walk);
       }
     }
   Cost best = kDeadEnd;
   for (std::size_t j = 0; j < k; ++j) best = std::min(best, tour_[full * k + j]);
   return best;
+}
+
+// The visits: where the robot stands when a landmark is first achieved, and a goal place last.
+// False when the orderings contradict each other (the relaxation cannot see it; none are kept).
+bool RouteBound::collect_visits(const Word* state, int v, bool after_move, std::vector<Visit>& visits) {
+  visits.clear();
+  of_landmark_.clear();
+  for (std::size_t i = 0; i < landmarks_.size() && i < 64; ++i) {
+    FactId f = landmarks_[i];
+    bool place = navigation_.variable_of(f) == v;
+    bool goal_place = place && std::find(task_.goal.begin(), task_.goal.end(), f) != task_.goal.end();
+    if (goal_place) {
+      visits.push_back({navigation_.place_of(f), 0, true});
+    } else if (after_move && place) {
+      continue;  // the route to the new place may have passed there
+    } else if (needs_place_[i] >= 0 && navigation_.variable_of(needs_place_[i]) == v) {
+      Cost leave = 0;
+      for (std::size_t b = 0; b < enablers_.size(); ++b)
+        if ((left_false_[i] >> b & 1) && enablers_[b].variable == v) leave += enablers_[b].cost;
+      visits.push_back({navigation_.place_of(needs_place_[i]), 0, false, leave});
+    } else {
+      continue;
+    }
+    of_landmark_.push_back(static_cast<int>(i));
+  }
+  if (after_move)
+    for (FactId g : task_.goal)
+      if (navigation_.variable_of(g) == v && test(state, g)) {
+        visits.push_back({navigation_.place_of(g), 0, true});
+        of_landmark_.push_back(-1);
+      }
+  if (visits.size() > 64) visits.resize(64);
+  for (std::size_t a = 0; a < visits.size(); ++a)
+    for (std::size_t b = 0; b < visits.size(); ++b) {
+      if (a == b) continue;
+      bool ordered = visits[a].last ? !visits[b].last
+                                    : of_landmark_[b] >= 0 && (before_[of_landmark_[a]] >> of_landmark_[b] & 1) != 0;
+      if (ordered) visits[a].after |= std::uint64_t{1} << b;
+    }
+  // An ordering both ways would be a contradiction the relaxation cannot see: keep none then.
+  for (std::size_t a = 0; a < visits.size(); ++a)
+    for (std::size_t b = 0; b < visits.size(); ++b)
+      if ((visits[a].after >> b & 1) && (visits[b].after >> a & 1)) {
+        for (Visit& x : visits) x.after = 0;
+        return false;
+      }
+  return true;
 }
 
 Cost RouteBound::evaluate(const Word* state) {
@@ -132,42 +254,74 @@ Cost RouteBound::evaluate(const Word* state) {
   for (int v = 0; v < navigation_.variables(); ++v) {
     int here = navigation_.current_place(v, state);
     if (here < 0) continue;
-    // The visits: where the robot stands when a landmark is first achieved, and a goal place last.
-    visits_.clear();
-    std::vector<int> of_landmark;
-    for (std::size_t i = 0; i < landmarks_.size() && i < 64; ++i) {
-      FactId f = landmarks_[i];
-      bool goal_place = navigation_.variable_of(f) == v && std::find(task_.goal.begin(), task_.goal.end(), f) != task_.goal.end();
-      if (goal_place) {
-        visits_.push_back({navigation_.place_of(f), 0, true});
-      } else if (needs_place_[i] >= 0 && navigation_.variable_of(needs_place_[i]) == v) {
-        visits_.push_back({navigation_.place_of(needs_place_[i]), 0, false});
-      } else {
-        continue;
-      }
-      of_landmark.push_back(static_cast<int>(i));
-    }
-    if (visits_.size() > 64) visits_.resize(64);
-    for (std::size_t a = 0; a < visits_.size(); ++a)
-      for (std::size_t b = 0; b < visits_.size(); ++b) {
-        if (a == b) continue;
-        bool ordered = visits_[a].last ? !visits_[b].last
-                                       : (before_[of_landmark[a]] >> of_landmark[b] & 1) != 0;
-        if (ordered) visits_[a].after |= std::uint64_t{1} << b;
-      }
-    // An ordering both ways would be a contradiction the relaxation cannot see: keep none then.
-    for (std::size_t a = 0; a < visits_.size(); ++a)
-      for (std::size_t b = 0; b < visits_.size(); ++b)
-        if ((visits_[a].after >> b & 1) && (visits_[b].after >> a & 1)) {
-          for (Visit& x : visits_) x.after = 0;
-          a = b = visits_.size();
-          break;
-        }
-    Cost tour = shortest_tour(v, here, visits_);
+    collect_visits(state, v, false, visits_);
+    Cost tour = shortest_tour(v, here, enablers_false(v, state), visits_);
     if (tour == kDeadEnd) return kDeadEnd;
     travel += tour;
   }
   return rest + travel;
+}
+
+bool RouteBound::prepare_moved(const Word* state, Cost h) {
+  if (h == kDeadEnd || !find_landmarks(state)) return false;
+  moved_.resize(navigation_.variables());
+  for (int v = 0; v < navigation_.variables(); ++v) {
+    Tours& t = moved_[v];
+    int here = navigation_.current_place(v, state);
+    t.base = kDeadEnd;
+    if (here < 0) continue;
+    t.start = enablers_false(v, state);
+    collect_visits(state, v, false, visits_);
+    Cost tour = shortest_tour(v, here, t.start, visits_);
+    if (tour == kDeadEnd || tour > h) return false;
+    t.base = h - tour;
+    collect_visits(state, v, true, t.visits);
+    prepare_tours(v, t);
+  }
+  return true;
+}
+
+// The shortest walks through the visits, backwards: rest[mask][j] is the cheapest way through the
+// visits not in `mask`, in an order that keeps the orderings, from visit j (in `mask`).
+void RouteBound::prepare_tours(int variable, Tours& t) {
+  const std::size_t k = t.visits.size();
+  t.rest.clear();
+  if (k == 0 || k > kMaxTourPlaces) return;
+  const std::size_t full = (std::size_t{1} << k) - 1;
+  t.rest.assign((full + 1) * k, kDeadEnd);
+  for (std::size_t j = 0; j < k; ++j) t.rest[full * k + j] = 0;
+  for (std::size_t mask = full - 1; mask >= 1; --mask)
+    for (std::size_t j = 0; j < k; ++j) {
+      if (!(mask >> j & 1)) continue;
+      Cost best = kDeadEnd;
+      for (std::size_t n = 0; n < k; ++n) {
+        if (mask >> n & 1 || (t.visits[n].after & ~mask) != 0) continue;
+        Cost on = t.rest[(mask | std::size_t{1} << n) * k + n];
+        if (on == kDeadEnd) continue;
+        Cost walk = step(variable, t.visits[j].place, t.visits[n].place, t.visits[j].leave);
+        if (walk != kDeadEnd) best = std::min(best, walk + on);
+      }
+      t.rest[mask * k + j] = best;
+    }
+}
+
+Cost RouteBound::moved(int variable, int place) {
+  const Tours& t = moved_[variable];
+  if (t.base == kDeadEnd) return 0;
+  const std::size_t k = t.visits.size();
+  Cost tour = k == 0 ? 0 : kDeadEnd;
+  if (k > kMaxTourPlaces) {
+    tour = 0;
+    for (const Visit& v : t.visits) tour = std::max(tour, navigation_.static_distance(variable, place, v.place));
+  } else {
+    for (std::size_t j = 0; j < k; ++j) {
+      if (t.visits[j].after != 0) continue;
+      Cost first = step(variable, place, t.visits[j].place, t.start);
+      Cost on = t.rest[(std::size_t{1} << j) * k + j];
+      if (first != kDeadEnd && on != kDeadEnd) tour = std::min(tour, first + on);
+    }
+  }
+  return tour == kDeadEnd ? kDeadEnd : t.base + tour;
 }
 
 }  // namespace midas::planner

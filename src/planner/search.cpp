@@ -103,8 +103,10 @@ struct Node {
   OperatorId op = -1;  // the operator that led here, or macro_step(i) for the i-th macro move generated
   bool closed = false;
   // A macro move's successor is first queued with the bound h(parent) - cost, which is admissible
-  // (h(parent) <= h*(parent) <= cost + h*(child)); most are never evaluated, as their f is too high.
+  // (h(parent) <= h*(parent) <= cost + h*(child)), or the heuristic's bound for it when it has one
+  // (Heuristic::moved); most are never evaluated, as their f is too high.
   bool evaluated = true;
+  Cost own_h = -1;  // what the heuristic said of this state, once evaluated (h may be a macro's bound)
 };
 
 constexpr OperatorId macro_step(std::size_t i) { return -2 - static_cast<OperatorId>(i); }
@@ -240,7 +242,7 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
     ++stats.evaluated;
     stats.initial_h = h0 == kDeadEnd ? -1 : h0;
     if (h0 == kDeadEnd) return finish(SearchOutcome::Unsolvable);
-    nodes.push_back(Node{0, h0, -1, -1, false});
+    nodes.push_back(Node{0, h0, -1, -1, false, true, h0});
     open.push_back({h0, h0, init});
 
     while (!open.empty()) {
@@ -254,6 +256,7 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
         node.evaluated = true;
         Cost h = heuristic.evaluate(state);
         ++stats.evaluated;
+        node.own_h = h;
         if (out_of_time()) return finish(SearchOutcome::TimeLimit);
         if (h == kDeadEnd) {
           ++stats.dead_ends;
@@ -282,6 +285,7 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
       if ((stats.expanded & 1023) == 0 && limits.memory_bytes > 0 && resident_bytes() > limits.memory_bytes)
         return finish(SearchOutcome::MemoryLimit);
       const Cost g = node.g;
+      const Cost own_h = node.own_h;
       // Copy the parent: inserting successors may move the registry's pool.
       std::copy(state, state + registry.words(), parent.begin());
       applicable.clear();
@@ -318,7 +322,7 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
             ++stats.evaluated;
             timed_out = out_of_time();
           }
-          nodes.push_back(Node{new_g, h, top.id, step, false, lazy_h < 0});
+          nodes.push_back(Node{new_g, h, top.id, step, false, lazy_h < 0, lazy_h < 0 ? h : -1});
           if (h == kDeadEnd) {
             ++stats.dead_ends;
             nodes.back().closed = true;
@@ -355,13 +359,19 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
       if (with_macros) {
         macros.clear();
         navigation->macros(parent.data(), macros);
+        const bool bounded = !macros.empty() && own_h >= 0 && heuristic.prepare_moved(parent.data(), own_h);
         for (const MacroMove& m : macros) {
           std::copy(parent.begin(), parent.end(), buffer.begin());
           clear(buffer.data(), m.from);
           set(buffer.data(), m.to);
           ++stats.macro_moves;
           generated_macros.push_back(m);
-          reach(macro_step(generated_macros.size() - 1), g + m.cost, std::max<Cost>(0, parent_h - m.cost));
+          Cost bound = std::max<Cost>(0, parent_h - m.cost);
+          if (bounded) {
+            Cost moved = heuristic.moved(m.variable, navigation->place_of(m.to));
+            bound = moved == kDeadEnd ? kDeadEnd : std::max(bound, moved);
+          }
+          reach(macro_step(generated_macros.size() - 1), g + m.cost, bound);
         }
       }
       if (stubborn) stats.pruned = stubborn->pruned();
