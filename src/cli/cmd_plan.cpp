@@ -64,6 +64,7 @@ nlohmann::json statistics(const PddlInput& in, const planner::PlannerResult& r) 
           {"symmetric_objects", r.symmetric_objects},
           {"navigation_variables", r.search.navigation_variables},
           {"macro_moves", r.search.macro_moves},
+          {"walk_only_evaluations", r.search.walks_only},
           {"route_bound", r.route_bound},
           {"initial_h", r.search.initial_h},
           {"peak_memory_mb", peak_memory_mb()}};

@@ -19,11 +19,21 @@ class Heuristic {
   // The estimate for `state`, or kDeadEnd when the goal is unreachable from it (even relaxed).
   virtual Cost evaluate(const Word* state) = 0;
 
-  // Estimates for the states that macro moves reach from `state` (navigation.hpp), which differ
-  // from it only in where one navigation variable stands; `h` is what evaluate(state) returned.
-  // False when the heuristic has none to give: the search then bounds such a state by h - cost.
-  virtual bool prepare_moved(const Word* state, Cost h) {
-    (void)state, (void)h;
+  // For macro moves (navigation.hpp). A heuristic that counts the travel apart (route_bound.hpp)
+  // splits its estimate into the walk and a fixed part that stays admissible for every state
+  // reached from this one by moves: after evaluate(), fixed_part() is that part, or -1 when the
+  // heuristic does not split.
+  virtual Cost fixed_part() const { return -1; }
+  // The estimate of `state`, reached by moves from a state whose fixed part was `fixed`: that part
+  // again, with the walk from here (so without evaluating the rest anew).
+  virtual Cost evaluate_moved(const Word* state, Cost fixed) {
+    (void)fixed;
+    return evaluate(state);
+  }
+  // Estimates for the states that macro moves reach from `state`, whose fixed part is `fixed`:
+  // false when the heuristic has none to give (the search then bounds them by h - cost).
+  virtual bool prepare_moved(const Word* state, Cost fixed) {
+    (void)state, (void)fixed;
     return false;
   }
   // After prepare_moved(): an admissible estimate of that state with `variable` at `place` (a

@@ -24,8 +24,10 @@ int find(std::vector<int>& parent, int x) {
 
 // A run of moves worth compressing is one that can take three or more moves.
 constexpr int kMinimumRoute = 3;
-// Each probe is a relaxed exploration of the whole task; beyond this many per state, places are
-// kept as targets unprobed (more targets than needed cost time, never optimality).
+// Each probe is a relaxed exploration of the whole task, and each trial of an operator's additions
+// may explore most of it again (where items can be put down anywhere, every place passes); beyond
+// this many explorations per state, or their work, places are kept as targets unprobed (more
+// targets than needed cost time, never optimality).
 constexpr int kProbesPerState = 8;
 
 }  // namespace
@@ -291,6 +293,7 @@ void Navigation::macros(const Word* state, std::vector<MacroMove>& out) {
     bool any = false;
     int probed = -1;  // the deletions the probe was last reset without
     int probes = 0;
+    const std::size_t work_start = probe_.work(), budget = kProbesPerState * probe_.exploration_size();
     for (const Need& need : v.needs) {
       if (target_[need.place] || need.place == here) continue;
       bool ok = true;
@@ -298,7 +301,7 @@ void Navigation::macros(const Word* state, std::vector<MacroMove>& out) {
       if (!ok) continue;
       // After the operator, from at most what the state and place-free operators give: is the
       // goal still reachable? If not, going there first is no start of a plan.
-      if (need.op >= 0 && (probed == need.removed || probes < kProbesPerState)) {
+      if (need.op >= 0 && probe_.work() - work_start < budget && (probed == need.removed || probes < kProbesPerState)) {
         if (probed != need.removed) {
           probe_.reset(state, reached_, removed_sets_[need.removed]);
           probed = need.removed;

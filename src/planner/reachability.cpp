@@ -15,6 +15,8 @@ void RelaxedReachability::reach(int f, bool trial) {
   queue_.push_back(f);
 }
 
+// A trial stops as soon as the goal is reached (it is undone anyway); the facts still queued then
+// were logged as reached, and their operators were not touched.
 void RelaxedReachability::propagate(bool trial) {
   while (!queue_.empty()) {
     int f = queue_.back();
@@ -22,8 +24,13 @@ void RelaxedReachability::propagate(bool trial) {
     for (int i = r_.pre_of_begin[f]; i < r_.pre_of_begin[f + 1]; ++i) {
       int o = r_.pre_of[i];
       if (trial) decremented_log_.push_back(o);
+      ++work_;
       if (--unsatisfied_[o] != 0) continue;
       for (int j = r_.eff_begin[o]; j < r_.eff_begin[o + 1]; ++j) reach(r_.eff[j], trial);
+      if (trial && reached_[r_.goal]) {
+        queue_.clear();
+        return;
+      }
     }
   }
 }

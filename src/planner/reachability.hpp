@@ -20,6 +20,10 @@ class RelaxedReachability {
   bool goal_reached() const { return reached_[r_.goal] != 0; }
   // Whether the goal is reached once `facts` hold too; the state of the probe is left as it was.
   bool goal_reached_with(const std::vector<FactId>& facts);
+  // The preconditions counted down so far, in all explorations and trials: the work done. One
+  // whole exploration counts at most exploration_size().
+  std::size_t work() const { return work_; }
+  std::size_t exploration_size() const { return r_.pre.size(); }
 
  private:
   void reach(int f, bool trial);
@@ -30,6 +34,7 @@ class RelaxedReachability {
   std::vector<char> reached_, excluded_;
   std::vector<int> unsatisfied_;
   std::vector<int> queue_, reached_log_, decremented_log_;
+  std::size_t work_ = 0;
 };
 
 }  // namespace midas::planner

@@ -97,6 +97,16 @@ Cost RouteBound::enablers_false(int variable, const Word* state) const {
 // every operator that could add a landmark first (its preconditions reachable without it). Such a
 // precondition holds before the landmark is first achieved: an ordering, kept in before_.
 bool RouteBound::find_landmarks(const Word* state) {
+  // The search asks again for the state it expands, after evaluating it.
+  const int words = (task_.num_facts() + 63) / 64;
+  if (landmarks_known_ && std::equal(state, state + words, landmarks_state_.begin())) return landmarks_found_;
+  landmarks_state_.assign(state, state + words);
+  landmarks_known_ = true;
+  landmarks_found_ = find_landmarks_anew(state);
+  return landmarks_found_;
+}
+
+bool RouteBound::find_landmarks_anew(const Word* state) {
   for (FactId f : landmarks_) index_[f] = -1;
   landmarks_.clear();
   before_.clear();
@@ -246,35 +256,61 @@ bool RouteBound::collect_visits(const Word* state, int v, bool after_move, std::
   return true;
 }
 
+// The walk of `variable` from where it stands in `state`, over the landmarks found for it; 0 where
+// it stands nowhere.
+Cost RouteBound::walk(const Word* state, int v) {
+  int here = navigation_.current_place(v, state);
+  if (here < 0) return 0;
+  collect_visits(state, v, false, visits_);
+  return shortest_tour(v, here, enablers_false(v, state), visits_);
+}
+
 Cost RouteBound::evaluate(const Word* state) {
+  last_fixed_ = -1;
   if (!find_landmarks(state)) return kDeadEnd;
   Cost rest = inner_->evaluate(state);
   if (rest == kDeadEnd) return kDeadEnd;
   Cost travel = 0;
   for (int v = 0; v < navigation_.variables(); ++v) {
-    int here = navigation_.current_place(v, state);
-    if (here < 0) continue;
-    collect_visits(state, v, false, visits_);
-    Cost tour = shortest_tour(v, here, enablers_false(v, state), visits_);
+    Cost tour = walk(state, v);
     if (tour == kDeadEnd) return kDeadEnd;
     travel += tour;
   }
+  last_fixed_ = rest;
   return rest + travel;
 }
 
-bool RouteBound::prepare_moved(const Word* state, Cost h) {
-  if (h == kDeadEnd || !find_landmarks(state)) return false;
+// The inner heuristic counts moves at no cost, so its estimate for the state a route left stays a
+// bound here: every plan from here, after that route, is one from there at the same inner cost.
+Cost RouteBound::evaluate_moved(const Word* state, Cost fixed) {
+  last_fixed_ = -1;
+  if (!find_landmarks(state)) return kDeadEnd;
+  Cost travel = 0;
+  for (int v = 0; v < navigation_.variables(); ++v) {
+    Cost tour = walk(state, v);
+    if (tour == kDeadEnd) return kDeadEnd;
+    travel += tour;
+  }
+  last_fixed_ = fixed;
+  return fixed + travel;
+}
+
+bool RouteBound::prepare_moved(const Word* state, Cost fixed) {
+  if (fixed < 0 || !find_landmarks(state)) return false;
   moved_.resize(navigation_.variables());
+  std::vector<Cost> walks(navigation_.variables());
+  Cost travel = 0;
+  for (int v = 0; v < navigation_.variables(); ++v) {
+    walks[v] = walk(state, v);
+    if (walks[v] == kDeadEnd) return false;
+    travel += walks[v];
+  }
   for (int v = 0; v < navigation_.variables(); ++v) {
     Tours& t = moved_[v];
-    int here = navigation_.current_place(v, state);
     t.base = kDeadEnd;
-    if (here < 0) continue;
+    if (navigation_.current_place(v, state) < 0) continue;
     t.start = enablers_false(v, state);
-    collect_visits(state, v, false, visits_);
-    Cost tour = shortest_tour(v, here, t.start, visits_);
-    if (tour == kDeadEnd || tour > h) return false;
-    t.base = h - tour;
+    t.base = fixed + travel - walks[v];
     collect_visits(state, v, true, t.visits);
     prepare_tours(v, t);
   }

@@ -36,14 +36,16 @@ class RouteBound final : public Heuristic {
   RouteBound(const Task& task, Navigation& navigation, const std::string& inner, const Mutexes* mutexes = nullptr);
 
   Cost evaluate(const Word* state) override;
-  // A macro move's state: the inner estimate of the state it leaves (h less that state's travel),
-  // plus the walk through that state's visits from the new place. Every plan from the new state,
+  // A macro move's state: the fixed part of the state it leaves (the inner estimate), plus the walk through that state's visits from the new place. Every plan from the new state,
   // after the route there, is a plan from the old one, and the route achieves no landmark but
   // places; so the old visits and orderings bind it, except those a place landmark of the moved
   // variable gave (the route may have passed there), and the goal place binds it even where the
   // robot stood on it before.
-  bool prepare_moved(const Word* state, Cost h) override;
+  bool prepare_moved(const Word* state, Cost fixed) override;
   Cost moved(int variable, int place) override;
+  // The inner estimate is the fixed part; evaluate_moved() counts the walk alone.
+  Cost fixed_part() const override { return last_fixed_; }
+  Cost evaluate_moved(const Word* state, Cost fixed) override;
 
  private:
   struct Visit {
@@ -55,7 +57,9 @@ class RouteBound final : public Heuristic {
   struct Enabler;
   static std::vector<Enabler> find_enablers(const Task& task, const Navigation& navigation);
   // Finds the landmarks of `state` and their orderings; false when even the relaxation fails.
-  bool find_landmarks(const Word* state);
+  bool find_landmarks(const Word* state);  // remembers the last state's
+  bool find_landmarks_anew(const Word* state);
+  Cost walk(const Word* state, int variable);
   Cost shortest_tour(int variable, int here, Cost start, const std::vector<Visit>& visits);
   Cost step(int variable, int from, int to, Cost leave);
   // The enablers of `variable` false in `state`: what the first drive from there costs more.
@@ -96,6 +100,9 @@ class RouteBound final : public Heuristic {
   std::vector<Cost> tour_;          // scratch for the shortest tour
   std::vector<int> of_landmark_;    // scratch: per visit, its landmark, or -1
   std::vector<Tours> moved_;        // per variable, from prepare_moved
+  Cost last_fixed_ = -1;
+  std::vector<Word> landmarks_state_;  // the state landmarks_ belong to
+  bool landmarks_known_ = false, landmarks_found_ = false;
 };
 
 }  // namespace midas::planner

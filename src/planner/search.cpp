@@ -106,7 +106,7 @@ struct Node {
   // (h(parent) <= h*(parent) <= cost + h*(child)), or the heuristic's bound for it when it has one
   // (Heuristic::moved); most are never evaluated, as their f is too high.
   bool evaluated = true;
-  Cost own_h = -1;  // what the heuristic said of this state, once evaluated (h may be a macro's bound)
+  Cost fixed = -1;  // the part of its estimate that moves leave admissible (Heuristic::fixed_part), or -1
 };
 
 constexpr OperatorId macro_step(std::size_t i) { return -2 - static_cast<OperatorId>(i); }
@@ -242,7 +242,7 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
     ++stats.evaluated;
     stats.initial_h = h0 == kDeadEnd ? -1 : h0;
     if (h0 == kDeadEnd) return finish(SearchOutcome::Unsolvable);
-    nodes.push_back(Node{0, h0, -1, -1, false, true, h0});
+    nodes.push_back(Node{0, h0, -1, -1, false, true, heuristic.fixed_part()});
     open.push_back({h0, h0, init});
 
     while (!open.empty()) {
@@ -254,9 +254,16 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
       const Word* state = registry.get(top.id);
       if (!node.evaluated) {
         node.evaluated = true;
-        Cost h = heuristic.evaluate(state);
+        // A macro move's successor keeps the fixed part of the state it left: only its walk is new.
+        Cost h;
+        if (node.fixed >= 0) {
+          h = heuristic.evaluate_moved(state, node.fixed);
+          ++stats.walks_only;
+        } else {
+          h = heuristic.evaluate(state);
+          node.fixed = heuristic.fixed_part();
+        }
         ++stats.evaluated;
-        node.own_h = h;
         if (out_of_time()) return finish(SearchOutcome::TimeLimit);
         if (h == kDeadEnd) {
           ++stats.dead_ends;
@@ -285,7 +292,7 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
       if ((stats.expanded & 1023) == 0 && limits.memory_bytes > 0 && resident_bytes() > limits.memory_bytes)
         return finish(SearchOutcome::MemoryLimit);
       const Cost g = node.g;
-      const Cost own_h = node.own_h;
+      const Cost fixed = node.fixed;
       // Copy the parent: inserting successors may move the registry's pool.
       std::copy(state, state + registry.words(), parent.begin());
       applicable.clear();
@@ -311,18 +318,20 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
                          applicable.end());
       const Cost parent_h = node.h;
       // A successor reached at new_g through `step`; `lazy_h` >= 0 queues it unevaluated (a macro).
+      // A macro's successor also inherits the parent's fixed part (`fixed`).
       auto reach = [&](OperatorId step, Cost new_g, Cost lazy_h) {
         ++stats.generated;
         bool is_new = false;
         StateId id = registry.insert(representative(buffer), is_new);
         if (is_new) {
-          Cost h = lazy_h;
+          Cost h = lazy_h, child_fixed = fixed;
           if (lazy_h < 0) {
             h = heuristic.evaluate(registry.get(id));
+            child_fixed = heuristic.fixed_part();
             ++stats.evaluated;
             timed_out = out_of_time();
           }
-          nodes.push_back(Node{new_g, h, top.id, step, false, lazy_h < 0, lazy_h < 0 ? h : -1});
+          nodes.push_back(Node{new_g, h, top.id, step, false, lazy_h < 0, child_fixed});
           if (h == kDeadEnd) {
             ++stats.dead_ends;
             nodes.back().closed = true;
@@ -344,6 +353,13 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
         open.push_back({new_g + known.h, known.h, id});
         std::push_heap(open.begin(), open.end());
       };
+      // The macro moves and their bounds first, while the heuristic still knows this state.
+      bool bounded = false;
+      if (with_macros) {
+        macros.clear();
+        navigation->macros(parent.data(), macros);
+        bounded = !macros.empty() && fixed >= 0 && heuristic.prepare_moved(parent.data(), fixed);
+      }
       for (OperatorId o : applicable) {
         const Operator& op = task.operators[o];
         if (adl) {
@@ -357,9 +373,6 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
         if (timed_out) return finish(SearchOutcome::TimeLimit);
       }
       if (with_macros) {
-        macros.clear();
-        navigation->macros(parent.data(), macros);
-        const bool bounded = !macros.empty() && own_h >= 0 && heuristic.prepare_moved(parent.data(), own_h);
         for (const MacroMove& m : macros) {
           std::copy(parent.begin(), parent.end(), buffer.begin());
           clear(buffer.data(), m.from);
