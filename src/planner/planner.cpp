@@ -91,6 +91,7 @@ PlannerResult solve(const pddl::Domain& domain, const pddl::Problem& problem, co
     auto route = std::make_unique<RouteBound>(task, *navigation, options.heuristic, mutexes ? &*mutexes : nullptr);
     std::vector<Word> init(static_cast<std::size_t>((task.num_facts() + 63) / 64), 0);
     for (FactId f : task.init) set(init.data(), f);
+    route->choose_arrivals(init.data());
     if (route->evaluate(init.data()) >= heuristic->evaluate(init.data())) {
       heuristic = std::move(route);
       result.route_bound = true;

@@ -11,15 +11,21 @@ constexpr std::size_t kMaxLandmarks = 64;
 // Beyond this many places the tour is bounded by the farthest place alone (the exact shortest
 // path through k places takes 2^k * k^2 steps).
 constexpr std::size_t kMaxTourPlaces = 12;
+// Arrivals are tried for at most this many enablers (2^n inner heuristics built on the initial state).
+constexpr std::size_t kMaxArrivalChoices = 3;
 
 bool contains(const std::vector<FactId>& v, FactId f) { return std::find(v.begin(), v.end(), f) != v.end(); }
 
-// Moves, and the achievers of enablers (which add nothing else), are the walk's to count.
-Task without_travel_costs(const Task& task, const Navigation& navigation, const std::vector<FactId>& enablers) {
+// Moves, the achievers of enablers (which add nothing else), and the deleters of the enablers
+// whose arrivals are counted are the walk's to count.
+Task without_travel_costs(const Task& task, const Navigation& navigation, const std::vector<FactId>& enablers,
+                          const std::vector<FactId>& arrivals) {
   Task t = task;
   for (OperatorId o = 0; o < static_cast<OperatorId>(t.operators.size()); ++o) {
     Operator& op = t.operators[o];
-    if (navigation.is_move(o) || (op.add.size() == 1 && contains(enablers, op.add[0]))) op.cost = 0;
+    bool deletes = std::any_of(arrivals.begin(), arrivals.end(),
+                               [&](FactId y) { return contains(op.del, y) && !contains(op.add, y); });
+    if (navigation.is_move(o) || (op.add.size() == 1 && contains(enablers, op.add[0])) || deletes) op.cost = 0;
   }
   t.unit_cost = false;
   return t;
@@ -62,18 +68,14 @@ RouteBound::RouteBound(const Task& task, Navigation& navigation, const std::stri
     : task_(task),
       navigation_(navigation),
       enablers_(find_enablers(task, navigation)),
-      free_moves_(without_travel_costs(task, navigation, [&] {
-        std::vector<FactId> facts;
-        for (const Enabler& e : enablers_) facts.push_back(e.fact);
-        return facts;
-      }())),
-      inner_(make_heuristic(inner, free_moves_)),
+      inner_name_(inner),
       r_(task),
       reach_(r_, task.num_facts()),
       index_(task.num_facts(), -1) {
   // What leaves an enabler false: deleting it without adding it, or needing it false, or needing a
   // fact that never holds with it.
   undoes_.assign(task.operators.size(), 0);
+  needs_false_.assign(task.operators.size(), 0);
   for (std::size_t o = 0; o < task.operators.size(); ++o) {
     const Operator& op = task.operators[o];
     for (std::size_t b = 0; b < enablers_.size(); ++b) {
@@ -82,8 +84,55 @@ RouteBound::RouteBound(const Task& task, Navigation& navigation, const std::stri
       bool undone = contains(op.del, y) || contains(op.pre_neg, y) ||
                     (mutexes && std::any_of(op.pre.begin(), op.pre.end(), [&](FactId p) { return p != y && mutexes->mutex(p, y); }));
       if (undone) undoes_[o] |= std::uint64_t{1} << b;
+      if (contains(op.pre_neg, y) ||
+          (mutexes && std::any_of(op.pre.begin(), op.pre.end(), [&](FactId p) { return p != y && mutexes->mutex(p, y); })))
+        needs_false_[o] |= std::uint64_t{1} << b;
+      if (contains(op.del, y) && !contains(op.add, y)) {
+        enablers_[b].deleters.push_back(static_cast<OperatorId>(o));
+        enablers_[b].arrive_cost = std::min(enablers_[b].arrive_cost, op.cost);
+      }
     }
   }
+  configure(0);
+}
+
+void RouteBound::configure(std::uint64_t arrivals) {
+  arrivals_ = arrivals;
+  std::vector<FactId> enablers, counted;
+  for (std::size_t b = 0; b < enablers_.size(); ++b) {
+    enablers.push_back(enablers_[b].fact);
+    if (arrivals >> b & 1) counted.push_back(enablers_[b].fact);
+  }
+  inner_.reset();
+  free_moves_ = std::make_unique<Task>(without_travel_costs(task_, navigation_, enablers, counted));
+  inner_ = make_heuristic(inner_name_, *free_moves_);
+}
+
+// Arrivals can be counted for enablers whose deleters are disjoint; which of them pays (the inner
+// heuristic loses those deleters' costs) is decided by the estimate of the initial state.
+void RouteBound::choose_arrivals(const Word* init) {
+  std::vector<int> candidates;
+  for (std::size_t b = 0; b < enablers_.size() && candidates.size() < kMaxArrivalChoices; ++b) {
+    if (enablers_[b].deleters.empty() || enablers_[b].arrive_cost == kDeadEnd || enablers_[b].arrive_cost <= 0) continue;
+    bool disjoint = std::all_of(candidates.begin(), candidates.end(), [&](int c) {
+      for (OperatorId o : enablers_[b].deleters)
+        if (contains(enablers_[c].deleters, o)) return false;
+      return true;
+    });
+    if (disjoint) candidates.push_back(static_cast<int>(b));
+  }
+  std::uint64_t best = 0;
+  configure(0);
+  Cost best_h = evaluate(init);
+  for (std::uint64_t subset = 1; subset < (std::uint64_t{1} << candidates.size()); ++subset) {
+    std::uint64_t arrivals = 0;
+    for (std::size_t c = 0; c < candidates.size(); ++c)
+      if (subset >> c & 1) arrivals |= std::uint64_t{1} << candidates[c];
+    configure(arrivals);
+    Cost h = evaluate(init);
+    if (h != kDeadEnd && (best_h == kDeadEnd || h > best_h)) best_h = h, best = arrivals;
+  }
+  configure(best);
 }
 
 Cost RouteBound::enablers_false(int variable, const Word* state) const {
@@ -112,6 +161,7 @@ bool RouteBound::find_landmarks_anew(const Word* state) {
   before_.clear();
   needs_place_.clear();
   left_false_.clear();
+  arrive_false_.clear();
   auto add = [&](FactId f) {
     if (index_[f] >= 0) return index_[f];
     if (landmarks_.size() >= kMaxLandmarks) return -1;
@@ -120,6 +170,7 @@ bool RouteBound::find_landmarks_anew(const Word* state) {
     before_.push_back(0);
     needs_place_.push_back(-1);
     left_false_.push_back(0);
+    arrive_false_.push_back(0);
     return index_[f];
   };
   for (FactId g : task_.goal)
@@ -130,7 +181,7 @@ bool RouteBound::find_landmarks_anew(const Word* state) {
     const FactId fact = landmarks_[i];
     reach_.block(fact);
     int first_achievers = 0;
-    std::uint64_t undone = ~std::uint64_t{0};
+    std::uint64_t undone = ~std::uint64_t{0}, needs_false = ~std::uint64_t{0};
     shared_.clear();
     for (int a = r_.achievers_begin[fact]; a < r_.achievers_begin[fact + 1]; ++a) {
       int o = r_.achievers[a];
@@ -138,6 +189,7 @@ bool RouteBound::find_landmarks_anew(const Word* state) {
       for (int j = r_.pre_begin[o]; j < r_.pre_begin[o + 1] && possible; ++j) possible = reach_.reached(r_.pre[j]);
       if (!possible) continue;
       undone &= o < static_cast<int>(undoes_.size()) ? undoes_[o] : 0;
+      needs_false &= o < static_cast<int>(needs_false_.size()) ? needs_false_[o] : 0;
       const auto& pre = task_.operators[o].pre;
       if (first_achievers++ == 0) {
         shared_ = pre;
@@ -149,6 +201,7 @@ bool RouteBound::find_landmarks_anew(const Word* state) {
     }
     if (first_achievers == 0) return false;  // not even the relaxation reaches it
     left_false_[i] = undone;
+    arrive_false_[i] = needs_false;
     for (FactId f : shared_) {
       // A place shared by every first achiever: the robot stands there when `fact` is first achieved.
       if (navigation_.variable_of(f) >= 0) needs_place_[i] = f;
@@ -170,11 +223,12 @@ bool RouteBound::find_landmarks_anew(const Word* state) {
   return true;
 }
 
-// The walk from place `from` to `to` where leaving `from` first costs `leave` (the enablers).
-Cost RouteBound::step(int variable, int from, int to, Cost leave) {
+// The walk from place `from` to `to` where leaving `from` first costs `leave` (the enablers) and
+// arriving costs `arrive` (the enablers undone again before the visit's landmark).
+Cost RouteBound::step(int variable, int from, int to, Cost leave, Cost arrive) {
   if (from == to) return 0;
   Cost d = navigation_.static_distance(variable, from, to);
-  return d == kDeadEnd ? kDeadEnd : d + leave;
+  return d == kDeadEnd ? kDeadEnd : d + leave + arrive;
 }
 
 // The cheapest walk from `here` (where driving off first costs `start`) through the visits, in an
@@ -191,14 +245,15 @@ Cost RouteBound::shortest_tour(int variable, int here, Cost start, const std::ve
   const std::size_t full = (std::size_t{1} << k) - 1;
   tour_.assign((full + 1) * k, kDeadEnd);
   for (std::size_t j = 0; j < k; ++j)
-    if (visits[j].after == 0) tour_[(std::size_t{1} << j) * k + j] = step(variable, here, visits[j].place, start);
+    if (visits[j].after == 0)
+      tour_[(std::size_t{1} << j) * k + j] = step(variable, here, visits[j].place, start, visits[j].arrive);
   for (std::size_t mask = 1; mask <= full; ++mask)
     for (std::size_t j = 0; j < k; ++j) {
       Cost at = tour_[mask * k + j];
       if (at == kDeadEnd || !(mask >> j & 1)) continue;
       for (std::size_t n = 0; n < k; ++n) {
         if (mask >> n & 1 || (visits[n].after & ~mask) != 0) continue;
-        Cost walk = step(variable, visits[j].place, visits[n].place, visits[j].leave);
+        Cost walk = step(variable, visits[j].place, visits[n].place, visits[j].leave, visits[n].arrive);
         if (walk == kDeadEnd) continue;
         Cost& next = tour_[(mask | std::size_t{1} << n) * k + n];
         next = std::min(next, at + walk);
@@ -223,10 +278,13 @@ bool RouteBound::collect_visits(const Word* state, int v, bool after_move, std::
     } else if (after_move && place) {
       continue;  // the route to the new place may have passed there
     } else if (needs_place_[i] >= 0 && navigation_.variable_of(needs_place_[i]) == v) {
-      Cost leave = 0;
-      for (std::size_t b = 0; b < enablers_.size(); ++b)
-        if ((left_false_[i] >> b & 1) && enablers_[b].variable == v) leave += enablers_[b].cost;
-      visits.push_back({navigation_.place_of(needs_place_[i]), 0, false, leave});
+      Cost leave = 0, arrive = 0;
+      for (std::size_t b = 0; b < enablers_.size(); ++b) {
+        if (enablers_[b].variable != v) continue;
+        if (left_false_[i] >> b & 1) leave += enablers_[b].cost;
+        if ((arrivals_ >> b & 1) && (arrive_false_[i] >> b & 1)) arrive += enablers_[b].arrive_cost;
+      }
+      visits.push_back({navigation_.place_of(needs_place_[i]), 0, false, leave, arrive});
     } else {
       continue;
     }
@@ -334,7 +392,7 @@ void RouteBound::prepare_tours(int variable, Tours& t) {
         if (mask >> n & 1 || (t.visits[n].after & ~mask) != 0) continue;
         Cost on = t.rest[(mask | std::size_t{1} << n) * k + n];
         if (on == kDeadEnd) continue;
-        Cost walk = step(variable, t.visits[j].place, t.visits[n].place, t.visits[j].leave);
+        Cost walk = step(variable, t.visits[j].place, t.visits[n].place, t.visits[j].leave, t.visits[n].arrive);
         if (walk != kDeadEnd) best = std::min(best, walk + on);
       }
       t.rest[mask * k + j] = best;
@@ -352,7 +410,7 @@ Cost RouteBound::moved(int variable, int place) {
   } else {
     for (std::size_t j = 0; j < k; ++j) {
       if (t.visits[j].after != 0) continue;
-      Cost first = step(variable, place, t.visits[j].place, t.start);
+      Cost first = step(variable, place, t.visits[j].place, t.start, t.visits[j].arrive);
       Cost on = t.rest[(std::size_t{1} << j) * k + j];
       if (first != kDeadEnd && on != kDeadEnd) tour = std::min(tour, first + on);
     }

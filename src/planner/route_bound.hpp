@@ -16,6 +16,12 @@
 // one of that fact's achievers comes between (the arm back in its transport pose). Such an
 // enabler is counted by the walk, at its cheapest achiever's cost, when its achievers add nothing
 // else; those achievers then cost nothing to the inner heuristic, as moves do.
+//
+// And likewise on arriving: the drive there leaves every enabler true, so where all the ways to
+// achieve a visit's landmark need an enabler false (the arm out of its transport pose to grasp),
+// one of its deleters comes between the drive and the visit. Those deleters then cost nothing to
+// the inner heuristic, which can lose more than the walk gains: the enablers whose arrivals count
+// are chosen by the estimate of the initial state.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -36,6 +42,8 @@ class RouteBound final : public Heuristic {
   RouteBound(const Task& task, Navigation& navigation, const std::string& inner, const Mutexes* mutexes = nullptr);
 
   Cost evaluate(const Word* state) override;
+  // Decides whose arrivals the walk counts by the estimates of `init` (see the top).
+  void choose_arrivals(const Word* init);
   // A macro move's state: the fixed part of the state it leaves (the inner estimate), plus the walk through that state's visits from the new place. Every plan from the new state,
   // after the route there, is a plan from the old one, and the route achieves no landmark but
   // places; so the old visits and orderings bind it, except those a place landmark of the moved
@@ -53,6 +61,7 @@ class RouteBound final : public Heuristic {
     std::uint64_t after;  // the visits (bits) that come before this one
     bool last;            // a goal place: the walk ends there
     Cost leave = 0;       // the enablers to restore before driving on from here
+    Cost arrive = 0;      // the enablers to undo between driving here and the visit's landmark
   };
   struct Enabler;
   static std::vector<Enabler> find_enablers(const Task& task, const Navigation& navigation);
@@ -61,7 +70,8 @@ class RouteBound final : public Heuristic {
   bool find_landmarks_anew(const Word* state);
   Cost walk(const Word* state, int variable);
   Cost shortest_tour(int variable, int here, Cost start, const std::vector<Visit>& visits);
-  Cost step(int variable, int from, int to, Cost leave);
+  Cost step(int variable, int from, int to, Cost leave, Cost arrive);
+  void configure(std::uint64_t arrivals);
   // The enablers of `variable` false in `state`: what the first drive from there costs more.
   Cost enablers_false(int variable, const Word* state) const;
   // The visits of `variable` in the state find_landmarks() last looked at; `after_move`: those
@@ -83,11 +93,17 @@ class RouteBound final : public Heuristic {
     FactId fact;
     int variable;
     Cost cost;  // its cheapest achiever's
+    std::vector<OperatorId> deleters = {};  // what deletes it (and does not add it)
+    Cost arrive_cost = kDeadEnd;            // the cheapest of them
   };
   std::vector<Enabler> enablers_;   // at most 64, each fact once
   std::vector<std::uint64_t> undoes_;  // per operator: the enablers (bits) it leaves false
   std::vector<std::uint64_t> left_false_;  // per landmark: the enablers all its first achievers leave false
-  Task free_moves_;                 // the task with moves at no cost, for the inner heuristic
+  std::vector<std::uint64_t> needs_false_;  // per operator: the enablers false wherever it applies
+  std::vector<std::uint64_t> arrive_false_;  // per landmark: the enablers false wherever a first achiever applies
+  std::uint64_t arrivals_ = 0;      // the enablers whose arrivals the walk counts
+  std::string inner_name_;
+  std::unique_ptr<Task> free_moves_;  // the task without the walk's costs, for the inner heuristic
   std::unique_ptr<Heuristic> inner_;
   RelaxedTask r_;
   BlockedReach reach_;              // the state's exploration, and without each landmark's achievers
