@@ -2,9 +2,11 @@
 
 #include "common/files.hpp"
 #include "planner/ground.hpp"
+#include "planner/mutex.hpp"
 #include "planner/navigation.hpp"
 #include "planner/planner.hpp"
 #include "planner/reachability.hpp"
+#include "planner/route_bound.hpp"
 #include "planner/validate.hpp"
 #include "tasks.hpp"
 
@@ -110,6 +112,113 @@ TEST(Navigation, KeepsPlansOptimalAndValidOnGrids) {
       EXPECT_TRUE(v.valid) << name << ": " << v.message;
       EXPECT_EQ(v.cost, compressed.cost) << name;
     }
+  }
+}
+
+// Items can be put down anywhere (a scene `floor` at every waypoint) and grasped again: every
+// drive ends where something can happen, and the optimal plans use that (an item chosen from the
+// floor scene the arm already faces).
+TEST(Navigation, KeepsPlansOptimalWhereItemsCanBePutDownAnywhere) {
+  const std::vector<std::pair<std::string, fixtures::PddlPair>> grids = {
+      {"3x3, one item", sam_grid(3, 3, {{{2, 0}, {0, 2}}}, true)},
+      {"4x3, two items", sam_grid(4, 3, {{{3, 0}, {0, 2}}, {{1, 2}, {3, 2}}}, true)},
+      {"4x4, two items crossing", sam_grid(4, 4, {{{3, 3}, {0, 1}}, {{0, 3}, {3, 0}}}, true)},
+  };
+  for (const auto& [name, p] : grids) {
+    for (const std::string heuristic : {"lmcut", "hmax"}) {
+      PlannerResult full = solve_with(p, heuristic, false);
+      PlannerResult compressed = solve_with(p, heuristic, true);
+      ASSERT_EQ(full.outcome, SearchOutcome::PlanFound) << name;
+      ASSERT_EQ(compressed.outcome, SearchOutcome::PlanFound) << name;
+      EXPECT_EQ(compressed.cost, full.cost) << name << ", " << heuristic;
+      EXPECT_TRUE(compressed.route_bound) << name;
+      EXPECT_LT(compressed.search.expanded, full.search.expanded) << name << ", " << heuristic;
+      Validation v = validate(p.domain, p.problem, compressed.plan);
+      EXPECT_TRUE(v.valid) << name << ": " << v.message;
+      EXPECT_EQ(v.cost, compressed.cost) << name;
+    }
+  }
+}
+
+// Facing the floor scene is possible at every waypoint, the same operator but for the place: it
+// makes no place a target, so from the start (the arm in its transport pose) the robot drives
+// only to where the items lie.
+TEST(Navigation, AnOperatorTheSameAtEveryPlaceMakesNoTarget) {
+  auto p = sam_grid(4, 4, {{{3, 3}, {0, 1}}, {{0, 3}, {3, 0}}}, true);
+  Task task = ground(p.domain, p.problem);
+  Navigation nav(task);
+  ASSERT_EQ(nav.variables(), 1);
+  std::vector<Word> init(static_cast<std::size_t>((task.num_facts() + 63) / 64), 0);
+  for (FactId f : task.init) set(init.data(), f);
+  auto fact = [&](const std::string& name) {
+    auto it = std::find(task.facts.begin(), task.facts.end(), name);
+    EXPECT_NE(it, task.facts.end()) << name;
+    return static_cast<FactId>(it - task.facts.begin());
+  };
+  clear(init.data(), fact("(arm-pose ptrest rotrest)"));
+  set(init.data(), fact("(arm-pose ptrt rotrt)"));
+  std::vector<MacroMove> macros;
+  nav.macros(init.data(), macros);
+  std::vector<std::string> targets;
+  for (const MacroMove& m : macros) targets.push_back(task.facts[m.to]);
+  std::sort(targets.begin(), targets.end());
+  EXPECT_EQ(targets, (std::vector<std::string>{"(mobile-base w0-3 abm)", "(mobile-base w3-3 abm)"}));
+}
+
+// The route bound, and its bounds for the states macro moves reach, never exceed the cost still
+// to go along an optimal plan (found without compression).
+TEST(RouteBound, NeverOverestimatesAlongAnOptimalPlan) {
+  const std::vector<std::pair<std::string, fixtures::PddlPair>> grids = {
+      {"4x3, two items, anywhere", sam_grid(4, 3, {{{3, 0}, {0, 2}}, {{1, 2}, {3, 2}}}, true)},
+      {"4x4, two items crossing, anywhere", sam_grid(4, 4, {{{3, 3}, {0, 1}}, {{0, 3}, {3, 0}}}, true)},
+      {"4x4, two items crossing", sam_grid(4, 4, {{{3, 3}, {0, 1}}, {{0, 3}, {3, 0}}})},
+  };
+  for (const auto& [name, p] : grids) {
+    PlannerResult optimal = solve_with(p, "lmcut", false);
+    ASSERT_EQ(optimal.outcome, SearchOutcome::PlanFound) << name;
+    Task task = ground(p.domain, p.problem);
+    auto mutexes = Mutexes::compute(task);
+    ASSERT_TRUE(mutexes.has_value());
+    Navigation nav(task);
+    ASSERT_EQ(nav.variables(), 1) << name;
+    RouteBound bound(task, nav, "lmcut", &*mutexes);
+    const int words = (task.num_facts() + 63) / 64;
+    std::vector<Word> state(static_cast<std::size_t>(words), 0);
+    for (FactId f : task.init) set(state.data(), f);
+    bound.choose_arrivals(state.data());
+    // The plan's states and operators on the ground task.
+    std::vector<std::vector<Word>> states{state};
+    std::vector<OperatorId> ops;
+    for (const auto& step : optimal.plan.steps) {
+      std::string wanted = step.action;
+      for (const auto& a : step.args) wanted += " " + a;
+      OperatorId found = -1;
+      for (OperatorId o = 0; o < static_cast<OperatorId>(task.operators.size()) && found < 0; ++o)
+        if (task.operators[o].name() == wanted) found = o;
+      ASSERT_GE(found, 0) << name << ": " << wanted;
+      for (FactId f : task.operators[found].del) clear(state.data(), f);
+      for (FactId f : task.operators[found].add) set(state.data(), f);
+      states.push_back(state);
+      ops.push_back(found);
+    }
+    std::vector<Cost> to_go(states.size(), 0);
+    for (std::size_t i = ops.size(); i-- > 0;) to_go[i] = to_go[i + 1] + task.operators[ops[i]].cost;
+    int runs = 0;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      Cost h = bound.evaluate(states[i].data());
+      EXPECT_LE(h, to_go[i]) << name << ", state " << i;
+      Cost fixed = bound.fixed_part();
+      if (i == ops.size() || !nav.is_move(ops[i]) || (i > 0 && nav.is_move(ops[i - 1]))) continue;
+      // A maximal run of moves from state i to state j.
+      std::size_t j = i;
+      while (j < ops.size() && nav.is_move(ops[j])) ++j;
+      ++runs;
+      ASSERT_TRUE(bound.prepare_moved(states[i].data(), fixed)) << name;
+      int place = nav.current_place(0, states[j].data());
+      EXPECT_LE(bound.moved(0, place), to_go[j]) << name << ", run " << i << " to " << j;
+      EXPECT_LE(bound.evaluate_moved(states[j].data(), fixed), to_go[j]) << name << ", run " << i << " to " << j;
+    }
+    EXPECT_GE(runs, 3) << name;
   }
 }
 

@@ -91,8 +91,9 @@ struct Carry {
 };
 
 // A SAM problem on a W x H grid, as bench/planner/sam_grid.py writes it: the robot in a corner,
-// each item on a scene of its own at `from`, to be carried to `to`.
-inline PddlPair sam_grid(int w, int h, const std::vector<Carry>& items) {
+// each item on a scene of its own at `from`, to be carried to `to`. `drop_anywhere`: a scene
+// `floor` at every waypoint as well, where any item can be put down and grasped again.
+inline PddlPair sam_grid(int w, int h, const std::vector<Carry>& items, bool drop_anywhere = false) {
   auto wp = [](Cell c) { return "w" + std::to_string(c.x) + "-" + std::to_string(c.y); };
   std::string points, poses = "ptrest ptrt ptrd", rots = "rotrest rotrt rotrd", scenes, names;
   std::string init = "(mobile-base w0-0 abm) (arm-pose ptrest rotrest) (not-clamp-open) (arm-transport ptrt rotrt) "
@@ -101,6 +102,7 @@ inline PddlPair sam_grid(int w, int h, const std::vector<Carry>& items) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       points += " " + wp({x, y});
+      if (drop_anywhere) init += " (scene-at floor " + wp({x, y}) + ")";
       for (Cell n : {Cell{x + 1, y}, Cell{x, y + 1}})
         if (n.x < w && n.y < h)
           for (auto [p, q] : {std::pair{wp({x, y}), wp(n)}, std::pair{wp(n), wp({x, y})}})
@@ -117,6 +119,13 @@ inline PddlPair sam_grid(int w, int h, const std::vector<Carry>& items) {
             ") (usr-selected-zone " + s + " " + o + ") (scene-at " + s + " " + wp(items[i].from) + ") (in-scene " + o +
             " " + s + ")";
     goal += " (position " + o + " " + wp(items[i].to) + ")";
+    if (drop_anywhere) init += " (usr-selected-zone floor " + o + ")";
+  }
+  if (drop_anywhere) {
+    poses += " ptsf";
+    rots += " rotsf";
+    scenes += " floor";
+    init += " (approach-x-y-z floor ptsf) (approach-rx-ry-rz floor rotsf)";
   }
   std::string problem = "(define (problem grid) (:domain sam) (:objects" + points + " - point2D " + poses +
                         " - point3D " + rots + " - rotation3D abm - angle" + scenes + " - scene" + names +
