@@ -46,6 +46,9 @@ class Navigation {
   int places(int variable) const { return static_cast<int>(variables_[variable].places.size()); }
   // A move of a navigation variable: the search replaces these by macro moves.
   bool is_move(OperatorId o) const { return move_of_[o] >= 0; }
+  // The operators of `variable` that are the same at every place but for the place: per family,
+  // its operator at each place index.
+  const std::vector<std::vector<OperatorId>>& families(int variable) const { return variables_[variable].everywhere; }
   // The variable whose move `o` is, or -1.
   int move_variable(OperatorId o) const { return move_of_[o]; }
   // The variable a fact is a place of, or -1, and its index among the variable's places.

@@ -27,6 +27,27 @@ Task without_travel_costs(const Task& task, const Navigation& navigation, const 
                                [&](FactId y) { return contains(op.del, y) && !contains(op.add, y); });
     if (navigation.is_move(o) || (op.add.size() == 1 && contains(enablers, op.add[0])) || deletes) op.cost = 0;
   }
+  // A family of operators the same at every place but for the place (navigation.hpp) becomes one
+  // that needs no place: it does what each of them does, at their cost, with less, so the task
+  // stays a relaxation of the one before (and the relaxed heuristics see no difference, the
+  // place where the robot stands costing nothing), but the inner heuristic has far fewer
+  // operators to go through.
+  std::vector<char> dropped(t.operators.size(), 0);
+  for (int v = 0; v < navigation.variables(); ++v)
+    for (const auto& family : navigation.families(v)) {
+      if (std::any_of(family.begin(), family.end(), [&](OperatorId o) { return dropped[o] != 0; })) continue;
+      Operator& kept = t.operators[family[0]];
+      kept.pre.erase(std::remove_if(kept.pre.begin(), kept.pre.end(), [&](FactId f) { return navigation.variable_of(f) == v; }),
+                     kept.pre.end());
+      for (std::size_t i = 1; i < family.size(); ++i) dropped[family[i]] = 1;
+    }
+  std::size_t next = 0;
+  for (std::size_t o = 0; o < t.operators.size(); ++o)
+    if (!dropped[o]) {
+      if (next != o) t.operators[next] = std::move(t.operators[o]);
+      ++next;
+    }
+  t.operators.resize(next);
   t.unit_cost = false;
   return t;
 }
