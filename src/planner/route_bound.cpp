@@ -15,6 +15,7 @@ constexpr std::size_t kMaxTourPlaces = 12;
 constexpr std::size_t kMaxArrivalChoices = 3;
 
 bool contains(const std::vector<FactId>& v, FactId f) { return std::find(v.begin(), v.end(), f) != v.end(); }
+void collapse_families(Task& t, const Navigation& navigation);
 
 // Moves, the achievers of enablers (which add nothing else), and the deleters of the enablers
 // whose arrivals are counted are the walk's to count.
@@ -27,11 +28,16 @@ Task without_travel_costs(const Task& task, const Navigation& navigation, const 
                                [&](FactId y) { return contains(op.del, y) && !contains(op.add, y); });
     if (navigation.is_move(o) || (op.add.size() == 1 && contains(enablers, op.add[0])) || deletes) op.cost = 0;
   }
-  // A family of operators the same at every place but for the place (navigation.hpp) becomes one
-  // that needs no place: it does what each of them does, at their cost, with less, so the task
-  // stays a relaxation of the one before (and the relaxed heuristics see no difference, the
-  // place where the robot stands costing nothing), but the inner heuristic has far fewer
-  // operators to go through.
+  collapse_families(t, navigation);
+  t.unit_cost = false;
+  return t;
+}
+
+// A family of operators the same at every place but for the place (navigation.hpp) becomes one
+// that needs no place: it does what each of them does, at their cost, with less, so the task stays
+// a relaxation of the one before (and relaxed explorations see no difference, the place where the
+// robot stands being reached at once), with far fewer operators to go through.
+void collapse_families(Task& t, const Navigation& navigation) {
   std::vector<char> dropped(t.operators.size(), 0);
   for (int v = 0; v < navigation.variables(); ++v)
     for (const auto& family : navigation.families(v)) {
@@ -48,7 +54,11 @@ Task without_travel_costs(const Task& task, const Navigation& navigation, const 
       ++next;
     }
   t.operators.resize(next);
-  t.unit_cost = false;
+}
+
+Task with_families_collapsed(const Task& task, const Navigation& navigation) {
+  Task t = task;
+  collapse_families(t, navigation);
   return t;
 }
 
@@ -90,15 +100,17 @@ RouteBound::RouteBound(const Task& task, Navigation& navigation, const std::stri
       navigation_(navigation),
       enablers_(find_enablers(task, navigation)),
       inner_name_(inner),
-      r_(task),
+      landmark_task_(with_families_collapsed(task, navigation)),
+      r_(landmark_task_),
       reach_(r_, task.num_facts()),
       index_(task.num_facts(), -1) {
   // What leaves an enabler false: deleting it without adding it, or needing it false, or needing a
   // fact that never holds with it.
-  undoes_.assign(task.operators.size(), 0);
-  needs_false_.assign(task.operators.size(), 0);
-  for (std::size_t o = 0; o < task.operators.size(); ++o) {
-    const Operator& op = task.operators[o];
+  const auto& ops = landmark_task_.operators;
+  undoes_.assign(ops.size(), 0);
+  needs_false_.assign(ops.size(), 0);
+  for (std::size_t o = 0; o < ops.size(); ++o) {
+    const Operator& op = ops[o];
     for (std::size_t b = 0; b < enablers_.size(); ++b) {
       FactId y = enablers_[b].fact;
       if (contains(op.add, y)) continue;
@@ -211,7 +223,7 @@ bool RouteBound::find_landmarks_anew(const Word* state) {
       if (!possible) continue;
       undone &= o < static_cast<int>(undoes_.size()) ? undoes_[o] : 0;
       needs_false &= o < static_cast<int>(needs_false_.size()) ? needs_false_[o] : 0;
-      const auto& pre = task_.operators[o].pre;
+      const auto& pre = landmark_task_.operators[o].pre;
       if (first_achievers++ == 0) {
         shared_ = pre;
       } else {

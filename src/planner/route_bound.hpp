@@ -93,7 +93,7 @@ class RouteBound final : public Heuristic {
     FactId fact;
     int variable;
     Cost cost;  // its cheapest achiever's
-    std::vector<OperatorId> deleters = {};  // what deletes it (and does not add it)
+    std::vector<OperatorId> deleters = {};  // what deletes it (and does not add it), in landmark_task_
     Cost arrive_cost = kDeadEnd;            // the cheapest of them
   };
   std::vector<Enabler> enablers_;   // at most 64, each fact once
@@ -105,7 +105,8 @@ class RouteBound final : public Heuristic {
   std::string inner_name_;
   std::unique_ptr<Task> free_moves_;  // the task without the walk's costs, for the inner heuristic
   std::unique_ptr<Heuristic> inner_;
-  RelaxedTask r_;
+  Task landmark_task_;              // the task with each family of copies as one (route_bound.cpp)
+  RelaxedTask r_;                   // of landmark_task_
   BlockedReach reach_;              // the state's exploration, and without each landmark's achievers
   std::vector<int> index_;          // fact -> its index in landmarks_, or -1
   std::vector<int> landmarks_;
