@@ -308,7 +308,7 @@ void Navigation::macros(const Word* state, std::vector<MacroMove>& out) {
           ++probes;
         }
         trial_.assign(v.trial_facts.begin() + need.trial_begin, v.trial_facts.begin() + need.trial_end);
-        if (!probe_.goal_reached_with(trial_)) continue;
+        if (!probe_.goal_reached_with(trial_, &removed_sets_[need.removed])) continue;
       }
       target_[need.place] = 1;
       any = true;

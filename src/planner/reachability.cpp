@@ -6,12 +6,13 @@ namespace midas::planner {
 
 RelaxedReachability::RelaxedReachability(const Task& task)
     : r_(task), task_facts_(task.num_facts()), reached_(r_.num_facts, 0), excluded_(r_.num_facts, 0),
-      unsatisfied_(r_.num_operators(), 0) {}
+      unsatisfied_(r_.num_operators(), 0), wanted_(r_.num_facts, 0) {}
 
 void RelaxedReachability::reach(int f, bool trial) {
   if (reached_[f]) return;
   reached_[f] = 1;
   if (trial) reached_log_.push_back(f);
+  if (wanted_[f]) --wanted_left_;
   queue_.push_back(f);
 }
 
@@ -27,7 +28,7 @@ void RelaxedReachability::propagate(bool trial) {
       ++work_;
       if (--unsatisfied_[o] != 0) continue;
       for (int j = r_.eff_begin[o]; j < r_.eff_begin[o + 1]; ++j) reach(r_.eff[j], trial);
-      if (trial && reached_[r_.goal]) {
+      if (trial && (reached_[r_.goal] || wanted_left_ == 0)) {
         queue_.clear();
         return;
       }
@@ -47,13 +48,22 @@ void RelaxedReachability::reset(const Word* state, const std::vector<char>& also
   propagate(false);
 }
 
-bool RelaxedReachability::goal_reached_with(const std::vector<FactId>& facts) {
+bool RelaxedReachability::goal_reached_with(const std::vector<FactId>& facts, const std::vector<FactId>* removed) {
   if (goal_reached()) return true;
   reached_log_.clear();
   decremented_log_.clear();
+  wanted_left_ = -1;  // never 0 without `removed`
+  if (removed) {
+    wanted_left_ = 0;
+    for (FactId f : *removed)
+      if (!reached_[f] && !wanted_[f]) wanted_[f] = 1, ++wanted_left_;
+    if (wanted_left_ == 0) return true;
+  }
   for (FactId f : facts) reach(f, true);
   propagate(true);
-  bool reached = goal_reached();
+  bool reached = goal_reached() || wanted_left_ == 0;
+  if (removed)
+    for (FactId f : *removed) wanted_[f] = 0;
   for (int f : reached_log_) reached_[f] = 0;
   for (int o : decremented_log_) ++unsatisfied_[o];
   return reached;

@@ -19,7 +19,10 @@ class RelaxedReachability {
   void reset(const Word* state, const std::vector<char>& also, const std::vector<FactId>& removed);
   bool goal_reached() const { return reached_[r_.goal] != 0; }
   // Whether the goal is reached once `facts` hold too; the state of the probe is left as it was.
-  bool goal_reached_with(const std::vector<FactId>& facts);
+  // With `removed` (those of reset()), also yes as soon as all of them are reached again: the
+  // exploration then covers the state's own, so where that reaches the goal this one does (and
+  // where it does not, a yes costs a target, never a plan).
+  bool goal_reached_with(const std::vector<FactId>& facts, const std::vector<FactId>* removed = nullptr);
   // The preconditions counted down so far, in all explorations and trials: the work done. One
   // whole exploration counts at most exploration_size().
   std::size_t work() const { return work_; }
@@ -35,6 +38,8 @@ class RelaxedReachability {
   std::vector<int> unsatisfied_;
   std::vector<int> queue_, reached_log_, decremented_log_;
   std::size_t work_ = 0;
+  std::vector<char> wanted_;  // per fact: a removed fact not reached yet, in a trial
+  int wanted_left_ = 0;
 };
 
 }  // namespace midas::planner
