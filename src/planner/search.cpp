@@ -324,7 +324,11 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
         bool is_new = false;
         StateId id = registry.insert(representative(buffer), is_new);
         if (is_new) {
-          Cost h = lazy_h, child_fixed = fixed;
+          // The fixed part holds for the state the macro reached; under symmetry the state stored
+          // may be its image, for which a cost partitioning that symmetry does not preserve could
+          // say more: then it is evaluated anew.
+          bool permuted = symmetry && !std::equal(buffer.begin(), buffer.end(), canonical.begin());
+          Cost h = lazy_h, child_fixed = permuted ? -1 : fixed;
           if (lazy_h < 0) {
             h = heuristic.evaluate(registry.get(id));
             child_fixed = heuristic.fixed_part();
