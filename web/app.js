@@ -147,7 +147,9 @@ function chooseItem(name) {
 
 function chooseGoal(goal) {
   view.choice.goal = goal;
-  $("confirm-text").textContent = goal.label.replace(/\bit\b/, "the " + itemLabel(goal.item)) + "?";
+  // The package's own sentence when it has one, else the label with "it" named.
+  $("confirm-text").textContent = (goal.confirm ||
+    goal.label.replace(/\bit\b/, "the " + itemLabel(goal.item))) + "?";
   showStep("confirm");
 }
 
@@ -217,6 +219,27 @@ function drawPlan() {
     body.append(tr);
   }
   markPlan();
+}
+
+// The plans this mission left behind (after a replan), each with why, from GET /api/plans.
+async function loadPlans() {
+  const r = await api("/api/plans");
+  const box = $("plans-history");
+  box.replaceChildren();
+  const earlier = r.status === 200 ? r.body.plans.slice(0, -1) : [];
+  $("earlier-plans").hidden = earlier.length === 0;
+  earlier.forEach((entry, i) => {
+    const next = r.body.plans[i + 1];
+    const p = entry.plan;
+    const li = el("li", { "data-attempt": String(entry.attempt) });
+    li.append(el("p", {}, `Plan ${i + 1}: ${p.steps.length} steps, cost ${p.cost}, from ${entry.time_s.toFixed(1)} s; ` +
+      `left for: ${next.reason}`));
+    if (next.told) li.append(el("p", { class: "told" }, "The person was told: " + next.told));
+    const steps = el("ol", { start: "0" });
+    for (const s of p.steps) steps.append(el("li", {}, `${s.action} ${s.args.join(" ")}`));
+    li.append(steps);
+    box.append(li);
+  });
 }
 
 // The server says which plan step each state carries out (a later stage of a step, or a step
@@ -580,6 +603,7 @@ async function refreshAll() {
   }
   drawPlan();
   if (status.status === 200) applyStatus(status.body);
+  await loadPlans();
   await loadTrace();
   drawMap();
   return status.status === 200 ? status.body.event_id : 0;
@@ -604,7 +628,9 @@ function listen(after) {
     view.scenario = d.scenario;
     view.step = null;
     view.stepsEntered = new Set();  // a new plan (or a replan): its table starts afresh
+    if (d.told) $("doing").textContent = d.told;
     drawPlan();
+    loadPlans();
     refreshStatus();
     drawMap();
   });

@@ -76,7 +76,7 @@ failed:
   on_entry:
     - CommandArmStop()
     - CommandBaseStop()
-    - DisplayMessage(Message="The task failed; the robot has stopped", Type=$HIGH)
+    - 'DisplayMessage(Message="I have stopped: this plan did not work", Type=$HIGH)'
     - DisplayAgentStatus(Brief=false)
 
 operators:
@@ -190,7 +190,7 @@ operators:
       - CommandGripperOpen(GripperAction=SOPEN_GRIPPER_FULL)
     completion_event: Manus_ArmCommandFulfilled
     on_completion:
-      - DisplayMessage(Message="Object ?o dropped. Please click on Arm Drop", Type=$HIGH)
+      - DisplayMessage(Message="I have put the ?o down here", Type=$HIGH)
     failure_events: Manus_ArmCommandFailed
     timeout: 20
 

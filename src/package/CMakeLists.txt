@@ -1,3 +1,3 @@
 midas_add_library(package
-  SOURCES requests.cpp robot_package.cpp typed_problem.cpp words.cpp
+  SOURCES requests.cpp understand.cpp person_text.cpp robot_package.cpp typed_problem.cpp words.cpp
   DEPS midas::robot midas::translate midas::world midas::pddl midas::exec midas::common)

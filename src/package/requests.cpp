@@ -6,71 +6,17 @@
 #include <set>
 
 #include "common/yaml_reader.hpp"
+#include "package/request_text.hpp"
 
 namespace midas::package {
 namespace {
 
-std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
-  return out;
-}
-
-bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
-
-struct Word {
-  std::string text;  // lower case
-  std::size_t at;    // offset in the request
-};
-
-std::vector<Word> words_of(std::string_view s) {
-  std::vector<Word> out;
-  std::size_t i = 0;
-  while (i < s.size()) {
-    while (i < s.size() && is_space(s[i])) ++i;
-    std::size_t start = i;
-    while (i < s.size() && !is_space(s[i])) ++i;
-    if (i > start) out.push_back(Word{lower(s.substr(start, i - start)), start});
-  }
-  // "me." or "shelf!" end a sentence: the punctuation is not part of the name.
-  if (!out.empty()) {
-    std::string& last = out.back().text;
-    while (!last.empty() && (last.back() == '.' || last.back() == '!')) last.pop_back();
-    if (last.empty()) out.pop_back();
-  }
-  return out;
-}
-
-[[noreturn]] void goal_error(std::size_t offset, std::string message) {
-  throw InputError(Diagnostic{SourceLocation{"goal", 1, static_cast<int>(offset) + 1}, std::move(message)});
-}
-
-std::string problem_name(std::string_view request) {
-  std::string out;
-  for (char c : lower(request)) {
-    bool ok = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9');
-    if (ok) out += c;
-    else if (!out.empty() && out.back() != '-') out += '-';
-    if (out.size() >= 60) break;
-  }
-  while (!out.empty() && out.back() == '-') out.pop_back();
-  if (out.empty() || !(out[0] >= 'a' && out[0] <= 'z')) out = "request" + std::string(out.empty() ? "" : "-") + out;
-  return out;
-}
-
-void check_pddl_goal(std::string_view s) {
-  int depth = 0;
-  bool any = false;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == ';') goal_error(i, "a PDDL goal given as a request cannot hold a comment");
-    if (s[i] == '(') ++depth, any = true;
-    if (s[i] == ')' && --depth < 0) goal_error(i, "this ')' closes nothing");
-    if (depth == 0 && any && !is_space(s[i]) && s[i] != ')') goal_error(i, "text after the end of the PDDL goal");
-  }
-  if (depth > 0) goal_error(s.size(), "the PDDL goal is missing " + std::to_string(depth) + " ')'");
-}
+using text::goal_error;
+using text::is_space;
+using text::lower;
+using text::quoted;
+using text::Word;
+using text::words_of;
 
 // The {slot}s of a text, in order; nullopt at the offset of an unclosed or empty brace.
 struct Braces {
@@ -109,7 +55,8 @@ class RequestsReader {
       yaml_.report(root, "a requests file is a YAML mapping with 'slots' and 'requests'");
       yaml_.finish();
     }
-    yaml_.keys(root, {"slots", "requests"}, "the requests file");
+    yaml_.keys(root, {"slots", "understand", "requests"}, "the requests file");
+    if (const YAML::Node u = root["understand"]; yaml_.mapping(u, "understand")) r.language = language(u);
     if (yaml_.mapping(root["slots"], "slots"))
       for (auto it = root["slots"].begin(); it != root["slots"].end(); ++it) {
         std::string slot = it->first.Scalar();
@@ -135,11 +82,12 @@ class RequestsReader {
       yaml_.report(n, "a request is a mapping with name, summary, phrases and goal");
       return;
     }
-    yaml_.keys(n, {"name", "summary", "phrases", "goal"}, "a request");
+    yaml_.keys(n, {"name", "summary", "confirm", "phrases", "goal"}, "a request");
     RequestTemplate t;
     t.where = yaml_.at(n);
     t.name = yaml_.text(n["name"], "name").value_or("");
     t.summary = yaml_.text(n["summary"], "summary").value_or("");
+    t.confirm = yaml_.text(n["confirm"], "confirm").value_or("");
     t.goal = yaml_.text(n["goal"], "goal").value_or("");
     t.goal_where = yaml_.at(n["goal"]);
     if (t.name.empty()) yaml_.report(n, "a request without a name");
@@ -180,61 +128,70 @@ class RequestsReader {
     for (const auto& [slot, at] : g.slots)
       if (!filled.count(slot) && !kHomeValues.count(slot))
         yaml_.report(shifted(t.goal_where, at), "{" + slot + "} in the goal is filled by no phrase and is no value of the home (person)");
+    for (const char* key : {"summary", "confirm"}) {
+      const YAML::Node said = n[key];
+      if (!said || !said.IsScalar()) continue;
+      Braces sb = braces(said.Scalar());
+      if (sb.broken) yaml_.report(said, std::string("an unclosed or empty '{' in the ") + key);
+      for (const auto& [slot, at] : sb.slots)
+        if (!filled.count(slot))
+          yaml_.report(said, "{" + slot + "} in the " + key + " is filled by no phrase of the request");
+    }
     r.requests.push_back(std::move(t));
+  }
+
+  // A list of entries, each one word or several ("could you"), lower case.
+  std::vector<std::vector<std::string>> entries(const YAML::Node& n, const std::string& what) {
+    std::vector<std::vector<std::string>> out;
+    for (const YAML::Node& e : yaml_.scalars(n, what)) {
+      std::vector<std::string> ws;
+      for (const Word& w : words_of(e.Scalar())) ws.push_back(w.text);
+      if (ws.empty()) yaml_.report(e, "an empty entry in " + what);
+      else out.push_back(std::move(ws));
+    }
+    return out;
+  }
+
+  Language language(const YAML::Node& u) {
+    yaml_.keys(u, {"polite", "ignore", "synonyms", "plurals", "names"}, "understand");
+    Language l;
+    l.polite = entries(u["polite"], "polite");
+    for (auto& e : entries(u["ignore"], "ignore")) {
+      if (e.size() > 1) yaml_.report(u["ignore"], "an ignored word is one word: '" + e.front() + " ...'");
+      l.ignored.insert(e.front());
+    }
+    if (const YAML::Node syn = u["synonyms"]; yaml_.mapping(syn, "synonyms"))
+      for (auto it = syn.begin(); it != syn.end(); ++it) {
+        std::vector<std::string> as;
+        for (const Word& w : words_of(it->first.Scalar())) as.push_back(w.text);
+        if (as.empty()) {
+          yaml_.report(it->first, "a synonym is read as a word: this one is empty");
+          continue;
+        }
+        for (auto& said : entries(it->second, "the synonyms of '" + it->first.Scalar() + "'")) l.synonyms.emplace_back(said, as);
+      }
+    std::stable_sort(l.synonyms.begin(), l.synonyms.end(),
+                     [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
+    std::stable_sort(l.polite.begin(), l.polite.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+    for (auto& e : entries(u["plurals"], "plurals")) l.plural_endings.push_back(e.front());
+    if (const YAML::Node names = u["names"]; yaml_.mapping(names, "names"))
+      for (auto it = names.begin(); it != names.end(); ++it) {
+        const std::string object = lower(it->first.Scalar());
+        l.name_where[object] = yaml_.at(it->first);
+        for (const YAML::Node& e : yaml_.scalars(it->second, "the names of '" + object + "'")) {
+          std::string name;
+          for (const Word& w : words_of(e.Scalar())) name += (name.empty() ? "" : " ") + w.text;
+          if (name.empty()) yaml_.report(e, "an empty name of '" + object + "'");
+          else l.names[object].push_back(std::move(name));
+        }
+      }
+    std::stable_sort(l.plural_endings.begin(), l.plural_endings.end(),
+                     [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
+    return l;
   }
 
   YamlReader yaml_;
 };
-
-// Words [from, to) as a name, without a leading article: "the migraine tablets" -> "migraine tablets".
-std::string phrase_of(const std::vector<Word>& w, std::size_t from, std::size_t to) {
-  static const std::set<std::string, std::less<>> articles = {"the", "a", "an", "my"};
-  if (to > from + 1 && articles.count(w[from].text)) ++from;
-  std::string out;
-  for (std::size_t i = from; i < to; ++i) out += (out.empty() ? "" : " ") + w[i].text;
-  return out;
-}
-
-const Nameable* named(const SlotValues& values, const std::string& type, const std::string& words) {
-  auto it = values.find(type);
-  if (it == values.end()) return nullptr;
-  for (const Nameable& v : it->second)
-    if (std::find(v.names.begin(), v.names.end(), words) != v.names.end()) return &v;
-  return nullptr;
-}
-
-// One way the words fill a phrase: for each slot, the words [from, to) it takes.
-struct Fit {
-  std::vector<std::pair<std::size_t, std::size_t>> spans;
-};
-
-// Every way the words fit the phrase's literal words, slots taking one word or more.
-void fits(const Phrase& p, std::size_t part, const std::vector<Word>& w, std::size_t at, Fit& fit, std::vector<Fit>& out) {
-  if (part == p.parts.size()) {
-    if (at == w.size()) out.push_back(fit);
-    return;
-  }
-  const Phrase::Part& x = p.parts[part];
-  if (!x.slot) {
-    if (at < w.size() && w[at].text == x.text) fits(p, part + 1, w, at + 1, fit, out);
-    return;
-  }
-  for (std::size_t end = at + 1; end <= w.size(); ++end) {
-    fit.spans.emplace_back(at, end);
-    fits(p, part + 1, w, end, fit, out);
-    fit.spans.pop_back();
-  }
-}
-
-std::string slot_names(const Phrase& p) {
-  std::string out;
-  for (const Phrase::Part& x : p.parts) {
-    std::string t = x.text;
-    if (x.slot) std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::toupper(c); });
-    out += (out.empty() ? "" : " ") + t;
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -259,79 +216,34 @@ std::string fill_goal(const std::string& goal, const std::map<std::string, std::
   return out;
 }
 
-Understood understand(const Requests& requests, std::string_view request, const SlotValues& values,
-                      const HomeValues& home) {
-  Understood u;
-  u.request = std::string(request);
-  std::size_t first = 0;
-  while (first < request.size() && is_space(request[first])) ++first;
-  if (first < request.size() && request[first] == '(') {
-    check_pddl_goal(request);
-    std::string_view body = request.substr(first);
-    while (!body.empty() && is_space(body.back())) body.remove_suffix(1);
-    u.goal = std::string(body);
-    u.problem_name = "goal";
-    return u;
-  }
-  std::vector<Word> w = words_of(request);
-  if (w.empty()) {
-    std::vector<std::string> examples = example_requests(requests, values, home);
-    goal_error(0, "the goal is empty: say what to do, e.g. " +
-                      (examples.empty() ? std::string("a PDDL goal in parentheses") : quoted(examples.front())));
-  }
-  u.problem_name = problem_name(request);
-  // The first phrase whose every slot names a known object wins; failing that, the first fit
-  // says which name it does not know.
-  std::optional<Diagnostic> unknown;
-  for (const RequestTemplate& t : requests.requests)
-    for (const Phrase& p : t.phrases) {
-      std::vector<Fit> all;
-      Fit fit;
-      fits(p, 0, w, 0, fit, all);
-      for (const Fit& f : all) {
-        std::map<std::string, std::string, std::less<>> filled(home.begin(), home.end());
-        std::size_t k = 0;
-        bool ok = true;
-        for (const Phrase::Part& x : p.parts) {
-          if (!x.slot) continue;
-          auto [from, to] = f.spans[k++];
-          std::string words = phrase_of(w, from, to);
-          auto type = requests.slots.find(x.text);
-          const Nameable* v = type == requests.slots.end() ? nullptr : named(values, type->second, words);
-          if (v) {
-            filled[x.text] = v->object;
-            continue;
-          }
-          ok = false;
-          if (!unknown) {
-            std::string known;
-            if (type != requests.slots.end())
-              if (auto vs = values.find(type->second); vs != values.end())
-                for (const Nameable& n : vs->second) known += (known.empty() ? "" : ", ") + n.object;
-            unknown = Diagnostic{SourceLocation{"goal", 1, static_cast<int>(w[from].at) + 1},
-                                 "unknown " + x.text + " " + quoted(words) + " (known " + x.text + "s: " +
-                                     (known.empty() ? "none" : known) + ")"};
-          }
-          break;
-        }
-        if (!ok) continue;
-        u.by = &t;
-        u.goal = fill_goal(t.goal, filled);
-        for (const Phrase::Part& x : p.parts)
-          if (x.slot) u.slots[x.text] = filled[x.text];
-        return u;
-      }
-    }
-  if (unknown) throw InputError(*unknown);
-  std::string say;
-  for (const RequestTemplate& t : requests.requests)
-    if (!t.phrases.empty()) say += quoted(slot_names(t.phrases.front())) + ", ";
-  goal_error(w[0].at, "cannot read the goal " + quoted(request) + ": say " + say + "or give a PDDL goal in parentheses");
+namespace {
+
+const Nameable* value_of(const Requests& requests, const SlotValues& values, std::string_view slot,
+                         std::string_view object) {
+  auto type = requests.slots.find(slot);
+  if (type == requests.slots.end()) return nullptr;
+  auto vs = values.find(type->second);
+  if (vs == values.end()) return nullptr;
+  for (const Nameable& n : vs->second)
+    if (n.object == object) return &n;
+  return nullptr;
 }
 
-std::vector<std::string> example_requests(const Requests& requests, const SlotValues& values, const HomeValues& home,
-                                          const std::function<bool(const std::string& goal)>& keep) {
-  std::vector<std::string> out;
+}  // namespace
+
+std::string fill_words(const std::string& text, const std::map<std::string, std::string, std::less<>>& slots,
+                       const SlotValues& values, const Requests& requests) {
+  std::map<std::string, std::string, std::less<>> said;
+  for (const auto& [slot, object] : slots) {
+    const Nameable* n = value_of(requests, values, slot, object);
+    said[slot] = n && !n->said.empty() ? n->said : n && !n->names.empty() ? n->names.front() : object;
+  }
+  return fill_goal(text, said);
+}
+
+std::vector<Offer> offers(const Requests& requests, const SlotValues& values, const HomeValues& home,
+                          const std::function<bool(const std::string& goal)>& keep) {
+  std::vector<Offer> out;
   for (const RequestTemplate& t : requests.requests) {
     if (t.phrases.empty()) continue;
     const Phrase& p = t.phrases.front();
@@ -351,19 +263,34 @@ std::vector<std::string> example_requests(const Requests& requests, const SlotVa
     std::vector<std::size_t> index(slots.size(), 0);
     for (;;) {
       std::map<std::string, std::string, std::less<>> filled(home.begin(), home.end());
-      for (std::size_t k = 0; k < slots.size(); ++k) filled[slots[k]->text] = (*choices[k])[index[k]].object;
-      std::string goal = fill_goal(t.goal, filled);
-      if (!keep || keep(goal)) {
-        std::string text;
+      Offer o;
+      o.by = &t;
+      for (std::size_t k = 0; k < slots.size(); ++k) {
+        filled[slots[k]->text] = (*choices[k])[index[k]].object;
+        o.slots[slots[k]->text] = (*choices[k])[index[k]].object;
+      }
+      o.goal = fill_goal(t.goal, filled);
+      if (!keep || keep(o.goal)) {
         std::size_t k = 0;
-        for (const Phrase::Part& x : p.parts) text += (text.empty() ? "" : " ") + (x.slot ? filled[slots[k++]->text] : x.text);
-        out.push_back(std::move(text));
+        for (const Phrase::Part& x : p.parts)
+          o.request += (o.request.empty() ? "" : " ") + (x.slot ? filled[slots[k++]->text] : x.text);
+        o.label = fill_words(t.summary.empty() ? p.text : t.summary, o.slots, values, requests);
+        o.confirm = fill_words(t.confirm.empty() ? (t.summary.empty() ? p.text : t.summary) : t.confirm, o.slots, values,
+                               requests);
+        out.push_back(std::move(o));
       }
       std::size_t k = slots.size();
       while (k > 0 && ++index[k - 1] == choices[k - 1]->size()) index[--k] = 0;
       if (k == 0) break;
     }
   }
+  return out;
+}
+
+std::vector<std::string> example_requests(const Requests& requests, const SlotValues& values, const HomeValues& home,
+                                          const std::function<bool(const std::string& goal)>& keep) {
+  std::vector<std::string> out;
+  for (Offer& o : offers(requests, values, home, keep)) out.push_back(std::move(o.request));
   return out;
 }
 

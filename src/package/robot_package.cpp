@@ -132,9 +132,15 @@ SlotValues slot_values(const RobotPackage& package, const pddl::Problem& problem
   SlotValues out;
   for (const auto& [type, objects] : objects_by_type(package.domain, problem))
     for (const std::string& o : objects) {
-      Nameable n{o, {lower(o)}};
-      if (const world::Item* item = package.world.item(o); item && !item->label.empty() && lower(item->label) != lower(o))
-        n.names.push_back(lower(item->label));
+      Nameable n{o, {lower(o)}, {}, {}};
+      const world::Item* item = package.world.item(o);
+      if (item && !item->label.empty() && lower(item->label) != lower(o)) n.names.push_back(lower(item->label));
+      // The person's words (words.yaml) name it too, and say it in messages.
+      n.said = package.words.object(o, item ? item->label : "");
+      if (lower(n.said) != lower(o)) n.names.push_back(lower(n.said));
+      // A piece of furniture is named by its room too ("the kitchen"): asked back when the room
+      // holds several.
+      if (const world::Scene* s = package.world.scene(o); s && !s->room.empty()) n.aliases.push_back(lower(s->room));
       out[type].push_back(std::move(n));
     }
   return out;
@@ -205,6 +211,11 @@ std::vector<Diagnostic> check_robot_package(const RobotPackage& p) {
     if (std::none_of(home.objects.begin(), home.objects.end(),
                      [&](const pddl::TypedName& o) { return lower(o.name) == said.first; }))
       out.push_back({said.second, "words for " + quoted(said.first) + ", which is no object of the home"});
+  // So are more names (requests.yaml's understand.names) for an object the home does not have.
+  for (const auto& named : p.requests.language.name_where)
+    if (std::none_of(home.objects.begin(), home.objects.end(),
+                     [&](const pddl::TypedName& o) { return lower(o.name) == named.first; }))
+      out.push_back({named.second, "names for " + quoted(named.first) + ", which is no object of the home"});
   SlotValues values = slot_values(p, home);
   HomeValues home_vals = home_values(p);
   for (const RequestTemplate& t : p.requests.requests) {

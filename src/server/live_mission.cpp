@@ -25,6 +25,7 @@ int LiveMission::begin(const std::string& goal) {
   phase_ = Phase::Planning;
   goal_ = goal;
   plan_ = nullptr;
+  plans_ = json::array();
   scenario_ = nullptr;
   steps_ = {};
   steps_entered_ = json::array();
@@ -59,10 +60,23 @@ void LiveMission::close() {
   changed_.notify_all();
 }
 
+void LiveMission::replanned(std::string_view reason, int attempt, const supervisor::MissionPlan& plan) {
+  {
+    std::lock_guard lock(mutex_);
+    replanning_ = {{"attempt", attempt}, {"reason", reason}, {"told", plan.told}};
+  }
+  planned(plan);
+}
+
 void LiveMission::planned(const supervisor::MissionPlan& plan) {
   json p = plan_json(plan, model_, routes_.get());
   json s = scenario_json(plan.scenario);
   std::lock_guard lock(mutex_);
+  json entry = replanning_.is_null() ? json{{"attempt", 0}, {"reason", ""}, {"told", ""}} : replanning_;
+  replanning_ = nullptr;
+  entry["time_s"] = time_s_;
+  entry["plan"] = p;
+  plans_.push_back(std::move(entry));
   plan_ = std::move(p);
   scenario_ = std::move(s);
   steps_ = plan.steps;
@@ -70,11 +84,12 @@ void LiveMission::planned(const supervisor::MissionPlan& plan) {
   for (const auto& s : plan.said) said_.push_back(s.person);
   steps_entered_ = json::array();  // of this plan: a replan starts its table afresh
   phase_ = Phase::Running;
-  doing_ = "Starting.";
+  // A replan says why, rather than the failed plan's last words ("The task failed").
+  doing_ = plan.told.empty() ? "Starting." : plan.told;
   trace_line_locked(time_s_, "plan",
                     std::to_string(plan.plan.steps.size()) + " steps, cost " + std::to_string(plan.cost) + " for " +
                         plan.goal_pddl);
-  push_event_locked("plan", {{"plan", plan_}, {"scenario", scenario_}});
+  push_event_locked("plan", {{"plan", plan_}, {"scenario", scenario_}, {"told", plan.told}, {"plans", plans_.size()}});
   changed_.notify_all();
 }
 
@@ -163,6 +178,11 @@ json LiveMission::status() const {
 json LiveMission::plan() const {
   std::lock_guard lock(mutex_);
   return plan_;
+}
+
+json LiveMission::plans() const {
+  std::lock_guard lock(mutex_);
+  return {{"mission", mission_}, {"plans", plans_}};
 }
 
 json LiveMission::scenario() const {

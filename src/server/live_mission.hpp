@@ -53,6 +53,8 @@ class LiveMission : public supervisor::MissionObserver {
 
   // --- MissionObserver: the mission's thread.
   void planned(const supervisor::MissionPlan& plan) override;
+  // The plan running so far goes into the mission's history, with why it was left.
+  void replanned(std::string_view reason, int attempt, const supervisor::MissionPlan& plan) override;
   void state_entered(std::string_view state, std::string_view note, supervisor::Duration time) override;
   void message(std::string_view kind, std::string_view text, supervisor::Duration time) override;
   void world_changed(const robot::RobotState& state, supervisor::Duration time) override;
@@ -69,6 +71,9 @@ class LiveMission : public supervisor::MissionObserver {
   nlohmann::json plan() const;      // null before a plan
   nlohmann::json scenario() const;  // null before a plan
   nlohmann::json trace() const;     // {"lines": [...]}
+  // Every plan of the mission, the first first: {"mission", "plans": [{"attempt", "reason",
+  // "told", "plan"}]}; the last is the current one (docs/web.md).
+  nlohmann::json plans() const;
   nlohmann::json live_world() const;  // null before the first snapshot
   std::uint64_t last_event_id() const;
 
@@ -90,6 +95,8 @@ class LiveMission : public supervisor::MissionObserver {
   int mission_ = 0;
   std::string goal_;
   nlohmann::json plan_;
+  nlohmann::json plans_ = nlohmann::json::array();  // of this mission, the current one last
+  nlohmann::json replanning_;  // the replan whose plan planned() is about to record
   translate::StepMap steps_;  // of the plan running: the step of each state entered
   std::vector<std::string> said_;  // of that plan: each step in the person's words ("" for none)
   nlohmann::json scenario_;

@@ -9,6 +9,7 @@ class RealMission : public MissionBackend {
   RealMission(const std::string& robot_dir, supervisor::MissionOptions options) : mission_(robot_dir, std::move(options)) {}
   const world::World& world() const override { return mission_.world(); }
   std::vector<std::string> suggested_goals() const override { return mission_.suggested_goals(); }
+  std::vector<supervisor::Mission::Offered> offered_goals() const override { return mission_.offered_goals(); }
   supervisor::MissionReport run(std::string_view goal, supervisor::MissionObserver& observer) override {
     return mission_.run(goal, observer);
   }

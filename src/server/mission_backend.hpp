@@ -17,6 +17,8 @@ class MissionBackend {
   virtual ~MissionBackend() = default;
   virtual const world::World& world() const = 0;
   virtual std::vector<std::string> suggested_goals() const = 0;
+  // The same in the package's words; empty: the page words them from the world's names.
+  virtual std::vector<supervisor::Mission::Offered> offered_goals() const { return {}; }
   // Blocking, on the caller's thread. Throws InputError when the goal does not parse or names
   // unknown things.
   virtual supervisor::MissionReport run(std::string_view goal, supervisor::MissionObserver& observer) = 0;

@@ -242,7 +242,8 @@ net::Handler::Decision Server::Http::head(const net::Request& req) {
   } else if (req.path == "/api/events") {
     return open_view(req, Next::OpenEventStream);
   } else if (req.path == "/api/goals") {
-    reply = json_reply(200, goals_json(goal_choices(server.backend_.suggested_goals(), server.backend_.world()),
+    reply = json_reply(200, goals_json(goal_choices(server.backend_.suggested_goals(), server.backend_.world(),
+                                                    server.backend_.offered_goals()),
                                        server.backend_.world()));
   } else if (req.path == "/api/status") {
     reply = json_reply(200, server.live_.status());
@@ -252,6 +253,8 @@ net::Handler::Decision Server::Http::head(const net::Request& req) {
   } else if (req.path == "/api/scenario") {
     json sc = server.live_.scenario();
     reply = sc.is_null() ? error_reply(404, "no scenario yet") : json_reply(200, sc);
+  } else if (req.path == "/api/plans") {
+    reply = json_reply(200, server.live_.plans());
   } else if (req.path == "/api/trace") {
     reply = json_reply(200, server.live_.trace());
   } else if (req.path == "/api/world") {

@@ -248,7 +248,8 @@ json snapshot_json(const WorldSnapshot& s, double time_s) {
           {"doors", std::move(doors)}};
 }
 
-std::vector<GoalChoice> goal_choices(const std::vector<std::string>& suggestions, const world::World& world) {
+std::vector<GoalChoice> goal_choices(const std::vector<std::string>& suggestions, const world::World& world,
+                                     const std::vector<supervisor::Mission::Offered>& offered) {
   std::vector<GoalChoice> out;
   for (const auto& request : suggestions) {
     GoalChoice g;
@@ -295,6 +296,11 @@ std::vector<GoalChoice> goal_choices(const std::vector<std::string>& suggestions
     }
     g.label = label.str();
     if (!g.label.empty()) g.label[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(g.label[0])));
+    for (const auto& o : offered)
+      if (o.request == request) {
+        g.label = o.label;
+        g.confirm = o.confirm;
+      }
     out.push_back(std::move(g));
   }
   return out;
@@ -303,7 +309,7 @@ std::vector<GoalChoice> goal_choices(const std::vector<std::string>& suggestions
 json goals_json(const std::vector<GoalChoice>& choices, const world::World& world) {
   json goals = json::array();
   for (const auto& g : choices) {
-    goals.push_back({{"request", g.request}, {"item", g.item}, {"place", g.place}, {"place_kind", g.place_kind}, {"label", g.label}});
+    goals.push_back({{"request", g.request}, {"item", g.item}, {"place", g.place}, {"place_kind", g.place_kind}, {"label", g.label}, {"confirm", g.confirm}});
   }
   // The items the goals concern, in the world's order, with what the person reads and sees.
   json items = json::array();

@@ -40,9 +40,12 @@ struct GoalChoice {
   std::string place;    // the scene, room or waypoint it names; "person" for the person
   std::string place_kind;  // "person", "scene", "room", "waypoint" or "" (none found)
   std::string label;    // the choice in the person's words: "Bring it to me"
+  std::string confirm;  // the request said back: "Bring the migraine tablets to me"
 };
-// Structures the mission's suggestions by the names of the world they mention.
-std::vector<GoalChoice> goal_choices(const std::vector<std::string>& suggestions, const world::World& world);
+// Structures the mission's suggestions by the names of the world they mention. The package's
+// words for them (`offered`, by request), when given, are their label and confirm sentence.
+std::vector<GoalChoice> goal_choices(const std::vector<std::string>& suggestions, const world::World& world,
+                                     const std::vector<supervisor::Mission::Offered>& offered = {});
 nlohmann::json goals_json(const std::vector<GoalChoice>& choices, const world::World& world);
 
 }  // namespace midas::server

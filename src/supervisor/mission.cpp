@@ -7,6 +7,7 @@
 #include "pddl/parser.hpp"
 #include "supervisor/mission_impl.hpp"
 #include "supervisor/mission_run.hpp"
+#include "supervisor/told_in_words.hpp"
 #include "translate/handler_library.hpp"
 #include "world/world_file.hpp"
 #include "package/robot_package.hpp"
@@ -32,6 +33,7 @@ Mission::Mission(const std::string& robot_dir, MissionOptions options) : impl_(s
   m.pkg = package::load_robot_package(robot_dir);
   m.slot_values = package::slot_values(m.pkg, package::home_problem(m.pkg, "(and)"));
   m.home_values = package::home_values(m.pkg);
+  m.person = package::PersonText(m.pkg);
   for (const world::Item& it : m.world.items)
     if (!it.label.empty()) m.labels[it.name] = it.label;
   m.faults = robot::run_faults(m.world, m.options.faults, &m.robot);  // the world file's and --fault's
@@ -48,7 +50,7 @@ Mission::~Mission() = default;
 
 const world::World& Mission::world() const { return impl_->world; }
 
-std::vector<std::string> Mission::suggested_goals() const {
+std::vector<Mission::Offered> Mission::offered_goals() const {
   const Impl& m = *impl_;
   // A request whose goal already holds at the start (the book put on the shelf it lies on) is
   // no suggestion.
@@ -65,14 +67,27 @@ std::vector<std::string> Mission::suggested_goals() const {
       return false;
     }
   };
-  return package::example_requests(m.requests, m.slot_values, m.home_values, open);
+  std::vector<Offered> out;
+  for (package::Offer& o : package::offers(m.requests, m.slot_values, m.home_values, open))
+    out.push_back({std::move(o.request), std::move(o.label), std::move(o.confirm)});
+  return out;
+}
+
+std::vector<std::string> Mission::suggested_goals() const {
+  std::vector<std::string> out;
+  for (Offered& o : offered_goals()) out.push_back(std::move(o.request));
+  return out;
 }
 
 void Mission::emergency_stop() { impl_->stop_requested = true; }
 
 MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
-  MissionRun run(*impl_, goal, observer);
-  return run.run();
+  // The person is told everything in the package's words (told_in_words.hpp).
+  ToldInWords told(observer, impl_->person);
+  MissionRun run(*impl_, goal, told);
+  MissionReport report = run.run();
+  for (std::string& m : report.messages) m = impl_->person.say(m);
+  return report;
 }
 
 }  // namespace midas::supervisor

@@ -90,6 +90,9 @@ struct MissionPlan {
     std::string person, engineer;
   };
   std::vector<Said> said;
+  // A replan's: why, and what the robot does now, in the person's words ("The kitchen door is
+  // closed; I am going through the hall door to the entrance hall"); empty for the first plan.
+  std::string told;
 };
 
 // One replan of a mission: why, and how long from the observation to the new scenario running.
@@ -162,6 +165,14 @@ class Mission {
   // Goals that make sense in this world, as requests the person could pick: bring each item to
   // the person, hand it over, put it in each other scene.
   std::vector<std::string> suggested_goals() const;
+  // The same goals as the person is offered them, in the package's words (requests.yaml's
+  // summary and confirm with words.yaml's names): "Put it on the kitchen table".
+  struct Offered {
+    std::string request;  // as suggested_goals() gives it
+    std::string label;    // the choice
+    std::string confirm;  // said back before it starts
+  };
+  std::vector<Offered> offered_goals() const;
 
   // Throws InputError (field "goal") when the goal does not parse or names unknown things.
   MissionReport run(std::string_view goal, MissionObserver& observer);

@@ -9,6 +9,7 @@
 #include <map>
 #include <vector>
 
+#include "package/person_text.hpp"
 #include "package/robot_package.hpp"
 #include "pddl/ast.hpp"
 #include "robot/description.hpp"
@@ -38,6 +39,8 @@ struct Mission::Impl {
   package::HomeValues home_values;
   // The world file's labels of its items: the person's words for them when words.yaml has none.
   std::map<std::string, std::string, std::less<>> labels;
+  // The person's words for every name of the home: what the person is told says them.
+  package::PersonText person;
   std::vector<robot::Fault> faults;
   // Built once: the inflated grid, and the waypoints' connectivity with every door open (geometry
   // only: which doors each route crosses; whether they are closed is the belief's business).

@@ -1,6 +1,8 @@
 // The trace, byte for byte: SAM's missions (a plain one, a far reach, a closed door and a missed
 // grasp, each with its replan) and a scenario that writes every kind of line must give the very
-// files the executor wrote before the trace became an observer written with nlohmann-json. The
+// files the executor wrote before the trace became an observer written with nlohmann-json (renewed
+// when SAM's handlers said "I have put the ?o down here" and "I have stopped: this plan did not
+// work" in place of a button that does not exist and a failure told while it replans). The
 // files are megabytes, so each is compared by its size and FNV-1a digest; a mismatch keeps the new
 // file beside the temporary directory for a diff against an older build's.
 #include <gtest/gtest.h>
@@ -53,7 +55,7 @@ class TraceGolden : public midas::testing::CliTest {
 TEST_F(TraceGolden, SamBringsTheTablets) {
   CliResult r = midas("run examples/sam --goal 'bring migralgine to the person' --trace " + file("run.jsonl"));
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  expect_traces({{"run.jsonl", 3397118, 0xaa9e5891cec69416ULL}});
+  expect_traces({{"run.jsonl", 3397086, 0xceba706a651d3a96ULL}});
 }
 
 TEST_F(TraceGolden, SamPutsTheBookOnTheTable) {
@@ -66,14 +68,14 @@ TEST_F(TraceGolden, SamFindsTheKitchenDoorClosedAndReplans) {
   CliResult r = midas("run examples/sam --goal 'bring migralgine to the person' --fault door-closed=kitchen-door"
                       " --trace " + file("run.jsonl"));
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  expect_traces({{"run.jsonl", 1364505, 0xbfbd3434d206267cULL}, {"run.replan-1.jsonl", 2577743, 0x1ba7481959373e15ULL}});
+  expect_traces({{"run.jsonl", 1364505, 0x9e6bc901de111f44ULL}, {"run.replan-1.jsonl", 2577711, 0xe8f65280f7faa935ULL}});
 }
 
 TEST_F(TraceGolden, SamMissesAGraspAndReplans) {
   CliResult r = midas("run examples/sam --goal 'bring migralgine to the person' --fault arm-fails --trace " +
                       file("run.jsonl"));
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  expect_traces({{"run.jsonl", 2456, 0x9403d30e92ef798eULL}, {"run.replan-1.jsonl", 3397118, 0xaa9e5891cec69416ULL}});
+  expect_traces({{"run.jsonl", 2456, 0xa0fc95a8fcd70d7eULL}, {"run.replan-1.jsonl", 3397086, 0xceba706a651d3a96ULL}});
 }
 
 TEST_F(TraceGolden, EveryKindOfLine) {

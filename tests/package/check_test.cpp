@@ -27,6 +27,7 @@ TEST(PackageCheck, EveryProblemOfEveryFileAtItsPlace) {
   sam.replace_in("handlers.yaml", "completion_event: Camera_ObjectRecognized", "completion_event: Camera_ObjectSeen");
   sam.replace_in("robot.yaml", "field: scene, type: scene}", "field: scene, type: furniture}");
   sam.replace_in("requests.yaml", "goal: (person-holds {item})", "goal: (person-has {item})");
+  sam.replace_in("requests.yaml", "    book: [novel]", "    boook: [novel]");
   package::RobotPackage p = package::load_robot_package(sam.dir());
   std::string all = text_of(package::check_robot_package(p));
   const std::string d = sam.dir() + "/";
@@ -45,7 +46,8 @@ TEST(PackageCheck, EveryProblemOfEveryFileAtItsPlace) {
             std::string::npos) << all;
   EXPECT_NE(all.find(d + "requests.yaml:"), std::string::npos) << all;
   EXPECT_NE(all.find("error: the goal of request 'hand' does not read: "), std::string::npos) << all;
-  EXPECT_EQ(std::count(all.begin(), all.end(), '\n'), 6) << all;
+  EXPECT_NE(all.find("error: names for 'boook', which is no object of the home"), std::string::npos) << all;
+  EXPECT_EQ(std::count(all.begin(), all.end(), '\n'), 7) << all;
 }
 
 TEST(PackageCheck, APackageThatDoesNotReadListsEachFilesProblems) {

@@ -19,9 +19,9 @@ const Requests& sam_requests() {
 
 // SAM's home, as the person names it.
 SlotValues sam_values() {
-  return {{"item", {{"migralgine", {"migralgine", "migraine tablets"}}, {"glass", {"glass", "glass of water"}},
-                    {"book", {"book"}}}},
-          {"scene", {{"table", {"table"}}, {"counter", {"counter"}}, {"shelf", {"shelf"}}}}};
+  return {{"item", {{"migralgine", {"migralgine", "migraine tablets"}, {}, {}}, {"glass", {"glass", "glass of water"}, {}, {}},
+                    {"book", {"book"}, {}, {}}}},
+          {"scene", {{"table", {"table"}, {}, {}}, {"counter", {"counter"}, {}, {}}, {"shelf", {"shelf"}, {}, {}}}}};
 }
 const HomeValues kHome = {{"person", "pt5"}};
 
@@ -56,17 +56,36 @@ TEST(Requests, ReadEachKindOfRequest) {
 }
 
 TEST(Requests, ErrorsNameTheFieldAndTheKnownNames) {
-  EXPECT_EQ(error("bring aspirin to me"), "goal:1:7: error: unknown item 'aspirin' (known items: migralgine, glass, book)");
-  EXPECT_EQ(error("put the book on the sofa"),
-            "goal:1:17: error: unknown scene 'sofa' (known scenes: table, counter, shelf)");
+  EXPECT_EQ(error("bring aspirin to me"), "goal:1:7: error: I do not know 'aspirin'. I know migralgine, glass and book.");
+  EXPECT_EQ(error("put the book on the sofa"), "goal:1:21: error: I do not know 'sofa'. I know table, counter and shelf.");
   EXPECT_EQ(error("make coffee"),
-            "goal:1:1: error: cannot read the goal 'make coffee': say 'bring ITEM to the person', 'hand ITEM to the "
-            "person', 'put ITEM on SCENE', or give a PDDL goal in parentheses");
-  EXPECT_NE(error("bring migralgine").find("goal:1:1: error: cannot read the goal"), std::string::npos);
-  EXPECT_EQ(error("   "), "goal:1:1: error: the goal is empty: say what to do, e.g. 'bring migralgine to the person'");
+            "goal:1:1: error: I cannot do 'make coffee'. I can: 'Bring it to me (to where I sit, put down beside me)', "
+            "'Hand it to me (held out for me to take from the hand)' or 'Put it on table, counter or shelf'. Say, for "
+            "example, 'bring migralgine to the person'.");
+  EXPECT_EQ(goal("bring migralgine"), "(position migralgine pt5)");
+  EXPECT_EQ(error("bring migralgine to the attic"), "goal:1:25: error: I do not know 'attic'. I know table, counter and shelf.");
+  EXPECT_EQ(error("   "), "goal:1:1: error: the request is empty: say what to do, e.g. 'bring migralgine to the person'");
   EXPECT_EQ(error("(position migralgine pt5"), "goal:1:25: error: the PDDL goal is missing 1 ')'");
   EXPECT_EQ(error("(a)) (b)"), "goal:1:4: error: this ')' closes nothing");
   EXPECT_EQ(error("(a) b"), "goal:1:5: error: text after the end of the PDDL goal");
+}
+
+// The person's words of an object say it back; a name shared by several objects is asked back.
+TEST(Requests, SaidBackInThePersonsWords) {
+  SlotValues v = sam_values();
+  v["item"][0].said = "the migraine tablets";
+  v["scene"][0].said = "the kitchen table";
+  v["scene"][0].aliases = {"kitchen"};
+  v["scene"][1].aliases = {"kitchen"};
+  Understood u = understand(sam_requests(), "put migralgine on the table", v, kHome);
+  EXPECT_EQ(u.said, "Put the migraine tablets on the kitchen table");
+  try {
+    understand(sam_requests(), "put migralgine in the kitchen", v, kHome);
+    ADD_FAILURE() << "a name of two scenes was taken";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "goal:1:23: error: Did you mean 'put the migraine tablets on the kitchen table' or "
+                                     "'put the migraine tablets on counter'?");
+  }
 }
 
 TEST(Requests, ExamplesTakeEachObjectOfEachSlot) {

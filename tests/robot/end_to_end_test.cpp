@@ -44,7 +44,7 @@ TEST(EndToEnd, TheTable2PlanBringsTheMigralgineToPt5) {
   bool looking = false, dropped = false;
   for (const auto& l : lines) {
     looking = looking || l.text == "Looking for the migralgine on the table";
-    dropped = dropped || contains(l.text, "Object migralgine dropped");
+    dropped = dropped || l.text == "I have put the migralgine down here";
   }
   EXPECT_TRUE(looking);
   EXPECT_TRUE(dropped);

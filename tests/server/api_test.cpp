@@ -1,6 +1,7 @@
 // The API over real HTTP on an ephemeral loopback port, with the mission double behind it.
 #include <httplib.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -430,7 +431,11 @@ TEST(ServerWithRealMission, BringsMigralgineToThePerson) {
   c.set_read_timeout(60, 0);
   json goals = body_of(c.Get("/api/goals"));
   bool offered = false;
-  for (const auto& g : goals["goals"]) offered |= g["request"] == "bring migralgine to the person" && g["label"] == "Bring it to me";
+  // Labelled and confirmed in the package's words (examples/sam/requests.yaml, words.yaml).
+  for (const auto& g : goals["goals"])
+    offered |= g["request"] == "bring migralgine to the person" &&
+               g["label"] == "Bring it to me (to where I sit, put down beside me)" &&
+               g["confirm"] == "Bring the migraine tablets to me, to put down beside me";
   EXPECT_TRUE(offered) << goals.dump();
 
   auto bad = submit(c, "bring unicorn to the person");
@@ -456,6 +461,46 @@ TEST(ServerWithRealMission, BringsMigralgineToThePerson) {
   EXPECT_EQ(plan["steps"][1]["engineer"], "drive from pt1 to pt2, arm in ptrt rotrt");
   ASSERT_GT(st["states_entered"].size(), 1u);
   EXPECT_EQ(st["states_entered"][1]["says"], "I am going to the kitchen table");
+  json plans = body_of(c.Get("/api/plans"));
+  ASSERT_EQ(plans["plans"].size(), 1u);
+  EXPECT_EQ(plans["plans"][0]["attempt"], 0);
+}
+
+// A replan is told to the person with its reason (issue 15.6, 19.4): not the failed plan's last
+// words; the plan left behind stays in the history with why.
+TEST(ServerWithRealMission, AReplanIsToldAndKept) {
+  midas::supervisor::MissionOptions options;
+  options.robot = midas::robot::simulated_robot();
+  options.realtime = true;
+  options.time_scale = 1000;
+  options.faults = {"door-closed=kitchen-door"};
+  auto mission = midas::server::make_mission_backend(MIDAS_SOURCE_DIR "/examples/sam", options);
+  ServerOptions o;
+  o.port = 0;
+  Server server(*mission, o);
+  const int port = server.start();
+  httplib::Client c("127.0.0.1", port);
+  c.set_read_timeout(60, 0);
+  auto r = submit(c, "bring migralgine to the person");
+  ASSERT_EQ(r->status, 202) << r->body;
+  json st = wait_finished(c);
+  EXPECT_EQ(st["report"]["outcome"], "goal_reached") << st.dump();
+  json plans = body_of(c.Get("/api/plans"));
+  ASSERT_EQ(plans["plans"].size(), 2u) << plans.dump();
+  EXPECT_EQ(plans["plans"][1]["attempt"], 1);
+  EXPECT_EQ(plans["plans"][1]["reason"], "the kitchen-door is closed");
+  const std::string told = plans["plans"][1]["told"];
+  EXPECT_EQ(told.rfind("The kitchen door is closed; I am ", 0), 0u) << told;
+  EXPECT_GT(plans["plans"][0]["plan"]["steps"].size(), 0u);
+  // The failed plan's message is followed at once by the reason.
+  std::vector<std::string> said;
+  for (const auto& m : st["messages"])
+    if (m["text"].get<std::string>().rfind("agent ", 0) != 0) said.push_back(m["text"]);
+  auto failed = std::find(said.begin(), said.end(), "I have stopped: this plan did not work");
+  ASSERT_NE(failed, said.end()) << st["messages"].dump();
+  ASSERT_NE(failed + 1, said.end());
+  EXPECT_EQ(*(failed + 1), told);
+  EXPECT_EQ(said.back(), "Task done");
 }
 
 }  // namespace

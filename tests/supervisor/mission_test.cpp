@@ -131,7 +131,7 @@ TEST(Mission, AnUnknownItemIsAnInputErrorNamingTheKnownOnes) {
   } catch (const InputError& e) {
     std::string text = e.format();
     EXPECT_NE(text.find("unicorn"), std::string::npos) << text;
-    EXPECT_NE(text.find("migralgine"), std::string::npos) << text;
+    EXPECT_NE(text.find("the migraine tablets"), std::string::npos) << text;  // in the person's words
   }
 }
 

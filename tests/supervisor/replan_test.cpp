@@ -137,7 +137,8 @@ TEST(Replan, ADoorClosedWithNoDetourIsOpened) {
   EXPECT_TRUE(rec.visited("move-through-door here pt3 kitchen-door"));
   EXPECT_TRUE(has(r.final_facts, "(position migralgine pt5)"));
   EXPECT_FALSE(has(r.final_facts, "(clamp-holds migralgine)"));
-  EXPECT_TRUE(std::find(r.messages.begin(), r.messages.end(), "Opening the kitchen-door") != r.messages.end());
+  // What the display showed, in the person's words (words.yaml).
+  EXPECT_TRUE(std::find(r.messages.begin(), r.messages.end(), "Opening the kitchen door") != r.messages.end());
 }
 
 // The migralgine is really on the counter: not found on the table, the robot looks on the

@@ -93,7 +93,7 @@ TEST(Translator, FillsTheGroundArgumentsIntoTheCalls) {
   const auto* drop = seq.find("drop-object migralgine pt5 abm ptrd rotrd");
   ASSERT_NE(drop, nullptr);
   EXPECT_EQ(scenario::print_handler_call(drop->triggers[0].actions[0]),
-            "DisplayMessage(Message=\"Object migralgine dropped. Please click on Arm Drop\", Type=$HIGH)");
+            "DisplayMessage(Message=\"I have put the migralgine down here\", Type=$HIGH)");
   const auto* blind = seq.find("blindly-move-gripper-towards-object migralgine ptr2 rotr2 pt2 abm");
   ASSERT_NE(blind, nullptr);
   EXPECT_EQ(scenario::print_handler_call(blind->on_entry[0]),

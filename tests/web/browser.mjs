@@ -63,14 +63,14 @@ export async function tabTo(page, selector, limit = 40) {
 }
 
 // A server of the test's own (the run script's is shared by the other tests), on `port` (0: any
-// free one) and `speed` times faster than real time: the same program as ./run starts. Returns
-// { url, port, kill(signal) }.
-export async function startServer(port = 0, speed = process.env.MIDAS_WEB_SPEED || "10") {
+// free one) and `speed` times faster than real time: the same program as ./run starts, with
+// `extra` arguments (the real server's: `--fault ...`). Returns { url, port, kill(signal) }.
+export async function startServer(port = 0, speed = process.env.MIDAS_WEB_SPEED || "10", extra = []) {
   const { spawn } = await import("node:child_process");
   const build = process.env.MIDAS_BUILD_DIR || "build";
   const [cmd, args] = process.env.MIDAS_WEB_SERVER === "double"
     ? [`${build}/tests/server/serve_double`, [String(port), String(speed)]]
-    : [`${build}/src/cli/midas`, ["serve", "examples/sam", "--port", String(port), "--speed", String(speed)]];
+    : [`${build}/src/cli/midas`, ["serve", "examples/sam", "--port", String(port), "--speed", String(speed), ...extra]];
   const child = spawn(cmd, args, { stdio: ["ignore", "pipe", "pipe"] });
   let out = "";
   child.stdout.on("data", (d) => { out += d; });

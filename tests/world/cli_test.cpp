@@ -95,7 +95,7 @@ TEST_F(WorldCli, ProblemPrintsOrWritesAProblemThatPlans) {
 TEST_F(WorldCli, ProblemRefusesABadGoalWithExit2) {
   Result r = midas("world problem " + kWorld + " --goal 'bring aspirin to me' -o " + file("p.pddl"));
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "goal:1:7: error: unknown item 'aspirin' (known items: book, glass, migralgine)\n"
+  EXPECT_EQ(r.err, "goal:1:7: error: I do not know 'aspirin'. I know the book, the glass of water and the migraine tablets.\n"
                    "  bring aspirin to me\n        ^\n");
   EXPECT_FALSE(fs::exists(file("p.pddl")));
   r = midas("world problem " + kWorld + " --goal 'bring migralgine to me' --close front-door");

@@ -264,7 +264,7 @@
           <action>CommandGripperOpen(GripperAction=SOPEN_GRIPPER_FULL)</action>
         </on_entry>
         <on_event name="Manus_ArmCommandFulfilled">
-          <action>DisplayMessage(Message="Object migralgine dropped. Please click on Arm Drop", Type=$HIGH)</action>
+          <action>DisplayMessage(Message="I have put the migralgine down here", Type=$HIGH)</action>
           <transition note="Manus_ArmCommandFulfilled" next_state="PlanCompleted" />
         </on_event>
         <on_event name="Manus_ArmCommandFailed">
@@ -285,7 +285,7 @@
         <on_entry>
           <action>CommandArmStop()</action>
           <action>CommandBaseStop()</action>
-          <action>DisplayMessage(Message="The task failed; the robot has stopped", Type=$HIGH)</action>
+          <action>DisplayMessage(Message="I have stopped: this plan did not work", Type=$HIGH)</action>
           <action>DisplayAgentStatus(Brief=false)</action>
         </on_entry>
       </state>

@@ -303,7 +303,7 @@
         <on_entry>
           <action>CommandArmStop()</action>
           <action>CommandBaseStop()</action>
-          <action>DisplayMessage(Message="The task failed; the robot has stopped", Type=$HIGH)</action>
+          <action>DisplayMessage(Message="I have stopped: this plan did not work", Type=$HIGH)</action>
           <action>DisplayAgentStatus(Brief=false)</action>
         </on_entry>
       </state>
