@@ -31,7 +31,7 @@ int LiveMission::begin(const std::string& goal) {
   steps_entered_ = json::array();
   current_state_.clear();
   current_step_ = nullptr;
-  doing_ = "Planning how to " + goal + ".";
+  doing_ = "Planning.";  // the request in the person's words comes with accepted()
   time_s_ = 0;
   states_entered_ = json::array();
   messages_ = json::array();
@@ -58,6 +58,11 @@ void LiveMission::close() {
   std::lock_guard lock(mutex_);
   closed_ = true;
   changed_.notify_all();
+}
+
+void LiveMission::accepted(std::string_view said) {
+  std::lock_guard lock(mutex_);
+  if (!said.empty() && phase_ == Phase::Planning) doing_ = "Planning: " + std::string(said) + ".";
 }
 
 void LiveMission::replanned(std::string_view reason, int attempt, const supervisor::MissionPlan& plan) {

@@ -52,6 +52,7 @@ class LiveMission : public supervisor::MissionObserver {
   void close();
 
   // --- MissionObserver: the mission's thread.
+  void accepted(std::string_view said) override;
   void planned(const supervisor::MissionPlan& plan) override;
   // The plan running so far goes into the mission's history, with why it was left.
   void replanned(std::string_view reason, int attempt, const supervisor::MissionPlan& plan) override;

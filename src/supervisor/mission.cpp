@@ -84,7 +84,8 @@ void Mission::emergency_stop() { impl_->stop_requested = true; }
 MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
   // The person is told everything in the package's words (told_in_words.hpp).
   ToldInWords told(observer, impl_->person);
-  MissionRun run(*impl_, goal, told);
+  MissionRun run(*impl_, goal, told);  // throws InputError for a request it cannot read
+  observer.accepted(package::understand(impl_->requests, goal, impl_->slot_values, impl_->home_values).said);
   MissionReport report = run.run();
   for (std::string& m : report.messages) m = impl_->person.say(m);
   return report;

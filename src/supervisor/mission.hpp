@@ -131,6 +131,9 @@ struct MissionReport {
 class MissionObserver {
  public:
   virtual ~MissionObserver() = default;
+  // The request was understood, before planning: `said` is it in the person's words (its
+  // confirm sentence, "Bring the keys to me"); empty for a PDDL goal.
+  virtual void accepted(std::string_view /*said*/) {}
   virtual void planned(const MissionPlan& /*plan*/) {}
   // A new plan after the world disagreed (attempt 1, 2, ...), before it runs. By default it is
   // passed on to planned().

@@ -120,6 +120,34 @@ operators:
   EXPECT_EQ(live.status()["steps_entered"], nlohmann::json::array());
 }
 
+// What the person reads while the robot plans and replans: the request in words, the reason.
+TEST(LiveView, PlanningAndReplansAreToldInWords) {
+  using namespace midas;
+  const auto world = doubles::double_world();
+  LiveMission live(world);
+  live.begin("bring w7-thing to the person");
+  EXPECT_EQ(live.status()["doing"], "Planning.");  // not the request's PDDL names
+  live.accepted("Bring the keys to me");
+  EXPECT_EQ(live.status()["doing"], "Planning: Bring the keys to me.");
+  supervisor::MissionPlan first;
+  first.plan = plan::read_plan("(go pt2)\n", "p.txt");
+  live.planned(first);
+  supervisor::MissionPlan second = first;
+  second.told = "The front door is closed; I am going through the garden";
+  live.replanned("the front-door is closed", 1, second);
+  EXPECT_EQ(live.status()["doing"], second.told);
+  nlohmann::json plans = live.plans()["plans"];
+  ASSERT_EQ(plans.size(), 2u);
+  EXPECT_EQ(plans[0]["attempt"], 0);
+  EXPECT_EQ(plans[0]["reason"], "");
+  EXPECT_EQ(plans[1]["attempt"], 1);
+  EXPECT_EQ(plans[1]["reason"], "the front-door is closed");
+  EXPECT_EQ(plans[1]["told"], second.told);
+  EXPECT_EQ(plans[1]["plan"]["steps"].size(), 1u);
+  live.begin("again");
+  EXPECT_EQ(live.plans()["plans"].size(), 0u);  // a new mission, a new history
+}
+
 TEST(Assets, ThePageIsEmbeddedWithContentTypes) {
   const Asset* index = find_asset("/");
   ASSERT_NE(index, nullptr);
