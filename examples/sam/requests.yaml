@@ -48,7 +48,7 @@ requests:
     goal: (position {item} {person})
 
   - name: hand
-    summary: Hand it to me (held out for me to take from the hand)
+    summary: Hand it to me (held out for me to take from its hand)
     confirm: Hand {item} to me, held out for me to take
     phrases:
       - hand {item} to the person

@@ -216,7 +216,7 @@ void RunObserver::message(const exec::Moment&, std::string_view kind, std::strin
       Fields f;
       for (const CommandArg& a : c.args) {
         const std::string& role = a.carries.empty() ? a.field : a.carries;
-        if (role == "text") f[a.field] = std::string(text);
+        if (role == "text") f[a.field] = words_ && type != "STATUS" ? words_(text) : std::string(text);
         if (role == "type") f[a.field] = std::string(type);
       }
       robot_.send(display->name, c.verb, std::move(f));

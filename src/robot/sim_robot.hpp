@@ -16,6 +16,7 @@
 //   robot.world().where("keys");                         // "in the shelf (at w2)"
 //   observer.failure_report();                                       // when it failed
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
@@ -176,6 +177,9 @@ class RunObserver : public exec::ExecutionObserver {
   // not one of the robot's events: it is remembered here to explain the failure it caused.
   void event_delivered(const exec::Moment& at, std::string_view name, bool external, bool awaited) override;
   void message(const exec::Moment& at, std::string_view kind, std::string_view type, std::string_view text) override;
+  // The display's lines said in the person's words (package::PersonText::say) before they are
+  // shown; the agent status lines (type STATUS) are the engineer's and stay as they are.
+  void say_with(std::function<std::string(std::string_view)> words) { words_ = std::move(words); }
 
   const std::vector<StateVisit>& visits() const { return visits_; }
 
@@ -213,6 +217,7 @@ class RunObserver : public exec::ExecutionObserver {
   const RobotDescription* description_;
   Duration run_start_{0};
   std::vector<Duration> emergencies_;  // when the emergency event was delivered (robot time)
+  std::function<std::string(std::string_view)> words_;  // say_with's; empty: as written
   std::vector<StateVisit> visits_;
   std::vector<exec::AgentOutcome> ended_;
 };

@@ -406,6 +406,7 @@ MissionRun::Execution MissionRun::execute(const Attempt& a, int attempt) {
   std::vector<std::string> messages;
   ObserverBridge bridge(observer_, a.plan.scenario, messages, unshown_, [this] { return display_alive(); }, offset_);
   robot::RunObserver run_observer(*robot_, "PlanFailed", &m_.robot, offset_);  // remote robots have no description of their own
+  run_observer.say_with([this](std::string_view text) { return m_.person.say(text); });  // the display in the person's words
   exec::ExecOptions eopts;
   // Real time at another speed (midas serve --speed): the simulated clock, paced by this loop.
   const bool paced = m_.options.realtime && m_.options.time_scale != 1 && m_.options.time_scale > 0;
@@ -718,7 +719,8 @@ void MissionRun::return_to_pose() {
 
 void MissionRun::tell(const std::string& text) {
   try {
-    if (!m_.robot.display.empty()) robot_->send(m_.robot.display, "show", {{"text", text}, {"type", std::string("HIGH")}});
+    if (!m_.robot.display.empty())
+      robot_->send(m_.robot.display, "show", {{"text", m_.person.say(text)}, {"type", std::string("HIGH")}});
   } catch (const std::exception&) {
   }
   (display_alive() ? report_.messages : unshown_).push_back(text);

@@ -60,7 +60,7 @@ TEST(Requests, ErrorsNameTheFieldAndTheKnownNames) {
   EXPECT_EQ(error("put the book on the sofa"), "goal:1:21: error: I do not know 'sofa'. I know table, counter and shelf.");
   EXPECT_EQ(error("make coffee"),
             "goal:1:1: error: I cannot do 'make coffee'. I can: 'Bring it to me (to where I sit, put down beside me)', "
-            "'Hand it to me (held out for me to take from the hand)' or 'Put it on table, counter or shelf'. Say, for "
+            "'Hand it to me (held out for me to take from its hand)' or 'Put it on table, counter or shelf'. Say, for "
             "example, 'bring migralgine to the person'.");
   EXPECT_EQ(goal("bring migralgine"), "(position migralgine pt5)");
   EXPECT_EQ(error("bring migralgine to the attic"), "goal:1:25: error: I do not know 'attic'. I know table, counter and shelf.");

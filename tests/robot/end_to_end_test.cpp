@@ -49,6 +49,29 @@ TEST(EndToEnd, TheTable2PlanBringsTheMigralgineToPt5) {
   EXPECT_TRUE(looking);
   EXPECT_TRUE(dropped);
   EXPECT_TRUE(lines[lines.size() - 2].text == "Task done") << lines[lines.size() - 2].text;
+  EXPECT_EQ(lines.back().text.rfind("agent ", 0), 0u);  // DisplayAgentStatus's line
+}
+
+// Given the person's words, the display shows its lines in them; the agent status stays the
+// engineer's.
+TEST(EndToEnd, TheDisplayShowsThePersonsWordsWhenGivenThem) {
+  ScenarioRun run(table2_plan());
+  run.observer.say_with([](std::string_view text) {
+    std::string out(text);
+    if (auto at = out.find("migralgine"); at != std::string::npos) out.replace(at, 10, "the tablets");
+    return out;
+  });
+  exec::RunResult r = run.run();
+  ASSERT_TRUE(r.all_final()) << run.observer.failure_report();
+  const auto& lines = run.robot.display().lines();
+  bool looking = false, status = false;
+  for (const auto& l : lines) {
+    looking = looking || l.text == "Looking for the the tablets on the table";
+    status = status || (l.text.rfind("agent ", 0) == 0 && contains(l.text, "migralgine"));
+    EXPECT_FALSE(contains(l.text, "migralgine") && l.text.rfind("agent ", 0) != 0) << l.text;
+  }
+  EXPECT_TRUE(looking);
+  EXPECT_TRUE(status);
   // Driving 8 m at 0.2 m/s is 40 s of the run.
   EXPECT_GT(std::chrono::duration<double>(r.time).count(), 40.0);
 }
