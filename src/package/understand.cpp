@@ -6,7 +6,9 @@
 // needs; an unknown name costs more than any typo, so that the error names the unknown thing
 // only when nothing reads better.
 #include <algorithm>
+#include <map>
 #include <optional>
+#include <tuple>
 #include <set>
 
 #include "package/request_text.hpp"
@@ -289,7 +291,7 @@ class Matcher {
       return;
     }
     for (std::size_t end = at + 1; end <= w_.size(); ++end) {
-      Filled s{x.text, at, end, name(x.text, at, end)};
+      Filled s{x.text, at, end, named(x.text, at, end)};
       f.cost += s.named.cost;
       f.slots.push_back(std::move(s));
       fit(parts, part + 1, end, f);
@@ -302,6 +304,14 @@ class Matcher {
     int allowed = typo_allowance(word.size());
     if (allowed == 0) return kUnknown;  // no typo in a short word ("to", "on")
     return distance(said, word, 1) <= 1 ? 1 : kUnknown;
+  }
+
+  // name(), once per slot and span: every phrase and every fit asks the same again.
+  const Named& named(const std::string& slot, std::size_t from, std::size_t to) {
+    auto key = std::make_tuple(slot, from, to);
+    auto it = memo_.find(key);
+    if (it == memo_.end()) it = memo_.emplace(key, name(slot, from, to)).first;
+    return it->second;
   }
 
   Named name(const std::string& slot, std::size_t from, std::size_t to) const {
@@ -346,6 +356,7 @@ class Matcher {
   const std::vector<Word>& w_;
   std::map<std::string, std::vector<Name>, std::less<>> names_;
   std::optional<Fit> best_;
+  std::map<std::tuple<std::string, std::size_t, std::size_t>, Named> memo_;
 };
 
 std::string said_of(const Nameable& n) { return !n.said.empty() ? n.said : n.names.empty() ? n.object : n.names.front(); }
