@@ -603,7 +603,9 @@ async function refreshAll() {
   }
   drawPlan();
   if (status.status === 200) applyStatus(status.body);
-  await loadPlans();
+  // The history is fetched only when there is one (a replan): most missions have one plan.
+  if (status.status === 200 && status.body.plans > 1) await loadPlans();
+  else $("earlier-plans").hidden = true;
   await loadTrace();
   drawMap();
   return status.status === 200 ? status.body.event_id : 0;
@@ -630,7 +632,7 @@ function listen(after) {
     view.stepsEntered = new Set();  // a new plan (or a replan): its table starts afresh
     if (d.told) $("doing").textContent = d.told;
     drawPlan();
-    loadPlans();
+    if (d.plans > 1) loadPlans();
     refreshStatus();
     drawMap();
   });

@@ -168,6 +168,7 @@ json LiveMission::status() const {
           {"goal", goal_},
           {"goal_pddl", plan_.is_null() ? json("") : plan_["goal_pddl"]},
           {"has_plan", !plan_.is_null()},
+          {"plans", plans_.size()},
           {"state", current_state_},
           {"step", current_step_},
           {"steps_entered", steps_entered_},
