@@ -45,7 +45,8 @@ requests:
     goal: (and (told-ready kettle) (presented cup worktop))
 
   - name: take
-    summary: Take it over there (I put it on the tray)
+    summary: Take it to {place} (I put it on the tray)
+    confirm: Take {item} to {place}; I will ask you to put it on my tray
     phrases:
       - take {item} to {place}
       - carry {item} to {place}
@@ -53,6 +54,7 @@ requests:
 
   - name: switch-on
     summary: Switch it on, and tell me when it is ready
+    confirm: Switch on {appliance} and tell me when it is ready
     phrases:
       - switch on {appliance}
       - switch {appliance} on
@@ -60,7 +62,8 @@ requests:
     goal: (told-ready {appliance})
 
   - name: open
-    summary: Open a door
+    summary: Open {door}
+    confirm: Open {door}
     phrases:
       - open {door}
     goal: (door-open {door})
