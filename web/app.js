@@ -156,12 +156,29 @@ function chooseGoal(goal) {
 async function submitGoal(request) {
   const error = $("goal-error");
   error.hidden = true;
+  offerMeanings("");
   const r = await post("/api/missions", { goal: request });
   if (r.status === 202) return true;
   error.textContent = (r.body && r.body.error) ||
     (r.status === 0 ? "The goal did not reach the robot: the page has lost it." : "The robot did not take the goal (" + r.status + ").");
   error.hidden = false;
+  offerMeanings(error.textContent);
   return false;
+}
+
+// "Did you mean 'bring the book'?" (a typo, a name of several things): each meaning a button
+// that asks for it.
+function offerMeanings(text) {
+  const box = $("did-you-mean");
+  box.replaceChildren();
+  const asked = /Did you mean (.*)\?/.exec(text);
+  const meanings = asked ? [...asked[1].matchAll(/'([^']+)'/g)].map((m) => m[1]) : [];
+  for (const m of meanings) {
+    const b = el("button", { type: "button", class: "choice", "data-meaning": m }, "Yes: " + m);
+    b.addEventListener("click", () => submitGoal(m));
+    box.append(b);
+  }
+  box.hidden = meanings.length === 0;
 }
 
 // --- What the robot is doing -----------------------------------------------------------------

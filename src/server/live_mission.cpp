@@ -48,7 +48,7 @@ void LiveMission::fail(const std::string& reason, const json& diagnostics) {
   std::lock_guard lock(mutex_);
   phase_ = Phase::Finished;
   error_ = {{"reason", reason}, {"diagnostics", diagnostics}};
-  doing_ = "Nothing: " + reason;
+  doing_ = "Not started: " + reason;
   trace_line_locked(time_s_, "error", reason);
   push_event_locked("error", error_);
   changed_.notify_all();

@@ -63,7 +63,8 @@ std::string reason_of(const InputError& e) {
   std::string out;
   for (const auto& d : e.diagnostics()) {
     if (!out.empty()) out += "; ";
-    if (!d.where.file.empty()) out += d.where.file + ": ";
+    // A request's refusal is said to the person ("Did you mean ...?"): the field is in the diagnostics.
+    if (!d.where.file.empty() && d.where.file != "goal") out += d.where.file + ": ";
     out += d.message;
   }
   return out.empty() ? e.what() : out;

@@ -441,7 +441,9 @@ TEST(ServerWithRealMission, BringsMigralgineToThePerson) {
   auto bad = submit(c, "bring unicorn to the person");
   ASSERT_TRUE(bad);
   EXPECT_EQ(bad->status, 422);
-  EXPECT_NE(body_of(bad)["error"].get<std::string>().find("unicorn"), std::string::npos);
+  // Said to the person: no field name before it (the diagnostics carry it).
+  EXPECT_EQ(body_of(bad)["error"].get<std::string>().rfind("I do not know 'unicorn'. I know ", 0), 0u) << bad->body;
+  EXPECT_EQ(body_of(bad)["diagnostics"][0]["file"], "goal");
 
   auto r = submit(c, "bring migralgine to the person");
   ASSERT_EQ(r->status, 202) << r->body;

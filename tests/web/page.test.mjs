@@ -108,7 +108,20 @@ test("a bad goal is refused with the reason on the page", async () => {
     const text = await page.textContent("#goal-error");
     assert.match(text, /unicorn/);
     assert.equal(await page.getAttribute("#goal-error", "role"), "alert");
+    assert.ok(await page.isHidden("#did-you-mean"));
     await b.shot("09-bad-goal");
+    // A typo is asked back, with what it may have meant to press.
+    await page.fill("#goal-input", "brnig the book");
+    await page.keyboard.press("Enter");
+    await page.waitForSelector('#did-you-mean:not([hidden]) button[data-meaning="bring the book"]');
+    assert.equal(await page.textContent("#goal-error"), "Did you mean 'bring the book'?");
+    await b.shot("09b-did-you-mean");
+    await page.click('#did-you-mean button[data-meaning="bring the book"]');
+    await page.waitForFunction(() => document.body.dataset.phase === "running" || document.body.dataset.phase === "planning");
+    assert.ok(await page.isHidden("#did-you-mean"));
+    assert.ok(await page.isHidden("#goal-error"));
+    await page.keyboard.press("Escape");  // the next test starts its own mission
+    await page.waitForFunction(() => document.body.dataset.outcome === "stopped", null, { timeout: 30000 });
   } finally {
     await b.close();
   }
