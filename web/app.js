@@ -196,6 +196,7 @@ function applyStatus(s) {
   const said = s.messages.filter((m) => forThePerson(m.text));
   const last = said.length ? said[said.length - 1].text : "";
   $("says").textContent = last ? "The robot says: " + last : "";
+  showWhy(s.told);
   if (s.error) {
     $("goal-error").textContent = s.error.reason;
     $("goal-error").hidden = false;
@@ -204,6 +205,12 @@ function applyStatus(s) {
   document.body.dataset.outcome = s.report ? s.report.outcome : "";
   drawAutomaton();
   markPlan();
+}
+
+// The last replan of the mission, in the person's words, until the mission ends (and after).
+function showWhy(told) {
+  $("why").textContent = told ? "Change of plan: " + told : "";
+  $("why").hidden = !told;
 }
 
 // DisplayAgentStatus lines ("agent Automate1 in state ...") are for the engineer: the trace
@@ -647,7 +654,10 @@ function listen(after) {
     view.scenario = d.scenario;
     view.step = null;
     view.stepsEntered = new Set();  // a new plan (or a replan): its table starts afresh
-    if (d.told) $("doing").textContent = d.told;
+    if (d.told) {
+      $("doing").textContent = d.told;
+      showWhy(d.told);
+    }
     drawPlan();
     if (d.plans > 1) loadPlans();
     refreshStatus();

@@ -26,6 +26,7 @@ int LiveMission::begin(const std::string& goal) {
   goal_ = goal;
   plan_ = nullptr;
   plans_ = json::array();
+  told_.clear();
   scenario_ = nullptr;
   steps_ = {};
   steps_entered_ = json::array();
@@ -69,6 +70,7 @@ void LiveMission::replanned(std::string_view reason, int attempt, const supervis
   {
     std::lock_guard lock(mutex_);
     replanning_ = {{"attempt", attempt}, {"reason", reason}, {"told", plan.told}};
+    told_ = plan.told;
   }
   planned(plan);
 }
@@ -169,6 +171,7 @@ json LiveMission::status() const {
           {"goal_pddl", plan_.is_null() ? json("") : plan_["goal_pddl"]},
           {"has_plan", !plan_.is_null()},
           {"plans", plans_.size()},
+          {"told", told_},
           {"state", current_state_},
           {"step", current_step_},
           {"steps_entered", steps_entered_},

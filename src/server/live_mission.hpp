@@ -98,6 +98,7 @@ class LiveMission : public supervisor::MissionObserver {
   nlohmann::json plan_;
   nlohmann::json plans_ = nlohmann::json::array();  // of this mission, the current one last
   nlohmann::json replanning_;  // the replan whose plan planned() is about to record
+  std::string told_;  // the last replan told to the person ("The kitchen door is closed; ...")
   translate::StepMap steps_;  // of the plan running: the step of each state entered
   std::vector<std::string> said_;  // of that plan: each step in the person's words ("" for none)
   nlohmann::json scenario_;

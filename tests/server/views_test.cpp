@@ -136,6 +136,7 @@ TEST(LiveView, PlanningAndReplansAreToldInWords) {
   second.told = "The front door is closed; I am going through the garden";
   live.replanned("the front-door is closed", 1, second);
   EXPECT_EQ(live.status()["doing"], second.told);
+  EXPECT_EQ(live.status()["told"], second.told);  // kept in view while the new plan runs
   nlohmann::json plans = live.plans()["plans"];
   ASSERT_EQ(plans.size(), 2u);
   EXPECT_EQ(plans[0]["attempt"], 0);

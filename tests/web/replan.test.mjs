@@ -14,7 +14,7 @@ test("a replan is told in words and the earlier plan kept", { skip: process.env.
     // The person's texts as the page shows them, sampled while the robot works.
     const seen = new Set();
     const sample = async () => {
-      for (const id of ["doing", "says", "confirm-text"]) seen.add(await page.textContent("#" + id));
+      for (const id of ["doing", "says", "why", "confirm-text"]) seen.add(await page.textContent("#" + id));
       for (const t of await page.$$eval("#person button", (bs) => bs.map((x) => x.textContent))) seen.add(t);
     };
     await page.click('button[data-item="migralgine"]');
@@ -22,13 +22,15 @@ test("a replan is told in words and the earlier plan kept", { skip: process.env.
     await page.click('button[data-request="bring migralgine to the person"]');
     await sample();
     await page.click("#confirm-yes");
-    await page.waitForFunction(() => /The kitchen door is closed; I am /.test(document.querySelector("#says").textContent) ||
-      /The kitchen door is closed; I am /.test(document.querySelector("#doing").textContent), null, { timeout: 60000 });
+    // Why the plan changed stays on the page while the new plan runs.
+    await page.waitForSelector("#why:not([hidden])", { timeout: 60000 });
+    assert.match(await page.textContent("#why"), /^Change of plan: The kitchen door is closed; I am /);
     await sample();
     await b.shot("replan-told");
     await page.waitForFunction(() => document.body.dataset.outcome === "goal_reached", null, { timeout: 120000 });
     await sample();
     assert.doesNotMatch(await page.textContent("#says"), /did not work|failed/);
+    assert.match(await page.textContent("#why"), /The kitchen door is closed; I am /);
     // The plan left behind, with why.
     await page.waitForSelector("#earlier-plans:not([hidden])");
     assert.equal((await page.$$("#plans-history > li")).length, 1);
