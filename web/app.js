@@ -147,19 +147,38 @@ function chooseItem(name) {
 
 function chooseGoal(goal) {
   view.choice.goal = goal;
-  $("confirm-text").textContent = goal.label.replace(/\bit\b/, "the " + itemLabel(goal.item)) + "?";
+  // The package's own sentence when it has one, else the label with "it" named.
+  $("confirm-text").textContent = (goal.confirm ||
+    goal.label.replace(/\bit\b/, "the " + itemLabel(goal.item))) + "?";
   showStep("confirm");
 }
 
 async function submitGoal(request) {
   const error = $("goal-error");
   error.hidden = true;
+  offerMeanings("");
   const r = await post("/api/missions", { goal: request });
   if (r.status === 202) return true;
   error.textContent = (r.body && r.body.error) ||
     (r.status === 0 ? "The goal did not reach the robot: the page has lost it." : "The robot did not take the goal (" + r.status + ").");
   error.hidden = false;
+  offerMeanings(error.textContent);
   return false;
+}
+
+// "Did you mean 'bring the book'?" (a typo, a name of several things): each meaning a button
+// that asks for it.
+function offerMeanings(text) {
+  const box = $("did-you-mean");
+  box.replaceChildren();
+  const asked = /Did you mean (.*)\?/.exec(text);
+  const meanings = asked ? [...asked[1].matchAll(/'([^']+)'/g)].map((m) => m[1]) : [];
+  for (const m of meanings) {
+    const b = el("button", { type: "button", class: "choice", "data-meaning": m }, "Yes: " + m);
+    b.addEventListener("click", () => submitGoal(m));
+    box.append(b);
+  }
+  box.hidden = meanings.length === 0;
 }
 
 // --- What the robot is doing -----------------------------------------------------------------
@@ -177,6 +196,7 @@ function applyStatus(s) {
   const said = s.messages.filter((m) => forThePerson(m.text));
   const last = said.length ? said[said.length - 1].text : "";
   $("says").textContent = last ? "The robot says: " + last : "";
+  showWhy(s.told);
   if (s.error) {
     $("goal-error").textContent = s.error.reason;
     $("goal-error").hidden = false;
@@ -185,6 +205,12 @@ function applyStatus(s) {
   document.body.dataset.outcome = s.report ? s.report.outcome : "";
   drawAutomaton();
   markPlan();
+}
+
+// The last replan of the mission, in the person's words, until the mission ends (and after).
+function showWhy(told) {
+  $("why").textContent = told ? "Change of plan: " + told : "";
+  $("why").hidden = !told;
 }
 
 // DisplayAgentStatus lines ("agent Automate1 in state ...") are for the engineer: the trace
@@ -217,6 +243,27 @@ function drawPlan() {
     body.append(tr);
   }
   markPlan();
+}
+
+// The plans this mission left behind (after a replan), each with why, from GET /api/plans.
+async function loadPlans() {
+  const r = await api("/api/plans");
+  const box = $("plans-history");
+  box.replaceChildren();
+  const earlier = r.status === 200 ? r.body.plans.slice(0, -1) : [];
+  $("earlier-plans").hidden = earlier.length === 0;
+  earlier.forEach((entry, i) => {
+    const next = r.body.plans[i + 1];
+    const p = entry.plan;
+    const li = el("li", { "data-attempt": String(entry.attempt) });
+    li.append(el("p", {}, `Plan ${i + 1}: ${p.steps.length} steps, cost ${p.cost}, from ${entry.time_s.toFixed(1)} s; ` +
+      `left for: ${next.reason}`));
+    if (next.told) li.append(el("p", { class: "told" }, "The person was told: " + next.told));
+    const steps = el("ol", { start: "0" });
+    for (const s of p.steps) steps.append(el("li", {}, `${s.action} ${s.args.join(" ")}`));
+    li.append(steps);
+    box.append(li);
+  });
 }
 
 // The server says which plan step each state carries out (a later stage of a step, or a step
@@ -580,6 +627,9 @@ async function refreshAll() {
   }
   drawPlan();
   if (status.status === 200) applyStatus(status.body);
+  // The history is fetched only when there is one (a replan): most missions have one plan.
+  if (status.status === 200 && status.body.plans > 1) await loadPlans();
+  else $("earlier-plans").hidden = true;
   await loadTrace();
   drawMap();
   return status.status === 200 ? status.body.event_id : 0;
@@ -604,7 +654,12 @@ function listen(after) {
     view.scenario = d.scenario;
     view.step = null;
     view.stepsEntered = new Set();  // a new plan (or a replan): its table starts afresh
+    if (d.told) {
+      $("doing").textContent = d.told;
+      showWhy(d.told);
+    }
     drawPlan();
+    if (d.plans > 1) loadPlans();
     refreshStatus();
     drawMap();
   });

@@ -25,12 +25,14 @@ int LiveMission::begin(const std::string& goal) {
   phase_ = Phase::Planning;
   goal_ = goal;
   plan_ = nullptr;
+  plans_ = json::array();
+  told_.clear();
   scenario_ = nullptr;
   steps_ = {};
   steps_entered_ = json::array();
   current_state_.clear();
   current_step_ = nullptr;
-  doing_ = "Planning how to " + goal + ".";
+  doing_ = "Planning.";  // the request in the person's words comes with accepted()
   time_s_ = 0;
   states_entered_ = json::array();
   messages_ = json::array();
@@ -47,7 +49,7 @@ void LiveMission::fail(const std::string& reason, const json& diagnostics) {
   std::lock_guard lock(mutex_);
   phase_ = Phase::Finished;
   error_ = {{"reason", reason}, {"diagnostics", diagnostics}};
-  doing_ = "Nothing: " + reason;
+  doing_ = "Not started: " + reason;
   trace_line_locked(time_s_, "error", reason);
   push_event_locked("error", error_);
   changed_.notify_all();
@@ -59,10 +61,29 @@ void LiveMission::close() {
   changed_.notify_all();
 }
 
+void LiveMission::accepted(std::string_view said) {
+  std::lock_guard lock(mutex_);
+  if (!said.empty() && phase_ == Phase::Planning) doing_ = "Planning: " + std::string(said) + ".";
+}
+
+void LiveMission::replanned(std::string_view reason, int attempt, const supervisor::MissionPlan& plan) {
+  {
+    std::lock_guard lock(mutex_);
+    replanning_ = {{"attempt", attempt}, {"reason", reason}, {"told", plan.told}};
+    told_ = plan.told;
+  }
+  planned(plan);
+}
+
 void LiveMission::planned(const supervisor::MissionPlan& plan) {
   json p = plan_json(plan, model_, routes_.get());
   json s = scenario_json(plan.scenario);
   std::lock_guard lock(mutex_);
+  json entry = replanning_.is_null() ? json{{"attempt", 0}, {"reason", ""}, {"told", ""}} : replanning_;
+  replanning_ = nullptr;
+  entry["time_s"] = time_s_;
+  entry["plan"] = p;
+  plans_.push_back(std::move(entry));
   plan_ = std::move(p);
   scenario_ = std::move(s);
   steps_ = plan.steps;
@@ -70,11 +91,12 @@ void LiveMission::planned(const supervisor::MissionPlan& plan) {
   for (const auto& s : plan.said) said_.push_back(s.person);
   steps_entered_ = json::array();  // of this plan: a replan starts its table afresh
   phase_ = Phase::Running;
-  doing_ = "Starting.";
+  // A replan says why, rather than the failed plan's last words ("The task failed").
+  doing_ = plan.told.empty() ? "Starting." : plan.told;
   trace_line_locked(time_s_, "plan",
                     std::to_string(plan.plan.steps.size()) + " steps, cost " + std::to_string(plan.cost) + " for " +
                         plan.goal_pddl);
-  push_event_locked("plan", {{"plan", plan_}, {"scenario", scenario_}});
+  push_event_locked("plan", {{"plan", plan_}, {"scenario", scenario_}, {"told", plan.told}, {"plans", plans_.size()}});
   changed_.notify_all();
 }
 
@@ -148,6 +170,8 @@ json LiveMission::status() const {
           {"goal", goal_},
           {"goal_pddl", plan_.is_null() ? json("") : plan_["goal_pddl"]},
           {"has_plan", !plan_.is_null()},
+          {"plans", plans_.size()},
+          {"told", told_},
           {"state", current_state_},
           {"step", current_step_},
           {"steps_entered", steps_entered_},
@@ -163,6 +187,11 @@ json LiveMission::status() const {
 json LiveMission::plan() const {
   std::lock_guard lock(mutex_);
   return plan_;
+}
+
+json LiveMission::plans() const {
+  std::lock_guard lock(mutex_);
+  return {{"mission", mission_}, {"plans", plans_}};
 }
 
 json LiveMission::scenario() const {

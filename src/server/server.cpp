@@ -63,7 +63,8 @@ std::string reason_of(const InputError& e) {
   std::string out;
   for (const auto& d : e.diagnostics()) {
     if (!out.empty()) out += "; ";
-    if (!d.where.file.empty()) out += d.where.file + ": ";
+    // A request's refusal is said to the person ("Did you mean ...?"): the field is in the diagnostics.
+    if (!d.where.file.empty() && d.where.file != "goal") out += d.where.file + ": ";
     out += d.message;
   }
   return out.empty() ? e.what() : out;
@@ -242,7 +243,8 @@ net::Handler::Decision Server::Http::head(const net::Request& req) {
   } else if (req.path == "/api/events") {
     return open_view(req, Next::OpenEventStream);
   } else if (req.path == "/api/goals") {
-    reply = json_reply(200, goals_json(goal_choices(server.backend_.suggested_goals(), server.backend_.world()),
+    reply = json_reply(200, goals_json(goal_choices(server.backend_.suggested_goals(), server.backend_.world(),
+                                                    server.backend_.offered_goals()),
                                        server.backend_.world()));
   } else if (req.path == "/api/status") {
     reply = json_reply(200, server.live_.status());
@@ -252,6 +254,8 @@ net::Handler::Decision Server::Http::head(const net::Request& req) {
   } else if (req.path == "/api/scenario") {
     json sc = server.live_.scenario();
     reply = sc.is_null() ? error_reply(404, "no scenario yet") : json_reply(200, sc);
+  } else if (req.path == "/api/plans") {
+    reply = json_reply(200, server.live_.plans());
   } else if (req.path == "/api/trace") {
     reply = json_reply(200, server.live_.trace());
   } else if (req.path == "/api/world") {
