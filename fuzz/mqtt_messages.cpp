@@ -15,6 +15,7 @@
 
 #include "../tests/mqtt/hallway.hpp"
 #include "mqtt/protocol.hpp"
+#include "robot/sim_world.hpp"
 
 extern "C" std::size_t LLVMFuzzerMutate(std::uint8_t* data, std::size_t size, std::size_t max_size);
 
@@ -52,9 +53,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     TickMessage t = decode_tick(text);
     TickMessage again = decode_tick(encode(t));
     if (again.events.size() != t.events.size() || again.tick != t.tick) std::abort();
-    midas::robot::SimWorld w(world);
+    // As a component process takes it: into the state, then (whole) into its simulated world.
+    midas::robot::RobotState w = midas::robot::initial_state(world);
     try {
       apply_world(w, t.world);
+      midas::robot::SimWorld sim(world);
+      sim.assign(w);
     } catch (const ProtocolError&) {
     }
   } catch (const ProtocolError&) {
