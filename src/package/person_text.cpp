@@ -3,15 +3,12 @@
 #include <cctype>
 
 #include "package/robot_package.hpp"
+#include "package/request_text.hpp"
 
 namespace midas::package {
 namespace {
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
+using text::lower;
 
 bool name_char(char c) {
   unsigned char u = static_cast<unsigned char>(c);

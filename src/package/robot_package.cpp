@@ -13,17 +13,14 @@
 #include "robot/sim_spec.hpp"
 #include "world/connectivity.hpp"
 #include "world/world_file.hpp"
+#include "package/request_text.hpp"
 
 namespace midas::package {
 namespace {
 
 std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
-  return out;
-}
+using text::lower;
 
 // Runs `read`, keeping its problems instead of stopping at them.
 template <class F>

@@ -4,15 +4,12 @@
 #include <cctype>
 
 #include "pddl/parser.hpp"
+#include "package/request_text.hpp"
 
 namespace midas::package {
 namespace {
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
-  return out;
-}
+using text::lower;
 
 std::vector<std::string> words(std::string_view fact) {
   std::vector<std::string> out;

@@ -4,15 +4,12 @@
 #include <cctype>
 
 #include "common/yaml_reader.hpp"
+#include "package/request_text.hpp"
 
 namespace midas::package {
 namespace {
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
+using text::lower;
 
 std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
 

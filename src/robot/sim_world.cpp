@@ -27,14 +27,9 @@ SimWorld::SimWorld(const world::World& w) : world_(&w) {
   for (const world::Scene& s : w.scenes) poses_.push_back({K::SceneApproach, s.name, s.approach});
   for (const world::Item& i : w.items) poses_.push_back({K::ItemApproach, i.name, i.approach});
   RobotState start = initial_state(w);
-  robot_pose = start.pose;
-  robot_waypoint = start.waypoint;
-  arm_position = start.arm_position;
-  arm_rotation = start.arm_rotation;
-  arm_xyz = start.arm_xyz;
-  held = start.held;
-  items_ = std::move(start.items);
-  doors_ = std::move(start.doors);
+  items_ = start.items;  // assign() takes only the items and doors it knows
+  doors_ = start.doors;
+  assign(start);
   for (const auto& [door, open] : doors_)
     if (!open) doors_believed_closed.insert(door);
 }
