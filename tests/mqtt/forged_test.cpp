@@ -48,6 +48,8 @@ class ScriptedBase {
     client_.on_connect([this] { client_.publish(topics_.availability("base"), "online", true); });
     client_.start();
   }
+  // The network thread writes the members below; it must end before they do.
+  ~ScriptedBase() { client_.stop(); }
   void emit_next_tick(robot::Event e) {
     std::lock_guard lock(mutex_);
     events_.push_back(std::move(e));
@@ -93,6 +95,8 @@ class Forged : public ::testing::Test {
     forger_->start();
     ASSERT_TRUE(eventually([&] { return forger_->connected(); }));
   }
+  // The forger's network thread writes seen_, declared after it: it must end first.
+  void TearDown() override { forger_.reset(); }
   // Published by the forger; once it came back to the forger, the broker has passed it on to the
   // executor's side too, before anything the test does next.
   void forge(const std::string& topic, const std::string& payload) {

@@ -232,9 +232,9 @@ TEST_F(Remote, RepeatedCommandIsAnsweredAgainNotExecutedTwice) {
   no.components = {"arm"};
   ComponentNode node(world_, no);
   node.start();
-  Client probe(no.broker, unique_client_id("probe"));
-  std::mutex m;
+  std::mutex m;  // declared before the probe, whose network thread writes them, so they outlive it
   std::vector<std::string> replies;
+  Client probe(no.broker, unique_client_id("probe"));
   probe.subscribe(prefix_ + "/arm/reply");
   probe.on_message([&](const std::string&, const std::string& p) {
     std::lock_guard lock(m);

@@ -81,6 +81,8 @@ class SecureBroker : public ::testing::Test {
       });
       client.start();
     }
+    // The network thread writes `got`; it must end before `got` does.
+    ~Listener() { client.stop(); }
     std::vector<std::string> received() {
       std::lock_guard lock(mutex);
       return got;
