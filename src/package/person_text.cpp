@@ -35,7 +35,7 @@ bool plural(std::string_view words) {
 
 }  // namespace
 
-PersonText::PersonText(const RobotPackage& package) {
+PersonText::PersonText(const RobotPackage& package, const pddl::Problem& home) {
   auto add = [&](const std::string& name, const std::string& label) {
     std::string key = lower(name);
     if (key.empty() || words_.count(key)) return;
@@ -44,7 +44,7 @@ PersonText::PersonText(const RobotPackage& package) {
   };
   for (const world::Item& i : package.world.items) add(i.name, i.label);
   for (const pddl::TypedName& c : package.domain.constants) add(c.name, "");
-  for (const pddl::TypedName& o : home_problem(package, "(and)").objects) add(o.name, "");
+  for (const pddl::TypedName& o : home.objects) add(o.name, "");
   for (const world::Room& r : package.world.rooms) add(r.name, "");
   for (const world::Door& d : package.world.doors) add(d.name, "");
   for (const world::Waypoint& w : package.world.waypoints) add(w.name, "");

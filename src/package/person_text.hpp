@@ -11,6 +11,8 @@
 #include <string>
 #include <string_view>
 
+#include "pddl/ast.hpp"
+
 namespace midas::package {
 
 struct RobotPackage;
@@ -18,10 +20,11 @@ struct RobotPackage;
 class PersonText {
  public:
   PersonText() = default;
-  // The names of the package's home: the domain's constants, the home problem's objects and the
-  // world's rooms, doors, waypoints, scenes and items, each with its words (words.yaml, else the
-  // world's label, else the name with '-' read as a space).
-  explicit PersonText(const RobotPackage& package);
+  // The names of the package's home: the domain's constants, the objects of `home` (the
+  // package's home problem, package::home_problem) and the world's rooms, doors, waypoints,
+  // scenes and items, each with its words (words.yaml, else the world's label, else the name with
+  // '-' read as a space).
+  PersonText(const RobotPackage& package, const pddl::Problem& home);
 
   // `text` with each name (a whole word, hyphens included, any case) in the person's words. An
   // article before a name whose words bring their own ("the" + "your armchair") is dropped, a

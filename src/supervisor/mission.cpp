@@ -31,9 +31,10 @@ Mission::Mission(const std::string& robot_dir, MissionOptions options) : impl_(s
   m.dir = robot_dir;
   m.options = std::move(options);
   m.pkg = package::load_robot_package(robot_dir);
-  m.slot_values = package::slot_values(m.pkg, package::home_problem(m.pkg, "(and)"));
+  m.home = package::home_problem(m.pkg, "(and)");
+  m.slot_values = package::slot_values(m.pkg, m.home);
   m.home_values = package::home_values(m.pkg);
-  m.person = package::PersonText(m.pkg);
+  m.person = package::PersonText(m.pkg, m.home);
   for (const world::Item& it : m.world.items)
     if (!it.label.empty()) m.labels[it.name] = it.label;
   m.faults = robot::run_faults(m.world, m.options.faults, &m.robot);  // the world file's and --fault's
@@ -55,7 +56,7 @@ std::vector<Mission::Offered> Mission::offered_goals() const {
   // A request whose goal already holds at the start (the book put on the shelf it lies on) is
   // no suggestion.
   std::set<std::string> init;
-  pddl::Problem home = package::home_problem(m.pkg, "(and)");
+  const pddl::Problem& home = m.home;
   for (const pddl::Atom& a : home.init) init.insert(pddl::to_string(m.domain, home, a));
   auto open = [&](const std::string& goal) {
     try {

@@ -34,6 +34,9 @@ struct Mission::Impl {
   const robot::RobotDescription& robot = pkg.robot;  // robot.yaml: components, commands, events
   const package::Requests& requests = pkg.requests;  // requests.yaml: what the person can ask
   const world::World& world = pkg.world;
+  // The home's objects and initial state but the routes (package::home_problem), read once: what
+  // requests, offers and the person's words are read against.
+  pddl::Problem home;
   // The names the person may use for the home's objects, and the home's values ({person}).
   package::SlotValues slot_values;
   package::HomeValues home_values;

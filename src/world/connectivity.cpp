@@ -44,9 +44,13 @@ Connectivity connect_waypoints(const World& world, const RoutePlanner& planner,
   const auto& wps = world.waypoints;
   std::vector<std::vector<std::optional<Connection>>> forward(wps.size(), std::vector<std::optional<Connection>>(wps.size()));
   Connectivity out;
-  for (std::size_t i = 0; i < wps.size(); ++i)
+  for (std::size_t i = 0; i < wps.size(); ++i) {
+    // One batch of searches from each waypoint to those after it.
+    std::vector<Point2> later;
+    for (std::size_t j = i + 1; j < wps.size(); ++j) later.push_back(wps[j].pose.at);
+    std::vector<std::optional<Route>> found = planner.routes(wps[i].pose.at, later, closed);
     for (std::size_t j = i + 1; j < wps.size(); ++j) {
-      auto r = planner.route(wps[i].pose.at, wps[j].pose.at, closed);
+      std::optional<Route>& r = found[j - i - 1];
       if (!r) {
         out.unreachable.emplace_back(wps[i].name, wps[j].name);
         continue;
@@ -75,6 +79,7 @@ Connectivity connect_waypoints(const World& world, const RoutePlanner& planner,
       forward[i][j] = Connection{wps[i].name, wps[j].name, r->length_m, t, r->points, doors};
       forward[j][i] = Connection{wps[j].name, wps[i].name, r->length_m, t, std::move(back), doors};
     }
+  }
   for (auto& row : forward)
     for (auto& c : row)
       if (c) out.paths.push_back(std::move(*c));

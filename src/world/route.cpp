@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
+#include <functional>
 
 #include "world/occupancy_map.hpp"
 
@@ -123,27 +123,48 @@ std::vector<Cell> path_to(std::size_t goal, const std::vector<std::uint32_t>& pa
   return cells;
 }
 
+// The buffers of a grid search, kept between the searches of RoutePlanner::routes(): the costs
+// and parents are as large as the grid (hundreds of kilobytes on a flat's map), too large to
+// allocate and clear for each of a few dozen searches.
+struct GridSearch {
+  using Entry = std::pair<double, std::uint32_t>;  // f, cell
+  std::vector<std::uint8_t> blocked;  // 0 free, 1 blocked, 2 expanded
+  std::vector<double> cost;
+  std::vector<std::uint32_t> parent;
+  std::vector<Entry> open;  // a binary heap, smallest f on top (as std::priority_queue keeps it)
+};
+
 // A* on the grid in cell units, 8-connected: straight steps cost 1, diagonal ones sqrt(2), no
 // corner cutting. `estimate(cell)` must be admissible and consistent, so that a cell is final
 // when it is first popped; `arrived(cell)` is asked of each cell expanded, in order, and ends the
-// search when it says so. `blocked` holds 0 (free) and 1 (blocked); expanded cells become 2.
-// Returns the cell it arrived at, with `parent` leading back to `start`, or nullopt.
+// search when it says so. `grid` holds 0 (free) and 1 (blocked). Returns the cell it arrived at,
+// with `search.parent` leading back to `start`, or nullopt.
 template <class Estimate, class Arrived>
-std::optional<std::size_t> grid_astar(std::vector<std::uint8_t>& blocked, int w, int h, std::size_t start,
-                                      std::vector<std::uint32_t>& parent, Estimate estimate, Arrived arrived) {
+std::optional<std::size_t> grid_astar(const std::vector<std::uint8_t>& grid, int w, int h, std::size_t start,
+                                      GridSearch& search, Estimate estimate, Arrived arrived) {
   constexpr double kDiag = 1.4142135623730951;
   auto index = [w](int c, int r) { return static_cast<std::size_t>(r) * w + c; };
-  std::vector<double> cost(blocked.size(), std::numeric_limits<double>::infinity());
-  parent.assign(blocked.size(), std::numeric_limits<std::uint32_t>::max());
-  using Entry = std::pair<double, std::uint32_t>;  // f, cell
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  std::vector<std::uint8_t>& blocked = search.blocked;
+  blocked.assign(grid.begin(), grid.end());
+  std::vector<double>& cost = search.cost;
+  cost.assign(grid.size(), std::numeric_limits<double>::infinity());
+  std::vector<std::uint32_t>& parent = search.parent;
+  parent.assign(grid.size(), std::numeric_limits<std::uint32_t>::max());
+  std::vector<GridSearch::Entry>& open = search.open;
+  open.clear();
+  const std::greater<> later;  // the heap's order: the entry with the smallest f is taken first
+  auto push = [&](double f, std::size_t cell) {
+    open.emplace_back(f, static_cast<std::uint32_t>(cell));
+    std::push_heap(open.begin(), open.end(), later);
+  };
   cost[start] = 0;
-  open.emplace(estimate(start), static_cast<std::uint32_t>(start));
+  push(estimate(start), start);
   static constexpr int dc[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   static constexpr int dr[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   while (!open.empty()) {
-    auto [f, cur] = open.top();
-    open.pop();
+    std::pop_heap(open.begin(), open.end(), later);
+    std::uint32_t cur = open.back().second;
+    open.pop_back();
     if (blocked[cur] == 2) continue;  // already expanded
     blocked[cur] = 2;
     if (arrived(static_cast<std::size_t>(cur))) return cur;
@@ -158,11 +179,36 @@ std::optional<std::size_t> grid_astar(std::vector<std::uint8_t>& blocked, int w,
       if (ng < cost[ni]) {
         cost[ni] = ng;
         parent[ni] = cur;
-        open.emplace(ng + estimate(ni), static_cast<std::uint32_t>(ni));
+        push(ng + estimate(ni), ni);
       }
     }
   }
   return std::nullopt;
+}
+
+// Whether an occupied cell's centre lies within `radius_cells` of cell (c, r)'s centre: inflate()'s
+// rule for one cell.
+bool near_occupied(const OccupancyGrid& map, int c, int r, double radius_cells) {
+  if (radius_cells < 1) return map.occupied[static_cast<std::size_t>(r) * map.width + c] != 0;
+  const double r2 = radius_cells * radius_cells;
+  const int reach = static_cast<int>(std::floor(radius_cells));
+  for (int rr = std::max(0, r - reach); rr <= std::min(map.height - 1, r + reach); ++rr)
+    for (int cc = std::max(0, c - reach); cc <= std::min(map.width - 1, c + reach); ++cc)
+      if (map.occupied[static_cast<std::size_t>(rr) * map.width + cc] &&
+          double(rr - r) * (rr - r) + double(cc - c) * (cc - c) <= r2)
+        return true;
+  return false;
+}
+
+// What why_blocked() says of a cell inside the map: `obstacle` is whether the inflated map blocks
+// it, `zone` the first forbidden zone holding it (or -1), `in_door(d)` whether door d covers it.
+template <class InDoor>
+std::string blocked_reason(const World& w, bool obstacle, int zone, InDoor in_door, const std::set<std::string>& closed) {
+  if (obstacle) return "in an obstacle (inflated by the robot's radius)";
+  if (zone >= 0) return "in forbidden zone '" + w.forbidden[zone].name + "'";
+  for (std::size_t d = 0; d < w.doors.size(); ++d)
+    if (closed.count(w.doors[d].name) && in_door(d)) return "in closed door '" + w.doors[d].name + "'";
+  return "";
 }
 
 }  // namespace
@@ -313,38 +359,61 @@ std::string RoutePlanner::why_blocked(Point2 p, const std::set<std::string>& clo
   auto cell = cell_at(w.map, p);
   if (!cell || impl_->base.empty()) return "outside the map";
   std::size_t i = static_cast<std::size_t>(cell->row) * impl_->width + cell->col;
-  if (impl_->base[i] == kObstacle) return "in an obstacle (inflated by the robot's radius)";
-  if (impl_->forbidden_zone[i] >= 0) return "in forbidden zone '" + w.forbidden[impl_->forbidden_zone[i]].name + "'";
-  for (std::size_t d = 0; d < w.doors.size(); ++d)
-    if (closed.count(w.doors[d].name) &&
-        std::binary_search(impl_->door_cells[d].begin(), impl_->door_cells[d].end(), i))
-      return "in closed door '" + w.doors[d].name + "'";
-  return "";
+  const auto& doors = impl_->door_cells;
+  return blocked_reason(w, impl_->base[i] == kObstacle, impl_->forbidden_zone[i],
+                        [&](std::size_t d) { return std::binary_search(doors[d].begin(), doors[d].end(), i); }, closed);
+}
+
+std::string why_blocked(const World& w, Point2 p, const std::set<std::string>& closed) {
+  const OccupancyGrid& map = w.map;
+  auto cell = cell_at(map, p);
+  std::size_t n = static_cast<std::size_t>(map.width) * map.height;
+  if (!cell || n == 0) return "outside the map";
+  // A grid that does not match its size is all obstacle, as for the planner.
+  bool obstacle = map.occupied.size() != n || near_occupied(map, cell->col, cell->row, w.robot.radius_m / map.resolution_m);
+  // cells_inside() takes the cells whose centre is inside an area: the same test for this cell.
+  Point2 centre = cell_centre(map, *cell);
+  int zone = -1;
+  for (std::size_t z = 0; z < w.forbidden.size() && zone < 0; ++z)
+    if (w.forbidden[z].area.vertices.size() >= 3 && inside(w.forbidden[z].area, centre)) zone = static_cast<int>(z);
+  return blocked_reason(w, obstacle, zone, [&](std::size_t d) {
+    return w.doors[d].area.vertices.size() >= 3 && inside(w.doors[d].area, centre);
+  }, closed);
 }
 
 bool RoutePlanner::is_free(Point2 p, const std::set<std::string>& closed) const { return why_blocked(p, closed).empty(); }
 
 std::optional<Route> RoutePlanner::route(Point2 from, Point2 to, const std::set<std::string>& closed) const {
-  const OccupancyGrid& map = impl_->world->map;
-  auto start = cell_at(map, from), goal = cell_at(map, to);
-  if (!start || !goal || impl_->base.empty()) return std::nullopt;
-  const int w = impl_->width, h = impl_->height;
-  std::vector<std::uint8_t> blocked = blocked_grid(closed);
-  auto index = [w](int c, int r) { return static_cast<std::size_t>(r) * w + c; };
-  std::size_t s = index(start->col, start->row), g = index(goal->col, goal->row);
-  if (blocked[s] || blocked[g]) return std::nullopt;
-  if (!impl_->may_connect(s, g, closed)) return std::nullopt;  // apart: no need to search every cell
+  return std::move(routes(from, {to}, closed).front());
+}
 
-  // The octile distance is admissible and consistent for the grid's steps.
-  constexpr double kDiag = 1.4142135623730951;
-  auto octile = [&](std::size_t i) {
-    int dx = std::abs(static_cast<int>(i % w) - goal->col), dy = std::abs(static_cast<int>(i / w) - goal->row);
-    return std::max(dx, dy) + (kDiag - 1) * std::min(dx, dy);
-  };
-  std::vector<std::uint32_t> parent;
-  if (!grid_astar(blocked, w, h, s, parent, octile, [g](std::size_t cell) { return cell == g; }))
-    return std::nullopt;
-  return polyline(map, from, path_to(g, parent, w), to);
+std::vector<std::optional<Route>> RoutePlanner::routes(Point2 from, const std::vector<Point2>& to,
+                                                       const std::set<std::string>& closed) const {
+  std::vector<std::optional<Route>> out(to.size());
+  const OccupancyGrid& map = impl_->world->map;
+  auto start = cell_at(map, from);
+  if (!start || impl_->base.empty()) return out;
+  const int w = impl_->width, h = impl_->height;
+  const std::vector<std::uint8_t> grid = blocked_grid(closed);
+  auto index = [w](int c, int r) { return static_cast<std::size_t>(r) * w + c; };
+  const std::size_t s = index(start->col, start->row);
+  if (grid[s]) return out;
+  GridSearch search;
+  for (std::size_t t = 0; t < to.size(); ++t) {
+    auto goal = cell_at(map, to[t]);
+    if (!goal) continue;
+    const std::size_t g = index(goal->col, goal->row);
+    if (grid[g] || !impl_->may_connect(s, g, closed)) continue;  // apart: no need to search every cell
+    // The octile distance is admissible and consistent for the grid's steps.
+    constexpr double kDiag = 1.4142135623730951;
+    auto octile = [&](std::size_t i) {
+      int dx = std::abs(static_cast<int>(i % w) - goal->col), dy = std::abs(static_cast<int>(i / w) - goal->row);
+      return std::max(dx, dy) + (kDiag - 1) * std::min(dx, dy);
+    };
+    if (grid_astar(grid, w, h, s, search, octile, [g](std::size_t cell) { return cell == g; }))
+      out[t] = polyline(map, from, path_to(g, search.parent, w), to[t]);
+  }
+  return out;
 }
 
 Approach RoutePlanner::approach(Point2 from, Point2 target, double within, const std::set<std::string>& closed) const {
@@ -357,7 +426,7 @@ Approach RoutePlanner::approach(Point2 from, Point2 target, double within, const
   }
   const OccupancyGrid& map = impl_->world->map;
   const int w = impl_->width, h = impl_->height;
-  std::vector<std::uint8_t> blocked = blocked_grid(closed);
+  const std::vector<std::uint8_t> blocked = blocked_grid(closed);
   auto index = [w](int c, int r) { return static_cast<std::size_t>(r) * w + c; };
   auto start = cell_at(map, from);
   if (start && !impl_->base.empty() && !blocked[index(start->col, start->row)]) {
@@ -373,9 +442,9 @@ Approach RoutePlanner::approach(Point2 from, Point2 target, double within, const
       if (d < out.closest_m) out.closest = centre, out.closest_m = d;
       return false;
     };
-    std::vector<std::uint32_t> parent;
-    if (auto arrived = grid_astar(blocked, w, h, index(start->col, start->row), parent, to_disc, in_disc)) {
-      out.route = polyline(map, from, path_to(*arrived, parent, w), centre_of(*arrived));
+    GridSearch search;
+    if (auto arrived = grid_astar(blocked, w, h, index(start->col, start->row), search, to_disc, in_disc)) {
+      out.route = polyline(map, from, path_to(*arrived, search.parent, w), centre_of(*arrived));
       return out;
     }
   }

@@ -6,7 +6,8 @@
 // The search is A* on the 8-connected grid (octile distance; a diagonal step needs both cells
 // beside it free, so a route never cuts a corner). The inflated grid and each door's cells are
 // computed once in the constructor; route() copies the grid, blocks the closed doors and
-// searches, so that a call costs about a millisecond on the example flat. route() is const and
+// searches, so that a call costs about a millisecond on the example flat (routes() searches
+// from one start to many goals on buffers it keeps between them). route() is const and
 // keeps no state between calls: several threads may call it at once.
 #include <cstdint>
 #include <memory>
@@ -49,6 +50,11 @@ class RoutePlanner {
   // the route turns; length_m is the polyline's length. Unknown door names are ignored.
   std::optional<Route> route(Point2 from, Point2 to, const std::set<std::string>& closed_doors) const;
 
+  // route(from, t, closed_doors) for each t of `to`, in order: the searches share their buffers
+  // (the grid with the doors closed, the costs, the heap), which one route() call allocates anew.
+  std::vector<std::optional<Route>> routes(Point2 from, const std::vector<Point2>& to,
+                                           const std::set<std::string>& closed_doors) const;
+
   // The shortest collision-free route (as route()) from `from` to any place whose distance to
   // `target` is at most `within`, e.g. to bring an item into the arm's reach; the target itself
   // may lie on a blocked cell (a book on a shelf). Without such a route, where the base gets
@@ -74,6 +80,11 @@ class RoutePlanner {
   struct Impl;
   std::shared_ptr<const Impl> impl_;
 };
+
+// RoutePlanner(world).why_blocked(p, closed_doors), without inflating the whole map: only the
+// cells within the robot's radius of `p` are looked at. For checking a few points, such as the
+// world file's waypoints while it is read.
+std::string why_blocked(const World& world, Point2 p, const std::set<std::string>& closed_doors);
 
 // The shortest distance from `p` to the polyline.
 double distance_to_polyline(Point2 p, const std::vector<Point2>& line);

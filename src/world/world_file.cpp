@@ -475,12 +475,14 @@ class WorldReader {
       for (const Diagnostic& d : e.diagnostics()) report(d.where, d.message);
       return;
     }
-    RoutePlanner planner(w);
-    std::set<std::string> closed = planner.closed_doors();
+    // A handful of points: looked at one by one rather than inflating the whole map.
+    std::set<std::string> closed;
+    for (const Door& d : w.doors)
+      if (!d.open) closed.insert(d.name);
     for (std::size_t i = 0; i < w.waypoints.size(); ++i) {
       const Waypoint& p = w.waypoints[i];
       if (waypoint_nodes_[i].IsNull()) continue;  // its pose is already refused
-      std::string why = planner.why_blocked(p.pose.at, closed);
+      std::string why = why_blocked(w, p.pose.at, closed);
       if (!why.empty()) report(waypoint_nodes_[i]["pose"], "waypoint " + q(p.name) + " is " + why);
     }
     for (std::size_t i = 0; i < w.items.size(); ++i) {

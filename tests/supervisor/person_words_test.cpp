@@ -119,7 +119,7 @@ TEST(PersonWords, TheForbiddenNamesAreThePackagesOwn) {
 
 TEST(PersonWords, PersonTextSaysTheNamesInWords) {
   package::RobotPackage pkg = package::load_robot_package(dir("sam"));
-  package::PersonText person(pkg);
+  package::PersonText person(pkg, package::home_problem(pkg, "(and)"));
   EXPECT_EQ(person.say("the kitchen-door is closed"), "the kitchen door is closed");
   EXPECT_EQ(person.say("Looking for the migralgine on the table"), "Looking for the migraine tablets on the kitchen table");
   EXPECT_EQ(person.say("The migralgine is yours"), "The migraine tablets are yours");

@@ -259,6 +259,89 @@ TEST(Route, InflationMatchesTheDefinitionOnRandomGrids) {
   }
 }
 
+TEST(Route, OnePointsCheckSaysWhatThePlannersGridSays) {
+  // why_blocked(world, p) looks only at the cells near p; on random grids with radii, zones and
+  // doors (open and closed, overlapping) it must agree with the planner's inflated grid everywhere,
+  // outside the map included.
+  std::uint32_t seed = 4242;
+  auto next = [&seed](std::uint32_t n) {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) % n;
+  };
+  int blocked = 0, free = 0;
+  for (double radius : {0.0, 0.07, 0.1, 0.16, 0.3}) {
+    for (int trial = 0; trial < 8; ++trial) {
+      std::vector<std::string> art(8 + next(5), std::string(8 + next(7), '.'));
+      for (auto& row : art)
+        for (char& c : row)
+          if (next(100) < 6) c = '#';
+      World w = world_from_art(art, radius);
+      int width = w.map.width, height = w.map.height;
+      auto box = [&] {
+        int c = static_cast<int>(next(width - 2)), r = static_cast<int>(next(height - 2));
+        return cells_box(w, c, r, c + static_cast<int>(next(3)), r + static_cast<int>(next(3)));
+      };
+      w.forbidden.push_back(ForbiddenZone{"rug", box(), {}});
+      for (int d = 0; d < 3; ++d) w.doors.push_back(Door{"d" + std::to_string(d), box(), true, {}, {}});
+      RoutePlanner planner(w);
+      for (int q = 0; q < 4; ++q) {
+        std::set<std::string> closed;
+        for (int d = 0; d < 3; ++d)
+          if (next(2)) closed.insert("d" + std::to_string(d));
+        for (int r = -1; r <= height; ++r)
+          for (int c = -1; c <= width; ++c) {
+            Point2 p = at(w, c, r);
+            std::string want = planner.why_blocked(p, closed);
+            EXPECT_EQ(why_blocked(w, p, closed), want) << "radius " << radius << " trial " << trial << " cell " << c << "," << r;
+            (want.empty() ? free : blocked)++;
+          }
+      }
+    }
+  }
+  EXPECT_GT(blocked, 500);  // both answers are well represented
+  EXPECT_GT(free, 500);
+}
+
+TEST(Route, ABatchOfRoutesIsEachRouteAlone) {
+  // routes() shares its buffers between the searches: every answer must be route()'s, also after
+  // a goal with no route or on a blocked cell.
+  std::uint32_t seed = 777;
+  auto next = [&seed](std::uint32_t n) {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) % n;
+  };
+  int found = 0, none = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<std::string> art(14, std::string(18, '.'));
+    for (auto& row : art)
+      for (char& c : row)
+        if (next(100) < 28) c = '#';
+    World w = world_from_art(art);
+    w.doors.push_back(Door{"d", cells_box(w, 6, 4, 8, 6), true, {}, {}});
+    RoutePlanner planner(w);
+    std::set<std::string> closed;
+    if (trial % 2) closed.insert("d");
+    Point2 from = at(w, static_cast<int>(next(18)), static_cast<int>(next(14)));
+    std::vector<Point2> to;
+    for (int k = 0; k < 12; ++k) to.push_back(at(w, static_cast<int>(next(18)), static_cast<int>(next(14))));
+    std::vector<std::optional<Route>> batch = planner.routes(from, to, closed);
+    ASSERT_EQ(batch.size(), to.size());
+    for (std::size_t k = 0; k < to.size(); ++k) {
+      std::optional<Route> alone = planner.route(from, to[k], closed);
+      ASSERT_EQ(batch[k].has_value(), alone.has_value()) << "trial " << trial << " goal " << k;
+      if (!alone) {
+        ++none;
+        continue;
+      }
+      ++found;
+      EXPECT_EQ(batch[k]->points, alone->points) << "trial " << trial << " goal " << k;
+      EXPECT_EQ(batch[k]->length_m, alone->length_m);
+    }
+  }
+  EXPECT_GT(found, 20);
+  EXPECT_GT(none, 20);
+}
+
 TEST(Route, DistanceToPolyline) {
   std::vector<Point2> line = {{0, 0}, {2, 0}, {2, 2}};
   EXPECT_NEAR(distance_to_polyline({1, 1}, line), 1, 1e-12);
