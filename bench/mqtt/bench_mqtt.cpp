@@ -50,10 +50,12 @@ world::World small_world() {
   w.robot.heading = "abm";
   w.waypoints.push_back({"pt1", {{1.0, 0.5}, 0.0}, "", {}});
   w.waypoints.push_back({"pt2", {{3.0, 0.5}, 0.0}, "", {}});
-  w.robot.arm.rest = {"ptr3", "rotr3", {0.2, 0, 0.4}, {}};
-  w.robot.arm.transport = {"ptrt", "rotrt", {0.25, 0, 0.5}, {}};
-  w.robot.arm.drop = {"ptrd", "rotrd", {0.55, 0, 0.3}, {}};
-  w.robot.arm.hand_over = {"ptrh", "rotrh", {0.5, 0.1, 0.9}, {}};
+  w.robot.arm.poses.push_back({"rest", {"ptr3", "rotr3", {0.2, 0, 0.4}, {}}, {}});
+  w.robot.arm.poses.push_back({"transport", {"ptrt", "rotrt", {0.25, 0, 0.5}, {}}, {}});
+  w.robot.arm.poses.push_back({"drop", {"ptrd", "rotrd", {0.55, 0, 0.3}, {}}, {}});
+  w.robot.arm.poses.push_back({"hand_over", {"ptrh", "rotrh", {0.5, 0.1, 0.9}, {}}, {}});
+  w.robot.arm.start = "rest";
+  w.robot.arm.person_takes = "hand_over";
   return w;
 }
 

@@ -10,14 +10,10 @@ robot:
   heading: fwd
   radius: 0.3
   speed: 0.3           # m/s
-  # caddy has no arm: the world file asks for its poses all the same; nothing uses them (caddy's
-  # domain has no arm pose, its robot.yaml no arm).
+  # caddy has no arm, so its arm has no poses; `reach` is how near the base drives to an item
+  # it fetches (metres from its centre).
   arm:
     reach: 0.5
-    rest:      {position: no-arm-rest, rotation: no-arm-rest-r, xyz: [0, 0, 0.5], rpy: [0, 0, 0]}
-    transport: {position: no-arm-transport, rotation: no-arm-transport-r, xyz: [0, 0, 0.5], rpy: [0, 0, 0]}
-    drop:      {position: no-arm-drop, rotation: no-arm-drop-r, xyz: [0, 0, 0.5], rpy: [0, 0, 0]}
-    hand_over: {position: no-arm-hand-over, rotation: no-arm-hand-over-r, xyz: [0, 0, 0.5], rpy: [0, 0, 0]}
 
 person:
   name: Mr Okafor

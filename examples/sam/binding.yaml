@@ -28,9 +28,9 @@ predicates:
   door-closed: SELECT ?d WHERE { ?d a home:Door ; home:isOpen false }
   door-handle: SELECT ?d ?pt WHERE { ?d a home:Door ; home:handleReachableFrom ?pt }
   arm-pose: SELECT ?pt ?r WHERE { home:robot home:armPosition ?pt ; home:armRotation ?r }
-  arm-transport: SELECT ?pt ?r WHERE { home:robot home:transportPosition ?pt ; home:transportRotation ?r }
-  arm-drop: SELECT ?pt ?r WHERE { home:robot home:dropPosition ?pt ; home:dropRotation ?r }
-  arm-hand-over: SELECT ?pt ?r WHERE { home:robot home:handOverPosition ?pt ; home:handOverRotation ?r }
+  arm-transport: SELECT ?pt ?r WHERE { home:pose.transport home:posePosition ?pt ; home:poseRotation ?r }
+  arm-drop: SELECT ?pt ?r WHERE { home:pose.drop home:posePosition ?pt ; home:poseRotation ?r }
+  arm-hand-over: SELECT ?pt ?r WHERE { home:pose.hand_over home:posePosition ?pt ; home:poseRotation ?r }
   approach-x-y-z: SELECT ?x ?pt WHERE { ?x home:approachPosition ?pt }
   approach-rx-ry-rz: SELECT ?x ?r WHERE { ?x home:approachRotation ?r }
   clamp-open: ASK { home:robot home:gripperOpen true }

@@ -12,10 +12,14 @@ robot:
   arm_speed: 0.05
   arm:                 # the gripper's named poses, in the robot's frame, and its reach
     reach: 0.8         # metres from the base's centre on the floor plane (the MANUS: about 0.8 m)
-    rest:      {position: ptr3, rotation: rotr3, xyz: [0.10, 0.00, 0.40], rpy: [0, 1.571, 0]}
-    transport: {position: ptrt, rotation: rotrt, xyz: [0.25, 0.00, 0.60], rpy: [0, 0.785, 0]}
-    drop:      {position: ptrd, rotation: rotrd, xyz: [0.55, 0.00, 0.45], rpy: [0, 1.571, 0]}
-    hand_over: {position: ptrh, rotation: rotrh, xyz: [0.60, 0.10, 0.95], rpy: [0, 0, 0]}
+    poses:
+      - {name: rest,      position: ptr3, rotation: rotr3, xyz: [0.10, 0.00, 0.40], rpy: [0, 1.571, 0]}
+      - {name: transport, position: ptrt, rotation: rotrt, xyz: [0.25, 0.00, 0.60], rpy: [0, 0.785, 0]}
+      - {name: drop,      position: ptrd, rotation: rotrd, xyz: [0.55, 0.00, 0.45], rpy: [0, 1.571, 0]}
+      - {name: hand_over, position: ptrh, rotation: rotrh, xyz: [0.60, 0.10, 0.95], rpy: [0, 0, 0]}
+    roles:
+      start: rest               # where the arm is when the robot starts
+      person_takes: hand_over   # released here in front of the person, the item is hers
 
 person:
   name: Mrs Martin

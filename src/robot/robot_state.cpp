@@ -28,9 +28,11 @@ RobotState initial_state(const world::World& w) {
     s.pose = start->pose;
     s.waypoint = s.nearest_waypoint = start->name;
   }
-  s.arm_position = w.robot.arm.rest.position;
-  s.arm_rotation = w.robot.arm.rest.rotation;
-  s.arm_xyz = w.robot.arm.rest.xyz;
+  if (const world::ArmPose* rest = w.robot.arm.start_pose()) {  // an armless robot has none
+    s.arm_position = rest->position;
+    s.arm_rotation = rest->rotation;
+    s.arm_xyz = rest->xyz;
+  }
   for (const world::Item& i : w.items) {
     ItemState it;
     it.name = i.name;

@@ -273,7 +273,9 @@ void SimGripper::finish(Action& a) {
   std::string item = world_.held;
   const world::Robot& robot = world_.world().robot;
   const std::string& at = world_.robot_waypoint;
-  if (world_.arm_at(robot.arm.hand_over) && !at.empty() && at == world_.world().person.waypoint) {
+  // The pose whose role is person_takes gives it to the person (world.yaml's robot.arm.roles).
+  const world::ArmPose* to_person = robot.arm.pose(robot.arm.person_takes);
+  if (to_person && world_.arm_at(*to_person) && !at.empty() && at == world_.world().person.waypoint) {
     world_.give_to_person(item);
     if (std::string taken = spec_.event("taken"); !taken.empty()) emit({std::move(taken), {{"object", item}}, 0});
     return;
@@ -285,7 +287,7 @@ void SimGripper::finish(Action& a) {
       return;
     }
   }
-  // The drop pose puts it down at the waypoint; anywhere else it falls there.
+  // Anywhere else (a pose for putting things down, or none) it lands at the waypoint.
   world_.put_at_waypoint(item, world_.nearest_waypoint(), world_.gripper_point());
 }
 

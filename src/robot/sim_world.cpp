@@ -20,10 +20,7 @@ const T* find_named(const std::vector<T>& v, std::string_view name) {
 
 SimWorld::SimWorld(const world::World& w) : world_(&w) {
   using K = KnownArmPose::Kind;
-  poses_.push_back({K::Rest, "", w.robot.arm.rest});
-  poses_.push_back({K::Transport, "", w.robot.arm.transport});
-  poses_.push_back({K::Drop, "", w.robot.arm.drop});
-  poses_.push_back({K::HandOver, "", w.robot.arm.hand_over});
+  for (const world::NamedArmPose& p : w.robot.arm.poses) poses_.push_back({K::Named, p.name, p.pose});
   for (const world::Scene& s : w.scenes) poses_.push_back({K::SceneApproach, s.name, s.approach});
   for (const world::Item& i : w.items) poses_.push_back({K::ItemApproach, i.name, i.approach});
   RobotState start = initial_state(w);

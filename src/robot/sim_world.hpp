@@ -16,11 +16,11 @@
 
 namespace midas::robot {
 
-// A named arm pose of the world: one of the robot's four or the approach pose of a scene or item.
+// An arm pose of the world: one of the arm's named poses, or the approach pose of a scene or item.
 struct KnownArmPose {
-  enum class Kind { Rest, Transport, Drop, HandOver, SceneApproach, ItemApproach };
-  Kind kind = Kind::Rest;
-  std::string owner;  // the scene or item of an approach pose
+  enum class Kind { Named, SceneApproach, ItemApproach };
+  Kind kind = Kind::Named;
+  std::string owner;  // the named pose's name; the scene or item of an approach pose
   world::ArmPose pose;
 };
 

@@ -293,7 +293,7 @@ HomeGraph HomeGraph::from_world(const World& w, const Connectivity& c) {
     }
   };
   const ArmPoses& arm = w.robot.arm;
-  for (const ArmPose* a : {&arm.rest, &arm.transport, &arm.drop, &arm.hand_over}) pose(*a);
+  for (const NamedArmPose& a : arm.poses) pose(a.pose);
   for (const Scene& s : w.scenes) {
     m.type(s.name, kScene);
     m.link(s.name, kAtWaypoint, s.waypoint);
@@ -326,16 +326,21 @@ HomeGraph HomeGraph::from_world(const World& w, const Connectivity& c) {
   }
   m.add(kRobot, kSpeed, m.real(r.speed_m_s));
   m.add(kRobot, kReach, m.real(arm.reach_m));
-  m.link(kRobot, kCurrentArmPosition, arm.rest.position);
-  m.link(kRobot, kCurrentArmRotation, arm.rest.rotation);
-  m.link(kRobot, kRestPosition, arm.rest.position);
-  m.link(kRobot, kRestRotation, arm.rest.rotation);
-  m.link(kRobot, kTransportPosition, arm.transport.position);
-  m.link(kRobot, kTransportRotation, arm.transport.rotation);
-  m.link(kRobot, kDropPosition, arm.drop.position);
-  m.link(kRobot, kDropRotation, arm.drop.rotation);
-  m.link(kRobot, kHandOverPosition, arm.hand_over.position);
-  m.link(kRobot, kHandOverRotation, arm.hand_over.rotation);
+  if (const ArmPose* start = arm.start_pose()) {
+    m.link(kRobot, kCurrentArmPosition, start->position);
+    m.link(kRobot, kCurrentArmRotation, start->rotation);
+  }
+  // The named poses, each with its roles (world.yaml's robot.arm.roles).
+  for (const NamedArmPose& a : arm.poses) {
+    std::string iri = pose_name(a.name);
+    m.type(iri, kArmPose);
+    m.add(iri, kLabel, m.text(a.name));
+    m.link(iri, kPosePosition, a.pose.position);
+    m.link(iri, kPoseRotation, a.pose.rotation);
+    m.link(kRobot, kHasPose, iri);
+    if (a.name == arm.start) m.add(iri, kRole, m.text("start"));
+    if (a.name == arm.person_takes) m.add(iri, kRole, m.text("person_takes"));
+  }
   m.add(kRobot, kGripperOpen, m.boolean(false));  // closed: empty, or on the item it holds
   if (!r.holding.empty()) m.link(kRobot, kHolds, r.holding);
 

@@ -20,6 +20,7 @@ inline constexpr const char* kRobotClass = "Robot";
 inline constexpr const char* kHeading = "Heading";
 inline constexpr const char* kArmPosition = "ArmPosition";
 inline constexpr const char* kArmRotation = "ArmRotation";
+inline constexpr const char* kArmPose = "ArmPose";
 inline constexpr const char* kRoute = "Route";
 
 // The robot and the person (one of each).
@@ -57,14 +58,10 @@ inline constexpr const char* kSpeed = "speed";
 inline constexpr const char* kReach = "reach";
 inline constexpr const char* kCurrentArmPosition = "armPosition";
 inline constexpr const char* kCurrentArmRotation = "armRotation";
-inline constexpr const char* kRestPosition = "restPosition";
-inline constexpr const char* kRestRotation = "restRotation";
-inline constexpr const char* kTransportPosition = "transportPosition";
-inline constexpr const char* kTransportRotation = "transportRotation";
-inline constexpr const char* kDropPosition = "dropPosition";
-inline constexpr const char* kDropRotation = "dropRotation";
-inline constexpr const char* kHandOverPosition = "handOverPosition";
-inline constexpr const char* kHandOverRotation = "handOverRotation";
+inline constexpr const char* kHasPose = "hasPose";
+inline constexpr const char* kPosePosition = "posePosition";
+inline constexpr const char* kPoseRotation = "poseRotation";
+inline constexpr const char* kRole = "role";
 inline constexpr const char* kGripperOpen = "gripperOpen";
 inline constexpr const char* kFrom = "from";
 inline constexpr const char* kTo = "to";
@@ -82,12 +79,12 @@ struct PropertySpec {
   bool single;
 };
 
-inline constexpr std::array<const char*, 11> kClasses = {kRoom,        kDoor,    kWaypoint,    kScene,
-                                                         kItem,        kPersonClass, kRobotClass, kHeading,
-                                                         kArmPosition, kArmRotation, kRoute};
+inline constexpr std::array<const char*, 12> kClasses = {kRoom,        kDoor,        kWaypoint,    kScene,
+                                                         kItem,        kPersonClass, kRobotClass,  kHeading,
+                                                         kArmPosition, kArmRotation, kArmPose,     kRoute};
 
-inline constexpr std::array<PropertySpec, 45> kProperties = {{
-    {kLabel, "Room|Door|Waypoint|Scene|Item|Person|Robot", "string", true},
+inline constexpr std::array<PropertySpec, 41> kProperties = {{
+    {kLabel, "Room|Door|Waypoint|Scene|Item|Person|Robot|ArmPose", "string", true},
     {kIcon, "Item", "string", true},
     {kX, "Waypoint|ArmPosition", "double", true},
     {kY, "Waypoint|ArmPosition", "double", true},
@@ -117,26 +114,25 @@ inline constexpr std::array<PropertySpec, 45> kProperties = {{
     {kReach, "Robot", "double", true},
     {kCurrentArmPosition, "Robot", kArmPosition, true},
     {kCurrentArmRotation, "Robot", kArmRotation, true},
-    {kRestPosition, "Robot", kArmPosition, true},
-    {kRestRotation, "Robot", kArmRotation, true},
-    {kTransportPosition, "Robot", kArmPosition, true},
-    {kTransportRotation, "Robot", kArmRotation, true},
-    {kDropPosition, "Robot", kArmPosition, true},
-    {kDropRotation, "Robot", kArmRotation, true},
-    {kHandOverPosition, "Robot", kArmPosition, true},
-    {kHandOverRotation, "Robot", kArmRotation, true},
+    {kHasPose, "Robot", kArmPose, false},
+    {kPosePosition, "ArmPose", kArmPosition, true},
+    {kPoseRotation, "ArmPose", kArmRotation, true},
+    {kRole, "ArmPose", "string", false},
     {kGripperOpen, "Robot", "boolean", true},
     {kFrom, "Route", kWaypoint, true},
     {kTo, "Route", kWaypoint, true},
     {kLength, "Route", "double", true},
     {kDriveTime, "Route", "integer", true},
     {kThroughDoor, "Route", kDoor, true},
-    {"comment", "Room|Door|Waypoint|Scene|Item|Person|Robot|Heading|ArmPosition|ArmRotation|Route", "string", false},
+    {"comment", "Room|Door|Waypoint|Scene|Item|Person|Robot|Heading|ArmPosition|ArmRotation|ArmPose|Route", "string", false},
 }};
 
 // A route's IRI local name: names of things hold no '.', so "route.w1.w2" names one pair.
 inline std::string route_name(std::string_view from, std::string_view to) {
   return "route." + std::string(from) + "." + std::string(to);
 }
+
+// A named arm pose's IRI local name ("pose.rest"): apart from the other things' names, which hold no '.'.
+inline std::string pose_name(std::string_view pose) { return "pose." + std::string(pose); }
 
 }  // namespace midas::world::vocabulary

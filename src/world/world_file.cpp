@@ -178,14 +178,18 @@ class WorldReader {
     report(n, "each entry of " + q(field) + " should be a mapping with a 'name'");
     return false;
   }
-  ArmPose arm_pose(const YAML::Node& n, const std::string& field) {
+  // An approach pose, or (`named`) an entry of robot.arm.poses, which has a name besides.
+  ArmPose arm_pose(const YAML::Node& n, const std::string& field, bool named = false) {
     ArmPose p;
     if (!n.IsDefined()) return p;
     if (!n.IsMap()) {
       report(n, q(field) + " should be a mapping {position, rotation, xyz, rpy}");
       return p;
     }
-    keys(n, {"position", "rotation", "xyz", "rpy"}, q(field));
+    if (named)
+      keys(n, {"name", "position", "rotation", "xyz", "rpy"}, "an arm pose");
+    else
+      keys(n, {"position", "rotation", "xyz", "rpy"}, q(field));
     p.position = name(required(n, "position", q(field)), field + ".position").value_or("");
     p.rotation = name(required(n, "rotation", q(field)), field + ".rotation").value_or("");
     if (const YAML::Node v = n["xyz"])
@@ -366,15 +370,40 @@ class WorldReader {
     positive("arm_speed", w.robot.arm_speed_m_s);
     const YAML::Node arm = required(n, "arm", "'robot'");
     if (!arm.IsDefined()) return;
-    if (!arm.IsMap()) return report(arm, "'arm' should map rest, transport, drop and hand_over to poses (and may give its reach)");
-    keys(arm, {"rest", "transport", "drop", "hand_over", "reach"}, "'arm'");
+    if (!arm.IsMap()) return report(arm, "'arm' should be a mapping {reach, poses, roles}");
+    keys(arm, {"reach", "poses", "roles"}, "'arm'");
     if (const YAML::Node v = arm["reach"])
       if (auto x = number(v, "reach"); x && check(v, *x > 0 && *x < 100, "'reach' should be positive (metres)"))
         w.robot.arm.reach_m = *x, reach_given_ = true;
-    w.robot.arm.rest = arm_pose(required(arm, "rest", "'arm'"), "rest");
-    w.robot.arm.transport = arm_pose(required(arm, "transport", "'arm'"), "transport");
-    w.robot.arm.drop = arm_pose(required(arm, "drop", "'arm'"), "drop");
-    w.robot.arm.hand_over = arm_pose(required(arm, "hand_over", "'arm'"), "hand_over");
+    for (const YAML::Node& p : list(arm["poses"], "poses")) {
+      if (!entry(p, "poses")) continue;
+      std::string nm = name(required(p, "name", "an arm pose"), "name").value_or("");
+      NamedArmPose named{nm, arm_pose(p, nm.empty() ? "pose" : nm, true), at(p)};
+      if (!named.name.empty() && unique(w.robot.arm.poses, named.name, "arm pose", p))
+        w.robot.arm.poses.push_back(std::move(named));
+    }
+    const YAML::Node poses = arm["poses"];
+    if (!poses || poses.IsNull() || poses.IsSequence()) arm_roles(arm, w.robot.arm);  // else each role would fail too
+  }
+  // What the simulator and the home graph do at a pose, by role: each role names a pose.
+  void arm_roles(const YAML::Node& arm, ArmPoses& a) {
+    const YAML::Node roles = arm["roles"];
+    if (roles && !roles.IsMap()) return report(roles, "'roles' should map roles (start, person_takes) to poses' names");
+    if (roles) keys(roles, {"start", "person_takes"}, "'roles'");
+    std::vector<std::string> known;
+    for (const NamedArmPose& p : a.poses) known.push_back(p.name);
+    auto role = [&](const char* key, std::string& out) {
+      const YAML::Node v = roles ? roles[key] : YAML::Node(YAML::NodeType::Undefined);
+      if (!v) return;
+      auto nm = name(v, key);
+      if (!nm) return;
+      if (!a.pose(*nm)) return report(v, "role " + q(key) + " names an unknown pose " + q(*nm) + " (known: " + join(known) + ")");
+      out = *nm;
+    };
+    role("start", a.start);
+    role("person_takes", a.person_takes);
+    if (!a.poses.empty() && !(roles && roles["start"]))
+      report(roles ? roles : arm, "the arm has poses but no role 'start' (roles: {start: POSE}, where the arm starts)");
   }
   void person(const YAML::Node& n, World& w) {
     if (!n.IsDefined()) return;

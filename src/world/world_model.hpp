@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/diagnostic.hpp"
@@ -85,17 +86,32 @@ struct ArmPose {
   Point3 rpy;            // roll, pitch, yaw in radians
 };
 
-// The arm's named poses (those of the domain's arm pose facts other than approach poses), and how far it
-// reaches.
+// One of the arm's named poses (world.yaml's robot.arm.poses): "rest", "pour", "wave"... The
+// domain's facts name its position and rotation; the name is the world file's and the graph's.
+struct NamedArmPose {
+  std::string name;
+  ArmPose pose;
+  SourceLocation where;
+};
+
+// The arm's named poses (those of the domain's arm pose facts other than approach poses), what the
+// simulator does at some of them (their roles, by pose name), and how far it reaches.
 struct ArmPoses {
-  ArmPose rest;       // where the arm starts
-  ArmPose transport;  // for driving around
-  ArmPose drop;       // for putting an item down at a waypoint
-  ArmPose hand_over;  // in front of the person's mouth
+  std::vector<NamedArmPose> poses;  // in the world file's order
+  std::string start;         // role `start`: where the arm is when the robot starts (required with poses)
+  std::string person_takes;  // role `person_takes`: released here at the person's waypoint, the item
+                             // is the person's (none: a released item lands where the gripper is)
   // The farthest an item may lie from the base's centre, on the floor plane, for the gripper to
   // grasp it (the MANUS reaches about 0.8 m). Only the base can change that distance; the height
   // is the approach pose's business.
   double reach_m = 0.8;
+  // The named pose, or nullptr when there is none of that name (an empty name: none).
+  const ArmPose* pose(std::string_view name) const {
+    for (const NamedArmPose& p : poses)
+      if (p.name == name && !name.empty()) return &p.pose;
+    return nullptr;
+  }
+  const ArmPose* start_pose() const { return pose(start); }
 };
 
 // A place things lie on (table, shelf, counter): the arm faces it from its waypoint.

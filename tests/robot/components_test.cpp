@@ -45,14 +45,14 @@ void gripper(Bench& b, const std::string& verb, const std::string& action,
 }
 // From the start: to the table, grasp the migralgine, back to the transport pose.
 void grasp(Bench& b) {
-  arm_to(b, b.world.robot.arm.transport);
+  arm_to(b, *b.world.robot.arm.pose("transport"));
   drive(b, "pt2");
   gripper(b, "open", "SOPEN_GRIPPER_FULL");
   arm_to(b, b.world.items[0].approach);
   expect_answer(b, {"arm", "move_until_barrier", {{"object", std::string("migralgine")}, {"max_distance_mm", std::int64_t{150}}}, 0},
                 "Manus_OpticalBarrierCrossed");
   gripper(b, "close", "SCLOSE_GRIPPER_ON_OBJECT");
-  arm_to(b, b.world.robot.arm.transport);
+  arm_to(b, *b.world.robot.arm.pose("transport"));
 }
 
 // --- The ground truth
@@ -356,7 +356,7 @@ TEST(SimGripper, GraspsAndDropsAtTheWaypoint) {
   EXPECT_TRUE(midas::testing::holds(b.robot.world(), "(clamp-holds migralgine)"));
   EXPECT_FALSE(midas::testing::holds(b.robot.world(), "(in-scene migralgine table)"));
   drive(b, "pt5");
-  arm_to(b, b.world.robot.arm.drop);
+  arm_to(b, *b.world.robot.arm.pose("drop"));
   gripper(b, "open", "SOPEN_GRIPPER_FULL");
   EXPECT_TRUE(midas::testing::holds(b.robot.world(), "(position migralgine pt5)"));
   EXPECT_EQ(b.robot.world().held, "");
@@ -366,12 +366,61 @@ TEST(SimGripper, HandsOverToThePersonAtTheirWaypoint) {
   Bench b;
   grasp(b);
   drive(b, "pt5");
-  arm_to(b, b.world.robot.arm.hand_over);
+  arm_to(b, *b.world.robot.arm.pose("hand_over"));
   gripper(b, "open", "SOPEN_GRIPPER_FULL");
   EXPECT_TRUE(midas::testing::holds(b.robot.world(), "(person-holds migralgine)"));
   bool taken = false;
   for (const auto& e : b.received) taken = taken || e.event.name == "User_ObjectTaken";
   EXPECT_TRUE(taken);
+}
+
+// An arm with other named poses than SAM's: "pour" and "wave", no hand-over; `person_takes`
+// names the pose at which the person takes what the gripper lets go of (none: "").
+world::World other_arm(const std::string& person_takes) {
+  world::World w = testing::corridor();
+  w.robot.arm.poses = {{"home", {"pth", "roth", {0.20, 0.0, 0.45}, {}}, {}},
+                       {"pour", {"ptp", "rotp", {0.50, 0.0, 0.70}, {0, 0, 1.2}}, {}},
+                       {"wave", {"ptw", "rotw", {0.30, 0.2, 0.90}, {}}, {}}};
+  w.robot.arm.start = "home";
+  w.robot.arm.person_takes = person_takes;
+  return w;
+}
+
+TEST(SimArm, MovesToTheNamedPosesOfAnyArm) {
+  Bench b(other_arm(""));
+  EXPECT_EQ(b.robot.world().arm_position, "pth");  // its start role's pose
+  EXPECT_DOUBLE_EQ(b.robot.world().arm_xyz.z, 0.45);
+  arm_to(b, *b.world.robot.arm.pose("pour"));
+  EXPECT_EQ(b.robot.world().arm_position, "ptp");
+  EXPECT_EQ(b.robot.world().arm_rotation, "rotp");
+  EXPECT_DOUBLE_EQ(b.robot.world().arm_xyz.z, 0.70);
+  arm_to(b, *b.world.robot.arm.pose("wave"));
+  EXPECT_EQ(b.robot.world().arm_position, "ptw");
+  // SAM's transport pose is no pose of this arm.
+  arm_to(b, {"ptrt", "rotrt", {}, {}}, "Manus_ArmCommandFailed");
+  EXPECT_EQ(b.reason(), "unknown pose ptrt rotrt");
+}
+
+TEST(SimGripper, GivesToThePersonOnlyAtThePoseWhoseRoleSaysSo) {
+  for (const std::string role : {"", "wave", "pour"}) {
+    SCOPED_TRACE("person_takes: '" + role + "'");
+    Bench b(other_arm(role));
+    drive(b, "pt2");
+    gripper(b, "open", "SOPEN_GRIPPER_FULL");
+    arm_to(b, b.world.items[0].approach);
+    expect_answer(b, {"arm", "move_until_barrier", {{"object", std::string("migralgine")}, {"max_distance_mm", std::int64_t{150}}}, 0},
+                  "Manus_OpticalBarrierCrossed");
+    gripper(b, "close", "SCLOSE_GRIPPER_ON_OBJECT");
+    arm_to(b, *b.world.robot.arm.pose("wave"));
+    drive(b, "pt5");
+    gripper(b, "open", "SOPEN_GRIPPER_FULL");
+    bool taken = false;
+    for (const auto& e : b.received) taken = taken || e.event.name == "User_ObjectTaken";
+    bool to_person = role == "wave";
+    EXPECT_EQ(midas::testing::holds(b.robot.world(), "(person-holds migralgine)"), to_person);
+    EXPECT_EQ(midas::testing::holds(b.robot.world(), "(position migralgine pt5)"), !to_person);
+    EXPECT_EQ(taken, to_person);
+  }
 }
 
 TEST(SimGripper, PutsAnItemInTheSceneItFaces) {

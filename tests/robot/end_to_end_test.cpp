@@ -252,7 +252,7 @@ TEST(EndToEnd, TheEmergencyStopStopsTheArmWithinATick) {
   exec::RunResult r = run.run();
   EXPECT_EQ(final_state(r), "PlanFailed");
   EXPECT_TRUE(contains(run.observer.failure_report(), "failed in state 'arm-position-for-transportation")) << run.observer.failure_report();
-  EXPECT_GT(at_press.z, run.world.robot.arm.rest.xyz.z);  // it was moving up to the transport pose
+  EXPECT_GT(at_press.z, run.world.robot.arm.start_pose()->xyz.z);  // it was moving up to the transport pose
   EXPECT_EQ(run.robot.world().arm_xyz.z, at_press.z);
   EXPECT_EQ(run.robot.world().arm_position, "");  // between poses
   expect_stopped(run);

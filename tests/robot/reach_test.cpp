@@ -88,7 +88,7 @@ TEST(Reach, TheArmRefusesAnItemBeyondItsReach) {
   b.robot.send("arm", "move", {{"position", grasp.position}, {"rotation", grasp.rotation}});
   ASSERT_TRUE(b.run_until("Manus_ArmCommandFailed", ms(20)));
   EXPECT_EQ(b.reason(), "the migralgine is out of the arm's reach: it lies 1.50 m from the base, the arm reaches 0.80 m");
-  EXPECT_EQ(b.robot.world().arm_position, b.world.robot.arm.rest.position);  // it did not move
+  EXPECT_EQ(b.robot.world().arm_position, b.world.robot.arm.start_pose()->position);  // it did not move
 }
 
 TEST(Reach, TheBaseDrivesCloserUntilTheItemIsWithinReachThenTheArmReachesIt) {

@@ -35,10 +35,12 @@ inline world::World table2_passage(const PassageLayout& l) {
   w.robot.radius_m = l.radius_m;
   w.robot.speed_m_s = l.speed_m_s;
   w.robot.arm_speed_m_s = l.arm_speed_m_s;
-  w.robot.arm.rest = {"ptr3", "rotr3", {0.20, 0.0, 0.40}, {}};
-  w.robot.arm.transport = {"ptrt", "rotrt", {0.25, 0.0, 0.50}, {}};
-  w.robot.arm.drop = {"ptrd", "rotrd", {0.55, 0.0, 0.30}, {}};
-  w.robot.arm.hand_over = {"ptrh", "rotrh", {0.50, 0.10, 0.90}, {}};
+  w.robot.arm.poses.push_back({"rest", {"ptr3", "rotr3", {0.20, 0.0, 0.40}, {}}, {}});
+  w.robot.arm.poses.push_back({"transport", {"ptrt", "rotrt", {0.25, 0.0, 0.50}, {}}, {}});
+  w.robot.arm.poses.push_back({"drop", {"ptrd", "rotrd", {0.55, 0.0, 0.30}, {}}, {}});
+  w.robot.arm.poses.push_back({"hand_over", {"ptrh", "rotrh", {0.50, 0.10, 0.90}, {}}, {}});
+  w.robot.arm.start = "rest";
+  w.robot.arm.person_takes = "hand_over";
   for (int i = 1; i <= 5; ++i)
     w.waypoints.push_back({"pt" + std::to_string(i), {{l.first_x_m + l.spacing_m * (i - 1), l.axis_y_m}, 0.0}, "", {}});
   w.person = {"Alice", "pt5"};

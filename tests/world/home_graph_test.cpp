@@ -86,6 +86,29 @@ TEST(HomeGraph, RoutesFromTheMap) {
   EXPECT_EQ(back.rows[0][0].integer(), r.rows[0][0].integer());
 }
 
+TEST(HomeGraph, TheArmsNamedPosesFromTheList) {
+  // Another arm than SAM's: its poses, as the world file lists them, with their roles.
+  World w = apartment();
+  w.robot.arm.poses = {{"folded", {"ptf", "rotf", {0.1, 0, 0.3}, {}}, {}},
+                       {"pour", {"ptp", "rotp", {0.4, 0, 0.6}, {0, 0, 1.25}}, {}}};
+  w.robot.arm.start = "pour";
+  w.robot.arm.person_takes = "";
+  HomeGraph g = HomeGraph::from_world(w);
+  QueryResult r = g.query(
+      "SELECT ?name ?pt ?r ?z ?yaw WHERE { home:robot home:hasPose ?p . ?p a home:ArmPose ; home:label ?name ;\n"
+      "  home:posePosition ?pt ; home:poseRotation ?r . ?pt home:z ?z . ?r home:yaw ?yaw } ORDER BY ?name");
+  ASSERT_EQ(r.rows.size(), 2u);
+  EXPECT_EQ(r.rows[1][0].name, "pour");
+  EXPECT_EQ(r.rows[1][1].name, "ptp");
+  EXPECT_EQ(r.rows[1][2].name, "rotp");
+  EXPECT_DOUBLE_EQ(std::stod(r.rows[1][3].name), 0.6);
+  EXPECT_DOUBLE_EQ(std::stod(r.rows[1][4].name), 1.25);
+  EXPECT_TRUE(g.query("ASK { home:pose.pour home:posePosition home:ptp ; home:role \"start\"^^xsd:string }").answer);
+  EXPECT_TRUE(g.query("ASK { home:robot home:armPosition home:ptp ; home:armRotation home:rotp }").answer);  // it starts there
+  EXPECT_FALSE(g.query("ASK { ?p home:role \"person_takes\"^^xsd:string }").answer);
+  EXPECT_FALSE(g.query("ASK { ?p home:posePosition home:ptrh }").answer);  // none of SAM's
+}
+
 TEST(HomeGraph, MalformedQueriesAtTheirPosition) {
   Diagnostic d = query_error("SELECT ?d\nWHERE { ?d a home:Door ] }");
   EXPECT_EQ(d.where.file, "q");

@@ -30,10 +30,10 @@ robot:
   start: p1
   radius: 0.1
   arm:
-    rest:      {position: pr, rotation: rr}
-    transport: {position: pt, rotation: rt}
-    drop:      {position: pd, rotation: rd}
-    hand_over: {position: ph, rotation: rh}
+    poses: [{name: rest, position: pr, rotation: rr},
+            {name: transport, position: pt, rotation: rt}, {name: drop, position: pd, rotation: rd},
+            {name: hand_over, position: ph, rotation: rh}]
+    roles: {start: rest, person_takes: hand_over}
 person: {waypoint: p2}
 rooms:
   - {name: den, area: [[0, 0], [2, 0], [2, 1], [0, 1]]}
@@ -70,7 +70,7 @@ TEST(WorldFile, ReadsEverySection) {
   EXPECT_EQ(w.robot.heading, "");  // none given: a domain without angles
   EXPECT_DOUBLE_EQ(w.robot.radius_m, 0.1);
   EXPECT_DOUBLE_EQ(w.robot.speed_m_s, 0.2);
-  EXPECT_EQ(w.robot.arm.hand_over.position, "ph");
+  EXPECT_EQ(w.robot.arm.pose("hand_over")->position, "ph");
   EXPECT_EQ(w.person.name, "the person");
   ASSERT_EQ(w.waypoints.size(), 2u);
   EXPECT_EQ(w.waypoints[1].room, "den");  // found from the room's area
@@ -108,8 +108,76 @@ TEST(WorldFile, RefusesMissingFields) {
   EXPECT_EQ(errors(replaced(kValid, "  start: p1\n", "")), "w.yaml:3:3: error: 'robot' has no 'start'");
   EXPECT_EQ(errors(replaced(kValid, ", approach: {position: pb, rotation: rb}", "")),
             "w.yaml:19:5: error: an item has no 'approach'");
-  EXPECT_EQ(errors(replaced(kValid, "    drop:      {position: pd, rotation: rd}\n", "")),
-            "w.yaml:6:5: error: 'arm' has no 'drop'");
+}
+
+TEST(WorldFile, ReadsTheArmsNamedPosesAndRoles) {
+  // Another arm than SAM's: a pour and a wave pose, no hand-over, the person takes at "wave".
+  std::string other = replaced(replaced(kValid, R"(    poses: [{name: rest, position: pr, rotation: rr},
+            {name: transport, position: pt, rotation: rt}, {name: drop, position: pd, rotation: rd},
+            {name: hand_over, position: ph, rotation: rh}]
+    roles: {start: rest, person_takes: hand_over}
+)", R"(    poses:
+      - {name: folded, position: pf, rotation: rf, xyz: [0.1, 0, 0.3], rpy: [0, 1.5, 0]}
+      - {name: pour, position: pp, rotation: rp, xyz: [0.4, 0, 0.6]}
+      - {name: wave, position: pw, rotation: rw}
+    roles: {start: folded, person_takes: wave}
+)"), "", "");
+  World w = read(other);
+  ASSERT_EQ(w.robot.arm.poses.size(), 3u);
+  EXPECT_EQ(w.robot.arm.poses[1].name, "pour");
+  EXPECT_EQ(w.robot.arm.poses[1].pose.position, "pp");
+  EXPECT_EQ(w.robot.arm.poses[1].pose.rotation, "rp");
+  EXPECT_DOUBLE_EQ(w.robot.arm.poses[1].pose.xyz.z, 0.6);
+  EXPECT_EQ(w.robot.arm.poses[1].where.line, 8);
+  EXPECT_EQ(w.robot.arm.start, "folded");
+  EXPECT_DOUBLE_EQ(w.robot.arm.start_pose()->rpy.y, 1.5);
+  EXPECT_EQ(w.robot.arm.person_takes, "wave");
+  EXPECT_EQ(w.robot.arm.pose("hand_over"), nullptr);
+  // No poses: an armless robot's arm gives only its reach.
+  World armless = read(replaced(other, R"(    poses:
+      - {name: folded, position: pf, rotation: rf, xyz: [0.1, 0, 0.3], rpy: [0, 1.5, 0]}
+      - {name: pour, position: pp, rotation: rp, xyz: [0.4, 0, 0.6]}
+      - {name: wave, position: pw, rotation: rw}
+    roles: {start: folded, person_takes: wave}
+)", "    reach: 0.5\n"));
+  EXPECT_TRUE(armless.robot.arm.poses.empty());
+  EXPECT_EQ(armless.robot.arm.start_pose(), nullptr);
+}
+
+TEST(WorldFile, RefusesABadArmPose) {
+  // A name given twice.
+  EXPECT_EQ(errors(replaced(kValid, "{name: drop,", "{name: rest,")),
+            "w.yaml:7:60: error: arm pose 'rest' is defined twice (first at line 6)");
+  // A field missing: the name, the position, the rotation.
+  EXPECT_EQ(errors(replaced(kValid, "{name: drop, ", "{")), "w.yaml:7:60: error: an arm pose has no 'name'");
+  EXPECT_EQ(errors(replaced(kValid, "{name: drop, position: pd, ", "{name: drop, ")),
+            "w.yaml:7:60: error: 'drop' has no 'position'");
+  EXPECT_EQ(errors(replaced(kValid, "position: pd, rotation: rd}", "position: pd}")),
+            "w.yaml:7:60: error: 'drop' has no 'rotation'");
+  EXPECT_EQ(errors(replaced(kValid, "rotation: rd}", "rotation: rd, speed: 2}")),
+            "w.yaml:7:101: error: unknown key 'speed' in an arm pose (expected name, position, rotation, xyz, rpy)");
+  std::string not_a_list = replaced(kValid, R"(    poses: [{name: rest, position: pr, rotation: rr},
+            {name: transport, position: pt, rotation: rt}, {name: drop, position: pd, rotation: rd},
+            {name: hand_over, position: ph, rotation: rh}]
+)", "    poses: {name: rest, position: pr, rotation: rr}\n");
+  EXPECT_EQ(errors(not_a_list), "w.yaml:6:12: error: 'poses' should be a list");  // and no role is checked
+}
+
+TEST(WorldFile, RefusesABadArmRole) {
+  EXPECT_EQ(errors(replaced(kValid, "person_takes: hand_over", "person_takes: give")),
+            "w.yaml:9:40: error: role 'person_takes' names an unknown pose 'give' (known: rest, transport, drop, hand_over)");
+  EXPECT_EQ(errors(replaced(kValid, "start: rest", "start: home")),
+            "w.yaml:9:20: error: role 'start' names an unknown pose 'home' (known: rest, transport, drop, hand_over)");
+  EXPECT_EQ(errors(replaced(kValid, "{start: rest, ", "{")),
+            "w.yaml:9:12: error: the arm has poses but no role 'start' (roles: {start: POSE}, where the arm starts)");
+  EXPECT_EQ(errors(replaced(kValid, "    roles: {start: rest, person_takes: hand_over}\n", "")),
+            "w.yaml:6:5: error: the arm has poses but no role 'start' (roles: {start: POSE}, where the arm starts)");
+  EXPECT_EQ(errors(replaced(kValid, "start: rest", "begin: rest")),
+            "w.yaml:9:12: error: the arm has poses but no role 'start' (roles: {start: POSE}, where the arm starts)\n"
+            "w.yaml:9:13: error: unknown key 'begin' in 'roles' (expected start, person_takes)");
+  // The old form, one key per pose, says what the arm takes now.
+  EXPECT_EQ(errors(replaced(kValid, "    roles:", "    rest: {position: pr, rotation: rr}\n    roles:")),
+            "w.yaml:9:5: error: unknown key 'rest' in 'arm' (expected reach, poses, roles)");
 }
 
 TEST(WorldFile, RefusesDuplicateNames) {

@@ -5,10 +5,12 @@ robot:
   radius: 0.2
   arm:
     reach: 0.7
-    rest:      {position: ptr3, rotation: rotr3, xyz: [0.1, 0, 0.4]}
-    transport: {position: ptrt, rotation: rotrt}
-    drop:      {position: ptrd, rotation: rotrd, xyz: [0.5, 0, 0.3]}
-    hand_over: {position: ptrh, rotation: rotrh}
+    poses:
+      - {name: rest, position: ptr3, rotation: rotr3, xyz: [0.1, 0, 0.4]}
+      - {name: transport, position: ptrt, rotation: rotrt}
+      - {name: drop, position: ptrd, rotation: rotrd, xyz: [0.5, 0, 0.3]}
+      - {name: hand_over, position: ptrh, rotation: rotrh}
+    roles: {start: rest, person_takes: hand_over}
 person: {waypoint: c}
 waypoints:
   - {name: a, pose: [0.5, 1.5, 0]}

@@ -4,10 +4,12 @@ robot:
   start: p1
   radius: 0.1
   arm:
-    rest:      {position: pr, rotation: rr}
-    transport: {position: pt, rotation: rt, xyz: [0.2, 0, 0.5], rpy: [0, 0.7, 0]}
-    drop:      {position: pd, rotation: rd}
-    hand_over: {position: ph, rotation: rh}
+    poses:
+      - {name: rest, position: pr, rotation: rr}
+      - {name: transport, position: pt, rotation: rt, xyz: [0.2, 0, 0.5], rpy: [0, 0.7, 0]}
+      - {name: drop, position: pd, rotation: rd}
+      - {name: hand_over, position: ph, rotation: rh}
+    roles: {start: rest, person_takes: hand_over}
 person: {name: Ann, waypoint: p3}
 rooms:
   - {name: den, area: [[0, 0], [3, 0], [3, 2], [0, 2]]}

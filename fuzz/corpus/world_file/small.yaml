@@ -4,10 +4,12 @@ robot:
   start: a
   radius: 0.2          # less than half a cell: no inflation
   arm:
-    rest:      {position: ptr3, rotation: rotr3}
-    transport: {position: ptrt, rotation: rotrt}
-    drop:      {position: ptrd, rotation: rotrd}
-    hand_over: {position: ptrh, rotation: rotrh}
+    poses:
+      - {name: rest, position: ptr3, rotation: rotr3}
+      - {name: transport, position: ptrt, rotation: rotrt}
+      - {name: drop, position: ptrd, rotation: rotrd}
+      - {name: hand_over, position: ptrh, rotation: rotrh}
+    roles: {start: rest, person_takes: hand_over}
 person: {name: Bob, waypoint: c}
 rooms:
   - {name: corridor, area: [[0, 1], [10, 1], [10, 2], [0, 2]]}

@@ -3,10 +3,12 @@ map: map.yaml
 robot:
   start: p1
   arm:
-    rest: {position: pr, rotation: rr}
-    transport: {position: pt, rotation: rt}
-    drop: {position: pd, rotation: rd}
-    hand_over: {position: ph, rotation: rh}
+    poses:
+      - {name: rest, position: pr, rotation: rr}
+      - {name: transport, position: pt, rotation: rt}
+      - {name: drop, position: pd, rotation: rd}
+      - {name: hand_over, position: ph, rotation: rh}
+    roles: {start: rest, person_takes: hand_over}
 person: {waypoint: p1}
 waypoints:
   - {name: p1, pose: [0.2, 0.2, 0]}
