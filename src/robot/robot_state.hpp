@@ -17,7 +17,7 @@ namespace midas::robot {
 // Where an item is.
 enum class ItemPlace {
   Scene,     // lies in a scene (and so at the scene's waypoint)
-  Waypoint,  // lies at a waypoint, in no scene (put down with the drop pose)
+  Waypoint,  // lies at a waypoint, in no scene (let go of there, facing no scene)
   Held,      // in the gripper
   Person,    // the person took it from the gripper
 };

@@ -144,10 +144,9 @@ class SimArm : public Component {
 
 // Gripper with an optical barrier (kind `gripper`). Behaviours: release, grip (grips what is between
 // the jaws, if anything), grip_object (fails with nothing between the jaws) -> success(jaws)
-// | failure(reason). Opening with an item puts it where the arm points: down at the waypoint
-// (drop pose), into the person's hand (hand-over pose at the person's waypoint; also its `taken`
-// event (object)), into a scene (its approach pose at its waypoint); elsewhere it falls at the
-// base's waypoint.
+// | failure(reason). Opening with an item puts it where the arm points: into the person's hand
+// (the pose whose role is person_takes, at the person's waypoint; also its `taken` event (object)),
+// into a scene (its approach pose at its waypoint); at any other pose it lands at the base's waypoint.
 class SimGripper : public Component {
  public:
   SimGripper(SimSpec spec, SimWorld& world, const SimTimings& timings, EventSink sink);
