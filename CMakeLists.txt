@@ -25,14 +25,13 @@ include(MidasTargets)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(pugixml REQUIRED)
-find_package(yaml-cpp REQUIRED)
 # The third-party libraries as the static archives Debian ships, so that `midas` can be linked
 # fully statically and start without the dynamic loader's work (issue 2, docs/cli.md).
-find_library(MIDAS_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a REQUIRED)
+find_library(MIDAS_LIBYAML_ARCHIVE NAMES libyaml.a REQUIRED)  # libyaml-dev: the YAML parser
 find_library(MIDAS_PNG_ARCHIVE NAMES libpng16.a REQUIRED)
 find_library(MIDAS_Z_ARCHIVE NAMES libz.a REQUIRED)
 set(MIDAS_PUGIXML pugixml::static)
-set(MIDAS_YAML_CPP ${MIDAS_YAML_CPP_ARCHIVE})
+set(MIDAS_LIBYAML ${MIDAS_LIBYAML_ARCHIVE})
 set(MIDAS_PNG ${MIDAS_PNG_ARCHIVE} ${MIDAS_Z_ARCHIVE} m)
 
 # Stages in dependency order: each may use only those listed before it.

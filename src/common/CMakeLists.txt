@@ -1,3 +1,3 @@
 midas_add_library(common
-  SOURCES diagnostic.cpp files.cpp xml_escape.cpp yaml_depth.cpp yaml_reader.cpp
-  PRIVATE_DEPS ${MIDAS_YAML_CPP})
+  SOURCES diagnostic.cpp files.cpp xml_escape.cpp yaml_node.cpp yaml_reader.cpp
+  PRIVATE_DEPS ${MIDAS_LIBYAML})

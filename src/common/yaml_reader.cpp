@@ -6,40 +6,19 @@
 #include <set>
 #include <tuple>
 
-#include "common/yaml_depth.hpp"
-
 namespace midas {
 namespace {
 
 std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
 
-// The line and column of a byte offset, 1-based.
-SourceLocation location_of(std::string_view text, std::size_t offset, const std::string& file) {
-  int line = 1, column = 1;
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') ++line, column = 1;
-    else ++column;
-  }
-  return SourceLocation{file, line, column};
-}
-
 }  // namespace
 
-YamlReader::YamlReader(std::string_view text, std::string file, int max_depth) : file_(std::move(file)) {
-  if (auto deep = yaml_flow_too_deep(text, max_depth))
-    throw InputError(Diagnostic{location_of(text, *deep, file_),
-                                "brackets nested more than " + std::to_string(max_depth) + " deep"});
-  try {
-    root_ = YAML::Load(std::string(text));
-  } catch (const YAML::Exception& e) {
-    SourceLocation where{file_, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0};
-    throw InputError(Diagnostic{where, "YAML: " + e.msg});
-  }
-}
+YamlReader::YamlReader(std::string_view text, std::string file, int max_depth)
+    : file_(std::move(file)), root_(yaml::parse(text, file_, max_depth)) {}
 
-SourceLocation YamlReader::at(const YAML::Node& n) const {
-  if (!n.IsDefined() || n.Mark().line < 0) return SourceLocation{file_, 1, 1};
-  return SourceLocation{file_, n.Mark().line + 1, n.Mark().column + 1};
+SourceLocation YamlReader::at(const yaml::Node& n) const {
+  if (!n.defined() || n.mark().line < 0) return SourceLocation{file_, 1, 1};
+  return SourceLocation{file_, n.mark().line + 1, n.mark().column + 1};
 }
 
 void YamlReader::report(const SourceLocation& where, std::string message) {
@@ -51,14 +30,14 @@ void YamlReader::fail(const SourceLocation& where, std::string message) {
   throw_all();
 }
 
-void YamlReader::keys(const YAML::Node& map, std::initializer_list<const char*> allowed, std::string_view where) {
+void YamlReader::keys(const yaml::Node& map, std::initializer_list<const char*> allowed, std::string_view where) {
   std::set<std::string> seen;
-  for (auto it = map.begin(); it != map.end(); ++it) {
-    if (!it->first.IsScalar()) {
+  for (auto it = map.entries().begin(); it != map.entries().end(); ++it) {
+    if (!it->first.is_scalar()) {
       report(it->first, "a key of " + std::string(where) + " is not a plain name");
       continue;
     }
-    const std::string& k = it->first.Scalar();
+    const std::string& k = it->first.scalar();
     if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; })) {
       std::string list;
       for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
@@ -69,16 +48,16 @@ void YamlReader::keys(const YAML::Node& map, std::initializer_list<const char*> 
   }
 }
 
-std::optional<std::string> YamlReader::text(const YAML::Node& n, std::string_view what) {
-  if (!n || n.IsNull()) return std::nullopt;
-  if (!n.IsScalar()) {
+std::optional<std::string> YamlReader::text(const yaml::Node& n, std::string_view what) {
+  if (!n || n.is_null()) return std::nullopt;
+  if (!n.is_scalar()) {
     report(n, std::string(what) + " should be a single value");
     return std::nullopt;
   }
-  return n.Scalar();
+  return n.scalar();
 }
 
-std::optional<std::int64_t> YamlReader::integer(const YAML::Node& n, std::string_view what, std::int64_t min,
+std::optional<std::int64_t> YamlReader::integer(const yaml::Node& n, std::string_view what, std::int64_t min,
                                                 std::int64_t max) {
   auto t = text(n, what);
   if (!t) return std::nullopt;
@@ -92,19 +71,18 @@ std::optional<std::int64_t> YamlReader::integer(const YAML::Node& n, std::string
   return v;
 }
 
-std::optional<double> YamlReader::number(const YAML::Node& n, std::string_view what) {
+std::optional<double> YamlReader::number(const yaml::Node& n, std::string_view what) {
   auto t = text(n, what);
   if (!t) return std::nullopt;
-  double v = 0;
-  auto [end, ec] = std::from_chars(t->data(), t->data() + t->size(), v);
-  if (ec != std::errc() || end != t->data() + t->size() || !std::isfinite(v)) {
+  std::optional<double> v = n.number();
+  if (!v || !std::isfinite(*v)) {
     report(n, std::string(what) + " is " + quoted(*t) + ": expected a number");
     return std::nullopt;
   }
   return v;
 }
 
-std::optional<bool> YamlReader::boolean(const YAML::Node& n, std::string_view what) {
+std::optional<bool> YamlReader::boolean(const yaml::Node& n, std::string_view what) {
   auto t = text(n, what);
   if (!t) return std::nullopt;
   if (*t == "true" || *t == "yes") return true;
@@ -113,14 +91,14 @@ std::optional<bool> YamlReader::boolean(const YAML::Node& n, std::string_view wh
   return std::nullopt;
 }
 
-std::vector<YAML::Node> YamlReader::scalars(const YAML::Node& n, std::string_view what) {
-  std::vector<YAML::Node> out;
-  if (!n || n.IsNull()) return out;
-  if (n.IsScalar()) {
+std::vector<yaml::Node> YamlReader::scalars(const yaml::Node& n, std::string_view what) {
+  std::vector<yaml::Node> out;
+  if (!n || n.is_null()) return out;
+  if (n.is_scalar()) {
     out.push_back(n);
-  } else if (n.IsSequence()) {
-    for (const auto& item : n) {
-      if (item.IsScalar()) out.push_back(item);
+  } else if (n.is_sequence()) {
+    for (const auto& item : n.items()) {
+      if (item.is_scalar()) out.push_back(item);
       else report(item, std::string(what) + ": each entry is a single value");
     }
   } else {
@@ -129,9 +107,9 @@ std::vector<YAML::Node> YamlReader::scalars(const YAML::Node& n, std::string_vie
   return out;
 }
 
-bool YamlReader::mapping(const YAML::Node& n, std::string_view what) {
-  if (!n || n.IsNull()) return false;
-  if (n.IsMap()) return true;
+bool YamlReader::mapping(const yaml::Node& n, std::string_view what) {
+  if (!n || n.is_null()) return false;
+  if (n.is_map()) return true;
   report(n, std::string(what) + " should be a mapping (name: value lines)");
   return false;
 }

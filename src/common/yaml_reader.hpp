@@ -9,41 +9,40 @@
 #include <string_view>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
 #include "common/diagnostic.hpp"
+#include "common/yaml_node.hpp"
 
 namespace midas {
 
 class YamlReader {
  public:
-  // Parses `text`; a YAML syntax error, or brackets nested more than `max_depth` deep, throws
-  // InputError at once with its location (nothing after it can be read).
+  // Parses `text` (yaml::parse); a YAML syntax error, or lists and mappings nested more than
+  // `max_depth` deep, throws InputError at once with its location (nothing after it can be read).
   YamlReader(std::string_view text, std::string file, int max_depth = 64);
 
   // The document; const, so that looking a key up never adds it.
-  const YAML::Node& root() const { return root_; }
+  const yaml::Node& root() const { return root_; }
   const std::string& file() const { return file_; }
 
-  SourceLocation at(const YAML::Node& n) const;
+  SourceLocation at(const yaml::Node& n) const;
   void report(const SourceLocation& where, std::string message);
-  void report(const YAML::Node& n, std::string message) { report(at(n), std::move(message)); }
+  void report(const yaml::Node& n, std::string message) { report(at(n), std::move(message)); }
   // Reports, then throws InputError with everything reported so far: for a problem after which
   // the file cannot be read on.
   [[noreturn]] void fail(const SourceLocation& where, std::string message);
   bool ok() const { return problems_.empty(); }
 
   // Reports keys of `map` that are not `allowed` (naming the allowed ones) and keys given twice.
-  void keys(const YAML::Node& map, std::initializer_list<const char*> allowed, std::string_view where);
+  void keys(const yaml::Node& map, std::initializer_list<const char*> allowed, std::string_view where);
   // A scalar; nullopt (reported) when `n` is a list or mapping, nullopt (silently) when absent.
-  std::optional<std::string> text(const YAML::Node& n, std::string_view what);
-  std::optional<std::int64_t> integer(const YAML::Node& n, std::string_view what, std::int64_t min, std::int64_t max);
-  std::optional<double> number(const YAML::Node& n, std::string_view what);
-  std::optional<bool> boolean(const YAML::Node& n, std::string_view what);
+  std::optional<std::string> text(const yaml::Node& n, std::string_view what);
+  std::optional<std::int64_t> integer(const yaml::Node& n, std::string_view what, std::int64_t min, std::int64_t max);
+  std::optional<double> number(const yaml::Node& n, std::string_view what);
+  std::optional<bool> boolean(const yaml::Node& n, std::string_view what);
   // The scalars of a list, or one scalar standing for a list of one; reports anything else.
-  std::vector<YAML::Node> scalars(const YAML::Node& n, std::string_view what);
+  std::vector<yaml::Node> scalars(const yaml::Node& n, std::string_view what);
   // Whether `n` is a mapping; reports it when it is present and is not.
-  bool mapping(const YAML::Node& n, std::string_view what);
+  bool mapping(const yaml::Node& n, std::string_view what);
 
   // Throws InputError with every problem reported, in file order; does nothing when none was.
   void finish();
@@ -52,7 +51,7 @@ class YamlReader {
   [[noreturn]] void throw_all();  // sorted in file order
 
   std::string file_;
-  YAML::Node root_;
+  yaml::Node root_;
   std::vector<Diagnostic> problems_;
 };
 

@@ -50,26 +50,26 @@ class RequestsReader {
   Requests read() {
     Requests r;
     r.file = yaml_.file();
-    const YAML::Node& root = yaml_.root();
-    if (!root.IsMap()) {
+    const yaml::Node& root = yaml_.root();
+    if (!root.is_map()) {
       yaml_.report(root, "a requests file is a YAML mapping with 'slots' and 'requests'");
       yaml_.finish();
     }
     yaml_.keys(root, {"slots", "understand", "requests"}, "the requests file");
-    if (const YAML::Node u = root["understand"]; yaml_.mapping(u, "understand")) r.language = language(u);
+    if (const yaml::Node& u = root["understand"]; yaml_.mapping(u, "understand")) r.language = language(u);
     if (yaml_.mapping(root["slots"], "slots"))
-      for (auto it = root["slots"].begin(); it != root["slots"].end(); ++it) {
-        std::string slot = it->first.Scalar();
+      for (auto it = root["slots"].entries().begin(); it != root["slots"].entries().end(); ++it) {
+        std::string slot = it->first.scalar();
         if (kHomeValues.count(slot)) yaml_.report(it->first, "slot " + quoted(slot) + " is a value of the home; name the slot otherwise");
         if (auto type = yaml_.text(it->second, "the slot's type")) {
           r.slots[slot] = lower(*type);  // a PDDL type: case-insensitive
           r.slot_where[slot] = yaml_.at(it->first);
         }
       }
-    const YAML::Node list = root["requests"];
-    if (!list || !list.IsSequence()) yaml_.report(list ? list : root, "'requests' is a list of {name, phrases, goal}");
+    const yaml::Node& list = root["requests"];
+    if (!list || !list.is_sequence()) yaml_.report(list ? list : root, "'requests' is a list of {name, phrases, goal}");
     else
-      for (const YAML::Node& n : list) request(n, r);
+      for (const yaml::Node& n : list.items()) request(n, r);
     yaml_.finish();
     return r;
   }
@@ -77,8 +77,8 @@ class RequestsReader {
  private:
   inline static const std::set<std::string, std::less<>> kHomeValues = {"person"};
 
-  void request(const YAML::Node& n, Requests& r) {
-    if (!n.IsMap()) {
+  void request(const yaml::Node& n, Requests& r) {
+    if (!n.is_map()) {
       yaml_.report(n, "a request is a mapping with name, summary, phrases and goal");
       return;
     }
@@ -97,9 +97,9 @@ class RequestsReader {
                                     std::to_string(other.where.line) + ")");
     if (t.goal.empty()) yaml_.report(n, "request " + quoted(t.name) + " has no goal");
     std::set<std::string> filled;
-    for (const YAML::Node& p : yaml_.scalars(n["phrases"], "phrases")) {
+    for (const yaml::Node& p : yaml_.scalars(n["phrases"], "phrases")) {
       Phrase ph;
-      ph.text = p.Scalar();
+      ph.text = p.scalar();
       ph.where = yaml_.at(p);
       Braces b = braces(ph.text);
       if (b.broken) {
@@ -129,9 +129,9 @@ class RequestsReader {
       if (!filled.count(slot) && !kHomeValues.count(slot))
         yaml_.report(shifted(t.goal_where, at), "{" + slot + "} in the goal is filled by no phrase and is no value of the home (person)");
     for (const char* key : {"summary", "confirm"}) {
-      const YAML::Node said = n[key];
-      if (!said || !said.IsScalar()) continue;
-      Braces sb = braces(said.Scalar());
+      const yaml::Node& said = n[key];
+      if (!said || !said.is_scalar()) continue;
+      Braces sb = braces(said.scalar());
       if (sb.broken) yaml_.report(said, std::string("an unclosed or empty '{' in the ") + key);
       for (const auto& [slot, at] : sb.slots)
         if (!filled.count(slot))
@@ -141,18 +141,18 @@ class RequestsReader {
   }
 
   // A list of entries, each one word or several ("could you"), lower case.
-  std::vector<std::vector<std::string>> entries(const YAML::Node& n, const std::string& what) {
+  std::vector<std::vector<std::string>> entries(const yaml::Node& n, const std::string& what) {
     std::vector<std::vector<std::string>> out;
-    for (const YAML::Node& e : yaml_.scalars(n, what)) {
+    for (const yaml::Node& e : yaml_.scalars(n, what)) {
       std::vector<std::string> ws;
-      for (const Word& w : words_of(e.Scalar())) ws.push_back(w.text);
+      for (const Word& w : words_of(e.scalar())) ws.push_back(w.text);
       if (ws.empty()) yaml_.report(e, "an empty entry in " + what);
       else out.push_back(std::move(ws));
     }
     return out;
   }
 
-  Language language(const YAML::Node& u) {
+  Language language(const yaml::Node& u) {
     yaml_.keys(u, {"polite", "ignore", "synonyms", "plurals", "names"}, "understand");
     Language l;
     l.polite = entries(u["polite"], "polite");
@@ -160,27 +160,27 @@ class RequestsReader {
       if (e.size() > 1) yaml_.report(u["ignore"], "an ignored word is one word: '" + e.front() + " ...'");
       l.ignored.insert(e.front());
     }
-    if (const YAML::Node syn = u["synonyms"]; yaml_.mapping(syn, "synonyms"))
-      for (auto it = syn.begin(); it != syn.end(); ++it) {
+    if (const yaml::Node& syn = u["synonyms"]; yaml_.mapping(syn, "synonyms"))
+      for (auto it = syn.entries().begin(); it != syn.entries().end(); ++it) {
         std::vector<std::string> as;
-        for (const Word& w : words_of(it->first.Scalar())) as.push_back(w.text);
+        for (const Word& w : words_of(it->first.scalar())) as.push_back(w.text);
         if (as.empty()) {
           yaml_.report(it->first, "a synonym is read as a word: this one is empty");
           continue;
         }
-        for (auto& said : entries(it->second, "the synonyms of '" + it->first.Scalar() + "'")) l.synonyms.emplace_back(said, as);
+        for (auto& said : entries(it->second, "the synonyms of '" + it->first.scalar() + "'")) l.synonyms.emplace_back(said, as);
       }
     std::stable_sort(l.synonyms.begin(), l.synonyms.end(),
                      [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
     std::stable_sort(l.polite.begin(), l.polite.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
     for (auto& e : entries(u["plurals"], "plurals")) l.plural_endings.push_back(e.front());
-    if (const YAML::Node names = u["names"]; yaml_.mapping(names, "names"))
-      for (auto it = names.begin(); it != names.end(); ++it) {
-        const std::string object = lower(it->first.Scalar());
+    if (const yaml::Node& names = u["names"]; yaml_.mapping(names, "names"))
+      for (auto it = names.entries().begin(); it != names.entries().end(); ++it) {
+        const std::string object = lower(it->first.scalar());
         l.name_where[object] = yaml_.at(it->first);
-        for (const YAML::Node& e : yaml_.scalars(it->second, "the names of '" + object + "'")) {
+        for (const yaml::Node& e : yaml_.scalars(it->second, "the names of '" + object + "'")) {
           std::string name;
-          for (const Word& w : words_of(e.Scalar())) name += (name.empty() ? "" : " ") + w.text;
+          for (const Word& w : words_of(e.scalar())) name += (name.empty() ? "" : " ") + w.text;
           if (name.empty()) yaml_.report(e, "an empty name of '" + object + "'");
           else l.names[object].push_back(std::move(name));
         }

@@ -60,12 +60,12 @@ Words read_words(std::string_view text, const std::string& file) {
   YamlReader y(text, file);
   Words w;
   w.file = file;
-  const YAML::Node& root = y.root();
+  const yaml::Node& root = y.root();
   std::vector<Diagnostic> problems;
   if (y.mapping(root, "the words file")) {
     y.keys(root, {"objects", "operators"}, "the words file");
-    if (const YAML::Node objects = root["objects"]; y.mapping(objects, "objects")) {
-      for (const auto& kv : objects) {
+    if (const yaml::Node& objects = root["objects"]; y.mapping(objects, "objects")) {
+      for (const auto& kv : objects.entries()) {
         std::optional<std::string> name = y.text(kv.first, "an object's name");
         std::optional<std::string> said = y.text(kv.second, "the words for an object");
         if (!name || !said) continue;
@@ -74,15 +74,15 @@ Words read_words(std::string_view text, const std::string& file) {
         w.object_where[lower(*name)] = y.at(kv.first);
       }
     }
-    if (const YAML::Node ops = root["operators"]; y.mapping(ops, "operators")) {
-      for (const auto& kv : ops) {
+    if (const yaml::Node& ops = root["operators"]; y.mapping(ops, "operators")) {
+      for (const auto& kv : ops.entries()) {
         std::optional<std::string> name = y.text(kv.first, "an operator's name");
         if (!name || !y.mapping(kv.second, "operator " + quoted(*name))) continue;
         y.keys(kv.second, {"person", "engineer"}, "operator " + quoted(*name));
         OperatorWords o;
         o.where = y.at(kv.first);
         for (auto [key, into] : {std::pair{"person", &o.person}, std::pair{"engineer", &o.engineer}}) {
-          const YAML::Node n = kv.second[key];
+          const yaml::Node& n = kv.second[key];
           if (!n) {
             y.report(kv.second, "operator " + quoted(*name) + " has no '" + key + "' sentence");
             continue;
@@ -91,7 +91,7 @@ Words read_words(std::string_view text, const std::string& file) {
             into->text = *t;
             into->where = y.at(n);
             // Unquoted scalars start at the node; a quote moves the text one column on.
-            if (n.Tag() == "!") into->where.column += 1;
+            if (n.quoted()) into->where.column += 1;
             holes(into->text, into->where, &problems);
           }
         }

@@ -26,8 +26,8 @@ class DescriptionReader {
   RobotDescription read() {
     RobotDescription d;
     d.file = yaml_.file();
-    const YAML::Node& root = yaml_.root();
-    if (!root.IsMap()) {
+    const yaml::Node& root = yaml_.root();
+    if (!root.is_map()) {
       yaml_.report(root, "a robot description is a YAML mapping with 'name' and 'components'");
       yaml_.finish();
     }
@@ -37,50 +37,50 @@ class DescriptionReader {
     d.emergency_event = yaml_.text(root["emergency_event"], "emergency_event").value_or("");
     d.display = yaml_.text(root["display"], "display").value_or("");
     return_to_pose(root["return_to_pose"], d);
-    const YAML::Node components = root["components"];
+    const yaml::Node& components = root["components"];
     if (!components) yaml_.report(root, "the robot description has no 'components'");
     else if (yaml_.mapping(components, "components"))
-      for (auto it = components.begin(); it != components.end(); ++it) d.components.push_back(component(it->first, it->second));
+      for (auto it = components.entries().begin(); it != components.entries().end(); ++it) d.components.push_back(component(it->first, it->second));
     cross_check(d, root);
     yaml_.finish();
     return d;
   }
 
  private:
-  ComponentSpec component(const YAML::Node& key, const YAML::Node& body) {
+  ComponentSpec component(const yaml::Node& key, const yaml::Node& body) {
     ComponentSpec c;
-    c.name = key.Scalar();
+    c.name = key.scalar();
     c.where = yaml_.at(key);
     if (!is_name(c.name)) yaml_.report(key, "component name " + quoted(c.name) + " is not a plain name");
     if (!yaml_.mapping(body, "component " + quoted(c.name))) return c;
     yaml_.keys(body, {"simulation", "settings", "commands", "events", "latches"}, "component " + quoted(c.name));
     c.simulation = yaml_.text(body["simulation"], "simulation").value_or("");
     if (yaml_.mapping(body["settings"], "settings"))
-      for (auto it = body["settings"].begin(); it != body["settings"].end(); ++it)
-        if (auto v = yaml_.number(it->second, "setting " + it->first.Scalar())) c.settings.emplace_back(it->first.Scalar(), *v);
+      for (auto it = body["settings"].entries().begin(); it != body["settings"].entries().end(); ++it)
+        if (auto v = yaml_.number(it->second, "setting " + it->first.scalar())) c.settings.emplace_back(it->first.scalar(), *v);
     if (yaml_.mapping(body["commands"], "commands"))
-      for (auto it = body["commands"].begin(); it != body["commands"].end(); ++it)
+      for (auto it = body["commands"].entries().begin(); it != body["commands"].entries().end(); ++it)
         c.commands.push_back(command(c, it->first, it->second));
     if (yaml_.mapping(body["events"], "events"))
-      for (auto it = body["events"].begin(); it != body["events"].end(); ++it)
+      for (auto it = body["events"].entries().begin(); it != body["events"].entries().end(); ++it)
         c.events.push_back(event(it->first, it->second));
     if (yaml_.mapping(body["latches"], "latches"))
-      for (auto it = body["latches"].begin(); it != body["latches"].end(); ++it)
+      for (auto it = body["latches"].entries().begin(); it != body["latches"].entries().end(); ++it)
         c.latches.push_back(latch(it->first, it->second));
     return c;
   }
 
-  CommandSpec command(const ComponentSpec& c, const YAML::Node& key, const YAML::Node& body) {
+  CommandSpec command(const ComponentSpec& c, const yaml::Node& key, const yaml::Node& body) {
     CommandSpec cmd;
-    cmd.verb = key.Scalar();
+    cmd.verb = key.scalar();
     cmd.where = yaml_.at(key);
     std::string what = "command " + c.name + "." + cmd.verb;
     if (!is_name(cmd.verb)) yaml_.report(key, what + ": the verb is not a plain name");
     if (!yaml_.mapping(body, what)) return cmd;
     yaml_.keys(body, {"handler", "summary", "args", "answers", "stop", "drives_to", "simulates"}, what);
-    if (const YAML::Node sim = body["simulates"]; sim && sim.IsMap()) {
-      for (auto it = sim.begin(); it != sim.end(); ++it)
-        if (auto b = yaml_.text(it->second, "simulates")) cmd.simulates_by_word.emplace_back(it->first.Scalar(), *b);
+    if (const yaml::Node& sim = body["simulates"]; sim && sim.is_map()) {
+      for (auto it = sim.entries().begin(); it != sim.entries().end(); ++it)
+        if (auto b = yaml_.text(it->second, "simulates")) cmd.simulates_by_word.emplace_back(it->first.scalar(), *b);
     } else {
       cmd.simulates = yaml_.text(sim, "simulates").value_or("");
     }
@@ -88,16 +88,16 @@ class DescriptionReader {
     cmd.summary = yaml_.text(body["summary"], "summary").value_or("");
     cmd.stop = yaml_.boolean(body["stop"], "stop").value_or(false);
     cmd.drives_to = yaml_.text(body["drives_to"], "drives_to").value_or("");
-    for (const YAML::Node& a : yaml_.scalars(body["answers"], "answers")) {
-      cmd.answers.push_back(a.Scalar());
-      answer_marks_.push_back({a.Scalar(), yaml_.at(a)});
+    for (const yaml::Node& a : yaml_.scalars(body["answers"], "answers")) {
+      cmd.answers.push_back(a.scalar());
+      answer_marks_.push_back({a.scalar(), yaml_.at(a)});
     }
     if (cmd.stop && !cmd.answers.empty()) yaml_.report(body["answers"], what + " stops at once: it has no answers");
-    const YAML::Node args = body["args"];
-    if (args && !args.IsSequence()) {
+    const yaml::Node& args = body["args"];
+    if (args && !args.is_sequence()) {
       yaml_.report(args, what + ": args is a list of {param, field, type}");
     } else if (args) {
-      for (const YAML::Node& a : args) cmd.args.push_back(arg(a, what));
+      for (const yaml::Node& a : args.items()) cmd.args.push_back(arg(a, what));
     }
     for (std::size_t i = 0; i < cmd.args.size(); ++i)
       for (std::size_t j = 0; j < i; ++j) {
@@ -112,10 +112,10 @@ class DescriptionReader {
     return cmd;
   }
 
-  CommandArg arg(const YAML::Node& n, const std::string& what) {
+  CommandArg arg(const yaml::Node& n, const std::string& what) {
     CommandArg a;
     a.where = yaml_.at(n);
-    if (!n.IsMap()) {
+    if (!n.is_map()) {
       yaml_.report(n, what + ": an argument is {param: Name, field: name, type: TYPE} or {..., one_of: [WORD, ...]}");
       return a;
     }
@@ -127,7 +127,7 @@ class DescriptionReader {
     std::string type = yaml_.text(n["type"], "type").value_or("");
     if (n["one_of"]) {
       a.type.kind = ArgType::Kind::Word;
-      for (const YAML::Node& w : yaml_.scalars(n["one_of"], "one_of")) a.type.one_of.push_back(w.Scalar());
+      for (const yaml::Node& w : yaml_.scalars(n["one_of"], "one_of")) a.type.one_of.push_back(w.scalar());
       if (!type.empty() && type != "word") yaml_.report(n["type"], what + ": an argument with one_of is a word");
       if (a.type.one_of.empty()) yaml_.report(n["one_of"], what + ": one_of lists no word");
     } else if (type.empty()) {
@@ -150,19 +150,19 @@ class DescriptionReader {
     return a;
   }
 
-  EventSpec event(const YAML::Node& key, const YAML::Node& body) {
+  EventSpec event(const yaml::Node& key, const yaml::Node& body) {
     EventSpec e;
-    e.name = key.Scalar();
+    e.name = key.scalar();
     e.where = yaml_.at(key);
     std::string what = "event " + quoted(e.name);
     if (!is_name(e.name)) yaml_.report(key, what + ": not a plain name");
-    if (!body || body.IsNull()) return e;
+    if (!body || body.is_null()) return e;
     if (!yaml_.mapping(body, what)) return e;
     yaml_.keys(body, {"summary", "failure", "observes", "simulates"}, what);
     e.summary = yaml_.text(body["summary"], "summary").value_or("");
     e.simulates = yaml_.text(body["simulates"], "simulates").value_or("");
     e.failure = yaml_.boolean(body["failure"], "failure").value_or(false);
-    const YAML::Node obs = body["observes"];
+    const yaml::Node& obs = body["observes"];
     if (!obs) return e;
     static const std::map<std::string, Observation::Kind, std::less<>> kinds = {
         {"door_closed", Observation::Kind::DoorClosed},
@@ -170,20 +170,20 @@ class DescriptionReader {
         {"door_stuck", Observation::Kind::DoorStuck},
         {"item_not_found", Observation::Kind::ItemNotFound},
         {"retry", Observation::Kind::Retry}};
-    auto kind_of = [&](const YAML::Node& k) -> std::optional<Observation::Kind> {
-      auto it = kinds.find(k.Scalar());
+    auto kind_of = [&](const yaml::Node& k) -> std::optional<Observation::Kind> {
+      auto it = kinds.find(k.scalar());
       if (it != kinds.end()) return it->second;
-      yaml_.report(k, what + ": observes " + quoted(k.Scalar()) +
+      yaml_.report(k, what + ": observes " + quoted(k.scalar()) +
                           " is none of door_closed, door_open, door_stuck, item_not_found (each with the event's field) or retry");
       return std::nullopt;
     };
-    if (obs.IsScalar()) {
+    if (obs.is_scalar()) {
       if (auto k = kind_of(obs)) {
         e.observes.kind = *k;
-        if (*k != Observation::Kind::Retry) yaml_.report(obs, what + ": observes " + obs.Scalar() + " needs the field that names the door or item ({" + obs.Scalar() + ": FIELD})");
+        if (*k != Observation::Kind::Retry) yaml_.report(obs, what + ": observes " + obs.scalar() + " needs the field that names the door or item ({" + obs.scalar() + ": FIELD})");
       }
-    } else if (obs.IsMap() && obs.size() == 1) {
-      auto it = obs.begin();
+    } else if (obs.is_map() && obs.size() == 1) {
+      auto it = obs.entries().begin();
       if (auto k = kind_of(it->first)) {
         e.observes.kind = *k;
         e.observes.field = yaml_.text(it->second, "the observed field").value_or("");
@@ -194,9 +194,9 @@ class DescriptionReader {
     return e;
   }
 
-  LatchSpec latch(const YAML::Node& key, const YAML::Node& body) {
+  LatchSpec latch(const yaml::Node& key, const yaml::Node& body) {
     LatchSpec l;
-    l.handler = key.Scalar();
+    l.handler = key.scalar();
     l.where = yaml_.at(key);
     std::string what = "latch " + quoted(l.handler);
     if (!yaml_.mapping(body, what)) return l;
@@ -210,7 +210,7 @@ class DescriptionReader {
     return l;
   }
 
-  void return_to_pose(const YAML::Node& n, RobotDescription& d) {
+  void return_to_pose(const yaml::Node& n, RobotDescription& d) {
     if (!yaml_.mapping(n, "return_to_pose")) return;
     yaml_.keys(n, {"component", "verb", "fields"}, "return_to_pose");
     RobotDescription::FixedCommand& c = d.return_to_pose;
@@ -219,12 +219,12 @@ class DescriptionReader {
     c.verb = yaml_.text(n["verb"], "verb").value_or("");
     if (c.component.empty() || c.verb.empty()) yaml_.report(n, "return_to_pose needs a component and a verb");
     if (yaml_.mapping(n["fields"], "fields"))
-      for (auto it = n["fields"].begin(); it != n["fields"].end(); ++it)
-        if (auto v = yaml_.text(it->second, "a field's value")) c.fields.emplace_back(it->first.Scalar(), *v);
+      for (auto it = n["fields"].entries().begin(); it != n["fields"].entries().end(); ++it)
+        if (auto v = yaml_.text(it->second, "a field's value")) c.fields.emplace_back(it->first.scalar(), *v);
   }
 
   // What only the whole description shows: handlers named twice, answers no component sends.
-  void cross_check(const RobotDescription& d, const YAML::Node& root) {
+  void cross_check(const RobotDescription& d, const yaml::Node& root) {
     std::map<std::string, SourceLocation> handlers;
     auto claim = [&](const std::string& h, const SourceLocation& where) {
       if (h.empty()) return;

@@ -1,4 +1,3 @@
 midas_add_library(translate
   SOURCES handler_library.cpp translator.cpp
-  DEPS midas::scenario midas::plan
-  PRIVATE_DEPS ${MIDAS_YAML_CPP})
+  DEPS midas::scenario midas::plan midas::common)

@@ -5,7 +5,6 @@
 #include <initializer_list>
 #include <set>
 
-#include <yaml-cpp/yaml.h>
 
 #include "common/yaml_reader.hpp"
 #include "scenario/check.hpp"
@@ -32,13 +31,13 @@ bool is_event_name(std::string_view s) {
 class LibraryReader {
  public:
   // Parses the text at once: a YAML syntax error throws InputError here.
-  LibraryReader(std::string_view text, const std::string& file) : src_(text), file_(file), yaml_(text, file) {}
+  LibraryReader(std::string_view text, const std::string& file) : file_(file), yaml_(text, file) {}
 
   HandlerLibrary read() {
     HandlerLibrary lib;
     lib.file = file_;
-    const YAML::Node& root = yaml_.root();  // const: looking a key up must never add it
-    if (!root.IsMap()) yaml_.fail(at(root), "a handler library is a YAML mapping with an 'operators' key");
+    const yaml::Node& root = yaml_.root();  // const: looking a key up must never add it
+    if (!root.is_map()) yaml_.fail(at(root), "a handler library is a YAML mapping with an 'operators' key");
     keys(root, {"domain", "scenario", "sequence", "agent", "constants", "variables", "emergency", "completed", "failed",
                 "operators"},
          "the library");
@@ -51,13 +50,13 @@ class LibraryReader {
     if (root["emergency"]) lib.emergency = block(root["emergency"], "emergency");
     if (root["completed"]) lib.completed = block(root["completed"], "completed");
     if (root["failed"]) lib.failed = block(root["failed"], "failed");
-    const YAML::Node ops = root["operators"];
+    const yaml::Node& ops = root["operators"];
     if (!ops) {
       report(at(root), "the library has no 'operators' mapping");
-    } else if (!ops.IsMap()) {
+    } else if (!ops.is_map()) {
       report(at(ops), "'operators' maps each operator name to its handlers");
     } else {
-      for (auto it = ops.begin(); it != ops.end(); ++it) {
+      for (auto it = ops.entries().begin(); it != ops.entries().end(); ++it) {
         auto name = text(it->first, "an operator name");
         if (!name) continue;
         std::string lower = *name;
@@ -77,29 +76,29 @@ class LibraryReader {
  private:
   // Reporting, locations and the keys of a mapping: the YAML helper's (common/yaml_reader.hpp).
   void report(const SourceLocation& where, std::string message) { yaml_.report(where, std::move(message)); }
-  SourceLocation at(const YAML::Node& n) const { return yaml_.at(n); }
-  void keys(const YAML::Node& map, std::initializer_list<const char*> allowed, const std::string& where) {
+  SourceLocation at(const yaml::Node& n) const { return yaml_.at(n); }
+  void keys(const yaml::Node& map, std::initializer_list<const char*> allowed, const std::string& where) {
     yaml_.keys(map, allowed, where);
   }
 
-  std::optional<std::string> text(const YAML::Node& n, const std::string& what) {
+  std::optional<std::string> text(const yaml::Node& n, const std::string& what) {
     if (!n) return std::nullopt;
-    if (!n.IsScalar()) {
+    if (!n.is_scalar()) {
       report(at(n), what + " should be a single value");
       return std::nullopt;
     }
-    return n.Scalar();
+    return n.scalar();
   }
 
   // A list of scalars, or one scalar standing for a list of one.
-  std::vector<YAML::Node> items(const YAML::Node& n, const std::string& what) {
-    std::vector<YAML::Node> out;
-    if (!n || n.IsNull()) return out;
-    if (n.IsScalar()) {
+  std::vector<yaml::Node> items(const yaml::Node& n, const std::string& what) {
+    std::vector<yaml::Node> out;
+    if (!n || n.is_null()) return out;
+    if (n.is_scalar()) {
       out.push_back(n);
-    } else if (n.IsSequence()) {
-      for (const auto& item : n) {
-        if (item.IsScalar()) out.push_back(item);
+    } else if (n.is_sequence()) {
+      for (const auto& item : n.items()) {
+        if (item.is_scalar()) out.push_back(item);
         else report(at(item), what + ": each item is one line of text");
       }
     } else {
@@ -108,13 +107,12 @@ class LibraryReader {
     return out;
   }
 
-  std::optional<HandlerCall> call(const YAML::Node& n, const std::vector<std::string>* params) {
+  std::optional<HandlerCall> call(const yaml::Node& n, const std::vector<std::string>* params) {
     SourceLocation where = at(n);
     // A quoted scalar's text starts one column after its mark.
-    std::size_t pos = n.Mark().pos >= 0 ? static_cast<std::size_t>(n.Mark().pos) : std::string_view::npos;
-    if (pos < src_.size() && (src_[pos] == '\'' || src_[pos] == '"')) ++where.column;
+    if (n.quoted()) ++where.column;
     try {
-      HandlerCall c = scenario::parse_handler_call_at(n.Scalar(), where, scenario::CallSyntax{params != nullptr});
+      HandlerCall c = scenario::parse_handler_call_at(n.scalar(), where, scenario::CallSyntax{params != nullptr});
       if (params) {
         for (const auto& a : c.args) {
           if (a.kind != scenario::Argument::Kind::Word || a.text.empty() || a.text[0] != '?') continue;
@@ -130,20 +128,20 @@ class LibraryReader {
     }
   }
 
-  std::vector<HandlerCall> calls(const YAML::Node& n, const std::string& what, const std::vector<std::string>* params) {
+  std::vector<HandlerCall> calls(const yaml::Node& n, const std::string& what, const std::vector<std::string>* params) {
     std::vector<HandlerCall> out;
     for (const auto& item : items(n, what))
       if (auto c = call(item, params)) out.push_back(std::move(*c));
     return out;
   }
 
-  void agent(const YAML::Node& n, HandlerLibrary& lib) {
+  void agent(const yaml::Node& n, HandlerLibrary& lib) {
     if (!n) return;
-    if (n.IsScalar()) {
-      lib.agent = n.Scalar();
+    if (n.is_scalar()) {
+      lib.agent = n.scalar();
       return;
     }
-    if (!n.IsMap()) {
+    if (!n.is_map()) {
       report(at(n), "agent is a name, or a mapping with name and priority");
       return;
     }
@@ -156,15 +154,15 @@ class LibraryReader {
     }
   }
 
-  void variables(const YAML::Node& n, bool constant, HandlerLibrary& lib) {
+  void variables(const yaml::Node& n, bool constant, HandlerLibrary& lib) {
     if (!n) return;
     const char* what = constant ? "constants" : "variables";
-    if (!n.IsSequence()) {
+    if (!n.is_sequence()) {
       report(at(n), std::string(what) + " is a list of {name, type, contents}");
       return;
     }
-    for (const auto& item : n) {
-      if (!item.IsMap()) {
+    for (const auto& item : n.items()) {
+      if (!item.is_map()) {
         report(at(item), std::string("each of ") + what + " is a mapping {name, type, contents}");
         continue;
       }
@@ -192,22 +190,22 @@ class LibraryReader {
       }
       v.type = *t;
       v.initial = scenario::default_value(v.type);
-      const YAML::Node contents = item["contents"];
+      const yaml::Node& contents = item["contents"];
       if (!contents) {
         if (constant) report(at(item), label + " needs contents");
-      } else if (contents.IsSequence() && v.type == scenario::ValueType::Vector) {
+      } else if (contents.is_sequence() && v.type == scenario::ValueType::Vector) {
         scenario::Vector vec;
-        for (const auto& x : contents) {
-          auto d = x.IsScalar() ? scenario::parse_decimal(x.Scalar()) : std::nullopt;
+        for (const auto& x : contents.items()) {
+          auto d = x.is_scalar() ? scenario::parse_decimal(x.scalar()) : std::nullopt;
           if (!d) report(at(x), "an element of vector " + label + " is not a number");
           else vec.push_back(*d);
         }
         v.initial = std::move(vec);
-      } else if (!contents.IsScalar()) {
+      } else if (!contents.is_scalar()) {
         report(at(contents), "the contents of " + label + " should be a single value");
       } else {
         std::string why;
-        auto value = scenario::parse_contents(contents.Scalar(), v.type, why);
+        auto value = scenario::parse_contents(contents.scalar(), v.type, why);
         if (!value) report(at(contents), "the contents of " + label + " do not fit its type " +
                                              std::string(scenario::type_name(v.type)) + ": " + why);
         else v.initial = std::move(*value);
@@ -218,9 +216,9 @@ class LibraryReader {
     }
   }
 
-  StateBlock block(const YAML::Node& n, const std::string& name) {
+  StateBlock block(const yaml::Node& n, const std::string& name) {
     StateBlock b;
-    if (!n.IsMap()) {
+    if (!n.is_map()) {
       report(at(n), name + " is a mapping with on_entry, on_do, on_exit and triggers");
       return b;
     }
@@ -228,14 +226,14 @@ class LibraryReader {
     b.on_entry = calls(n["on_entry"], name + ".on_entry", nullptr);
     b.on_do = calls(n["on_do"], name + ".on_do", nullptr);
     b.on_exit = calls(n["on_exit"], name + ".on_exit", nullptr);
-    const YAML::Node triggers = n["triggers"];
+    const yaml::Node& triggers = n["triggers"];
     if (!triggers) return b;
-    if (!triggers.IsSequence()) {
+    if (!triggers.is_sequence()) {
       report(at(triggers), name + ".triggers is a list of {event or condition, actions, next_state}");
       return b;
     }
-    for (const auto& t : triggers) {
-      if (!t.IsMap()) {
+    for (const auto& t : triggers.items()) {
+      if (!t.is_map()) {
         report(at(t), "each of " + name + ".triggers is a mapping {event or condition, actions, next_state}");
         continue;
       }
@@ -252,7 +250,7 @@ class LibraryReader {
         if (!is_event_name(tr.event)) report(at(t["event"]), "event name " + quoted(tr.event) + " is not a name");
       } else if (t["condition"]) {
         tr.kind = Trigger::Kind::Condition;
-        if (!t["condition"].IsScalar()) {
+        if (!t["condition"].is_scalar()) {
           report(at(t["condition"]), "condition is one handler call");
           continue;
         }
@@ -276,12 +274,12 @@ class LibraryReader {
     return b;
   }
 
-  OperatorHandlers operator_handlers(const std::string& name, const YAML::Node& key, const YAML::Node& n) {
+  OperatorHandlers operator_handlers(const std::string& name, const yaml::Node& key, const yaml::Node& n) {
     OperatorHandlers op;
     op.name = name;
     op.where = at(key);
     std::string label = "operator " + quoted(name);
-    if (!n.IsMap()) {
+    if (!n.is_map()) {
       report(at(key), label + " maps to its handlers (parameters, on_entry, completion_event, ...)");
       return op;
     }
@@ -290,7 +288,7 @@ class LibraryReader {
          label);
     // Parameters: "?w1 ?w2" as in PDDL, or a list.
     for (const auto& item : items(n["parameters"], label + " parameters")) {
-      std::string s = item.Scalar();
+      std::string s = item.scalar();
       std::size_t i = 0;
       while (i < s.size()) {
         while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
@@ -309,26 +307,26 @@ class LibraryReader {
       }
     }
     op.note = text(n["note"], label + " note").value_or("");
-    const YAML::Node stages = n["stages"];
+    const yaml::Node& stages = n["stages"];
     if (!stages) {
       if (n["name"]) report(at(n["name"]), "'name' names a stage of " + label + "; the operator has no 'stages'");
       op.stages.push_back(stage(n, label, op.where, op.parameters, false));
       return op;
     }
     // Several stages: the stage keys belong in them, not beside them.
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      std::string k = it->first.IsScalar() ? it->first.Scalar() : "";
+    for (auto it = n.entries().begin(); it != n.entries().end(); ++it) {
+      std::string k = it->first.is_scalar() ? it->first.scalar() : "";
       if (!k.empty() && k != "parameters" && k != "note" && k != "stages")
         report(at(it->first), quoted(k) + " of " + label + " belongs in one of its stages (it has 'stages')");
     }
-    if (!stages.IsSequence() || stages.size() == 0) {
+    if (!stages.is_sequence() || stages.size() == 0) {
       report(at(stages), "'stages' of " + label + " is a list of stages, each {on_entry, completion_event, ...}");
       return op;
     }
     for (std::size_t i = 0; i < stages.size(); ++i) {
-      const YAML::Node& sn = stages[i];
+      const yaml::Node& sn = stages[i];
       std::string stage_label = "stage " + std::to_string(i + 1) + " of " + label;
-      if (!sn.IsMap()) {
+      if (!sn.is_map()) {
         report(at(sn), stage_label + " is a mapping {name, note, on_entry, completion_event, ...}");
         continue;
       }
@@ -351,7 +349,7 @@ class LibraryReader {
 
   // A stage's keys, from the operator itself (one stage) or from one entry of its `stages`.
   // `entry`: one of `stages` (its note is its own).
-  Stage stage(const YAML::Node& n, const std::string& label, const SourceLocation& where,
+  Stage stage(const yaml::Node& n, const std::string& label, const SourceLocation& where,
               const std::vector<std::string>& params, bool entry) {
     Stage st;
     st.where = where;
@@ -364,15 +362,15 @@ class LibraryReader {
       if (!is_event_name(*e)) report(at(n["completion_event"]), "event name " + quoted(*e) + " is not a name");
     }
     if (n["completion_condition"]) {
-      if (!n["completion_condition"].IsScalar()) report(at(n["completion_condition"]), "completion_condition is one handler call");
+      if (!n["completion_condition"].is_scalar()) report(at(n["completion_condition"]), "completion_condition is one handler call");
       else st.completion_condition = call(n["completion_condition"], &params);
     }
     if (st.completion_event.empty() && !n["completion_condition"])
       report(where, label + " needs a completion_event or a completion_condition: nothing would end the action");
     st.on_completion = calls(n["on_completion"], label + " on_completion", &params);
     for (const auto& e : items(n["failure_events"], label + " failure_events")) {
-      if (!is_event_name(e.Scalar())) report(at(e), "event name " + quoted(e.Scalar()) + " is not a name");
-      st.failure_events.push_back(e.Scalar());
+      if (!is_event_name(e.scalar())) report(at(e), "event name " + quoted(e.scalar()) + " is not a name");
+      st.failure_events.push_back(e.scalar());
     }
     st.failure_conditions = calls(n["failure_conditions"], label + " failure_conditions", &params);
     st.on_failure = calls(n["on_failure"], label + " on_failure", &params);
@@ -384,7 +382,6 @@ class LibraryReader {
     return st;
   }
 
-  std::string_view src_;
   std::string file_;
   YamlReader yaml_;
 };

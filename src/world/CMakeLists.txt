@@ -11,5 +11,5 @@ midas_add_library(world
   SOURCES world_model.cpp occupancy_map.cpp route.cpp world_file.cpp connectivity.cpp render.cpp
           home_graph.cpp binding.cpp
   DEPS midas::common midas::pddl
-  PRIVATE_DEPS ${MIDAS_YAML_CPP} ${MIDAS_PNG} ${REDLAND_ARCHIVES} midas_rdf_shims)
+  PRIVATE_DEPS ${MIDAS_PNG} ${REDLAND_ARCHIVES} midas_rdf_shims)
 target_include_directories(midas_world PRIVATE ${PNG_INCLUDE_DIRS} ${REDLAND_INCLUDE_DIRS})

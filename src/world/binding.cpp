@@ -1,13 +1,11 @@
 #include "world/binding.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <map>
 #include <set>
 #include <unordered_map>
 
 #include "common/files.hpp"
-#include "common/yaml_depth.hpp"
+#include "common/yaml_node.hpp"
 
 namespace midas::world {
 namespace {
@@ -25,15 +23,6 @@ std::string lower(std::string_view s) {
 // A query's row diagnostics beyond this many are counted, not listed: one wrong objects query
 // would otherwise make every later row an error.
 constexpr int kRowErrorsShown = 5;
-
-SourceLocation offset_location(std::string_view text, std::size_t offset, const std::string& file) {
-  int line = 1, col = 1;
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') ++line, col = 1;
-    else ++col;
-  }
-  return SourceLocation{file, line, col};
-}
 
 // A PDDL name: a letter, then letters, digits, '-' or '_' (the parser's rule, lowercase or not).
 bool pddl_name(std::string_view s) {
@@ -59,65 +48,58 @@ class BindingReader {
   Binding read() {
     Binding b;
     b.file = file_;
-    if (auto at = yaml_flow_too_deep(text_, 32))
-      throw InputError(Diagnostic{offset_location(text_, *at, file_), "brackets nested more than 32 deep"});
-    YAML::Node root;
-    try {
-      root = YAML::Load(std::string(text_));
-    } catch (const YAML::Exception& e) {
-      throw InputError(Diagnostic{mark(e.mark), "YAML: " + e.msg});
-    }
-    if (!root.IsMap()) {
-      throw InputError(Diagnostic{root.IsDefined() && root.Mark().line >= 0 ? mark(root.Mark()) : SourceLocation{file_, 1, 1},
+    const yaml::Node root = yaml::parse(text_, file_, 32);  // a syntax error throws here
+    if (!root.is_map()) {
+      throw InputError(Diagnostic{root.defined() && root.mark().line >= 0 ? mark(root.mark()) : SourceLocation{file_, 1, 1},
                                   "a binding file is a YAML mapping with 'objects', 'predicates' and 'functions'"});
     }
-    for (auto it = root.begin(); it != root.end(); ++it) {
-      std::string key = it->first.IsScalar() ? it->first.Scalar() : "";
+    for (auto it = root.entries().begin(); it != root.entries().end(); ++it) {
+      std::string key = it->first.is_scalar() ? it->first.scalar() : "";
       if (key == "objects") section(it->second, "objects", b.objects);
       else if (key == "predicates") section(it->second, "predicates", b.predicates);
       else if (key == "functions") section(it->second, "functions", b.functions);
-      else report(it->first.Mark(), "unknown section " + q(key) + " (a binding has objects, predicates, functions)");
+      else report(it->first.mark(), "unknown section " + q(key) + " (a binding has objects, predicates, functions)");
     }
     if (!errors_.empty()) throw InputError(std::move(errors_));
     return b;
   }
 
  private:
-  SourceLocation mark(const YAML::Mark& m) const { return SourceLocation{file_, m.line + 1, m.column + 1}; }
-  void report(const YAML::Mark& m, std::string message) { errors_.push_back({mark(m), std::move(message)}); }
+  SourceLocation mark(const yaml::Mark& m) const { return SourceLocation{file_, m.line + 1, m.column + 1}; }
+  void report(const yaml::Mark& m, std::string message) { errors_.push_back({mark(m), std::move(message)}); }
 
-  void section(const YAML::Node& n, const char* what, std::vector<BindingQuery>& out) {
-    if (n.IsNull()) return;
-    if (!n.IsMap()) {
-      report(n.Mark(), std::string("'") + what + "' maps names to SPARQL queries");
+  void section(const yaml::Node& n, const char* what, std::vector<BindingQuery>& out) {
+    if (n.is_null()) return;
+    if (!n.is_map()) {
+      report(n.mark(), std::string("'") + what + "' maps names to SPARQL queries");
       return;
     }
     std::set<std::string> seen;
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      if (!it->first.IsScalar()) {
-        report(it->first.Mark(), std::string("a name of '") + what + "' should be a plain name");
+    for (auto it = n.entries().begin(); it != n.entries().end(); ++it) {
+      if (!it->first.is_scalar()) {
+        report(it->first.mark(), std::string("a name of '") + what + "' should be a plain name");
         continue;
       }
-      std::string name = it->first.Scalar();
+      std::string name = it->first.scalar();
       if (!seen.insert(name).second) {
-        report(it->first.Mark(), q(name) + " is given twice in '" + what + "'");
+        report(it->first.mark(), q(name) + " is given twice in '" + what + "'");
         continue;
       }
-      if (!it->second.IsScalar() || it->second.Scalar().empty()) {
-        report(it->second.Mark(), "the query of " + q(name) + " should be the text of a SPARQL query");
+      if (!it->second.is_scalar() || it->second.scalar().empty()) {
+        report(it->second.mark(), "the query of " + q(name) + " should be the text of a SPARQL query");
         continue;
       }
       BindingQuery bq;
       bq.name = name;
-      bq.sparql = it->second.Scalar();
-      bq.key = mark(it->first.Mark());
-      layout(it->second.Mark(), bq);
+      bq.sparql = it->second.scalar();
+      bq.key = mark(it->first.mark());
+      layout(it->second.mark(), bq);
       out.push_back(std::move(bq));
     }
   }
 
   // Where the scalar's text lies in the file, so that a position in the query maps back.
-  void layout(const YAML::Mark& m, BindingQuery& bq) const {
+  void layout(const yaml::Mark& m, BindingQuery& bq) const {
     bq.at = mark(m);
     if (m.line < 0 || static_cast<std::size_t>(m.line) >= lines_.size()) return;
     std::string_view line = lines_[static_cast<std::size_t>(m.line)];

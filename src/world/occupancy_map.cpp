@@ -7,7 +7,6 @@
 #include <limits>
 #include <set>
 
-#include <yaml-cpp/yaml.h>
 
 #include "common/files.hpp"
 #include "common/yaml_reader.hpp"
@@ -78,21 +77,21 @@ struct MapYaml {
 
 MapYaml read_map_yaml(std::string_view text, const std::string& file) {
   YamlReader yaml(text, file);  // the YAML helper: a syntax error throws here
-  const YAML::Node& root = yaml.root();
-  auto report = [&](const YAML::Node& n, std::string m) { yaml.report(n, std::move(m)); };
-  if (!root.IsMap()) yaml.fail(yaml.at(root), "a map file is a YAML mapping (image, resolution, origin, ...)");
+  const yaml::Node& root = yaml.root();
+  auto report = [&](const yaml::Node& n, std::string m) { yaml.report(n, std::move(m)); };
+  if (!root.is_map()) yaml.fail(yaml.at(root), "a map file is a YAML mapping (image, resolution, origin, ...)");
   yaml.keys(root, {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"}, "the map file");
-  auto number = [&](const YAML::Node& n, const char* field, double& out) {
-    if (!n.IsScalar()) {
+  auto number = [&](const yaml::Node& n, const char* field, double& out) {
+    if (!n.is_scalar()) {
       report(n, std::string("'") + field + "' should be a number");
       return false;
     }
-    try {
-      out = n.as<double>();
-    } catch (const YAML::Exception&) {
-      report(n, std::string("'") + field + "' should be a number, not '" + n.Scalar() + "'");
+    std::optional<double> v = n.number();
+    if (!v) {
+      report(n, std::string("'") + field + "' should be a number, not '" + n.scalar() + "'");
       return false;
     }
+    out = *v;
     if (!std::isfinite(out)) {
       report(n, std::string("'") + field + "' should be a finite number");
       return false;
@@ -100,19 +99,19 @@ MapYaml read_map_yaml(std::string_view text, const std::string& file) {
     return true;
   };
   MapYaml m;
-  if (const YAML::Node n = root["image"]) {
-    if (!n.IsScalar() || n.Scalar().empty()) report(n, "'image' should name the PGM file");
-    else m.image = n.Scalar();
+  if (const yaml::Node& n = root["image"]) {
+    if (!n.is_scalar() || n.scalar().empty()) report(n, "'image' should name the PGM file");
+    else m.image = n.scalar();
   } else {
     yaml.report(SourceLocation{file, 1, 1}, "the map file has no 'image' (the PGM file)");
   }
-  if (const YAML::Node n = root["resolution"]) {
+  if (const yaml::Node& n = root["resolution"]) {
     if (number(n, "resolution", m.resolution) && !(m.resolution > 0)) report(n, "'resolution' should be positive (metres per cell)");
   } else {
     yaml.report(SourceLocation{file, 1, 1}, "the map file has no 'resolution' (metres per cell)");
   }
-  if (const YAML::Node n = root["origin"]) {
-    if (!n.IsSequence() || n.size() != 3) {
+  if (const yaml::Node& n = root["origin"]) {
+    if (!n.is_sequence() || n.size() != 3) {
       report(n, "'origin' should be [x, y, yaw]");
     } else {
       number(n[0], "origin", m.origin.at.x);
@@ -122,25 +121,25 @@ MapYaml read_map_yaml(std::string_view text, const std::string& file) {
   } else {
     yaml.report(SourceLocation{file, 1, 1}, "the map file has no 'origin' ([x, y, yaw] of the lower-left cell)");
   }
-  if (const YAML::Node n = root["negate"]) {
+  if (const yaml::Node& n = root["negate"]) {
     double v = 0;
-    if (n.IsScalar() && (n.Scalar() == "true" || n.Scalar() == "false")) m.thresholds.negate = n.Scalar() == "true";
+    if (n.is_scalar() && (n.scalar() == "true" || n.scalar() == "false")) m.thresholds.negate = n.scalar() == "true";
     else if (number(n, "negate", v)) {
       if (v != 0 && v != 1) report(n, "'negate' should be 0 or 1");
       m.thresholds.negate = v == 1;
     }
   }
-  if (const YAML::Node n = root["occupied_thresh"]) number(n, "occupied_thresh", m.thresholds.occupied);
-  if (const YAML::Node n = root["free_thresh"]) number(n, "free_thresh", m.thresholds.free);
+  if (const yaml::Node& n = root["occupied_thresh"]) number(n, "occupied_thresh", m.thresholds.occupied);
+  if (const yaml::Node& n = root["free_thresh"]) number(n, "free_thresh", m.thresholds.free);
   if (root["occupied_thresh"] || root["free_thresh"]) {
     if (m.thresholds.free < 0 || m.thresholds.occupied > 1 || m.thresholds.free > m.thresholds.occupied)
       report(root["free_thresh"] ? root["free_thresh"] : root["occupied_thresh"],
              "the thresholds should satisfy 0 <= free_thresh <= occupied_thresh <= 1");
   }
-  if (const YAML::Node n = root["mode"]) {
+  if (const yaml::Node& n = root["mode"]) {
     // scale differs from trinary only in the costs of cells between the thresholds, which the
     // base treats as blocked either way; raw has no thresholds at all.
-    if (!n.IsScalar() || (n.Scalar() != "trinary" && n.Scalar() != "scale"))
+    if (!n.is_scalar() || (n.scalar() != "trinary" && n.scalar() != "scale"))
       report(n, "'mode' should be trinary or scale (scale is read as trinary; raw is not supported)");
   }
   yaml.finish();

@@ -10,7 +10,6 @@
 #include <set>
 #include <tuple>
 
-#include <yaml-cpp/yaml.h>
 
 #include "common/yaml_reader.hpp"
 #include "common/files.hpp"
@@ -35,8 +34,8 @@ class WorldReader {
       : file_(file), loader_(loader), yaml_(text, file, 32) {}  // parses: a syntax error throws here
 
   World read() {
-    const YAML::Node& root = yaml_.root();
-    if (!root.IsMap()) yaml_.fail(at(root), "a world file is a YAML mapping with 'map', 'robot', 'person' and 'waypoints'");
+    const yaml::Node& root = yaml_.root();
+    if (!root.is_map()) yaml_.fail(at(root), "a world file is a YAML mapping with 'map', 'robot', 'person' and 'waypoints'");
     keys(root, {"map", "via_radius", "robot", "person", "rooms", "doors", "forbidden", "waypoints", "scenes", "items",
                 "faults"},
          "the world file");
@@ -47,14 +46,14 @@ class WorldReader {
       if (p.is_relative()) p = std::filesystem::path(file_).parent_path() / p;
       w.map_file = p.lexically_normal().string();
     }
-    if (const YAML::Node n = root["via_radius"])
+    if (const yaml::Node& n = root["via_radius"])
       if (auto v = number(n, "via_radius"); v && check(n, *v >= 0, "'via_radius' should not be negative")) w.via_radius_m = *v;
     rooms(list(root["rooms"], "rooms"), w);
     doors(list(root["doors"], "doors"), w);
     forbidden(list(root["forbidden"], "forbidden"), w);
-    const YAML::Node wps = required(root, "waypoints", "the world file");
+    const yaml::Node& wps = required(root, "waypoints", "the world file");
     waypoints(list(wps, "waypoints"), w);
-    if (wps.IsDefined() && wps.IsSequence() && wps.size() == 0) report(wps, "'waypoints' is empty: the base needs somewhere to go");
+    if (wps.defined() && wps.is_sequence() && wps.size() == 0) report(wps, "'waypoints' is empty: the base needs somewhere to go");
     scenes(list(root["scenes"], "scenes"), w);
     items(list(root["items"], "items"), w);
     robot(required(root, "robot", "the world file"), w);
@@ -71,32 +70,32 @@ class WorldReader {
   // ---- reporting -------------------------------------------------------------------------
   // Reporting, locations and the keys of a mapping: the YAML helper's (common/yaml_reader.hpp).
   void report(const SourceLocation& where, std::string message) { yaml_.report(where, std::move(message)); }
-  void report(const YAML::Node& n, std::string message) { report(at(n), std::move(message)); }
-  bool check(const YAML::Node& n, bool ok, std::string message) {
+  void report(const yaml::Node& n, std::string message) { report(at(n), std::move(message)); }
+  bool check(const yaml::Node& n, bool ok, std::string message) {
     if (!ok) report(n, std::move(message));
     return ok;
   }
-  SourceLocation at(const YAML::Node& n) const { return yaml_.at(n); }
+  SourceLocation at(const yaml::Node& n) const { return yaml_.at(n); }
 
   // ---- fields ----------------------------------------------------------------------------
-  void keys(const YAML::Node& map, std::initializer_list<const char*> allowed, const std::string& where) {
+  void keys(const yaml::Node& map, std::initializer_list<const char*> allowed, const std::string& where) {
     yaml_.keys(map, allowed, where);
   }
   // The node at `key`, or an undefined node after reporting that it is missing.
-  YAML::Node required(const YAML::Node& map, const char* key, const std::string& where) {
-    if (const YAML::Node n = map[key]) return n;
-    report(map, where + " has no " + q(key));
-    return YAML::Node(YAML::NodeType::Undefined);
+  const yaml::Node& required(const yaml::Node& map, const char* key, const std::string& where) {
+    const yaml::Node& n = map[key];
+    if (!n) report(map, where + " has no " + q(key));
+    return n;
   }
-  std::optional<std::string> text(const YAML::Node& n, const std::string& field) {
-    if (!n.IsDefined()) return std::nullopt;
-    if (!n.IsScalar() || n.Scalar().empty()) {
+  std::optional<std::string> text(const yaml::Node& n, const std::string& field) {
+    if (!n.defined()) return std::nullopt;
+    if (!n.is_scalar() || n.scalar().empty()) {
       report(n, q(field) + " should be a single value");
       return std::nullopt;
     }
-    return n.Scalar();
+    return n.scalar();
   }
-  std::optional<std::string> name(const YAML::Node& n, const std::string& field) {
+  std::optional<std::string> name(const yaml::Node& n, const std::string& field) {
     auto s = text(n, field);
     if (s && !is_world_name(*s)) {
       report(n, q(field) + " " + q(*s) +
@@ -105,27 +104,26 @@ class WorldReader {
     }
     return s;
   }
-  std::optional<double> number(const YAML::Node& n, const std::string& field) {
-    if (!n.IsScalar()) {
+  std::optional<double> number(const yaml::Node& n, const std::string& field) {
+    if (!n.is_scalar()) {
       report(n, q(field) + " should be a number");
       return std::nullopt;
     }
-    double v = 0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      report(n, q(field) + " should be a number, not " + q(n.Scalar()));
+    std::optional<double> read = n.number();
+    if (!read) {
+      report(n, q(field) + " should be a number, not " + q(n.scalar()));
       return std::nullopt;
     }
+    double v = *read;
     if (!std::isfinite(v)) {
-      report(n, q(field) + " should be a finite number, not " + q(n.Scalar()));
+      report(n, q(field) + " should be a finite number, not " + q(n.scalar()));
       return std::nullopt;
     }
     return v;
   }
-  std::optional<bool> boolean(const YAML::Node& n, const std::string& field) {
-    if (n.IsScalar()) {
-      const std::string& s = n.Scalar();
+  std::optional<bool> boolean(const yaml::Node& n, const std::string& field) {
+    if (n.is_scalar()) {
+      const std::string& s = n.scalar();
       if (s == "true" || s == "yes" || s == "on") return true;
       if (s == "false" || s == "no" || s == "off") return false;
     }
@@ -133,9 +131,9 @@ class WorldReader {
     return std::nullopt;
   }
   // A sequence of `count` numbers.
-  std::optional<std::vector<double>> numbers(const YAML::Node& n, const std::string& field, std::size_t count,
+  std::optional<std::vector<double>> numbers(const yaml::Node& n, const std::string& field, std::size_t count,
                                              const char* shape) {
-    if (!n.IsSequence() || n.size() != count) {
+    if (!n.is_sequence() || n.size() != count) {
       report(n, q(field) + " should be " + shape);
       return std::nullopt;
     }
@@ -147,8 +145,8 @@ class WorldReader {
     }
     return out;
   }
-  std::optional<Polygon> polygon(const YAML::Node& n, const std::string& field) {
-    if (!n.IsSequence()) {
+  std::optional<Polygon> polygon(const yaml::Node& n, const std::string& field) {
+    if (!n.is_sequence()) {
       report(n, q(field) + " should be a list of [x, y] vertices");
       return std::nullopt;
     }
@@ -164,25 +162,21 @@ class WorldReader {
     }
     return p;
   }
-  YAML::Node list(const YAML::Node& n, const std::string& field) {
-    if (!n.IsDefined()) return YAML::Node(YAML::NodeType::Sequence);
-    if (n.IsNull()) return YAML::Node(YAML::NodeType::Sequence);
-    if (!n.IsSequence()) {
-      report(n, q(field) + " should be a list");
-      return YAML::Node(YAML::NodeType::Sequence);
-    }
-    return n;
+  // The entries of a list; none (reported) when `n` is something else, none when it is absent.
+  const std::vector<yaml::Node>& list(const yaml::Node& n, const std::string& field) {
+    if (n.defined() && !n.is_null() && !n.is_sequence()) report(n, q(field) + " should be a list");
+    return n.items();
   }
-  bool entry(const YAML::Node& n, const std::string& field) {
-    if (n.IsMap()) return true;
+  bool entry(const yaml::Node& n, const std::string& field) {
+    if (n.is_map()) return true;
     report(n, "each entry of " + q(field) + " should be a mapping with a 'name'");
     return false;
   }
   // An approach pose, or (`named`) an entry of robot.arm.poses, which has a name besides.
-  ArmPose arm_pose(const YAML::Node& n, const std::string& field, bool named = false) {
+  ArmPose arm_pose(const yaml::Node& n, const std::string& field, bool named = false) {
     ArmPose p;
-    if (!n.IsDefined()) return p;
-    if (!n.IsMap()) {
+    if (!n.defined()) return p;
+    if (!n.is_map()) {
       report(n, q(field) + " should be a mapping {position, rotation, xyz, rpy}");
       return p;
     }
@@ -192,9 +186,9 @@ class WorldReader {
       keys(n, {"position", "rotation", "xyz", "rpy"}, q(field));
     p.position = name(required(n, "position", q(field)), field + ".position").value_or("");
     p.rotation = name(required(n, "rotation", q(field)), field + ".rotation").value_or("");
-    if (const YAML::Node v = n["xyz"])
+    if (const yaml::Node& v = n["xyz"])
       if (auto xs = numbers(v, field + ".xyz", 3, "[x, y, z] in metres")) p.xyz = Point3{(*xs)[0], (*xs)[1], (*xs)[2]};
-    if (const YAML::Node v = n["rpy"])
+    if (const yaml::Node& v = n["rpy"])
       if (auto xs = numbers(v, field + ".rpy", 3, "[roll, pitch, yaw] in radians")) p.rpy = Point3{(*xs)[0], (*xs)[1], (*xs)[2]};
     arm_names(p, n);
     if (n["xyz"]) poses_.push_back({p.xyz, n["xyz"]});  // within the arm's reach? (reach_checks)
@@ -204,7 +198,7 @@ class WorldReader {
   // ---- PDDL names --------------------------------------------------------------------------
   // Waypoints, scenes, items, arm positions and rotations and the heading are all objects of one
   // PDDL problem: a name may stand for one thing only.
-  void claim(const std::string& name, const std::string& kind, const SourceLocation& where, const YAML::Node& n) {
+  void claim(const std::string& name, const std::string& kind, const SourceLocation& where, const yaml::Node& n) {
     if (name.empty()) return;
     auto [it, fresh] = objects_.emplace(name, std::make_pair(kind, where));
     if (!fresh)
@@ -212,7 +206,7 @@ class WorldReader {
                     std::to_string(it->second.second.line));
   }
   // An arm position (or rotation) may be named by several poses only if they agree on its value.
-  void arm_names(const ArmPose& p, const YAML::Node& n) {
+  void arm_names(const ArmPose& p, const yaml::Node& n) {
     auto same = [](const Point3& a, const Point3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
     auto one = [&](const std::string& nm, const Point3& value, std::map<std::string, Point3>& seen, const char* kind) {
       if (nm.empty()) return;
@@ -229,7 +223,7 @@ class WorldReader {
   }
 
   template <class T>
-  bool unique(const std::vector<T>& items, const std::string& nm, const char* kind, const YAML::Node& n) {
+  bool unique(const std::vector<T>& items, const std::string& nm, const char* kind, const yaml::Node& n) {
     for (const T& x : items)
       if (x.name == nm) {
         report(n, std::string(kind) + " " + q(nm) + " is defined twice (first at line " +
@@ -240,8 +234,8 @@ class WorldReader {
   }
 
   // ---- sections ----------------------------------------------------------------------------
-  void rooms(const YAML::Node& list, World& w) {
-    for (const YAML::Node& n : list) {
+  void rooms(const std::vector<yaml::Node>& list, World& w) {
+    for (const yaml::Node& n : list) {
       if (!entry(n, "rooms")) continue;
       keys(n, {"name", "area"}, "a room");
       auto nm = name(required(n, "name", "a room"), "name");
@@ -250,26 +244,26 @@ class WorldReader {
       w.rooms.push_back(Room{*nm, area.value_or(Polygon{}), at(n)});
     }
   }
-  void doors(const YAML::Node& list, World& w) {
-    for (const YAML::Node& n : list) {
+  void doors(const std::vector<yaml::Node>& list, World& w) {
+    for (const yaml::Node& n : list) {
       if (!entry(n, "doors")) continue;
       keys(n, {"name", "area", "open", "rooms", "opening_time", "openable", "handle_reach", "sensor"}, "a door");
       auto nm = name(required(n, "name", "a door"), "name");
       auto area = polygon(required(n, "area", "a door"), "area");
       Door d;
-      if (const YAML::Node o = n["open"]) d.open = boolean(o, "open").value_or(true);
-      if (const YAML::Node o = n["openable"]) d.openable = boolean(o, "openable").value_or(true);
-      if (const YAML::Node o = n["sensor"]) d.sensor = boolean(o, "sensor").value_or(false);
-      if (const YAML::Node v = n["opening_time"])
+      if (const yaml::Node& o = n["open"]) d.open = boolean(o, "open").value_or(true);
+      if (const yaml::Node& o = n["openable"]) d.openable = boolean(o, "openable").value_or(true);
+      if (const yaml::Node& o = n["sensor"]) d.sensor = boolean(o, "sensor").value_or(false);
+      if (const yaml::Node& v = n["opening_time"])
         if (auto x = number(v, "opening_time"); x && check(v, *x > 0 && *x < 1e6, "'opening_time' should be positive (seconds)"))
           d.opening_time_s = *x;
-      if (const YAML::Node v = n["handle_reach"])
+      if (const yaml::Node& v = n["handle_reach"])
         if (auto x = number(v, "handle_reach"); x && check(v, *x >= 0 && *x < 1e3, "'handle_reach' should not be negative (metres)"))
           d.handle_reach_m = *x;
-      if (const YAML::Node r = n["rooms"]) {
-        if (!r.IsSequence()) report(r, "'rooms' should be a list of room names");
+      if (const yaml::Node& r = n["rooms"]) {
+        if (!r.is_sequence()) report(r, "'rooms' should be a list of room names");
         else
-          for (const YAML::Node& x : r)
+          for (const yaml::Node& x : r.items())
             if (auto rn = name(x, "rooms")) d.rooms.push_back(*rn), door_rooms_.push_back({*rn, x});
       }
       if (!nm || !unique(w.doors, *nm, "door", n)) continue;
@@ -279,8 +273,8 @@ class WorldReader {
       w.doors.push_back(std::move(d));
     }
   }
-  void forbidden(const YAML::Node& list, World& w) {
-    for (const YAML::Node& n : list) {
+  void forbidden(const std::vector<yaml::Node>& list, World& w) {
+    for (const yaml::Node& n : list) {
       if (!entry(n, "forbidden")) continue;
       keys(n, {"name", "area"}, "a forbidden zone");
       auto nm = name(required(n, "name", "a forbidden zone"), "name");
@@ -289,34 +283,34 @@ class WorldReader {
       w.forbidden.push_back(ForbiddenZone{*nm, area.value_or(Polygon{}), at(n)});
     }
   }
-  void waypoints(const YAML::Node& list, World& w) {
-    for (const YAML::Node& n : list) {
+  void waypoints(const std::vector<yaml::Node>& list, World& w) {
+    for (const yaml::Node& n : list) {
       if (!entry(n, "waypoints")) continue;
       keys(n, {"name", "pose", "room"}, "a waypoint");
       auto nm = name(required(n, "name", "a waypoint"), "name");
       Waypoint p;
       bool placed = false;
-      if (const YAML::Node pose = required(n, "pose", "a waypoint"))
+      if (const yaml::Node& pose = required(n, "pose", "a waypoint"))
         if (auto v = numbers(pose, "pose", 3, "[x, y, theta]")) p.pose = Pose2{{(*v)[0], (*v)[1]}, (*v)[2]}, placed = true;
-      if (const YAML::Node r = n["room"])
+      if (const yaml::Node& r = n["room"])
         if (auto rn = name(r, "room")) p.room = *rn, room_refs_.push_back({*rn, r});
       if (!nm || !unique(w.waypoints, *nm, "waypoint", n)) continue;
       p.name = *nm;
       p.where = at(n);
       claim(p.name, "waypoint", p.where, n);
       w.waypoints.push_back(std::move(p));
-      waypoint_nodes_.push_back(placed ? n : YAML::Node());
+      waypoint_nodes_.push_back(placed ? n : yaml::Node());
     }
   }
-  void scenes(const YAML::Node& list, World& w) {
-    for (const YAML::Node& n : list) {
+  void scenes(const std::vector<yaml::Node>& list, World& w) {
+    for (const yaml::Node& n : list) {
       if (!entry(n, "scenes")) continue;
       keys(n, {"name", "waypoint", "approach", "room"}, "a scene");
       auto nm = name(required(n, "name", "a scene"), "name");
       Scene s;
       if (auto wp = name(required(n, "waypoint", "a scene"), "waypoint")) s.waypoint = *wp, waypoint_refs_.push_back({*wp, n["waypoint"]});
       s.approach = arm_pose(required(n, "approach", "a scene"), "approach");
-      if (const YAML::Node r = n["room"])
+      if (const yaml::Node& r = n["room"])
         if (auto rn = name(r, "room")) s.room = *rn, room_refs_.push_back({*rn, r});
       if (!nm || !unique(w.scenes, *nm, "scene", n)) continue;
       s.name = *nm;
@@ -325,20 +319,20 @@ class WorldReader {
       w.scenes.push_back(std::move(s));
     }
   }
-  void items(const YAML::Node& list, World& w) {
-    for (const YAML::Node& n : list) {
+  void items(const std::vector<yaml::Node>& list, World& w) {
+    for (const yaml::Node& n : list) {
       if (!entry(n, "items")) continue;
       keys(n, {"name", "label", "icon", "scene", "waypoint", "approach", "at"}, "an item");
       auto nm = name(required(n, "name", "an item"), "name");
       Item it;
-      if (const YAML::Node l = n["label"]) it.label = text(l, "label").value_or("");
-      if (const YAML::Node i = n["icon"]) it.icon = text(i, "icon").value_or("");
-      if (const YAML::Node s = n["scene"])
+      if (const yaml::Node& l = n["label"]) it.label = text(l, "label").value_or("");
+      if (const yaml::Node& i = n["icon"]) it.icon = text(i, "icon").value_or("");
+      if (const yaml::Node& s = n["scene"])
         if (auto sn = name(s, "scene")) it.scene = *sn;
-      if (const YAML::Node p = n["waypoint"])
+      if (const yaml::Node& p = n["waypoint"])
         if (auto wn = name(p, "waypoint")) it.waypoint = *wn, waypoint_refs_.push_back({*wn, p});
       it.approach = arm_pose(required(n, "approach", "an item"), "approach");
-      if (const YAML::Node v = n["at"])
+      if (const yaml::Node& v = n["at"])
         if (auto xs = numbers(v, "at", 3, "[x, y, z] in metres, ahead, left and up of the base at the item's waypoint"))
           it.at = Point3{(*xs)[0], (*xs)[1], (*xs)[2]};
       if (!nm || !unique(w.items, *nm, "item", n)) continue;
@@ -350,50 +344,50 @@ class WorldReader {
       item_nodes_.push_back(n);
     }
   }
-  void robot(const YAML::Node& n, World& w) {
-    if (!n.IsDefined()) return;
-    if (!n.IsMap()) return report(n, "'robot' should be a mapping {start, radius, speed, arm, ...}");
+  void robot(const yaml::Node& n, World& w) {
+    if (!n.defined()) return;
+    if (!n.is_map()) return report(n, "'robot' should be a mapping {start, radius, speed, arm, ...}");
     keys(n, {"start", "heading", "radius", "speed", "arm_speed", "arm", "holds"}, "'robot'");
-    if (const YAML::Node h = n["holds"])
+    if (const yaml::Node& h = n["holds"])
       if (auto s = name(h, "holds")) w.robot.holding = *s, holds_ = h;
     if (auto s = name(required(n, "start", "'robot'"), "start")) w.robot.start = *s, waypoint_refs_.push_back({*s, n["start"]});
-    if (const YAML::Node h = n["heading"])
+    if (const yaml::Node& h = n["heading"])
       if (auto s = name(h, "heading")) w.robot.heading = *s;
     claim(w.robot.heading, "angle", n["heading"] ? at(n["heading"]) : at(n), n["heading"] ? n["heading"] : n);
     auto positive = [&](const char* key, double& out) {
-      if (const YAML::Node v = n[key])
+      if (const yaml::Node& v = n[key])
         if (auto x = number(v, key); x && check(v, *x > 0, q(key) + " should be positive")) out = *x;
     };
-    if (const YAML::Node v = n["radius"])
+    if (const yaml::Node& v = n["radius"])
       if (auto x = number(v, "radius"); x && check(v, *x >= 0, "'radius' should not be negative")) w.robot.radius_m = *x;
     positive("speed", w.robot.speed_m_s);
     positive("arm_speed", w.robot.arm_speed_m_s);
-    const YAML::Node arm = required(n, "arm", "'robot'");
-    if (!arm.IsDefined()) return;
-    if (!arm.IsMap()) return report(arm, "'arm' should be a mapping {reach, poses, roles}");
+    const yaml::Node& arm = required(n, "arm", "'robot'");
+    if (!arm.defined()) return;
+    if (!arm.is_map()) return report(arm, "'arm' should be a mapping {reach, poses, roles}");
     keys(arm, {"reach", "poses", "roles"}, "'arm'");
-    if (const YAML::Node v = arm["reach"])
+    if (const yaml::Node& v = arm["reach"])
       if (auto x = number(v, "reach"); x && check(v, *x > 0 && *x < 100, "'reach' should be positive (metres)"))
         w.robot.arm.reach_m = *x, reach_given_ = true;
-    for (const YAML::Node& p : list(arm["poses"], "poses")) {
+    for (const yaml::Node& p : list(arm["poses"], "poses")) {
       if (!entry(p, "poses")) continue;
       std::string nm = name(required(p, "name", "an arm pose"), "name").value_or("");
       NamedArmPose named{nm, arm_pose(p, nm.empty() ? "pose" : nm, true), at(p)};
       if (!named.name.empty() && unique(w.robot.arm.poses, named.name, "arm pose", p))
         w.robot.arm.poses.push_back(std::move(named));
     }
-    const YAML::Node poses = arm["poses"];
-    if (!poses || poses.IsNull() || poses.IsSequence()) arm_roles(arm, w.robot.arm);  // else each role would fail too
+    const yaml::Node& poses = arm["poses"];
+    if (!poses || poses.is_null() || poses.is_sequence()) arm_roles(arm, w.robot.arm);  // else each role would fail too
   }
   // What the simulator and the home graph do at a pose, by role: each role names a pose.
-  void arm_roles(const YAML::Node& arm, ArmPoses& a) {
-    const YAML::Node roles = arm["roles"];
-    if (roles && !roles.IsMap()) return report(roles, "'roles' should map roles (start, person_takes) to poses' names");
+  void arm_roles(const yaml::Node& arm, ArmPoses& a) {
+    const yaml::Node& roles = arm["roles"];
+    if (roles && !roles.is_map()) return report(roles, "'roles' should map roles (start, person_takes) to poses' names");
     if (roles) keys(roles, {"start", "person_takes"}, "'roles'");
     std::vector<std::string> known;
     for (const NamedArmPose& p : a.poses) known.push_back(p.name);
     auto role = [&](const char* key, std::string& out) {
-      const YAML::Node v = roles ? roles[key] : YAML::Node(YAML::NodeType::Undefined);
+      const yaml::Node& v = roles[key];  // undefined when there are no roles
       if (!v) return;
       auto nm = name(v, key);
       if (!nm) return;
@@ -405,22 +399,22 @@ class WorldReader {
     if (!a.poses.empty() && !(roles && roles["start"]))
       report(roles ? roles : arm, "the arm has poses but no role 'start' (roles: {start: POSE}, where the arm starts)");
   }
-  void person(const YAML::Node& n, World& w) {
-    if (!n.IsDefined()) return;
-    if (!n.IsMap()) return report(n, "'person' should be a mapping {name, waypoint}");
+  void person(const yaml::Node& n, World& w) {
+    if (!n.defined()) return;
+    if (!n.is_map()) return report(n, "'person' should be a mapping {name, waypoint}");
     keys(n, {"name", "waypoint"}, "'person'");
     w.person.name = text(n["name"], "name").value_or("the person");
     if (auto s = name(required(n, "waypoint", "'person'"), "waypoint"))
       w.person.waypoint = *s, waypoint_refs_.push_back({*s, n["waypoint"]});
   }
 
-  void faults(const YAML::Node& list, World& w) {
-    for (const YAML::Node& n : list) {
-      if (!n.IsScalar() || n.Scalar().empty()) {
+  void faults(const std::vector<yaml::Node>& list, World& w) {
+    for (const yaml::Node& n : list) {
+      if (!n.is_scalar() || n.scalar().empty()) {
         report(n, "each entry of 'faults' is one fault, NAME[=ARG][@SECONDS] as --fault takes it");
         continue;
       }
-      w.faults.push_back(FaultText{n.Scalar(), at(n)});
+      w.faults.push_back(FaultText{n.scalar(), at(n)});
     }
   }
 
@@ -443,7 +437,7 @@ class WorldReader {
     }
     for (std::size_t i = 0; i < w.items.size(); ++i) {
       Item& it = w.items[i];
-      const YAML::Node n = item_nodes_[i];
+      const yaml::Node& n = item_nodes_[i];
       bool held = it.name == w.robot.holding;
       if (held && (n["scene"] || n["waypoint"]))
         report(n, "item " + q(it.name) + " is in the robot's clamp ('holds' of 'robot'): give it no 'scene' or 'waypoint'");
@@ -510,7 +504,7 @@ class WorldReader {
       if (!d.open) closed.insert(d.name);
     for (std::size_t i = 0; i < w.waypoints.size(); ++i) {
       const Waypoint& p = w.waypoints[i];
-      if (waypoint_nodes_[i].IsNull()) continue;  // its pose is already refused
+      if (!waypoint_nodes_[i].defined()) continue;  // its pose is already refused
       std::string why = why_blocked(w, p.pose.at, closed);
       if (!why.empty()) report(waypoint_nodes_[i]["pose"], "waypoint " + q(p.name) + " is " + why);
     }
@@ -530,10 +524,10 @@ class WorldReader {
   YamlReader yaml_;
   std::map<std::string, std::pair<std::string, SourceLocation>> objects_;
   std::map<std::string, Point3> positions_, rotations_;
-  std::vector<std::pair<std::string, YAML::Node>> waypoint_refs_, room_refs_, door_rooms_;
-  std::vector<YAML::Node> waypoint_nodes_, item_nodes_;
-  std::vector<std::pair<Point3, YAML::Node>> poses_;  // each arm pose's xyz, for reach_checks
-  YAML::Node holds_;
+  std::vector<std::pair<std::string, yaml::Node>> waypoint_refs_, room_refs_, door_rooms_;
+  std::vector<yaml::Node> waypoint_nodes_, item_nodes_;
+  std::vector<std::pair<Point3, yaml::Node>> poses_;  // each arm pose's xyz, for reach_checks
+  yaml::Node holds_;
   bool reach_given_ = false;
 };
 

@@ -136,7 +136,7 @@ requests:
   EXPECT_NE(e.find("requests.yaml:9:28: error: {where} in the goal is filled by no phrase"), std::string::npos) << e;
   EXPECT_NE(e.find("requests.yaml:10:11: error: request 'bring' is given twice (the first at line 4)"), std::string::npos) << e;
   EXPECT_NE(e.find("requests.yaml:14:5: error: unknown key 'colour' in a request"), std::string::npos) << e;
-  EXPECT_NE(file_error("requests: [").find("requests.yaml:1:"), std::string::npos);
+  EXPECT_NE(file_error("requests: [").find("requests.yaml:1:12: error: YAML:"), std::string::npos) << file_error("requests: [");
   EXPECT_NE(file_error("- a\n- b\n").find("is a YAML mapping"), std::string::npos);
 }
 

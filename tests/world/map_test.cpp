@@ -85,7 +85,7 @@ TEST(Map, YamlErrorsHaveLineAndColumn) {
   EXPECT_EQ(error_of("image: m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegat: 1\n", "P2 1 1 255 0"),
             "m.yaml:4:1: error: unknown key 'negat' in the map file (expected image, resolution, origin, negate, "
             "occupied_thresh, free_thresh, mode)");
-  EXPECT_EQ(error_of("image: [m.pgm\n", ""), "m.yaml:2:1: error: YAML: end of sequence flow not found");
+  EXPECT_EQ(error_of("image: [m.pgm\n", ""), "m.yaml:2:1: error: YAML: did not find expected ',' or ']' while parsing a flow sequence begun at line 1, column 8");
   // Several problems at once.
   std::string both = error_of("resolution: -1\norigin: [0, 0, 0]\n", "");
   EXPECT_NE(both.find("m.yaml:1:1: error: the map file has no 'image' (the PGM file)"), std::string::npos) << both;

@@ -300,7 +300,7 @@ TEST(WorldFile, KeepsItsFaultsWithTheirPlace) {
 }
 
 TEST(WorldFile, RefusesMalformedYaml) {
-  EXPECT_EQ(errors("map: [x\n"), "w.yaml:2:1: error: YAML: end of sequence flow not found");
+  EXPECT_EQ(errors("map: [x\n"), "w.yaml:2:1: error: YAML: did not find expected ',' or ']' while parsing a flow sequence begun at line 1, column 6");
   EXPECT_EQ(errors("- just\n- a list\n"),
             "w.yaml:1:1: error: a world file is a YAML mapping with 'map', 'robot', 'person' and 'waypoints'");
   EXPECT_EQ(errors(""), "w.yaml:1:1: error: a world file is a YAML mapping with 'map', 'robot', 'person' and 'waypoints'");
