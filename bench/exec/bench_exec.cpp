@@ -253,7 +253,7 @@ int main(int argc, char** argv) {
   auto fresh_median = [&](double FreshLoad::*field) { return median_of(fresh, field); };
 
   // Wall time and CPU time of this process: on a shared machine the CPU time is the steadier.
-  std::vector<double> read_s, compile_s, load_s, read_cpu, compile_cpu, load_cpu, run_rate, run_rate_cpu, trace_rate;
+  std::vector<double> read_s, compile_s, load_s, read_cpu, compile_cpu, load_cpu, run_rate, run_rate_cpu, trace_rate, trace_rate_cpu;
   std::uint64_t transitions = 0;
   for (int i = 0; i < runs; ++i) {
     auto t0 = Clock::now();
@@ -289,8 +289,10 @@ int main(int argc, char** argv) {
     traced.trace_path = trace_path;
     exec::Executor ex2(compiled, traced);
     auto t3 = Clock::now();
+    double c3 = cpu_seconds();
     ex2.run();
     trace_rate.push_back(static_cast<double>(r.transitions) / seconds_since(t3));
+    trace_rate_cpu.push_back(static_cast<double>(r.transitions) / (cpu_seconds() - c3));
   }
   auto trace_bytes = std::filesystem::file_size(trace_path);
   std::filesystem::remove(path);
@@ -355,7 +357,7 @@ int main(int argc, char** argv) {
   row("transitions per second, trace off", fmt("%.2f M/s", median(run_rate) / 1e6),
       fmt("%.2f M/s", median(run_rate_cpu) / 1e6), "2.0 M/s", ">= 4 M/s");
   row("transitions per second, JSON Lines trace on (" + fmt("%.0f", static_cast<double>(trace_bytes) / 1e6) + " MB)",
-      fmt("%.2f M/s", median(trace_rate) / 1e6), "", "", "");
+      fmt("%.2f M/s", median(trace_rate) / 1e6), fmt("%.2f M/s", median(trace_rate_cpu) / 1e6), "", "");
   for (std::size_t i = 0; i < latency.size(); ++i) {
     row(std::string("event-to-handler latency, ") + latency_rows[i].config + ": median",
         fmt("%.1f us", latency[i].first), "", "", "");

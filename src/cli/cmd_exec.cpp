@@ -12,6 +12,7 @@
 #include "common/files.hpp"
 #include "exec/compiled.hpp"
 #include "exec/executor.hpp"
+#include "exec/progress_lines.hpp"
 #include "exec/stubs.hpp"
 #include "scenario/isen_xml.hpp"
 
@@ -24,41 +25,6 @@ exec::Executor* g_running = nullptr;
 extern "C" void on_stop_signal(int) {
   if (g_running) g_running->request_stop();
 }
-
-std::string stamp(std::uint64_t tick, exec::Duration time) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "[tick %llu  %.3f s] ", static_cast<unsigned long long>(tick),
-                std::chrono::duration<double>(time).count());
-  return buf;
-}
-
-// The progress lines: an observer of the run, beside the trace.
-class Progress : public exec::ExecutionObserver {
- public:
-  explicit Progress(bool flush) : flush_(flush) {}
-  void state_entered(std::string_view agent, std::string_view state, std::uint64_t tick, exec::Duration time) override {
-    out(stamp(tick, time) + std::string(agent) + ": -> " + std::string(state));
-  }
-  void agent_ended(const exec::AgentOutcome& o, exec::Duration time) override {
-    std::string line = stamp(o.tick, time) + o.name + ": ends " + std::string(exec::status_name(o.status)) + " in " + o.state;
-    if (!o.error.empty()) line += ": " + o.error;
-    out(line);
-  }
-  void message(const exec::Moment& at, std::string_view kind, std::string_view type, std::string_view text) override {
-    std::string head = stamp(at.tick, at.time) + std::string(at.agent);
-    if (kind == "log")
-      out(head + ": log " + std::string(type) + ": " + std::string(text));
-    else
-      out(head + ": [" + std::string(type) + "] " + std::string(text));
-  }
-
- private:
-  void out(const std::string& line) {
-    std::cout << line << '\n';
-    if (flush_) std::cout.flush();
-  }
-  bool flush_;
-};
 
 struct Options {
   std::string scenario;
@@ -123,7 +89,7 @@ int run(const Options& o) {
     return cli::kInputError;
   }
 
-  Progress progress(o.realtime);
+  exec::ProgressLines progress(std::cout, o.realtime);  // an observer beside the trace
   exec::ExecOptions options;
   options.clock = o.realtime ? exec::ClockKind::RealTime : exec::ClockKind::Simulated;
   options.tick_period = std::chrono::duration_cast<exec::Duration>(std::chrono::duration<double, std::milli>(o.tick_ms));

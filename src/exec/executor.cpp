@@ -439,6 +439,16 @@ void Executor::message(std::string_view kind, std::string_view type, std::string
   for (ExecutionObserver* o : observers_) o->message(at, kind, type, text);
 }
 
+void Executor::add_observer(ExecutionObserver& observer) { observers_.push_back(&observer); }
+
+bool Executor::remove_observer(ExecutionObserver& observer) {
+  if (&observer == trace_.get()) return false;
+  auto it = std::find(observers_.begin(), observers_.end(), &observer);
+  if (it == observers_.end()) return false;
+  observers_.erase(it);
+  return true;
+}
+
 Moment Executor::moment(const AgentRun& a, std::uint32_t state) const {
   return {tick_, now_, scenario_.agents[a.agent].name,
           state != kNone ? std::string_view(scenario_.states[state].name) : std::string_view()};

@@ -87,8 +87,9 @@ struct CallRecord {
 };
 
 // Told what happens, on the executor's thread, as it happens: the trace (TraceWriter), the
-// progress lines, the robot's display, tests. An executor takes any number (ExecOptions::observers),
-// each told everything in the order given, as BehaviorTree.CPP's loggers are; none may throw.
+// progress lines (ProgressLines), the robot's display, tests. An executor takes any number
+// (ExecOptions::observers, Executor::add_observer), each told everything in the order given, as
+// BehaviorTree.CPP's loggers are; none may throw.
 // Every method has an empty default, so an observer overrides only what it needs.
 class ExecutionObserver {
  public:
@@ -154,6 +155,14 @@ class Executor {
   // An external event posted at a given time of the run: the first tick whose time reaches `at`
   // receives it. With the simulated clock this makes runs with external events reproducible.
   void schedule_event(std::string_view name, Duration at);
+
+  // --- From the executor's thread, before the run or between ticks (never from an observer's
+  // callback): the observers told after ExecOptions' ones. One added after the start is told from
+  // the next tick on; it has missed run_started.
+  void add_observer(ExecutionObserver& observer);
+  // False when `observer` was not there. Removing the trace (ExecOptions::trace_path) is refused
+  // the same way: the executor owns it.
+  bool remove_observer(ExecutionObserver& observer);
 
   // Runs until every agent has ended, a stop request, or max_ticks.
   RunResult run();
@@ -224,7 +233,7 @@ class Executor {
   const CompiledScenario& scenario_;
   ExecOptions options_;
   std::unique_ptr<TraceWriter> trace_;
-  std::vector<ExecutionObserver*> observers_;  // the trace first, then options_.observers
+  std::vector<ExecutionObserver*> observers_;  // the trace first, then options_.observers, then the added
 
   std::vector<Value> variables_;
   std::vector<const Value*> arg_values_;  // per compiled argument: the literal or the variable it reads

@@ -1,15 +1,16 @@
 #pragma once
 // The executor's trace, one JSON object per line (JSON Lines), written by an observer of the run.
-// Each line is built with nlohmann-json and goes to the kernel with one write() as soon as it is
-// complete, with no user-space buffer in between, so that a process killed at any moment leaves
-// every line it had finished and nothing half-written. (That protects against a crash of midas,
-// not against a power cut: there is no fsync per line.) The format: docs/executor.md, "Trace".
+// Every value of a line (names, texts, numbers, a handler's arguments) is encoded by nlohmann-json;
+// the keys are the format's own and written as they are. Each line goes to the kernel with one
+// write() as soon as it is complete, with no user-space buffer in between, so that a process killed
+// at any moment leaves every line it had finished and nothing half-written. (That protects against
+// a crash of midas, not against a power cut: there is no fsync per line.) The format:
+// docs/executor.md, "Trace".
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "exec/executor.hpp"
 
@@ -41,11 +42,13 @@ class TraceWriter final : public ExecutionObserver {
   void run_ended(const RunResult& result) override;
 
  private:
-  void write(const nlohmann::ordered_json& line);
+  class Line;  // the line being written and nlohmann-json's encoder of its values
+  void write();
 
   int fd_ = -1;
   std::string path_;
   std::string error_;
+  std::unique_ptr<Line> line_;
   // The state each agent is in (names of the compiled scenario), for a transition's "from".
   std::vector<std::string_view> agents_, states_;
 };
