@@ -8,6 +8,7 @@
 
 #include "cli/command.hpp"
 #include "cli/pddl_input.hpp"
+#include "cli/registry_choice.hpp"
 #include "plan/plan_io.hpp"
 #include "planner/heuristic.hpp"
 #include "planner/planner.hpp"
@@ -16,7 +17,7 @@ namespace midas::cli {
 namespace {
 
 struct PlanArgs {
-  std::string domain, problem, heuristic = "lmcut", format = "table", output;
+  std::string domain, problem, heuristic = planner::kDefaultHeuristic, format = "table", output;
   double time_limit = 0;
   double memory_limit_mb = 0;
   std::string pruning = "stubborn";
@@ -128,8 +129,7 @@ const Registrar reg{{"plan", "Find an optimal plan for a PDDL domain and problem
                            "Exit status: 0 plan found, 2 input error, 3 proved unsolvable, 4 limit reached.");
                        app.add_option("domain", a->domain, "PDDL domain file")->required();
                        app.add_option("problem", a->problem, "PDDL problem file")->required();
-                       app.add_option("--heuristic", a->heuristic, planner::heuristic_help())
-                           ->check(CLI::IsMember(planner::heuristic_names()));
+                       add_registry_option(app, "--heuristic", a->heuristic, planner::heuristics());
                        app.add_option("--pruning", a->pruning,
                                       "stubborn (partial-order reduction, default) or none; plans stay optimal")
                            ->check(CLI::IsMember({"stubborn", "none"}));

@@ -13,6 +13,7 @@
 #include "cli/network_commands.hpp"
 #include "robot/sim_link.hpp"
 #include "cli/command.hpp"
+#include "cli/registry_choice.hpp"
 #include "common/diagnostic.hpp"
 #include "plan/plan_io.hpp"
 #include "planner/heuristic.hpp"
@@ -49,7 +50,7 @@ struct Options {
   int max_replans = 3;
   double door_wait_s = seconds(supervisor::MissionOptions{}.door_wait);
   int reopen_saving_s = supervisor::MissionOptions{}.reopen_saving_s;
-  std::string heuristic = "lmcut";
+  std::string heuristic = planner::kDefaultHeuristic;
   bool quiet = false;
   std::string broker, prefix = "midas";
   double answer_timeout = 5;
@@ -198,8 +199,7 @@ const cli::Registrar reg{
        app.add_option("--save", o->save, "Write problem.pddl, plan.txt and scenario.xml into the existing directory DIR");
        app.add_flag("--realtime", o->realtime, "Run at wall-clock speed instead of the simulated clock");
        app.add_option("--tick-ms", o->tick_ms, "Executor tick in milliseconds (default 10)");
-       app.add_option("--heuristic", o->heuristic, "Planner heuristic: " + planner::heuristic_help())
-           ->check(CLI::IsMember(planner::heuristic_names()));
+       cli::add_registry_option(app, "--heuristic", o->heuristic, planner::heuristics(), "Planner heuristic: ");
        app.add_option("--time-limit", o->time_limit, "Planner time limit in seconds (default 30)")
            ->check(CLI::PositiveNumber);
        app.add_option("--max-minutes", o->max_minutes, "Abandon the mission after this much run time (default 60)");

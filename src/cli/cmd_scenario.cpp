@@ -1,10 +1,11 @@
-// `midas scenario check FILE` and `midas scenario convert FILE --format dot|scxml|isen`: read an
+// `midas scenario check FILE` and `midas scenario convert FILE --format FORMAT`: read an
 // ISEN scenario with every check of the reader, then report or convert it.
 #include <iostream>
 #include <map>
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/registry_choice.hpp"
 #include "cli/scenario_output.hpp"
 #include "scenario/isen_xml.hpp"
 #include "common/files.hpp"
@@ -42,11 +43,13 @@ const midas::cli::Registrar reg{{"scenario", "Check an ISEN scenario file, or co
                                    app.require_subcommand(1);
                                    CLI::App* check = app.add_subcommand("check", "Read FILE with every check; exit 2 on a problem");
                                    check->add_option("FILE", o->file, "ISEN scenario (XML)")->required();
-                                   CLI::App* convert = app.add_subcommand("convert", "Write FILE as dot, scxml or isen");
+                                   CLI::App* convert = app.add_subcommand(
+                                       "convert", "Write FILE in another format (" +
+                                                      midas::scenario::scenario_formats().name_list() + ")");
                                    convert->add_option("FILE", o->file, "ISEN scenario (XML)")->required();
                                    convert->add_option("-o,--output", o->output, "Write here (default: stdout)");
-                                   convert->add_option("--format", o->format, midas::scenario::scenario_format_help("dot"))
-                                       ->check(CLI::IsMember(midas::scenario::scenario_format_names()));
+                                   midas::cli::add_registry_option(*convert, "--format", o->format,
+                                                                   midas::scenario::scenario_formats());
                                    return midas::cli::Runner([o, check] { return run(check, *o); });
                                  },
                                  31}};

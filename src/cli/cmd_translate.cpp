@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/registry_choice.hpp"
 #include "cli/scenario_output.hpp"
 #include "scenario/isen_xml.hpp"
 #include "common/files.hpp"
@@ -41,8 +42,8 @@ const midas::cli::Registrar reg{{"translate", "Turn a plan into an ISEN scenario
                                        ->required();
                                    app.add_option("LIBRARY", o->library, "Handler library of the domain (YAML)")->required();
                                    app.add_option("-o,--output", o->output, "Write the scenario here (default: stdout)");
-                                   app.add_option("--format", o->format, midas::scenario::scenario_format_help("isen"))
-                                       ->check(CLI::IsMember(midas::scenario::scenario_format_names()));
+                                   midas::cli::add_registry_option(app, "--format", o->format,
+                                                                   midas::scenario::scenario_formats());
                                    return midas::cli::Runner([o] { return run(*o); });
                                  },
                                  30}};

@@ -15,9 +15,11 @@ namespace midas::cli {
 template <typename Entry>
 CLI::Option* add_registry_option(CLI::App& app, const std::string& flag, std::string& value,
                                  const NamedRegistry<Entry>& registry, const std::string& lead = "") {
+  std::string choices;  // "{lmcut,hmax,blind}", as CLI11 shows its own sets
+  for (const auto& name : registry.names()) choices += (choices.empty() ? "{" : ",") + name;
   CLI::Validator known(
       [&registry](std::string& name) { return registry.find(name) ? std::string() : registry.unknown(name); },
-      "{" + registry.name_list() + "}");
+      choices + "}");
   return app.add_option(flag, value, lead + registry.help(value))->check(known);
 }
 

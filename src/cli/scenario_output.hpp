@@ -11,9 +11,9 @@
 
 namespace midas::cli {
 
-// `format` is one of the registry's names (the CLI checks it against scenario_format_names()).
+// `format` is a name of the registry (the CLI refuses any other; here it would throw).
 inline std::string render_scenario(const scenario::Scenario& s, const std::string& format) {
-  return scenario::find_scenario_format(format)->write(s);
+  return scenario::scenario_formats().at(format).write(s);
 }
 
 // Each diagnostic with the line it points at, taken from the file it names among `sources`

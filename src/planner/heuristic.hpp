@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "common/named_registry.hpp"
 #include "planner/state.hpp"
 #include "planner/task.hpp"
 
@@ -44,8 +45,11 @@ class Heuristic {
   }
 };
 
-// The registry of heuristics: one row per heuristic, in heuristics.cpp. The CLI's choices and
-// help come from it, so adding a heuristic is its class (any file) and one row there.
+// The registry of heuristics: one row per heuristic, in heuristics.cpp, where each is declared
+// with its help. `midas plan` and `midas run` take their --heuristic choices, their refusal of an
+// unknown name and their help from it (cli/registry_choice.hpp), so adding a heuristic is its
+// class (any file) and one row there. No heuristic takes options of its own yet; one that does
+// declares them in its row, with their help.
 struct HeuristicKind {
   std::string name;
   std::string help;          // one line for --help and the manual: what it counts
@@ -53,14 +57,10 @@ struct HeuristicKind {
   std::unique_ptr<Heuristic> (*make)(const Task& task);
 };
 
-// Every heuristic, the default first.
-const std::vector<HeuristicKind>& heuristic_kinds();
-// The row named `name`, or nullptr.
-const HeuristicKind* find_heuristic(const std::string& name);
-// Throws std::invalid_argument, listing the names, for a name not registered.
+// Every heuristic, the default (kDefaultHeuristic) first.
+const NamedRegistry<HeuristicKind>& heuristics();
+inline constexpr const char* kDefaultHeuristic = "lmcut";
+// Throws std::invalid_argument ("unknown heuristic 'x'; known: ...") for a name not registered.
 std::unique_ptr<Heuristic> make_heuristic(const std::string& name, const Task& task);
-const std::vector<std::string>& heuristic_names();
-// "lmcut (default): ...; hmax: ...; blind: ..." for an option's help text.
-std::string heuristic_help();
 
 }  // namespace midas::planner

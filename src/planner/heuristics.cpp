@@ -339,47 +339,22 @@ class LmCut final : public Heuristic {
 
 }  // namespace
 
-const std::vector<HeuristicKind>& heuristic_kinds() {
-  static const std::vector<HeuristicKind> kinds = {
-      {"lmcut", "LM-cut, the landmark cuts of the relaxed task (admissible, the most informed)", true,
-       [](const Task& t) -> std::unique_ptr<Heuristic> { return std::make_unique<LmCut>(t); }},
-      {"hmax", "h^max, the costliest goal fact of the relaxed task (admissible)", true,
-       [](const Task& t) -> std::unique_ptr<Heuristic> { return std::make_unique<Hmax>(t); }},
-      {"blind", "the cheapest operator's cost outside the goal, 0 in it (uniform-cost search)", false,
-       [](const Task& t) -> std::unique_ptr<Heuristic> { return std::make_unique<Blind>(t); }},
-  };
-  return kinds;
-}
-
-const HeuristicKind* find_heuristic(const std::string& name) {
-  for (const auto& k : heuristic_kinds())
-    if (k.name == name) return &k;
-  return nullptr;
-}
-
-const std::vector<std::string>& heuristic_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> v;
-    for (const auto& k : heuristic_kinds()) v.push_back(k.name);
-    return v;
-  }();
-  return names;
-}
-
-std::string heuristic_help() {
-  std::string text;
-  for (const auto& k : heuristic_kinds()) {
-    if (!text.empty()) text += "; ";
-    text += k.name + (&k == &heuristic_kinds().front() ? " (default): " : ": ") + k.help;
-  }
-  return text;
+const NamedRegistry<HeuristicKind>& heuristics() {
+  static const NamedRegistry<HeuristicKind> registry{
+      "heuristic",
+      {
+          {"lmcut", "LM-cut, the landmark cuts of the relaxed task (admissible, the most informed)", true,
+           [](const Task& t) -> std::unique_ptr<Heuristic> { return std::make_unique<LmCut>(t); }},
+          {"hmax", "h^max, the costliest goal fact of the relaxed task (admissible)", true,
+           [](const Task& t) -> std::unique_ptr<Heuristic> { return std::make_unique<Hmax>(t); }},
+          {"blind", "the cheapest operator's cost outside the goal, 0 in it (uniform-cost search)", false,
+           [](const Task& t) -> std::unique_ptr<Heuristic> { return std::make_unique<Blind>(t); }},
+      }};
+  return registry;
 }
 
 std::unique_ptr<Heuristic> make_heuristic(const std::string& name, const Task& task) {
-  if (const HeuristicKind* k = find_heuristic(name)) return k->make(task);
-  std::string expected;
-  for (const auto& n : heuristic_names()) expected += (expected.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown heuristic '" + name + "' (expected " + expected + ")");
+  return heuristics().at(name).make(task);
 }
 
 }  // namespace midas::planner

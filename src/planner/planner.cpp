@@ -87,7 +87,7 @@ PlannerResult solve(const pddl::Domain& domain, const pddl::Problem& problem, co
   // That pays where the places to visit are landmarks, as for one robot; where several vehicles
   // could serve, moves that cost nothing to the inner heuristic and visits that nobody must make
   // give less. Whichever says more of the initial state is kept.
-  if (navigation && find_heuristic(options.heuristic)->under_route_bound) {
+  if (navigation && heuristics().at(options.heuristic).under_route_bound) {
     auto route = std::make_unique<RouteBound>(task, *navigation, options.heuristic, mutexes ? &*mutexes : nullptr);
     std::vector<Word> init(static_cast<std::size_t>((task.num_facts() + 63) / 64), 0);
     for (FactId f : task.init) set(init.data(), f);

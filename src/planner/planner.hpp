@@ -7,12 +7,13 @@
 #include "pddl/ast.hpp"
 #include "plan/plan.hpp"
 #include "planner/ground.hpp"
+#include "planner/heuristic.hpp"
 #include "planner/search.hpp"
 
 namespace midas::planner {
 
 struct PlannerOptions {
-  std::string heuristic = "lmcut";
+  std::string heuristic = kDefaultHeuristic;  // a name of heuristics() (heuristic.hpp)
   // h^2 mutexes before search (mutex.hpp): a goal that cannot hold together is proved unsolvable
   // at once, operators that can never apply are dropped.
   bool mutexes = true;

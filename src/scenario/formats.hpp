@@ -1,11 +1,12 @@
 #pragma once
-// The registry of scenario formats: one row per format, in formats.cpp. `midas translate
-// --format` and `midas scenario convert --format` take their choices and help from it, so adding
-// a format is its writer (any file of src/scenario) and one row there.
+// The registry of scenario formats: one row per format, in formats.cpp, where each is declared
+// with its help. `midas translate --format` and `midas scenario convert --format` take their
+// choices, their refusal of an unknown name and their help from it (cli/registry_choice.hpp), so
+// adding a format is its writer (any file of src/scenario) and one row there. No writer takes
+// options yet; one that does declares them in its row, with their help.
 #include <string>
-#include <string_view>
-#include <vector>
 
+#include "common/named_registry.hpp"
 #include "scenario/scenario.hpp"
 
 namespace midas::scenario {
@@ -16,12 +17,7 @@ struct ScenarioFormat {
   std::string (*write)(const Scenario& scenario);
 };
 
-// Every format, in the order the help lists them.
-const std::vector<ScenarioFormat>& scenario_formats();
-// The row named `name`, or nullptr.
-const ScenarioFormat* find_scenario_format(std::string_view name);
-std::vector<std::string> scenario_format_names();
-// "isen (default): ...; dot: ...; scxml: ..." with `default_name` marked.
-std::string scenario_format_help(std::string_view default_name);
+// Every format, in the order the help lists them (each command has its own default).
+const NamedRegistry<ScenarioFormat>& scenario_formats();
 
 }  // namespace midas::scenario

@@ -9,3 +9,5 @@ add_test(NAME cli.the_network_check_finds_midas_nets_libraries
 
 midas_add_test(cli_run_test SOURCES run_test.cpp DEPS midas::common)
 midas_add_test(cli_golden_test SOURCES golden_test.cpp DEPS midas::common)
+midas_add_test(cli_registry_options_test SOURCES registry_options_test.cpp
+               DEPS midas::common midas::planner midas::scenario)

@@ -72,26 +72,27 @@ TEST_P(EveryHeuristic, HonoursNegativePreconditionsAndGoals) {
   EXPECT_EQ(solve_with(q, GetParam()).outcome, SearchOutcome::Unsolvable);
 }
 
-INSTANTIATE_TEST_SUITE_P(Planner, EveryHeuristic, ::testing::ValuesIn(heuristic_names()));
+INSTANTIATE_TEST_SUITE_P(Planner, EveryHeuristic, ::testing::ValuesIn(heuristics().names()));
 
 TEST(HeuristicRegistry, ListsEachOnceWithTheDefaultFirstAndRefusesOtherNames) {
-  ASSERT_EQ(heuristic_names(), (std::vector<std::string>{"lmcut", "hmax", "blind"}));
-  EXPECT_EQ(heuristic_kinds().front().name, PlannerOptions{}.heuristic);
-  for (const auto& k : heuristic_kinds()) {
+  ASSERT_EQ(heuristics().names(), (std::vector<std::string>{"lmcut", "hmax", "blind"}));
+  EXPECT_EQ(heuristics().default_entry().name, kDefaultHeuristic);
+  EXPECT_EQ(PlannerOptions{}.heuristic, kDefaultHeuristic);
+  for (const auto& k : heuristics().entries()) {
     EXPECT_FALSE(k.help.empty()) << k.name;
-    EXPECT_NE(heuristic_help().find(k.name + (k.name == "lmcut" ? " (default): " : ": ") + k.help),
+    EXPECT_NE(heuristics().help("lmcut").find(k.name + (k.name == "lmcut" ? " (default): " : ": ") + k.help),
               std::string::npos);
   }
-  EXPECT_FALSE(find_heuristic("blind")->under_route_bound);
-  EXPECT_TRUE(find_heuristic("hmax")->under_route_bound);
-  EXPECT_EQ(find_heuristic("ff"), nullptr);
+  EXPECT_FALSE(heuristics().at("blind").under_route_bound);
+  EXPECT_TRUE(heuristics().at("hmax").under_route_bound);
+  EXPECT_EQ(heuristics().find("ff"), nullptr);
   auto p = fixtures::sam();
   Task t = ground(p.domain, p.problem);
   try {
     make_heuristic("ff", t);
     ADD_FAILURE() << "an unknown name was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "unknown heuristic 'ff' (expected lmcut, hmax, blind)");
+    EXPECT_STREQ(e.what(), "unknown heuristic 'ff'; known: lmcut, hmax, blind");
   }
 }
 

@@ -264,13 +264,19 @@ TEST(Scxml, FinalStatesWithoutTriggersAreFinal) {
 }
 
 TEST(ScenarioFormats, TheRegistryListsEachWriterOnceAndItsHelp) {
-  EXPECT_EQ(scenario_format_names(), (std::vector<std::string>{"isen", "dot", "scxml"}));
+  EXPECT_EQ(scenario_formats().names(), (std::vector<std::string>{"isen", "dot", "scxml"}));
   Scenario s = with_all_states();
-  EXPECT_EQ(find_scenario_format("isen")->write(s), write_isen_xml(s));
-  EXPECT_EQ(find_scenario_format("dot")->write(s), write_dot(s));
-  EXPECT_EQ(find_scenario_format("scxml")->write(s), write_scxml(s));
-  EXPECT_EQ(find_scenario_format("png"), nullptr);
-  std::string help = scenario_format_help("dot");
+  EXPECT_EQ(scenario_formats().at("isen").write(s), write_isen_xml(s));
+  EXPECT_EQ(scenario_formats().at("dot").write(s), write_dot(s));
+  EXPECT_EQ(scenario_formats().at("scxml").write(s), write_scxml(s));
+  EXPECT_EQ(scenario_formats().find("png"), nullptr);
+  try {
+    scenario_formats().at("png");
+    ADD_FAILURE() << "an unknown format was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown scenario format 'png'; known: isen, dot, scxml");
+  }
+  std::string help = scenario_formats().help("dot");
   EXPECT_NE(help.find("dot (default): Graphviz"), std::string::npos) << help;
   EXPECT_NE(help.find("isen: the seed's ISEN XML"), std::string::npos) << help;
 }
