@@ -149,6 +149,11 @@ struct Server::Http : net::Handler {
   // Who may ask: nullopt when the request may go on, else the refusal.
   std::optional<net::Reply> refusal(const net::Request& req, bool changes_state) const;
   Decision open_view(const net::Request& req, Next kind);
+  // The routes of head(), by group.
+  Decision post(const net::Request& req);
+  net::Reply api_get(const std::string& path);
+  static net::Reply page(const std::string& path);
+  net::Reply with_token_cookie(const net::Request& req, net::Reply reply) const;
   std::optional<std::uint64_t> first_event(const net::Request& req) const;
   json stop();
   void broadcast();
@@ -219,70 +224,79 @@ net::Handler::Decision Server::Http::open_view(const net::Request& req, Next kin
   return {kind, {}};
 }
 
+// Who may ask first, then the route: a POST, a live view, the API's answers, the page.
 net::Handler::Decision Server::Http::head(const net::Request& req) {
   const bool get = req.method == "GET";
   if (!get && req.method != "POST") return answer(error_reply(405, "only GET and POST are answered"));
   // The live view's socket is opened by a GET but is a channel for the stop: it changes state.
   if (auto no = refusal(req, !get || req.path == "/api/live")) return answer(std::move(*no));
+  if (!get) return post(req);
+  if (req.path == "/api/live") return open_view(req, Next::OpenWebSocket);
+  if (req.path == "/api/events") return open_view(req, Next::OpenEventStream);
+  const bool api = req.path.rfind("/api/", 0) == 0 || req.path == "/api";
+  return answer(with_token_cookie(req, api ? api_get(req.path) : page(req.path)));
+}
 
-  net::Reply reply;
-  if (!get) {
-    // The emergency stop: at once, from the header; it needs no body (none is waited for).
-    if (req.path == "/api/stop") {
-      reply = json_reply(200, stop());
-    } else if (req.path == "/api/missions") {
-      if (req.header_or("Content-Type").rfind("application/json", 0) != 0) {
-        return answer(error_reply(415, "the body must be JSON (Content-Type: application/json)"));
-      }
-      return {Next::ReadBody, {}};
-    } else {
-      return answer(error_reply(404, "no such API route"));
-    }
-  } else if (req.path == "/api/live") {
-    return open_view(req, Next::OpenWebSocket);
-  } else if (req.path == "/api/events") {
-    return open_view(req, Next::OpenEventStream);
-  } else if (req.path == "/api/goals") {
-    reply = json_reply(200, goals_json(goal_choices(server.backend_.suggested_goals(), server.backend_.world(),
-                                                    server.backend_.offered_goals()),
-                                       server.backend_.world()));
-  } else if (req.path == "/api/status") {
-    reply = json_reply(200, server.live_.status());
-  } else if (req.path == "/api/plan") {
+// The emergency stop, at once from the header (it needs no body, none is waited for), and a goal,
+// whose body is read next (request()).
+net::Handler::Decision Server::Http::post(const net::Request& req) {
+  if (req.path == "/api/stop") return answer(with_token_cookie(req, json_reply(200, stop())));
+  if (req.path != "/api/missions") return answer(error_reply(404, "no such API route"));
+  if (req.header_or("Content-Type").rfind("application/json", 0) != 0) {
+    return answer(error_reply(415, "the body must be JSON (Content-Type: application/json)"));
+  }
+  return {Next::ReadBody, {}};
+}
+
+// What the mission, its plans and the world are now.
+net::Reply Server::Http::api_get(const std::string& path) {
+  if (path == "/api/goals") {
+    return json_reply(200, goals_json(goal_choices(server.backend_.suggested_goals(), server.backend_.world(),
+                                                   server.backend_.offered_goals()),
+                                      server.backend_.world()));
+  }
+  if (path == "/api/status") return json_reply(200, server.live_.status());
+  if (path == "/api/plan") {
     json plan = server.live_.plan();
-    reply = plan.is_null() ? error_reply(404, "no plan yet") : json_reply(200, plan);
-  } else if (req.path == "/api/scenario") {
+    return plan.is_null() ? error_reply(404, "no plan yet") : json_reply(200, plan);
+  }
+  if (path == "/api/scenario") {
     json sc = server.live_.scenario();
-    reply = sc.is_null() ? error_reply(404, "no scenario yet") : json_reply(200, sc);
-  } else if (req.path == "/api/plans") {
-    reply = json_reply(200, server.live_.plans());
-  } else if (req.path == "/api/trace") {
-    reply = json_reply(200, server.live_.trace());
-  } else if (req.path == "/api/world") {
+    return sc.is_null() ? error_reply(404, "no scenario yet") : json_reply(200, sc);
+  }
+  if (path == "/api/plans") return json_reply(200, server.live_.plans());
+  if (path == "/api/trace") return json_reply(200, server.live_.trace());
+  if (path == "/api/world") {
     json w = world_json(server.backend_.world());
     w["live"] = server.live_.live_world();
-    reply = json_reply(200, w);
-  } else if (req.path.rfind("/api/", 0) == 0 || req.path == "/api") {
-    reply = error_reply(404, "no such API route");
-  } else if (const Asset* a = find_asset(req.path)) {
-    // The page: only the embedded files, looked up by their exact path; nothing is read from disk.
-    reply.status = 200;
-    reply.content_type = std::string(a->content_type);
-    reply.body = std::string(a->body);
-    security_headers(reply);
-    reply.headers.emplace_back("Content-Security-Policy",
-                               "default-src 'self'; img-src 'self' data:; style-src 'self'; script-src 'self'; "
-                               "connect-src 'self'; frame-ancestors 'none'");
-    reply.headers.emplace_back("Cache-Control", "no-cache");
-  } else {
-    reply = error_reply(404, "no such page");
+    return json_reply(200, w);
   }
-  // The page's own requests (scripts, styles, the live view) then carry the token as a cookie.
+  return error_reply(404, "no such API route");
+}
+
+// The page: only the embedded files, looked up by their exact path; nothing is read from disk.
+net::Reply Server::Http::page(const std::string& path) {
+  const Asset* a = find_asset(path);
+  if (!a) return error_reply(404, "no such page");
+  net::Reply reply;
+  reply.status = 200;
+  reply.content_type = std::string(a->content_type);
+  reply.body = std::string(a->body);
+  security_headers(reply);
+  reply.headers.emplace_back("Content-Security-Policy",
+                             "default-src 'self'; img-src 'self' data:; style-src 'self'; script-src 'self'; "
+                             "connect-src 'self'; frame-ancestors 'none'");
+  reply.headers.emplace_back("Cache-Control", "no-cache");
+  return reply;
+}
+
+// The page's own requests (scripts, styles, the live view) then carry the token as a cookie.
+net::Reply Server::Http::with_token_cookie(const net::Request& req, net::Reply reply) const {
   if (!server.options_.token.empty() && req.param("token")) {
     reply.headers.emplace_back("Set-Cookie",
                                "midas_token=" + server.options_.token + "; Path=/; HttpOnly; SameSite=Strict");
   }
-  return answer(std::move(reply));
+  return reply;
 }
 
 void Server::Http::request(net::Request req, std::function<void(net::Reply)> respond) {

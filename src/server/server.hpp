@@ -65,7 +65,6 @@ class Server {
 
  private:
   struct Http;
-  void routes();
   void submit(const std::string& goal, SubmitAnswer& answer);
 
   MissionBackend& backend_;
