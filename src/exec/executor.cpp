@@ -442,7 +442,6 @@ void Executor::message(std::string_view kind, std::string_view type, std::string
 void Executor::add_observer(ExecutionObserver& observer) { observers_.push_back(&observer); }
 
 bool Executor::remove_observer(ExecutionObserver& observer) {
-  if (&observer == trace_.get()) return false;
   auto it = std::find(observers_.begin(), observers_.end(), &observer);
   if (it == observers_.end()) return false;
   observers_.erase(it);

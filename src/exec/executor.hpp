@@ -160,8 +160,7 @@ class Executor {
   // callback): the observers told after ExecOptions' ones. One added after the start is told from
   // the next tick on; it has missed run_started.
   void add_observer(ExecutionObserver& observer);
-  // False when `observer` was not there. Removing the trace (ExecOptions::trace_path) is refused
-  // the same way: the executor owns it.
+  // False when `observer` was not there.
   bool remove_observer(ExecutionObserver& observer);
 
   // Runs until every agent has ended, a stop request, or max_ticks.
