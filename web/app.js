@@ -129,6 +129,12 @@ function renderWhat() {
     b.addEventListener("click", () => chooseItem(item.name));
     box.append(b);
   }
+  // Requests of no item ("Stop and come to me"): asked straight away, confirmed as the others.
+  for (const g of view.goals.filter((x) => !x.item)) {
+    const b = el("button", { type: "button", class: "choice", "data-request": g.request }, g.label);
+    b.addEventListener("click", () => chooseGoal(g));
+    box.append(b);
+  }
 }
 
 function chooseItem(name) {
@@ -149,15 +155,23 @@ function chooseGoal(goal) {
   view.choice.goal = goal;
   // The package's own sentence when it has one, else the label with "it" named.
   $("confirm-text").textContent = (goal.confirm ||
-    goal.label.replace(/\bit\b/, "the " + itemLabel(goal.item))) + "?";
+    (goal.item ? goal.label.replace(/\bit\b/, "the " + itemLabel(goal.item)) : goal.label)) + "?";
   showStep("confirm");
 }
 
 async function submitGoal(request) {
   const error = $("goal-error");
   error.hidden = true;
+  $("queued-note").hidden = true;
   offerMeanings("");
   const r = await post("/api/missions", { goal: request });
+  if (r.status === 202 && r.body && r.body.queued) {
+    const what = r.body.said || r.body.goal;
+    $("queued-note").textContent = r.body.urgent
+      ? "Urgent: the robot leaves what it is doing for this: " + what + "."
+      : "The robot is busy: your request waits (number " + r.body.position + " in the queue): " + what + ".";
+    $("queued-note").hidden = false;
+  }
   if (r.status === 202) return true;
   error.textContent = (r.body && r.body.error) ||
     (r.status === 0 ? "The goal did not reach the robot: the page has lost it." : "The robot did not take the goal (" + r.status + ").");
@@ -203,8 +217,42 @@ function applyStatus(s) {
   }
   document.body.dataset.phase = s.phase;
   document.body.dataset.outcome = s.report ? s.report.outcome : "";
+  renderQueue(s.queue);
   drawAutomaton();
   markPlan();
+}
+
+// --- Waiting requests ------------------------------------------------------------------------
+
+// The queue as the server gives it (status.queue, the "queue" event): each request in the
+// person's words with a button that cancels it; after a stop, one to go on with them.
+function renderQueue(q) {
+  if (!q) return;
+  const list = $("queue-list");
+  list.replaceChildren();
+  for (const r of q.requests) {
+    const what = sentence(r.said || r.goal);
+    const li = el("li", { "data-request-id": String(r.id) });
+    li.append(el("span", { class: "what" }, (r.urgent ? "Urgent: " : "") + what));
+    const cancel = el("button", { type: "button", class: "cancel", "aria-label": "Cancel: " + what }, "Cancel");
+    cancel.addEventListener("click", () => cancelRequest(r.id));
+    li.append(cancel);
+    list.append(li);
+  }
+  $("queue").hidden = q.requests.length === 0;
+  $("queue-held").hidden = !q.held || q.requests.length === 0;
+  document.body.dataset.queue = String(q.requests.length);
+}
+
+async function cancelRequest(id) {
+  const r = await api("/api/queue/" + id, { method: "DELETE" });
+  if (r.status === 200) renderQueue(r.body.queue);
+  else refreshStatus();  // gone meanwhile (started, taken on the same trip): the status says
+}
+
+async function resumeQueue() {
+  const r = await post("/api/queue/resume", {});
+  if (r.status === 200) renderQueue(r.body.queue);
 }
 
 // The last replan of the mission, in the person's words, until the mission ends (and after).
@@ -691,6 +739,15 @@ function listen(after) {
     if (!document.hidden) drawMap();
   });
   source.addEventListener("finished", (e) => { seen(e); refreshStatus(); loadTrace(); });
+  source.addEventListener("queue", (e) => { seen(e); renderQueue(JSON.parse(e.data)); });
+  // A waiting request taken on the same trip: said at once; the plan event that follows tells
+  // the change of plan.
+  source.addEventListener("merged", (e) => {
+    seen(e);
+    const d = JSON.parse(e.data);
+    $("queued-note").textContent = "Taken on the same trip: " + (d.said || d.goal) + ".";
+    $("queued-note").hidden = false;
+  });
   source.addEventListener("error", (e) => {
     if (e.data) { seen(e); refreshStatus(); loadTrace(); }
   });
@@ -727,6 +784,7 @@ async function start() {
     if (e.key === "Escape") { e.preventDefault(); emergencyStop(); }
   });
   $("where-back").addEventListener("click", () => showStep("what"));
+  $("queue-resume").addEventListener("click", resumeQueue);
   $("confirm-back").addEventListener("click", () => showStep("where"));
   $("confirm-yes").addEventListener("click", async () => {
     if (view.choice.goal && await submitGoal(view.choice.goal.request)) showStep("what");

@@ -68,3 +68,18 @@ requests:
       - put {item} back on {scene}
       - put {item} away on {scene}
     goal: (in-scene {item} {scene})
+
+  # Urgent: asked while the robot is busy, it does not wait in the queue; the running request is
+  # set aside (the drive stops at once, an arm action finishes), the arm goes to the transport
+  # pose, and the robot comes from where it is (docs/supervisor.md, "Requests while busy").
+  - name: come
+    summary: Stop and come to me
+    confirm: Stop what you are doing and come to me
+    urgent: true
+    phrases:
+      - stop and come to me
+      - stop and come here
+      - come to me
+      - come here
+      - come to the person
+    goal: (mobile-base {person} abm)

@@ -5,12 +5,15 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "cli/broker_flags.hpp"
 #include "cli/network_commands.hpp"
+#include "robot/robot_state.hpp"
 #include "robot/sim_link.hpp"
 #include "cli/command.hpp"
 #include "common/diagnostic.hpp"
@@ -18,6 +21,7 @@
 #include "planner/heuristic.hpp"
 #include "scenario/isen_xml.hpp"
 #include "supervisor/mission.hpp"
+#include "supervisor/request_queue.hpp"
 
 namespace {
 
@@ -39,6 +43,7 @@ std::string stamp(supervisor::Duration t) {
 struct Options {
   std::string dir;
   std::string goal;
+  std::string requests;  // a requests file, "-" for stdin
   std::vector<std::string> faults;
   std::string trace;
   std::string save;
@@ -56,10 +61,112 @@ struct Options {
   mqtt::BrokerSettings settings;
 };
 
+int status_of(supervisor::MissionOutcome o);
+
+// A request of a requests file (--requests): given at `at` (simulated time) to the queue.
+struct TimedRequest {
+  supervisor::Duration at{0};
+  std::string text;
+  int line = 0;
+  supervisor::Mission::Read read;  // in the person's words, urgent or not
+};
+
+// The requests file: one request per line, as `midas robot examples DIR` prints them; blank lines
+// and lines starting with # are skipped; "@SECONDS request" gives it at that simulated time (as
+// --fault does), else at the start. Throws InputError at FILE:LINE:COL.
+std::vector<TimedRequest> read_requests_file(const std::string& path) {
+  std::ifstream file;
+  std::istream* in = &std::cin;
+  const std::string name = path == "-" ? "<stdin>" : path;
+  if (path != "-") {
+    file.open(path);
+    if (!file) throw InputError(Diagnostic{{"--requests", 0, 0}, "cannot read the requests file " + path});
+    in = &file;
+  }
+  std::vector<TimedRequest> out;
+  std::string line;
+  for (int n = 1; std::getline(*in, line); ++n) {
+    std::size_t start = line.find_first_not_of(" \t\r");
+    if (start == std::string::npos || line[start] == '#') continue;
+    std::size_t end = line.find_last_not_of(" \t\r");
+    std::string text = line.substr(start, end - start + 1);
+    TimedRequest r;
+    r.line = n;
+    if (text[0] == '@') {
+      std::size_t space = text.find_first_of(" \t");
+      std::string number = text.substr(1, space == std::string::npos ? std::string::npos : space - 1);
+      double seconds_at = -1;
+      try {
+        std::size_t used = 0;
+        seconds_at = std::stod(number, &used);
+        if (used != number.size()) seconds_at = -1;
+      } catch (const std::exception&) {
+      }
+      if (!(seconds_at >= 0 && seconds_at <= 31536000))
+        throw InputError(Diagnostic{{name, n, static_cast<int>(start) + 2},
+                                    "expected @SECONDS (0 to a year of simulated time) before the request, got '@" +
+                                        number + "'"});
+      if (space == std::string::npos)
+        throw InputError(Diagnostic{{name, n, static_cast<int>(start) + 1}, "a time but no request after it"});
+      r.at = std::chrono::duration_cast<supervisor::Duration>(std::chrono::duration<double>(seconds_at));
+      text = text.substr(text.find_first_not_of(" \t", space));
+    }
+    r.text = text;
+    out.push_back(std::move(r));
+  }
+  if (out.empty()) throw InputError(Diagnostic{{name, 0, 0}, "no request in the requests file"});
+  std::stable_sort(out.begin(), out.end(), [](const TimedRequest& a, const TimedRequest& b) { return a.at < b.at; });
+  return out;
+}
+
 // The progress lines: the plan, then one line per state and what the display shows the person.
 class ProgressPrinter : public supervisor::MissionObserver {
  public:
   ProgressPrinter(const Options& o) : o_(o) {}
+
+  // Requests of the requests file still to be given, at their time.
+  void give_later(std::vector<TimedRequest> later, supervisor::RequestQueue* queue) {
+    later_ = std::move(later);
+    queue_ = queue;
+  }
+  std::vector<TimedRequest>& later() { return later_; }
+  int status() const { return status_; }
+  bool stopped() const { return stopped_; }
+
+  void world_changed(const robot::RobotState&, supervisor::Duration time) override {
+    while (queue_ && !later_.empty() && later_.front().at <= time) {
+      given(later_.front(), time);
+      later_.erase(later_.begin());
+    }
+  }
+  void given(const TimedRequest& r, supervisor::Duration time) {
+    auto added = queue_->add(r.text, r.read.said, r.read.urgent);
+    if (!o_.quiet && added)
+      std::printf("%s%srequest %d given: %s\n", stamp(time).c_str(), r.read.urgent ? "urgent " : "", added->id,
+                  r.text.c_str());
+    flush();
+  }
+  void next_request(const supervisor::QueuedRequest& r) override {
+    if (!o_.quiet) std::printf("next request %d: %s\n", r.id, r.request.c_str());
+    flush();
+  }
+  void merged(const supervisor::QueuedRequest& r, std::string_view goal, std::string_view why) override {
+    if (o_.quiet) return;
+    std::printf("request %d taken on the same trip: %.*s; goal %.*s\n", r.id, static_cast<int>(why.size()), why.data(),
+                static_cast<int>(goal.size()), goal.data());
+    flush();
+  }
+  void preempted(const supervisor::QueuedRequest& r) override {
+    set_aside_ = true;
+    if (!o_.quiet) std::printf("urgent request %d: %s; the running request is set aside\n", r.id, r.request.c_str());
+    flush();
+  }
+  void finished(const supervisor::MissionReport& r) override {
+    print_report(r);
+    if (r.outcome == supervisor::MissionOutcome::Stopped) stopped_ = true;
+    // A request set aside for an urgent one comes back from the queue: its own end counts.
+    if (!std::exchange(set_aside_, false) && status_ == cli::kOk) status_ = status_of(r.outcome);
+  }
 
   void planned(const supervisor::MissionPlan& p) override {
     if (!o_.save.empty()) save(p);
@@ -112,6 +219,30 @@ class ProgressPrinter : public supervisor::MissionObserver {
     cli::emit(o_.save + "/scenario.xml", scenario::write_isen_xml(p.scenario));
   }
   const Options& o_;
+  std::vector<TimedRequest> later_;
+  supervisor::RequestQueue* queue_ = nullptr;
+  int status_ = cli::kOk;
+  bool set_aside_ = false;
+  bool stopped_ = false;
+  void print_report(const supervisor::MissionReport& r) {
+    std::printf("%s: %s\n", std::string(supervisor::outcome_name(r.outcome)).c_str(), r.goal_pddl.c_str());
+    if (!r.cause.empty()) {
+      if (!r.failed_state.empty()) std::printf("failed in state: %s\n", r.failed_state.c_str());
+      std::printf("cause: %s\n", r.cause.c_str());
+    }
+    for (const supervisor::Replan& rp : r.replans) {
+      if (rp.plan_length == 0) {
+        std::printf("replan %d: %s (no plan)\n", rp.attempt, rp.reason.c_str());
+        continue;
+      }
+      std::printf("replan %d: %s (plan %zu actions, cost %lld; observation to new scenario %.2f ms, CPU %.2f ms)\n",
+                  rp.attempt, rp.reason.c_str(), rp.plan_length, static_cast<long long>(rp.plan_cost),
+                  rp.latency_seconds * 1e3, rp.latency_cpu_seconds * 1e3);
+    }
+    std::printf("summary: plan %zu actions (cost %lld), planning %.1f ms, simulated %.1f s, driven %.2f m, wall %.3f s\n",
+                r.plan_length, static_cast<long long>(r.plan_cost), r.planning_seconds * 1e3, seconds(r.simulated),
+                r.distance_driven_m, r.wall_seconds);
+  }
 };
 
 int status_of(supervisor::MissionOutcome o) {
@@ -153,35 +284,52 @@ int run(const Options& o) {
   mo.door_wait = std::chrono::duration_cast<supervisor::Duration>(std::chrono::duration<double>(door_wait_s));
   if (o.reopen_saving_s < 0) throw InputError(Diagnostic{{"--reopen-saving", 0, 0}, "must be 0 or more seconds"});
   mo.reopen_saving_s = o.reopen_saving_s;
+  std::vector<TimedRequest> requests;
+  if (!o.requests.empty()) {
+    requests = read_requests_file(o.requests);
+    mo.queue = std::make_shared<supervisor::RequestQueue>(requests.size());
+  }
+  if (o.goal.empty() && requests.empty())
+    throw InputError(Diagnostic{{"--goal", 0, 0}, "give a goal (--goal) or a requests file (--requests FILE, - for stdin)"});
   supervisor::Mission mission(o.dir, mo);
-
+  // Every request of the file is read now: one it cannot do is refused at its line, before the robot moves.
+  for (TimedRequest& r : requests) {
+    try {
+      r.read = mission.read_request(r.text);
+    } catch (const InputError& e) {
+      const Diagnostic& d = e.diagnostics().front();
+      throw InputError(Diagnostic{{o.requests == "-" ? "<stdin>" : o.requests, r.line, 1}, d.message});
+    }
+  }
   ProgressPrinter printer(o);
+  // The first request starts the run (--goal, else the file's first); the others join the queue
+  // at their time.
+  std::string first = o.goal;
+  if (first.empty()) {
+    first = requests.front().text;
+    requests.erase(requests.begin());
+  }
+  printer.give_later(std::move(requests), mo.queue.get());
   g_mission = &mission;
   auto old_int = std::signal(SIGINT, on_mission_stop_signal);
   auto old_term = std::signal(SIGTERM, on_mission_stop_signal);
-  supervisor::MissionReport r = mission.run(o.goal, printer);
+  const int first_id = mo.queue ? mo.queue->next_id() : 0;
+  printer.world_changed(robot::RobotState{}, supervisor::Duration{0});  // the requests given at the start
+  mission.run(first, printer, first_id);
+  // Requests timed after the robot had nothing left to do: given now, as a new run (which starts
+  // from the world file, as every run does).
+  while (!printer.stopped() && mo.queue && !printer.later().empty()) {
+    std::vector<TimedRequest> rest = std::move(printer.later());
+    printer.later().clear();
+    for (std::size_t i = 1; i < rest.size(); ++i) printer.given(rest[i], rest[i].at);
+    if (!o.quiet) std::printf("request given after the others had ended: %s (a new run)\n", rest.front().text.c_str());
+    mission.run(rest.front().text, printer, mo.queue->next_id());
+  }
   std::signal(SIGINT, old_int);
   std::signal(SIGTERM, old_term);
   g_mission = nullptr;
 
-  std::printf("%s: %s\n", std::string(supervisor::outcome_name(r.outcome)).c_str(), r.goal_pddl.c_str());
-  if (!r.cause.empty()) {
-    if (!r.failed_state.empty()) std::printf("failed in state: %s\n", r.failed_state.c_str());
-    std::printf("cause: %s\n", r.cause.c_str());
-  }
-  for (const supervisor::Replan& rp : r.replans) {
-    if (rp.plan_length == 0) {
-      std::printf("replan %d: %s (no plan)\n", rp.attempt, rp.reason.c_str());
-      continue;
-    }
-    std::printf("replan %d: %s (plan %zu actions, cost %lld; observation to new scenario %.2f ms, CPU %.2f ms)\n",
-                rp.attempt, rp.reason.c_str(), rp.plan_length, static_cast<long long>(rp.plan_cost),
-                rp.latency_seconds * 1e3, rp.latency_cpu_seconds * 1e3);
-  }
-  std::printf("summary: plan %zu actions (cost %lld), planning %.1f ms, simulated %.1f s, driven %.2f m, wall %.3f s\n",
-              r.plan_length, static_cast<long long>(r.plan_cost), r.planning_seconds * 1e3, seconds(r.simulated),
-              r.distance_driven_m, r.wall_seconds);
-  return status_of(r.outcome);
+  return printer.status();
 }
 
 const cli::Registrar reg{
@@ -191,8 +339,11 @@ const cli::Registrar reg{
        app.add_option("robot", o->dir, "The robot package's folder (docs/robot-package.md), e.g. examples/sam")->required();
        app.add_option("--goal", o->goal,
                       "What to do: \"bring ITEM to the person\", \"hand ITEM to the person\", \"put ITEM on SCENE\", "
-                      "or a PDDL goal in parentheses")
-           ->required();
+                      "or a PDDL goal in parentheses");
+       app.add_option("--requests", o->requests,
+                      "Requests given while the robot is busy, one per line (as `midas robot examples DIR` prints "
+                      "them; \"@SECONDS request\" gives it at that simulated time), queued and merged as on the page; "
+                      "- reads them from stdin. Without --goal the first line starts the run");
        app.add_option("--fault", o->faults, "Inject a fault: NAME[=ARG][@SECONDS] (see docs/robot.md); repeatable");
        app.add_option("--trace", o->trace, "Keep the executor's JSON Lines trace in FILE");
        app.add_option("--save", o->save, "Write problem.pddl, plan.txt and scenario.xml into the existing directory DIR");

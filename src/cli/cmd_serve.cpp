@@ -30,6 +30,8 @@ int serve(const ServeArgs& args) {
   options.faults = args.faults;
   options.planner_time_limit_s = args.planner_time_limit_s;
   options.robot = midas::robot::simulated_robot();
+  // Requests given while the robot is busy wait here (docs/web.md, "Requests while busy").
+  options.queue = std::make_shared<midas::supervisor::RequestQueue>(args.server.queue_capacity);
   auto backend = midas::server::make_mission_backend(args.robot_dir, options);
 
   sigset_t signals;
@@ -84,6 +86,10 @@ const midas::cli::Registrar reg{{"serve", midas::cli::network_commands::kServeSu
                                        ->check(CLI::Range(0.01, 10000.0));
                                    app.add_option("--trace", args->trace, "Write each mission's trace (JSON Lines) here");
                                    app.add_option("--fault", args->faults, "Inject a fault: NAME[=ARG][@SECONDS]");
+                                   app.add_option("--queue", args->server.queue_capacity,
+                                                  "Requests that may wait while the robot is busy (0: refuse them, 409)")
+                                       ->capture_default_str()
+                                       ->check(CLI::Range(0, 100));
                                    app.add_option("--planner-time-limit", args->planner_time_limit_s,
                                                   "Seconds per planning")
                                        ->capture_default_str();

@@ -82,7 +82,7 @@ class RequestsReader {
       yaml_.report(n, "a request is a mapping with name, summary, phrases and goal");
       return;
     }
-    yaml_.keys(n, {"name", "summary", "confirm", "phrases", "goal"}, "a request");
+    yaml_.keys(n, {"name", "summary", "confirm", "phrases", "goal", "urgent"}, "a request");
     RequestTemplate t;
     t.where = yaml_.at(n);
     t.name = yaml_.text(n["name"], "name").value_or("");
@@ -90,6 +90,7 @@ class RequestsReader {
     t.confirm = yaml_.text(n["confirm"], "confirm").value_or("");
     t.goal = yaml_.text(n["goal"], "goal").value_or("");
     t.goal_where = yaml_.at(n["goal"]);
+    if (n["urgent"]) t.urgent = yaml_.boolean(n["urgent"], "urgent").value_or(false);
     if (t.name.empty()) yaml_.report(n, "a request without a name");
     for (const RequestTemplate& other : r.requests)
       if (!t.name.empty() && other.name == t.name)

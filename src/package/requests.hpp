@@ -32,6 +32,9 @@ struct RequestTemplate {
   std::string confirm;
   std::vector<Phrase> phrases;
   std::string goal;     // "(position {item} {person})"
+  // Asked while the robot is busy, it preempts the running request ("stop and come to me")
+  // instead of waiting in the queue (docs/supervisor.md, "Requests while busy").
+  bool urgent = false;
   SourceLocation where;
   SourceLocation goal_where;
 };

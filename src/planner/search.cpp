@@ -218,6 +218,7 @@ SearchResult astar(const Task& task, Heuristic& heuristic, const SearchLimits& l
     std::vector<MacroMove> macros, generated_macros;
     std::vector<OperatorId> all_applicable;
     auto out_of_time = [&] {
+      if (limits.cancel && limits.cancel->load(std::memory_order_relaxed)) return true;
       return limits.time_seconds > 0 && std::chrono::duration<double>(Clock::now() - start).count() > limits.time_seconds;
     };
     bool timed_out = false;

@@ -2,6 +2,7 @@
 // A* search with an admissible heuristic: the first goal state it expands is reached by a
 // cheapest plan. States whose cost improves after expansion are reopened, since LM-cut is
 // admissible but not consistent.
+#include <atomic>
 #include <cstddef>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct SearchOptions {
 struct SearchLimits {
   double time_seconds = 0;          // wall-clock seconds; 0: no limit
   std::size_t memory_bytes = 0;     // 0: no limit; checked against the process's resident size
+  // Set from another thread: the search ends as at its time limit (a weighing the emergency
+  // stop makes pointless, docs/supervisor.md). Null: never.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 enum class SearchOutcome { PlanFound, Unsolvable, TimeLimit, MemoryLimit };

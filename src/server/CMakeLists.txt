@@ -11,7 +11,7 @@ add_custom_command(OUTPUT ${web_assets_cpp}
   DEPENDS ${web_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
   COMMENT "Embedding web/ into the midas binary")
 
-set(server_sources server.cpp net.cpp request_guard.cpp live_mission.cpp views.cpp mission_backend.cpp
+set(server_sources server.cpp queue_routes.cpp net.cpp request_guard.cpp live_mission.cpp views.cpp mission_backend.cpp
                    state_snapshot.cpp ${web_assets_cpp})
 set(server_deps midas::supervisor midas::robot midas::world midas::scenario midas::plan midas::common
                 nlohmann_json::nlohmann_json)

@@ -19,11 +19,13 @@ std::string_view phase_name(Phase p) {
 LiveMission::LiveMission(const world::World& world)
     : model_(world), routes_(std::make_unique<world::RoutePlanner>(world)) {}
 
-int LiveMission::begin(const std::string& goal) {
+int LiveMission::begin(const std::string& goal, int request) {
   std::lock_guard lock(mutex_);
   ++mission_;
   phase_ = Phase::Planning;
   goal_ = goal;
+  request_ = request;
+  merged_ = json::array();
   plan_ = nullptr;
   plans_ = json::array();
   told_.clear();
@@ -40,7 +42,7 @@ int LiveMission::begin(const std::string& goal) {
   report_ = nullptr;
   error_ = nullptr;
   events_.clear();  // a stream that lags behind gets the new mission from its start
-  push_event_locked("mission", {{"mission", mission_}, {"goal", goal}});
+  push_event_locked("mission", {{"mission", mission_}, {"goal", goal}, {"request", request}});
   trace_line_locked(0, "mission", "goal: " + goal);
   return mission_;
 }
@@ -147,6 +149,51 @@ void LiveMission::finished(const supervisor::MissionReport& report) {
   push_event_locked("finished", {{"report", std::move(r)}});
 }
 
+void LiveMission::next_request(const supervisor::QueuedRequest& request) { begin(request.request, request.id); }
+
+void LiveMission::merged(const supervisor::QueuedRequest& request, std::string_view goal_pddl, std::string_view why) {
+  std::lock_guard lock(mutex_);
+  goal_ += " and " + request.request;
+  json m = {{"id", request.id}, {"goal", request.request}, {"said", request.said}, {"goal_pddl", goal_pddl}, {"why", why}};
+  merged_.push_back(m);
+  trace_line_locked(time_s_, "merged", "request " + std::to_string(request.id) + " (" + request.request +
+                                           ") on the same trip: " + std::string(why));
+  push_event_locked("merged", std::move(m));
+}
+
+void LiveMission::preempted(const supervisor::QueuedRequest& urgent) {
+  std::lock_guard lock(mutex_);
+  trace_line_locked(time_s_, "preempted", "urgent request " + std::to_string(urgent.id) + " (" + urgent.request +
+                                              "): this one is set aside");
+}
+
+void LiveMission::queue_capacity(std::size_t capacity) {
+  std::lock_guard lock(mutex_);
+  queue_["capacity"] = capacity;
+}
+
+void LiveMission::queue_changed(const std::vector<supervisor::QueuedRequest>& waiting, bool held) {
+  json requests = json::array();
+  for (std::size_t i = 0; i < waiting.size(); ++i) {
+    const supervisor::QueuedRequest& r = waiting[i];
+    requests.push_back({{"id", r.id}, {"goal", r.request}, {"said", r.said}, {"urgent", r.urgent}, {"position", i + 1}});
+  }
+  std::lock_guard lock(mutex_);
+  queue_["held"] = held;
+  queue_["requests"] = std::move(requests);
+  push_event_locked("queue", queue_);
+}
+
+json LiveMission::queue() const {
+  std::lock_guard lock(mutex_);
+  return queue_;
+}
+
+int LiveMission::request_id() const {
+  std::lock_guard lock(mutex_);
+  return request_;
+}
+
 Phase LiveMission::phase() const {
   std::lock_guard lock(mutex_);
   return phase_;
@@ -168,6 +215,9 @@ json LiveMission::status() const {
   return {{"phase", phase_name(phase_)},
           {"mission", mission_},
           {"goal", goal_},
+          {"request", request_},
+          {"merged", merged_},
+          {"queue", queue_},
           {"goal_pddl", plan_.is_null() ? json("") : plan_["goal_pddl"]},
           {"has_plan", !plan_.is_null()},
           {"plans", plans_.size()},

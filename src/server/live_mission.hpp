@@ -39,13 +39,14 @@ struct PendingUpdates {
   bool closed = false;   // the server is shutting down
 };
 
-class LiveMission : public supervisor::MissionObserver {
+class LiveMission : public supervisor::MissionObserver, public supervisor::QueueObserver {
  public:
   explicit LiveMission(const world::World& world);
 
   // --- Written by the server around a run.
-  // A new mission starts: forgets the previous one. Returns its number (1, 2, ...).
-  int begin(const std::string& goal);
+  // A new mission starts: forgets the previous one. Returns its number (1, 2, ...). `request`:
+  // its id among the requests (supervisor::RequestQueue), 0 for none.
+  int begin(const std::string& goal, int request = 0);
   // The goal was refused (InputError) or the run threw: the mission ends with this reason.
   void fail(const std::string& reason, const nlohmann::json& diagnostics);
   // Wakes every waiting stream for good (server shutdown).
@@ -60,6 +61,13 @@ class LiveMission : public supervisor::MissionObserver {
   void message(std::string_view kind, std::string_view text, supervisor::Duration time) override;
   void world_changed(const robot::RobotState& state, supervisor::Duration time) override;
   void finished(const supervisor::MissionReport& report) override;
+  // The run goes on with a queued request: a new mission, as begin().
+  void next_request(const supervisor::QueuedRequest& request) override;
+  void merged(const supervisor::QueuedRequest& request, std::string_view goal_pddl, std::string_view why) override;
+  void preempted(const supervisor::QueuedRequest& urgent) override;
+  // --- QueueObserver: any thread. The waiting requests, in status() and as a "queue" event.
+  void queue_changed(const std::vector<supervisor::QueuedRequest>& waiting, bool held) override;
+  void queue_capacity(std::size_t capacity);
   // What world_changed records; a test double calls it directly.
   void world_snapshot(const WorldSnapshot& world, supervisor::Duration time);
 
@@ -76,6 +84,9 @@ class LiveMission : public supervisor::MissionObserver {
   // "told", "plan"}]}; the last is the current one (docs/web.md).
   nlohmann::json plans() const;
   nlohmann::json live_world() const;  // null before the first snapshot
+  // {"held", "capacity", "requests": [{"id", "goal", "said", "urgent", "position"}]} (docs/web.md)
+  nlohmann::json queue() const;
+  int request_id() const;  // of the current mission; 0 for none
   std::uint64_t last_event_id() const;
 
   // Events with id > after and the world if newer than `world_version`, waiting up to `wait`
@@ -95,6 +106,9 @@ class LiveMission : public supervisor::MissionObserver {
   Phase phase_ = Phase::Idle;
   int mission_ = 0;
   std::string goal_;
+  int request_ = 0;
+  nlohmann::json merged_ = nlohmann::json::array();  // requests folded into this one
+  nlohmann::json queue_ = {{"held", false}, {"capacity", 0}, {"requests", nlohmann::json::array()}};
   nlohmann::json plan_;
   nlohmann::json plans_ = nlohmann::json::array();  // of this mission, the current one last
   nlohmann::json replanning_;  // the replan whose plan planned() is about to record

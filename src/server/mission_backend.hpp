@@ -22,6 +22,17 @@ class MissionBackend {
   // Blocking, on the caller's thread. Throws InputError when the goal does not parse or names
   // unknown things.
   virtual supervisor::MissionReport run(std::string_view goal, supervisor::MissionObserver& observer) = 0;
+  // The same for a request with its id (docs/web.md, the queue); a backend with a queue of its
+  // own (queue()) goes on with the queued requests in the same run.
+  virtual supervisor::MissionReport run_request(std::string_view goal, supervisor::MissionObserver& observer, int /*id*/) {
+    return run(goal, observer);
+  }
+  // What a request is (in the person's words, urgent or not), without running it: a goal given
+  // while busy is read before it is queued. Throws InputError as run() does.
+  virtual supervisor::Mission::Read read_request(std::string_view /*goal*/) const { return {}; }
+  // The queue the mission itself follows (merges, preemption, the next request on the same
+  // robot); null: the server keeps one and starts each queued request as a new run.
+  virtual std::shared_ptr<supervisor::RequestQueue> queue() const { return nullptr; }
   // Any thread.
   virtual void emergency_stop() = 0;
 };

@@ -151,6 +151,7 @@ struct Server::Http : net::Handler {
   Decision open_view(const net::Request& req, Next kind);
   std::optional<std::uint64_t> first_event(const net::Request& req) const;
   json stop();
+  net::Reply queue_reply(const net::Request& req);
   void broadcast();
 
   struct ViewState {
@@ -199,7 +200,21 @@ std::optional<net::Reply> Server::Http::refusal(const net::Request& req, bool ch
 json Server::Http::stop() {
   const bool was_running = server.running_;
   if (was_running) server.backend_.emergency_stop();
+  // The stop first, then the queue held: after a stop nothing starts until the person goes on.
+  server.queue_->hold();
   return {{"stopped", was_running}, {"mission", server.live_.mission_number()}};
+}
+
+// The queue's routes, each its own function of the server (queue_routes.cpp).
+net::Reply Server::Http::queue_reply(const net::Request& req) {
+  Server::QueueAnswer a;
+  const std::string id = req.path.size() > 11 ? req.path.substr(11) : "";
+  if (req.method == "GET" && req.path == "/api/queue") a = server.queue_list();
+  else if (req.method == "DELETE" && !id.empty()) a = server.queue_cancel(id);
+  else if (req.method == "POST" && req.path == "/api/queue/resume") a = server.queue_resume();
+  else a = {404, {{"error", "no such queue route: GET /api/queue, DELETE /api/queue/ID, POST /api/queue/resume"},
+                  {"diagnostics", json::array()}}};
+  return json_reply(a.status, a.body);
 }
 
 std::optional<std::uint64_t> Server::Http::first_event(const net::Request& req) const {
@@ -221,9 +236,12 @@ net::Handler::Decision Server::Http::open_view(const net::Request& req, Next kin
 
 net::Handler::Decision Server::Http::head(const net::Request& req) {
   const bool get = req.method == "GET";
-  if (!get && req.method != "POST") return answer(error_reply(405, "only GET and POST are answered"));
+  const bool queue_route = req.path == "/api/queue" || req.path.rfind("/api/queue/", 0) == 0;
+  if (!get && req.method != "POST" && !(queue_route && req.method == "DELETE"))
+    return answer(error_reply(405, "only GET and POST are answered (and DELETE /api/queue/ID)"));
   // The live view's socket is opened by a GET but is a channel for the stop: it changes state.
   if (auto no = refusal(req, !get || req.path == "/api/live")) return answer(std::move(*no));
+  if (queue_route) return answer(queue_reply(req));
 
   net::Reply reply;
   if (!get) {
@@ -398,10 +416,17 @@ std::string make_token() {
 Server::Server(MissionBackend& backend, ServerOptions options)
     : backend_(backend), options_(std::move(options)), live_(backend.world()) {
   if (options_.token.empty() && !is_loopback(options_.host)) options_.token = make_token();
+  queue_ = backend_.queue();
+  if (!queue_) queue_ = std::make_shared<supervisor::RequestQueue>(options_.queue_capacity);
+  live_.queue_capacity(queue_->capacity());
+  queue_->observe(&live_);
   http_ = std::make_unique<Http>(*this);
 }
 
-Server::~Server() { stop(); }
+Server::~Server() {
+  stop();
+  queue_->observe(nullptr);  // the backend's queue may outlive this server
+}
 
 int Server::bind() {
   port_ = http_->listener.bind(options_.host, options_.port);
@@ -418,7 +443,10 @@ int Server::start() {
 }
 
 void Server::stop() {
-  if (stopping_.exchange(true)) return;
+  {
+    std::lock_guard lock(handoff_mutex_);  // no run starts after this
+    if (stopping_.exchange(true)) return;
+  }
   live_.close();
   if (running_) backend_.emergency_stop();
   {
@@ -433,36 +461,27 @@ void Server::stop() {
 
 void Server::submit(const std::string& goal, SubmitAnswer& answer) {
   {
-    std::lock_guard lock(runner_mutex_);
+    std::unique_lock lock(handoff_mutex_);
     if (stopping_) {
       answer = {503, {{"error", "the server is shutting down"}, {"diagnostics", json::array()}}};
       return;
     }
-    // A run that has reported its end is about to return: wait for it rather than refuse.
-    if (running_ && live_.phase() == Phase::Finished && runner_.joinable()) runner_.join();
+    // A run that has reported its end and has nothing queued is about to return: wait for it
+    // rather than queue behind it.
+    run_ended_.wait_for(lock, std::chrono::seconds(2), [&] {
+      return !running_ || live_.phase() != Phase::Finished || !queue_->waiting().empty();
+    });
     if (running_) {
-      json status = live_.status();
-      answer = {409,
-                {{"error", "a mission is running (" + status["goal"].get<std::string>() +
-                               "): wait for its end or press the emergency stop"},
-                 {"diagnostics", json::array()},
-                 {"mission", status["mission"]}}};
+      lock.unlock();
+      enqueue(goal, answer);
       return;
     }
-    if (runner_.joinable()) runner_.join();
-    running_ = true;
-    live_.begin(goal);
-    runner_ = std::thread([this, goal] {
-      try {
-        backend_.run(goal, live_);
-      } catch (const InputError& e) {
-        live_.fail(reason_of(e), diagnostics_json(e));
-      } catch (const std::exception& e) {
-        live_.fail(std::string("internal error: ") + e.what(), json::array());
-      }
-      running_ = false;
-    });
+    start_locked({queue_->next_id(), goal, "", false});
   }
+  answer_started(goal, answer);
+}
+
+void Server::answer_started(const std::string& goal, SubmitAnswer& answer) {
   live_.wait_while_planning(options_.plan_wait);
   json status = live_.status();
   if (!status["error"].is_null()) {
@@ -471,7 +490,83 @@ void Server::submit(const std::string& goal, SubmitAnswer& answer) {
     answer = {internal ? 500 : 422, {{"error", reason}, {"diagnostics", status["error"]["diagnostics"]}}};
     return;
   }
-  answer = {202, {{"mission", status["mission"]}, {"goal", goal}, {"phase", status["phase"]}, {"goal_pddl", status["goal_pddl"]}}};
+  answer = {202, {{"mission", status["mission"]}, {"request", status["request"]}, {"goal", goal},
+                  {"phase", status["phase"]}, {"goal_pddl", status["goal_pddl"]}}};
+}
+
+void Server::start_locked(supervisor::QueuedRequest first) {
+  {
+    std::lock_guard join(runner_mutex_);
+    if (runner_.joinable()) runner_.join();  // the last run has ended (running_ is false)
+    running_ = true;
+    live_.begin(first.request, first.id);
+    runner_ = std::thread([this, first] {
+      supervisor::QueuedRequest r = first;
+      for (;;) {
+        try {
+          backend_.run_request(r.request, live_, r.id);
+        } catch (const InputError& e) {
+          live_.fail(reason_of(e), diagnostics_json(e));
+        } catch (const std::exception& e) {
+          live_.fail(std::string("internal error: ") + e.what(), json::array());
+        }
+        std::lock_guard lock(handoff_mutex_);
+        std::optional<supervisor::QueuedRequest> next;
+        if (!stopping_) next = queue_->take_next();  // none when held (after a stop)
+        if (!next) {
+          running_ = false;
+          run_ended_.notify_all();
+          return;
+        }
+        r = *next;
+        live_.begin(r.request, r.id);
+      }
+    });
+  }
+}
+
+void Server::enqueue(const std::string& goal, SubmitAnswer& answer) {
+  auto refused = [&](int status, const std::string& why, json diagnostics = json::array()) {
+    answer = {status, {{"error", why}, {"diagnostics", std::move(diagnostics)}, {"mission", live_.mission_number()}}};
+  };
+  if (queue_->capacity() == 0) {
+    return refused(409, "a mission is running (" + live_.status()["goal"].get<std::string>() +
+                            "): wait for its end or press the emergency stop");
+  }
+  supervisor::Mission::Read read;
+  try {
+    read = backend_.read_request(goal);  // a request that cannot be done is refused now, not when its turn comes
+  } catch (const InputError& e) {
+    return refused(422, reason_of(e), diagnostics_json(e));
+  }
+  std::optional<supervisor::QueuedRequest> added;
+  {
+    std::unique_lock lock(handoff_mutex_);
+    if (stopping_) return refused(503, "the server is shutting down");
+    if (!running_) {  // the run ended while the request was read: it starts now instead
+      start_locked({queue_->next_id(), goal, read.said, read.urgent});
+      lock.unlock();
+      return answer_started(goal, answer);
+    }
+    added = queue_->add(goal, read.said, read.urgent);
+  }
+  if (!added) {
+    return refused(429, "the queue is full: " + std::to_string(queue_->capacity()) +
+                            " requests wait already; wait for one to start, or cancel one (DELETE /api/queue/ID)");
+  }
+  std::size_t position = 0;
+  const auto waiting = queue_->waiting();
+  for (std::size_t i = 0; i < waiting.size(); ++i)
+    if (waiting[i].id == added->id) position = i + 1;
+  answer = {202,
+            {{"queued", true},
+             {"request", added->id},
+             {"goal", goal},
+             {"said", added->said},
+             {"urgent", added->urgent},
+             {"position", position},
+             {"held", queue_->held()},
+             {"mission", live_.mission_number()}}};
 }
 
 }  // namespace midas::server

@@ -8,6 +8,7 @@
 //   server.serve();             // blocks until stop() (any thread)
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstddef>
 #include <memory>
 #include <mutex>
@@ -40,6 +41,9 @@ struct ServerOptions {
   std::size_t max_connections = 1000;
   // How long a request's header and body may take, and a connection may stay idle.
   int request_timeout_s = 5;
+  // Requests that may wait while a mission runs (beyond: 429); 0: none, a goal while busy is
+  // refused (409). Used when the backend keeps no queue of its own (MissionBackend::queue()).
+  std::size_t queue_capacity = 8;
 };
 
 // 32 hex digits from the system's random device.
@@ -62,11 +66,29 @@ class Server {
   int port() const { return port_; }
   const std::string& token() const { return options_.token; }
   LiveMission& live() { return live_; }
+  supervisor::RequestQueue& queue() { return *queue_; }
+
+  // The queue's routes (queue_routes.cpp): GET /api/queue, DELETE /api/queue/ID,
+  // POST /api/queue/resume. Status and JSON body.
+  struct QueueAnswer {
+    int status = 200;
+    nlohmann::json body;
+  };
+  QueueAnswer queue_list() const;
+  QueueAnswer queue_cancel(std::string_view id_text);
+  QueueAnswer queue_resume();
 
  private:
   struct Http;
   void routes();
   void submit(const std::string& goal, SubmitAnswer& answer);
+  // A goal given while a mission runs: read, then queued (202), or refused (422, 429, 409).
+  void enqueue(const std::string& goal, SubmitAnswer& answer);
+  // The answer to a goal started now: 202 once planned (or after plan_wait), 422 refused.
+  void answer_started(const std::string& goal, SubmitAnswer& answer);
+  // Starts a run of `first` on the runner thread, then of each request the queue gives when it
+  // ends (not after a stop: the queue is held). handoff_mutex_ held.
+  void start_locked(supervisor::QueuedRequest first);
 
   MissionBackend& backend_;
   ServerOptions options_;
@@ -74,9 +96,14 @@ class Server {
   std::unique_ptr<Http> http_;
   int port_ = 0;
   std::atomic<bool> stopping_{false};
+  std::shared_ptr<supervisor::RequestQueue> queue_;
   std::mutex runner_mutex_;
   std::thread runner_;
   std::atomic<bool> running_{false};
+  // Whether a mission runs and what the queue holds change together under this lock, so that a
+  // request is never queued just as the run ends without it (the runner takes the next here).
+  std::mutex handoff_mutex_;
+  std::condition_variable run_ended_;
   std::thread listener_;
 };
 

@@ -81,10 +81,15 @@ std::vector<std::string> Mission::suggested_goals() const {
 
 void Mission::emergency_stop() { impl_->stop_requested = true; }
 
-MissionReport Mission::run(std::string_view goal, MissionObserver& observer) {
+Mission::Read Mission::read_request(std::string_view goal) const {
+  package::Understood u = package::understand(impl_->requests, goal, impl_->slot_values, impl_->home_values);
+  return {u.said, u.by && u.by->urgent};
+}
+
+MissionReport Mission::run(std::string_view goal, MissionObserver& observer, int id) {
   // The person is told everything in the package's words (told_in_words.hpp).
   ToldInWords told(observer, impl_->person);
-  MissionRun run(*impl_, goal, told);  // throws InputError for a request it cannot read
+  MissionRun run(*impl_, goal, told, id);  // throws InputError for a request it cannot read
   observer.accepted(package::understand(impl_->requests, goal, impl_->slot_values, impl_->home_values).said);
   MissionReport report = run.run();
   for (std::string& m : report.messages) m = impl_->person.say(m);

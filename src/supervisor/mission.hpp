@@ -27,6 +27,7 @@
 #include "plan/plan.hpp"
 #include "robot/robot_link.hpp"
 #include "scenario/scenario.hpp"
+#include "supervisor/request_queue.hpp"
 #include "translate/translator.hpp"
 #include "world/world_model.hpp"
 
@@ -63,6 +64,12 @@ struct MissionOptions {
   // waits where it stopped, this long at most (simulated time), for the door to be reported open,
   // and then plans again. 0: it stops at once, as for a door without a sensor.
   Duration door_wait = std::chrono::minutes(5);
+  // The requests given while the robot is busy (docs/supervisor.md, "Requests while busy"): when
+  // a request ends (reached, failed, no plan) the run goes on with the next one, on the same
+  // robot from where it is; between actions a waiting request is folded into the running goal
+  // when the planner proves that cheaper; an urgent one preempts. After an emergency stop the
+  // queue is held and the run ends. Null: one request per run.
+  std::shared_ptr<RequestQueue> queue;
 };
 
 enum class MissionOutcome {
@@ -151,6 +158,15 @@ class MissionObserver {
   // default tick): copy what you need, and throttle what you send on.
   virtual void world_changed(const robot::RobotState& /*robot*/, Duration /*time*/) {}
   virtual void finished(const MissionReport& /*report*/) {}
+  // With a queue (MissionOptions::queue): after finished(), the run goes on with the next request
+  // (taken from the queue, or the urgent one that set the last aside), before its accepted().
+  virtual void next_request(const QueuedRequest& /*request*/) {}
+  // A waiting request was folded into the running one (it left the queue): the goal is now
+  // `goal_pddl`; `why` says what it saves ("a plan of 95 s instead of 150 s").
+  virtual void merged(const QueuedRequest& /*request*/, std::string_view /*goal_pddl*/, std::string_view /*why*/) {}
+  // The running request is set aside for an urgent one (it goes back to the front of the queue
+  // when it was not done; finished() follows with its report).
+  virtual void preempted(const QueuedRequest& /*urgent*/) {}
 };
 
 class MissionRun;
@@ -178,7 +194,18 @@ class Mission {
   std::vector<Offered> offered_goals() const;
 
   // Throws InputError (field "goal") when the goal does not parse or names unknown things.
-  MissionReport run(std::string_view goal, MissionObserver& observer);
+  // `id`: the request's id when it comes with a queue (MissionOptions::queue), for the observers.
+  // With a queue the run goes on with the queued requests: the report is the last one's (each
+  // request's reaches finished()).
+  MissionReport run(std::string_view goal, MissionObserver& observer, int id = 0);
+
+  // What a request is, without running it: in the person's words, and whether requests.yaml
+  // marks it urgent. Throws InputError as run() does.
+  struct Read {
+    std::string said;
+    bool urgent = false;
+  };
+  Read read_request(std::string_view goal) const;
 
   // Thread-safe and async-signal-safe (it only sets a flag): at the next tick the running mission
   // receives the robot description's emergency event, and the scenario's AllStates block stops

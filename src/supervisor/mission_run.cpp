@@ -162,6 +162,20 @@ std::set<int> dynamic_predicates(const pddl::Domain& d) {
   return out;
 }
 
+// "(and A B)" of two goals, each "(and ...)" or one literal: one conjunction, flat.
+std::string both_goals(const std::string& a, const std::string& b) {
+  auto inner = [](const std::string& g) {
+    std::size_t open = g.find_first_not_of(" \t\n");
+    std::size_t close = g.find_last_not_of(" \t\n");
+    if (open == std::string::npos) return std::string();
+    std::string t = g.substr(open, close - open + 1);
+    if (t.rfind("(and", 0) == 0 && t.size() > 5 && (t[4] == ' ' || t[4] == '(' || t[4] == '\n' || t[4] == '\t'))
+      return t.substr(4, t.size() - 5);
+    return t;
+  };
+  return "(and " + inner(a) + " " + inner(b) + ")";
+}
+
 }  // namespace
 
 // The plan as it is carried out: each action's preconditions are checked just before it starts,
@@ -187,10 +201,12 @@ struct MissionRun::Following {
   std::set<std::string> reopened;        // of those, the ones reported open since: weigh a new plan
 };
 
-MissionRun::MissionRun(Mission::Impl& mission, std::string_view goal, MissionObserver& observer)
+MissionRun::MissionRun(Mission::Impl& mission, std::string_view goal, MissionObserver& observer, int id)
     : m_(mission), goal_text_(goal), observer_(observer), t0_(Clock::now()), belief_(mission.world) {
   m_.stop_requested = false;  // a stop pressed before this mission began is not for it
   goal_ = package::understand(m_.requests, goal, m_.slot_values, m_.home_values);
+  queue_ = m_.options.queue.get();
+  request_ = {id, std::string(goal), goal_.said, goal_.by && goal_.by->urgent};
   report_.goal_pddl = goal_.goal;
   if (!m_.options.robot) throw std::logic_error("a mission without a robot cannot run (MissionOptions::robot)");
   // runtime_error when the robot cannot be reached (the broker or a component missing)
@@ -204,7 +220,53 @@ MissionRun::MissionRun(Mission::Impl& mission, std::string_view goal, MissionObs
   last_waypoint_ = robot_->state().waypoint;
 }
 
+// The requests of the run, one after the other on the same robot: the first, then (with a
+// queue) the urgent one that set it aside or the next waiting one, until none waits, the queue
+// is held, or the robot was stopped (the queue is then held: the person decides).
 MissionReport MissionRun::run() {
+  for (;;) {
+    MissionReport r = serve();
+    if (!queue_) return r;
+    if (r.outcome == MissionOutcome::Stopped || m_.stop_requested || link_lost()) {
+      // Requests folded into the stopped one, and an urgent one taken as the stop came, wait with
+      // the others: after a stop the person decides what the robot does next.
+      if (urgent_) queue_->put_front(*std::exchange(urgent_, std::nullopt));
+      if (r.outcome != MissionOutcome::GoalReached)
+        for (auto it = merged_.rbegin(); it != merged_.rend(); ++it) queue_->put_front(*it);
+      merged_.clear();
+      queue_->hold();
+      return r;
+    }
+    merged_.clear();
+    std::optional<QueuedRequest> next = urgent_ ? std::exchange(urgent_, std::nullopt) : queue_->take_next();
+    while (next && !begin_next(*next)) next = queue_->take_next();
+    if (!next) return r;
+  }
+}
+
+bool MissionRun::begin_next(const QueuedRequest& next) {
+  observer_.next_request(next);
+  try {
+    goal_ = package::understand(m_.requests, next.request, m_.slot_values, m_.home_values);
+  } catch (const InputError& e) {
+    // Read when it was queued; a package cannot change meanwhile, so this is a defect: said, not hidden.
+    report_ = MissionReport{};
+    report_.outcome = MissionOutcome::GoalNotReached;
+    report_.cause = std::string("the request could not be read: ") + e.what();
+    observer_.finished(report_);
+    return false;
+  }
+  request_ = next;
+  goal_text_ = next.request;
+  report_ = MissionReport{};
+  report_.goal_pddl = goal_.goal;
+  t0_ = Clock::now();
+  weighed_ = 0;
+  observer_.accepted(goal_.said);
+  return true;
+}
+
+MissionReport MissionRun::serve() {
   for (int attempt = 0;; ++attempt) {
     PlanningState st = next_state();
     Attempt a = plan_from(st);
@@ -213,6 +275,7 @@ MissionReport MissionRun::run() {
       std::string door = report_no_plan(a, st, attempt);
       if (attempt > 0) observer_.replan_failed(report_.replans.back().reason, attempt, report_.cause, door);
       std::optional<std::string> reopened = door.empty() ? std::nullopt : wait_for_door(door);
+      if (!reopened && urgent_) return set_aside();  // an urgent request ended the wait
       if (!reopened) {
         if (attempt > 0) tell("I have stopped: " + report_.cause);
         return finish();
@@ -233,10 +296,12 @@ MissionReport MissionRun::run() {
     AttemptEnd end = ending(a, x);
     record(end, x);
     if (end == AttemptEnd::GoalReached || end == AttemptEnd::Stopped) return finish();
+    if (urgent_) return set_aside();
     // Did the world disagree in a way a new plan can answer? The observation says how.
     std::optional<std::string> reason = lesson(end, x);
     if (!reason) return finish();  // a failure no observation explains: the report says what and where
-    if (replan_limit_reached(*reason)) return finish();
+    // A request folded in is a new goal, not a failure: it counts against no replan limit.
+    if (!std::exchange(goal_changed_, false) && replan_limit_reached(*reason)) return finish();
     return_to_pose();
     start_replan(attempt + 1, *reason);
   }
@@ -276,11 +341,11 @@ std::set<std::string> MissionRun::world_facts() const {
 // The problem is the binding's over the home graph with the robot's state written into it, plus
 // the facts only the actions done taught, plus the request's goal: typed all the way; its PDDL
 // text is written for the engineer's view and --save only.
-MissionRun::Attempt MissionRun::plan_from(const PlanningState& st) const {
+MissionRun::Attempt MissionRun::plan_from(const PlanningState& st, const std::string& goal, bool weighing) const {
   auto p0 = Clock::now();
   Attempt a;
   a.plan.goal_request = goal_text_;
-  a.plan.goal_pddl = goal_.goal;
+  a.plan.goal_pddl = goal;
   world::HomeGraph& g = m_.graph();
   write_state(g, m_.world, st);
   pddl::Problem bound = world::bind(m_.domain, g, m_.pkg.binding);
@@ -288,7 +353,7 @@ MissionRun::Attempt MissionRun::plan_from(const PlanningState& st) const {
     pddl::Atom atom;
     if (package::atom_of(m_.domain, bound, f, atom)) bound.init.push_back(std::move(atom));
   }
-  a.problem = package::with_goal(m_.domain, std::move(bound), goal_.goal);
+  a.problem = package::with_goal(m_.domain, std::move(bound), goal);
   a.problem.name = goal_.problem_name;
   a.plan.problem_pddl = package::problem_text(m_.domain, a.problem,
                                               "Generated by midas from " + m_.world.file + " for the request: " +
@@ -296,12 +361,13 @@ MissionRun::Attempt MissionRun::plan_from(const PlanningState& st) const {
   planner::PlannerOptions popts;
   popts.heuristic = m_.options.heuristic;
   popts.limits.time_seconds = m_.options.planner_time_limit_s;
+  if (weighing) popts.limits.cancel = &m_.stop_requested;
   a.solved = planner::solve(m_.domain, a.problem, popts);
   a.plan.planning_seconds = seconds_since(p0);
   if (a.solved.outcome == planner::SearchOutcome::PlanFound && !a.solved.plan.steps.empty()) {
     a.plan.plan = a.solved.plan;
     a.plan.cost = a.solved.cost;
-    translate::Translation t = translate::translate_plan(a.plan.plan, m_.library, "plan of " + goal_.goal);
+    translate::Translation t = translate::translate_plan(a.plan.plan, m_.library, "plan of " + goal);
     a.plan.scenario = std::move(t.scenario);
     a.plan.steps = std::move(t.steps);
     for (const plan::PlanStep& s : a.plan.plan.steps)
@@ -340,7 +406,8 @@ std::optional<std::string> MissionRun::wait_for_door(const std::string& door) {
   const Duration until = std::min(offset_ + m_.options.door_wait, m_.options.max_duration);
   const bool paced = m_.options.realtime;
   const double scale = m_.options.time_scale > 0 ? m_.options.time_scale : 1;
-  while (offset_ < until && !m_.stop_requested && !link_lost()) {
+  while (offset_ < until && !m_.stop_requested && !link_lost() && !urgent_) {
+    if (queue_ && (urgent_ = queue_->take_urgent())) break;
     if (paced)
       std::this_thread::sleep_for(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
           m_.options.tick_period / scale));
@@ -412,7 +479,7 @@ MissionRun::Execution MissionRun::execute(const Attempt& a, int attempt) {
   const bool paced = m_.options.realtime && m_.options.time_scale != 1 && m_.options.time_scale > 0;
   eopts.clock = m_.options.realtime && !paced ? exec::ClockKind::RealTime : exec::ClockKind::Simulated;
   eopts.tick_period = m_.options.tick_period;
-  eopts.trace_path = trace_of(m_.options.trace_path, attempt);
+  eopts.trace_path = trace_of(m_.options.trace_path, plans_run_++);  // replans and later requests alike
   eopts.observers = {&run_observer, &bridge};
   eopts.entry_check = [&](std::string_view, std::string_view state) -> std::string {
     std::optional<std::size_t> step = f.starting(state);
@@ -424,6 +491,15 @@ MissionRun::Execution MissionRun::execute(const Attempt& a, int attempt) {
       f.broken = shorter_plan(f);
       if (!f.broken.empty()) return f.broken;
     }
+    // A request waiting since the last action started: one trip for both, if cheaper. Never
+    // into an urgent request: nothing is to delay it.
+    if (f.broken.empty() && queue_ && !request_.urgent && !m_.stop_requested)
+      if (std::optional<QueuedRequest> q = queue_->first_after(weighed_)) {
+        weighed_ = q->id;
+        mark_observed();
+        f.broken = merge_with(*q, f);
+        if (!f.broken.empty()) return f.broken;
+      }
     std::string why = f.broken.empty() ? f.progress.check(f.running) : f.broken;
     if (why.empty()) return "";
     mark_observed();  // the replan starts now: its latency counts from this refusal
@@ -451,6 +527,7 @@ MissionRun::Execution MissionRun::execute(const Attempt& a, int attempt) {
     if (!w.waypoint.empty()) last_waypoint_ = w.waypoint;
     if (!w.held.empty()) belief_.handled.insert(w.held);
     take_door_news(f, executor);
+    if (queue_ && !urgent_ && !m_.stop_requested) take_urgent(f, executor);
     observer_.world_changed(w, offset_ + executor.now());
     if (m_.stop_requested && !stop_posted) {
       // The package's stop event, which its AllStates block catches; a package without one is
@@ -557,6 +634,91 @@ std::string MissionRun::shorter_plan(Following& f) const {
   f.changed = names + (doors.size() > 1 ? " were" : " was") + " reported open: a plan " + std::to_string(saving) +
               " s shorter";
   return f.changed;
+}
+
+// A waiting request folded into the running one (docs/supervisor.md, "Requests while busy"). Three
+// plans, all optimal: the running goal from here (the best this request can still do), the
+// waiting goal from where that plan ends, and both goals from here. Both at once is taken only
+// when strictly cheaper than the two one after the other. The emergency stop abandons the
+// weighing (the plannings are cancelled): the stop is never delayed by it, and nothing merges.
+std::string MissionRun::merge_with(const QueuedRequest& q, Following& f) {
+  package::Understood next;
+  try {
+    next = package::understand(m_.requests, q.request, m_.slot_values, m_.home_values);
+  } catch (const InputError&) {
+    return "";  // read when it was queued: it stays in the queue, to be refused when its turn comes
+  }
+  PlanningState now = next_state();
+  now.carried = unobserved(m_.pkg.binding, f.progress.facts());
+  Attempt rest = plan_from(now, goal_.goal, true);
+  if (m_.stop_requested || rest.solved.outcome != planner::SearchOutcome::PlanFound) return "";
+  // The state the rest of this request leads to, and the waiting goal from there.
+  planner::PlanProgress walk(m_.domain, rest.problem, rest.solved.plan);
+  for (std::size_t k = 0; k < rest.solved.plan.steps.size(); ++k) walk.apply(k);
+  pddl::Problem after = rest.problem;
+  after.init.clear();
+  for (const std::string& fact : walk.facts()) {
+    pddl::Atom atom;
+    if (package::atom_of(m_.domain, after, fact, atom)) after.init.push_back(std::move(atom));
+  }
+  planner::PlannerOptions popts;
+  popts.heuristic = m_.options.heuristic;
+  popts.limits.time_seconds = m_.options.planner_time_limit_s;
+  popts.limits.cancel = &m_.stop_requested;
+  planner::PlannerResult then;
+  try {
+    then = planner::solve(m_.domain, package::with_goal(m_.domain, std::move(after), next.goal), popts);
+  } catch (const InputError&) {
+    return "";
+  }
+  if (m_.stop_requested || then.outcome != planner::SearchOutcome::PlanFound) return "";
+  const std::string goal = both_goals(goal_.goal, next.goal);
+  Attempt both = plan_from(now, goal, true);
+  if (m_.stop_requested || both.solved.outcome != planner::SearchOutcome::PlanFound) return "";
+  const std::int64_t one_after_other = rest.solved.cost + then.cost;
+  if (both.solved.cost >= one_after_other) return "";
+  if (!queue_->take(q.id)) return "";  // cancelled meanwhile
+  goal_.goal = goal;
+  goal_text_ += " and " + q.request;
+  report_.goal_pddl = goal;
+  merged_.push_back(q);
+  goal_changed_ = true;
+  std::string why = "a plan of " + std::to_string(both.solved.cost) + " s instead of " +
+                    std::to_string(rest.solved.cost) + " s and then " + std::to_string(then.cost) + " s";
+  observer_.merged(q, goal, why);
+  f.changed = "taking the waiting request \"" + (q.said.empty() ? q.request : q.said) + "\" on the same trip: " + why;
+  return f.changed;
+}
+
+void MissionRun::take_urgent(Following& f, exec::Executor& executor) {
+  if (request_.urgent) return;  // an urgent request is not set aside for another: that one waits
+  urgent_ = queue_->take_urgent();
+  if (!urgent_) return;
+  observer_.preempted(*urgent_);
+  mark_observed();
+  f.changed = "an urgent request: " + (urgent_->said.empty() ? urgent_->request : urgent_->said);
+  // As for a door that breaks the plan: the drive stops at once (robot.yaml's drive component
+  // and its stop command); an arm motion or a grasp finishes, and the next action is refused.
+  if (robot_->state().waypoint.empty()) {
+    stop_drive();
+    f.interrupted = f.changed;
+    executor.request_stop();
+    return;
+  }
+  if (f.broken.empty()) f.broken = f.changed;
+}
+
+MissionReport MissionRun::set_aside() {
+  const std::string said = urgent_->said.empty() ? urgent_->request : urgent_->said;
+  return_to_pose(true);  // the arm to the package's safe pose before the urgent plan
+  report_.outcome = MissionOutcome::GoalNotReached;
+  report_.cause = "set aside for an urgent request (" + said + "); it waits at the front of the queue";
+  tell("I am leaving this for now: " + said);
+  // Back at the front, the requests folded into it after it (the queue's order kept).
+  for (auto it = merged_.rbegin(); it != merged_.rend(); ++it) queue_->put_front(*it);
+  merged_.clear();
+  queue_->put_front(request_);
+  return finish();
 }
 
 // The goal is checked in the world, not in the plan.
@@ -699,9 +861,9 @@ void MissionRun::stop_drive() {
 
 // The arm stopped between poses: back to a pose the planner knows first (robot.yaml's
 // return_to_pose: SAM's transport pose).
-void MissionRun::return_to_pose() {
+void MissionRun::return_to_pose(bool always) {
   const robot::RobotDescription::FixedCommand& back = m_.robot.return_to_pose;
-  if (back.component.empty() || !robot_->state().arm_position.empty()) return;
+  if (back.component.empty() || (!always && !robot_->state().arm_position.empty())) return;
   robot::Fields fields;
   for (const auto& [k, v] : back.fields) fields.emplace(k, v);
   std::size_t from = robot_->events().size();
@@ -711,7 +873,7 @@ void MissionRun::return_to_pose() {
       if (robot_->events()[i].event.request_id == id) return true;
     return false;
   };
-  for (int i = 0; i < 100000 && !answered(); ++i) {
+  for (int i = 0; i < 100000 && !answered() && !m_.stop_requested; ++i) {
     offset_ += m_.options.tick_period;
     robot_->advance(offset_);
   }

@@ -33,7 +33,7 @@ enum class AttemptEnd {
 
 class MissionRun {
  public:
-  MissionRun(Mission::Impl& mission, std::string_view goal, MissionObserver& observer);
+  MissionRun(Mission::Impl& mission, std::string_view goal, MissionObserver& observer, int id = 0);
   MissionRun(const MissionRun&) = delete;
   MissionRun& operator=(const MissionRun&) = delete;
   MissionReport run();
@@ -59,7 +59,24 @@ class MissionRun {
   };
   struct Following;  // the plan as it is carried out (execute's)
 
-  Attempt plan_from(const PlanningState& st) const;
+  // One request, from its first plan to its report (the loop of docs/supervisor.md).
+  MissionReport serve();
+  // The next request of the run starts (its goal read, a new report); false when it cannot be
+  // read (its report, refused, has gone to the observers).
+  bool begin_next(const QueuedRequest& next);
+  Attempt plan_from(const PlanningState& st) const { return plan_from(st, goal_.goal); }
+  // `weighing`: a plan only weighed (a merge), abandoned as soon as the emergency stop is pressed.
+  Attempt plan_from(const PlanningState& st, const std::string& goal, bool weighing = false) const;
+  // A waiting request folded into the running goal when the plan of both from here costs less
+  // than the rest of this one and then the other's plan from where it ends; returns then the
+  // reason to refuse the rest, else "". Each waiting request is weighed once, between actions.
+  std::string merge_with(const QueuedRequest& q, Following& f);
+  // An urgent request waits: the running one is set aside (the drive stopped at once, another
+  // action let finish and the next refused).
+  void take_urgent(Following& f, exec::Executor& executor);
+  // The request set aside for an urgent one: the arm to its safe pose, the report, the request
+  // back at the front of the queue.
+  MissionReport set_aside();
   PlanningState next_state() const;
   // The facts the binding gives for a state (as "(pred obj ...)").
   std::set<std::string> bound_facts(const PlanningState& st) const;
@@ -79,7 +96,8 @@ class MissionRun {
   std::optional<std::string> lesson(AttemptEnd end, const Execution& x);
   bool replan_limit_reached(const std::string& reason);
   void start_replan(int attempt, const std::string& reason);  // the report's next Replan
-  void return_to_pose();
+  // The arm to robot.yaml's return_to_pose: when it stopped between poses, or `always`.
+  void return_to_pose(bool always = false);
   void stop_drive();
   struct Explanation {
     std::string text;  // "the kitchen door is closed and I cannot open it"; "" when none is found
@@ -117,6 +135,15 @@ class MissionRun {
   std::vector<std::string> carried_;
   std::vector<std::string> unmet_;  // the goal literals that did not hold at the end of the last attempt
   std::vector<std::string> unshown_;  // messages for a display that had died
+
+  // Requests while busy (MissionOptions::queue).
+  RequestQueue* queue_ = nullptr;
+  QueuedRequest request_;                // the running one
+  std::optional<QueuedRequest> urgent_;  // taken from the queue: it sets the running one aside
+  std::vector<QueuedRequest> merged_;    // folded into the running one
+  int weighed_ = 0;                      // the last queued id weighed for a merge
+  bool goal_changed_ = false;            // the last attempt ended for a merge: no replan counted
+  int plans_run_ = 0;                    // plans executed in this run (each its own trace file)
 };
 
 }  // namespace midas::supervisor

@@ -37,6 +37,16 @@ class ToldInWords : public MissionObserver {
     next_.world_changed(robot, time);
   }
   void finished(const MissionReport& report) override;
+  void accepted(std::string_view said) override { next_.accepted(said); }
+  // A new request of the run: its first plan is not a replan of the last one's.
+  void next_request(const QueuedRequest& request) override {
+    planned_ = false;
+    next_.next_request(request);
+  }
+  void merged(const QueuedRequest& request, std::string_view goal_pddl, std::string_view why) override {
+    next_.merged(request, goal_pddl, why);
+  }
+  void preempted(const QueuedRequest& urgent) override { next_.preempted(urgent); }
 
  private:
   // The plan with a person's sentence for each step the package's words leave out: its

@@ -16,7 +16,7 @@ target_compile_options(serve_double PRIVATE ${MIDAS_WARNINGS})
 target_link_libraries(serve_double PRIVATE server_mission_double)
 
 midas_add_test(server_tests
-  SOURCES api_test.cpp views_test.cpp request_guard_test.cpp hostile_test.cpp live_view_test.cpp
+  SOURCES api_test.cpp views_test.cpp request_guard_test.cpp hostile_test.cpp live_view_test.cpp queue_test.cpp
   DEPS server_mission_double nlohmann_json::nlohmann_json ${HTTPLIB_LINK_LIBRARIES} Boost::headers)
 target_compile_options(server_tests PRIVATE ${HTTPLIB_CFLAGS_OTHER})
 add_dependencies(server_tests serve_double)

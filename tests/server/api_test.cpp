@@ -362,8 +362,10 @@ TEST(ServerApi, AMissionRunsToTheGoalAndEveryViewFollows) {
   EXPECT_EQ(trace["lines"].back()["kind"], "finished");
 }
 
-TEST(ServerApi, ASecondMissionWhileOneRunsIs409AndTheStopEndsTheFirst) {
-  Running s(5);  // slow enough to be still running
+TEST(ServerApi, ASecondMissionWhileOneRunsIs409WithoutAQueueAndTheStopEndsTheFirst) {
+  ServerOptions no_queue;
+  no_queue.queue_capacity = 0;  // queued otherwise: tests/server/queue_test.cpp
+  Running s(5, no_queue);  // slow enough to be still running
   auto c = s.client();
   ASSERT_EQ(submit(c, "bring migralgine to the person")->status, 202);
   auto r = submit(c, "bring water to the person");

@@ -1,3 +1,3 @@
 midas_add_test(supervisor_test
-  SOURCES mission_test.cpp replan_test.cpp person_words_test.cpp
+  SOURCES mission_test.cpp replan_test.cpp person_words_test.cpp queue_test.cpp
   DEPS midas::supervisor)
