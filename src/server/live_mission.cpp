@@ -179,6 +179,7 @@ void LiveMission::queue_changed(const std::vector<supervisor::QueuedRequest>& wa
     requests.push_back({{"id", r.id}, {"goal", r.request}, {"said", r.said}, {"urgent", r.urgent}, {"position", i + 1}});
   }
   std::lock_guard lock(mutex_);
+  if (queue_["held"] == held && queue_["requests"] == requests) return;  // no change (the first look)
   queue_["held"] = held;
   queue_["requests"] = std::move(requests);
   push_event_locked("queue", queue_);

@@ -101,4 +101,44 @@ TEST_F(RunCli, AReplanThatFindsNoPlanIsToldWithWhyTheMissionEnds) {
   EXPECT_FALSE(contains(quiet.out, "replanning")) << quiet.out;
 }
 
+// --requests: the page's queue on the command line (docs/commands.md).
+TEST_F(RunCli, ARequestsFileIsAQueueWithTheSameMergeRules) {
+  CliResult r = midas("run examples/sam --requests " +
+                      file("requests.txt", "# while it fetches the tablets\nbring migralgine to me\n\nput glass on table\n"
+                                           "bring book to me\n"));
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_TRUE(contains(r.out, "request 2 taken on the same trip: a plan of ")) << r.out;
+  EXPECT_TRUE(contains(r.out, "next request 3: bring book to me")) << r.out;
+  EXPECT_TRUE(contains(r.out, "goal reached: (position book pt5)")) << r.out;
+}
+
+TEST_F(RunCli, RequestsFromStdinAndAnUrgentOneAtItsTime) {
+  CliResult r = midas("run examples/sam --goal 'bring migralgine to me' --requests - < " +
+                      file("urgent.txt", "@50 stop and come to me\n"));
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_TRUE(contains(r.out, "urgent request 2 given: stop and come to me")) << r.out;
+  EXPECT_TRUE(contains(r.out, "cause: set aside for an urgent request")) << r.out;
+  EXPECT_TRUE(contains(r.out, "next request 1: bring migralgine to me")) << r.out;
+  EXPECT_TRUE(contains(r.out, "goal reached: (position migralgine pt5)")) << r.out;
+}
+
+TEST_F(RunCli, ABadRequestsFileIsRefusedAtItsLineBeforeTheRobotMoves) {
+  std::string path = file("bad.txt", "bring migralgine to me\nbring unicorn to me\n");
+  CliResult r = midas("run examples/sam --requests " + path);
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_TRUE(contains(r.err, path + ":2:1")) << r.err;
+  EXPECT_TRUE(contains(r.err, "unicorn")) << r.err;
+  EXPECT_FALSE(contains(r.out, "plan:")) << "nothing planned";
+  CliResult time = midas("run examples/sam --requests " + file("time.txt", "@soon bring book to me\n"));
+  EXPECT_EQ(time.status, 2);
+  EXPECT_TRUE(contains(time.err, "time.txt:1:2")) << time.err;
+  EXPECT_TRUE(contains(time.err, "expected @SECONDS")) << time.err;
+  CliResult none = midas("run examples/sam");
+  EXPECT_EQ(none.status, 2);
+  EXPECT_TRUE(contains(none.err, "give a goal (--goal) or a requests file")) << none.err;
+  CliResult empty = midas("run examples/sam --requests " + file("empty.txt", "# nothing\n"));
+  EXPECT_EQ(empty.status, 2);
+  EXPECT_TRUE(contains(empty.err, "no request in the requests file")) << empty.err;
+}
+
 }  // namespace

@@ -16,7 +16,9 @@ TEST(PackageCheck, SamsPackageIsSound) {
   package::RobotPackage p = package::load_robot_package(midas::testing::kSamDir);
   EXPECT_EQ(text_of(package::check_robot_package(p)), "");
   EXPECT_EQ(p.robot.name, "sam");
-  EXPECT_EQ(p.requests.requests.size(), 3u);
+  ASSERT_EQ(p.requests.requests.size(), 4u);
+  EXPECT_FALSE(p.requests.requests[0].urgent);
+  EXPECT_TRUE(p.requests.requests[3].urgent) << "come: stop and come to me";
 }
 
 TEST(PackageCheck, EveryProblemOfEveryFileAtItsPlace) {

@@ -60,8 +60,8 @@ TEST(Requests, ErrorsNameTheFieldAndTheKnownNames) {
   EXPECT_EQ(error("put the book on the sofa"), "goal:1:21: error: I do not know 'sofa'. I know table, counter and shelf.");
   EXPECT_EQ(error("make coffee"),
             "goal:1:1: error: I cannot do 'make coffee'. I can: 'Bring it to me (to where I sit, put down beside me)', "
-            "'Hand it to me (held out for me to take from its hand)' or 'Put it on table, counter or shelf'. Say, for "
-            "example, 'bring migralgine to the person'.");
+            "'Hand it to me (held out for me to take from its hand)', 'Put it on table, counter or shelf' or 'Stop and "
+            "come to me'. Say, for example, 'bring migralgine to the person'.");
   EXPECT_EQ(goal("bring migralgine"), "(position migralgine pt5)");
   EXPECT_EQ(error("bring migralgine to the attic"), "goal:1:25: error: I do not know 'attic'. I know table, counter and shelf.");
   EXPECT_EQ(error("   "), "goal:1:1: error: the request is empty: say what to do, e.g. 'bring migralgine to the person'");
@@ -90,11 +90,12 @@ TEST(Requests, SaidBackInThePersonsWords) {
 
 TEST(Requests, ExamplesTakeEachObjectOfEachSlot) {
   std::vector<std::string> all = example_requests(sam_requests(), sam_values(), kHome);
-  ASSERT_EQ(all.size(), 3u + 3u + 9u);
+  ASSERT_EQ(all.size(), 3u + 3u + 9u + 1u);  // bring, hand, put, and the urgent come (no slot)
+  EXPECT_EQ(all.back(), "stop and come to me");
   EXPECT_EQ(all.front(), "bring migralgine to the person");
   EXPECT_EQ(all[3], "hand migralgine to the person");
   EXPECT_EQ(all[6], "put migralgine on table");
-  EXPECT_EQ(all.back(), "put book on shelf");
+  EXPECT_EQ(all[all.size() - 2], "put book on shelf");
   // Each example reads back as the request it stands for.
   for (const std::string& r : all) EXPECT_EQ(error(r), "(no error)") << r;
   // The filter drops those whose goal it rejects (one that holds already).
@@ -111,6 +112,19 @@ std::string file_error(const std::string& text) {
     return e.what();
   }
   return "(no error)";
+}
+
+// `urgent: true` marks a request that preempts the running one (docs/robot-package.md); anything
+// but a boolean is refused at its place.
+TEST(Requests, UrgentIsReadAndABadValueIsRefusedAtItsPlace) {
+  const std::string head = "slots:\n  item: item\nrequests:\n  - name: come\n    phrases: [come here]\n    goal: (clamp-open)\n";
+  Requests r = read_requests(head + "    urgent: true\n", "requests.yaml");
+  ASSERT_EQ(r.requests.size(), 1u);
+  EXPECT_TRUE(r.requests[0].urgent);
+  EXPECT_FALSE(read_requests(head, "requests.yaml").requests[0].urgent) << "not urgent unless said";
+  std::string e = file_error(head + "    urgent: maybe\n");
+  EXPECT_NE(e.find("requests.yaml:7:13"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected true or false"), std::string::npos) << e;
 }
 
 TEST(Requests, TheFileSaysWhereItIsWrong) {
