@@ -23,6 +23,7 @@ const view = {
   mission: 0,
   phase: "idle",
   lastEvent: 0,     // the id of the last event the stream delivered
+  queued: null,     // the id of the request this page gave while the robot was busy, while it waits
   choice: { item: null, goal: null },
 };
 
@@ -171,6 +172,7 @@ async function submitGoal(request) {
       ? "Urgent: the robot leaves what it is doing for this: " + what + "."
       : "The robot is busy: your request waits (number " + r.body.position + " in the queue): " + what + ".";
     $("queued-note").hidden = false;
+    view.queued = r.body.request;
   }
   if (r.status === 202) return true;
   error.textContent = (r.body && r.body.error) ||
@@ -238,6 +240,11 @@ function renderQueue(q) {
     cancel.addEventListener("click", () => cancelRequest(r.id));
     li.append(cancel);
     list.append(li);
+  }
+  // The note on where the person's request waits goes once it waits no more (started, cancelled).
+  if (view.queued && !q.requests.some((r) => r.id === view.queued)) {
+    view.queued = null;
+    $("queued-note").hidden = true;
   }
   $("queue").hidden = q.requests.length === 0;
   $("queue-held").hidden = !q.held || q.requests.length === 0;

@@ -153,6 +153,11 @@ async function main() {
     ["header over 8 KiB", req("GET", "/", host, { "X-Big": "x".repeat(20000) }), 431],
     ["garbage request line", "GARBAGE\r\n\r\n", 400],
     ["method DELETE", req("DELETE", "/api/missions", host), 405],
+    ["DELETE a queued request from another site's page", req("DELETE", "/api/queue/1", host,
+      { Origin: "http://evil.example" }), 403],
+    ["DELETE a request of no number", req("DELETE", "/api/queue/..%2f..%2fetc", host), 400],
+    ["DELETE a request that waits nowhere", req("DELETE", "/api/queue/999999999", host), 404],
+    ["PUT on the queue", req("PUT", "/api/queue/1", host), 405],
     ["live view without upgrade", req("GET", "/api/live", host), 426]]) {
     const r = await raw(port, bytes);
     row(name, want, r.status, r.status === want);

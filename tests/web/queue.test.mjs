@@ -37,6 +37,7 @@ test("a request given while busy waits, is cancelled, and after a stop waits for
     // Cancelled with its button: gone from the page and from the server.
     await page.click("#queue-list li button.cancel");
     await page.waitForSelector("#queue", { state: "hidden" });
+    await page.waitForSelector("#queued-note", { state: "hidden" });  // it waits no more
     const after = await page.evaluate(async () => (await (await fetch("/api/queue")).json()).requests.length);
     assert.equal(after, 0);
     // Given again, then the emergency stop: the robot stops, the request waits for the person.
