@@ -121,13 +121,21 @@ async function main() {
   const held = [];
   const rows = [];
   const GOAL = JSON.stringify({ goal: "bring migralgine to the person" });
-  const measure = async (label) => {
+  // `queued`: requests given while the robot drives, just before the stop (the queue of issue
+  // 19.3; alternately one to take on the same trip, weighed at the next action's start, and one
+  // that waits); cancelled after the run, as the stop leaves them held.
+  const measure = async (label, queued = 0) => {
     const ack = [], halt = [];
     for (let k = 0; k < runs; ++k) {
       const driving = next((m) => m.type === "state" && m.data.state.startsWith("move-mobile-base"));
       const r = await request(port, "POST", "/api/missions", GOAL);
       if (r.status !== 202) throw new Error("goal refused: " + r.status + " " + r.body);
       await driving;
+      for (let i = 0; i < queued; ++i) {
+        const goal = JSON.stringify({ goal: i % 2 ? "bring book to the person" : "put glass on table" });
+        const q = await request(port, "POST", "/api/missions", goal);
+        if (q.status !== 202) throw new Error("request not queued: " + q.status + " " + q.body);
+      }
       await sleep(100);  // into the drive
       const halted = next((m) => m.type === "state" && m.data.state === "PlanFailed");
       const t0 = performance.now();
@@ -141,6 +149,8 @@ async function main() {
         if (st.phase === "finished") break;
         await sleep(20);
       }
+      const waiting = JSON.parse((await request(port, "GET", "/api/queue")).body).requests;
+      for (const w of waiting) await request(port, "DELETE", "/api/queue/" + w.id);
       ack.push(t1 - t0);
       halt.push(t2 - t0);
     }
@@ -158,6 +168,7 @@ async function main() {
   };
   try {
     await measure("0 other views");
+    await measure("0 other views, 8 requests waiting", 8);
     await openViews(6);
     await measure("6 other views");
     await openViews(20);
