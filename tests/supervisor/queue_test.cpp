@@ -224,6 +224,32 @@ TEST(QueuedMission, AnUrgentRequestStopsTheDriveAndTheSetAsideRequestComesBack) 
   EXPECT_LT(w.reports[0].distance_driven_m, w.reports[1].distance_driven_m);
 }
 
+// The same during an arm motion (the gripper brought in front of the tablets): the motion is let
+// finish, the next action is refused, the arm goes to the transport pose, and then the robot comes.
+TEST(QueuedMission, AnUrgentRequestDuringAnArmMotionLetsItFinishAndRefusesTheNext) {
+  auto q = std::make_shared<RequestQueue>(4);
+  Mission m(kSam, with_queue(q));
+  Watch w;
+  bool given = false;
+  w.at_tick = [&](double t) {
+    if (!given && t >= 20) {  // 18.7 s to 22.0 s: arm-position-in-front-of-object's arm stage
+      given = true;
+      queue_request(m, *q, "stop and come to me");
+    }
+  };
+  MissionReport last = m.run("bring migralgine to me", w, q->next_id());
+  ASSERT_EQ(w.preempts.size(), 1u);
+  ASSERT_GE(w.reports.size(), 2u);
+  EXPECT_TRUE(contains(w.reports[0].cause, "set aside for an urgent request")) << w.reports[0].cause;
+  EXPECT_EQ(w.reports[0].failed_state, "open-clamp") << "the arm motion ran to its end; the next action was refused";
+  EXPECT_LT(w.reports[0].distance_driven_m, 2.0) << "it had not left the kitchen";
+  EXPECT_EQ(w.reports[1].outcome, MissionOutcome::GoalReached) << w.reports[1].cause;
+  EXPECT_TRUE(has(w.reports[1].final_facts, "(mobile-base pt5 abm)"));
+  EXPECT_TRUE(has(w.reports[1].final_facts, "(arm-pose ptrt rotrt)")) << "the arm in the transport pose";
+  EXPECT_EQ(last.outcome, MissionOutcome::GoalReached) << last.cause;
+  EXPECT_TRUE(has(last.final_facts, "(position migralgine pt5)"));
+}
+
 // An emergency stop while requests wait: the mission stops at once, nothing starts after it, and
 // the waiting request is kept, held, for the person to decide.
 TEST(QueuedMission, AStopWhileRequestsWaitStopsAndHoldsTheQueue) {
