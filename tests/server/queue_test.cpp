@@ -190,6 +190,8 @@ TEST(ServerQueue, AStopHoldsTheQueueUntilThePersonGoesOn) {
   ASSERT_EQ(go->status, 200) << go->body;
   EXPECT_EQ(body_of(go)["started"], queued);
   wait_status(c, [&](const json& s) { return s["request"] == queued; });
+  // The page's mission begins before the run does: wait for the run itself, bounded.
+  for (int i = 0; i < 500 && s.mission.runs() < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_EQ(s.mission.runs(), 2);
   c.Post("/api/stop", "", "application/json");
 }
