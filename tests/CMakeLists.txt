@@ -9,7 +9,9 @@ function(midas_add_test name)
   target_compile_definitions(${name} PRIVATE
     MIDAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MIDAS_BINARY="$<TARGET_FILE:midas>")
   add_dependencies(${name} midas)
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  # Route files (world/route_cache.hpp) in the build tree, not in the user's ~/.cache.
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "MIDAS_ROUTE_CACHE=${CMAKE_BINARY_DIR}/route-cache")
 endfunction()
 
 file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -5,6 +5,9 @@
 // fresh child process (fork), so that nothing is warm but the program's code; the child reports
 // when each stage ended, in wall-clock and CPU time since its start. Target: under 10 ms whole.
 //
+// Each request is timed twice: with the waypoints' routes planned in the process, and with them
+// read from the route file a first run wrote (MIDAS_ROUTE_CACHE, world/route_cache.hpp).
+//
 //   build/bench/supervisor/bench_first_motion [RUNS] [PACKAGE_DIR]   (default 15, examples/sam)
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -106,24 +110,36 @@ int main(int argc, char** argv) {
     requests = m.suggested_goals();
   }
   if (requests.size() > 4) requests.resize(4);
-  std::printf("Goal to first motion, %s, %d fresh processes per request (median ms since the process began)\n\n",
+  // The routes between the waypoints planned in each process (no route file, as at a home's first
+  // run), then read from a route file (world/route_cache.hpp) that the first sample writes.
+  char cache[] = "/tmp/midas-first-motion-XXXXXX";
+  if (!::mkdtemp(cache)) return 1;
+  struct Kind {
+    const char* name;
+    const char* env;
+  } kinds[] = {{"routes planned", "off"}, {"routes read", cache}};
+  std::printf("Goal to first motion, %s, %d fresh processes per request and kind (median ms since the process began)\n\n",
               dir.c_str(), runs);
-  std::printf("| request | stage | wall | CPU |\n|---|---|---:|---:|\n");
+  std::printf("| request | routes | stage | wall | CPU |\n|---|---|---|---:|---:|\n");
   for (const std::string& r : requests) {
-    std::vector<double> wall[kStages], cpu[kStages];
-    int failed = 0;
-    for (int i = 0; i < runs; ++i) {
-      Sample s{};
-      if (!sample(dir, r, s)) {
-        ++failed;
-        continue;
+    for (const Kind& kind : kinds) {
+      ::setenv("MIDAS_ROUTE_CACHE", kind.env, 1);
+      std::vector<double> wall[kStages], cpu[kStages];
+      int failed = 0;
+      for (int i = 0; i < runs; ++i) {
+        Sample s{};
+        if (!sample(dir, r, s)) {
+          ++failed;
+          continue;
+        }
+        for (int k = 0; k < kStages; ++k) wall[k].push_back(s.wall[k]), cpu[k].push_back(s.cpu[k]);
       }
-      for (int k = 0; k < kStages; ++k) wall[k].push_back(s.wall[k]), cpu[k].push_back(s.cpu[k]);
+      for (int k = 0; k < kStages; ++k)
+        std::printf("| %s | %s | %s | %.2f | %.2f |\n", k == 0 && &kind == kinds ? r.c_str() : "",
+                    k == 0 ? kind.name : "", kStageNames[k], median(wall[k]), median(cpu[k]));
+      if (failed) std::printf("| | | (%d of %d runs reached no first motion) | | |\n", failed, runs);
     }
-    for (int k = 0; k < kStages; ++k)
-      std::printf("| %s | %s | %.2f | %.2f |\n", k == 0 ? r.c_str() : "", kStageNames[k], median(wall[k]),
-                  median(cpu[k]));
-    if (failed) std::printf("| | (%d of %d runs reached no first motion) | | |\n", failed, runs);
   }
+  std::filesystem::remove_all(cache);
   return 0;
 }

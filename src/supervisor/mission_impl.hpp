@@ -19,6 +19,7 @@
 #include "world/connectivity.hpp"
 #include "world/home_graph.hpp"
 #include "world/route.hpp"
+#include "world/route_cache.hpp"
 #include "world/world_model.hpp"
 
 namespace midas::supervisor {
@@ -50,9 +51,12 @@ struct Mission::Impl {
   std::unique_ptr<world::RoutePlanner> routes;
   // The connectivity routes every pair of waypoints (36 A* searches in examples/sam, most of the
   // constructor's time before): it is left to the first run that plans, so that a Mission built to
-  // show the world, list goals or refuse a goal does not pay for it.
+  // show the world, list goals or refuse a goal does not pay for it, and kept between processes
+  // (world/route_cache.hpp, MIDAS_ROUTE_CACHE) since it changes only with the home's geometry.
   const world::Connectivity& connectivity() {
-    std::call_once(connected_, [this] { connectivity_ = world::connect_waypoints(world, *routes, std::set<std::string>{}); });
+    std::call_once(connected_, [this] {
+      connectivity_ = world::RouteCache::from_environment().connect(world, *routes, std::set<std::string>{});
+    });
     return connectivity_;
   }
   // The home graph (world::HomeGraph) with those routes, built with them: each plan writes the

@@ -9,7 +9,7 @@ install(TARGETS midas_rdf_shims EXPORT midasTargets ARCHIVE DESTINATION ${CMAKE_
 
 midas_add_library(world
   SOURCES world_model.cpp occupancy_map.cpp route.cpp world_file.cpp connectivity.cpp render.cpp
-          home_graph.cpp binding.cpp
+          home_graph.cpp binding.cpp route_cache.cpp
   DEPS midas::common midas::pddl
-  PRIVATE_DEPS ${MIDAS_PNG} ${REDLAND_ARCHIVES} midas_rdf_shims)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json ${MIDAS_PNG} ${REDLAND_ARCHIVES} midas_rdf_shims)
 target_include_directories(midas_world PRIVATE ${PNG_INCLUDE_DIRS} ${REDLAND_INCLUDE_DIRS})

@@ -6,3 +6,4 @@ midas_add_test(world_cli_test SOURCES cli_test.cpp DEPS midas::common)
 # The home graph and the binding, read with midas's PDDL parser.
 midas_add_test(world_binding_test SOURCES binding_test.cpp DEPS midas::world midas::pddl)
 midas_add_test(world_home_graph_test SOURCES home_graph_test.cpp DEPS midas::world midas::pddl)
+midas_add_test(world_route_cache_test SOURCES route_cache_test.cpp DEPS midas::world)
