@@ -25,6 +25,7 @@
 
 #include "exec/handler.hpp"
 #include "plan/plan.hpp"
+#include "planner/heuristic.hpp"
 #include "robot/robot_link.hpp"
 #include "scenario/scenario.hpp"
 #include "supervisor/request_queue.hpp"
@@ -40,7 +41,7 @@ namespace midas::supervisor {
 using Duration = exec::Duration;
 
 struct MissionOptions {
-  std::string heuristic = "lmcut";
+  std::string heuristic = planner::kDefaultHeuristic;  // a name of planner::heuristics()
   double planner_time_limit_s = 30;  // per planning
   bool realtime = false;             // wall-clock speed instead of the simulated clock
   double time_scale = 1;             // with realtime: simulated seconds per wall-clock second (midas serve --speed)
