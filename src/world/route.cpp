@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <functional>
 
 #include "world/occupancy_map.hpp"
@@ -213,29 +214,42 @@ std::string blocked_reason(const World& w, bool obstacle, int zone, InDoor in_do
 
 }  // namespace
 
-RoutePlanner::RoutePlanner(const World& world) {
-  auto impl = std::make_shared<Impl>();
-  impl->world = &world;
-  const OccupancyGrid& map = world.map;
-  impl->width = map.width;
-  impl->height = map.height;
-  std::size_t n = static_cast<std::size_t>(map.width) * map.height;
-  if (map.occupied.size() == n && n > 0) {
-    impl->base = inflate(map, world.robot.radius_m / map.resolution_m);
-  } else {
-    impl->base.assign(n, kObstacle);
-  }
-  impl->forbidden_zone.assign(n, -1);
-  for (std::size_t z = 0; z < world.forbidden.size(); ++z)
-    for (std::size_t i : cells_inside(map, world.forbidden[z].area)) {
-      if (impl->base[i] == kFree) impl->base[i] = kForbidden;
-      if (impl->forbidden_zone[i] < 0) impl->forbidden_zone[i] = static_cast<int>(z);
+// The grid behind the planner and when it was built (copies of a planner share both).
+struct RoutePlanner::Lazy {
+  const World* world = nullptr;
+  std::once_flag built;
+  std::shared_ptr<const Impl> impl;
+};
+
+RoutePlanner::RoutePlanner(const World& world) : lazy_(std::make_shared<Lazy>()) { lazy_->world = &world; }
+
+const RoutePlanner::Impl& RoutePlanner::impl() const {
+  std::call_once(lazy_->built, [this] {
+    const World& world = *lazy_->world;
+    auto impl = std::make_shared<Impl>();
+    impl->world = &world;
+    const OccupancyGrid& map = world.map;
+    impl->width = map.width;
+    impl->height = map.height;
+    std::size_t n = static_cast<std::size_t>(map.width) * map.height;
+    if (map.occupied.size() == n && n > 0) {
+      impl->base = inflate(map, world.robot.radius_m / map.resolution_m);
+    } else {
+      impl->base.assign(n, kObstacle);
     }
-  for (const Door& d : world.doors) impl->door_cells.push_back(cells_inside(map, d.area));
-  impl->blocked.resize(n);
-  for (std::size_t i = 0; i < n; ++i) impl->blocked[i] = impl->base[i] != kFree;
-  impl->build_regions();
-  impl_ = std::move(impl);
+    impl->forbidden_zone.assign(n, -1);
+    for (std::size_t z = 0; z < world.forbidden.size(); ++z)
+      for (std::size_t i : cells_inside(map, world.forbidden[z].area)) {
+        if (impl->base[i] == kFree) impl->base[i] = kForbidden;
+        if (impl->forbidden_zone[i] < 0) impl->forbidden_zone[i] = static_cast<int>(z);
+      }
+    for (const Door& d : world.doors) impl->door_cells.push_back(cells_inside(map, d.area));
+    impl->blocked.resize(n);
+    for (std::size_t i = 0; i < n; ++i) impl->blocked[i] = impl->base[i] != kFree;
+    impl->build_regions();
+    lazy_->impl = std::move(impl);
+  });
+  return *lazy_->impl;
 }
 
 void RoutePlanner::Impl::build_regions() {
@@ -340,27 +354,29 @@ bool RoutePlanner::Impl::may_connect(std::size_t s, std::size_t g, const std::se
 
 std::set<std::string> RoutePlanner::closed_doors() const {
   std::set<std::string> out;
-  for (const Door& d : impl_->world->doors)
+  for (const Door& d : lazy_->world->doors)  // the world file's: no grid needed
     if (!d.open) out.insert(d.name);
   return out;
 }
 
 std::vector<std::uint8_t> RoutePlanner::blocked_grid(const std::set<std::string>& closed) const {
-  std::vector<std::uint8_t> g = impl_->blocked;
-  const auto& doors = impl_->world->doors;
+  const Impl& inflated = impl();
+  std::vector<std::uint8_t> g = inflated.blocked;
+  const auto& doors = inflated.world->doors;
   for (std::size_t d = 0; d < doors.size(); ++d)
     if (closed.count(doors[d].name))
-      for (std::size_t i : impl_->door_cells[d]) g[i] = 1;
+      for (std::size_t i : inflated.door_cells[d]) g[i] = 1;
   return g;
 }
 
 std::string RoutePlanner::why_blocked(Point2 p, const std::set<std::string>& closed) const {
-  const World& w = *impl_->world;
+  const Impl& inflated = impl();
+  const World& w = *inflated.world;
   auto cell = cell_at(w.map, p);
-  if (!cell || impl_->base.empty()) return "outside the map";
-  std::size_t i = static_cast<std::size_t>(cell->row) * impl_->width + cell->col;
-  const auto& doors = impl_->door_cells;
-  return blocked_reason(w, impl_->base[i] == kObstacle, impl_->forbidden_zone[i],
+  if (!cell || inflated.base.empty()) return "outside the map";
+  std::size_t i = static_cast<std::size_t>(cell->row) * inflated.width + cell->col;
+  const auto& doors = inflated.door_cells;
+  return blocked_reason(w, inflated.base[i] == kObstacle, inflated.forbidden_zone[i],
                         [&](std::size_t d) { return std::binary_search(doors[d].begin(), doors[d].end(), i); }, closed);
 }
 
@@ -389,11 +405,12 @@ std::optional<Route> RoutePlanner::route(Point2 from, Point2 to, const std::set<
 
 std::vector<std::optional<Route>> RoutePlanner::routes(Point2 from, const std::vector<Point2>& to,
                                                        const std::set<std::string>& closed) const {
+  const Impl& inflated = impl();
   std::vector<std::optional<Route>> out(to.size());
-  const OccupancyGrid& map = impl_->world->map;
+  const OccupancyGrid& map = inflated.world->map;
   auto start = cell_at(map, from);
-  if (!start || impl_->base.empty()) return out;
-  const int w = impl_->width, h = impl_->height;
+  if (!start || inflated.base.empty()) return out;
+  const int w = inflated.width, h = inflated.height;
   const std::vector<std::uint8_t> grid = blocked_grid(closed);
   auto index = [w](int c, int r) { return static_cast<std::size_t>(r) * w + c; };
   const std::size_t s = index(start->col, start->row);
@@ -403,7 +420,7 @@ std::vector<std::optional<Route>> RoutePlanner::routes(Point2 from, const std::v
     auto goal = cell_at(map, to[t]);
     if (!goal) continue;
     const std::size_t g = index(goal->col, goal->row);
-    if (grid[g] || !impl_->may_connect(s, g, closed)) continue;  // apart: no need to search every cell
+    if (grid[g] || !inflated.may_connect(s, g, closed)) continue;  // apart: no need to search every cell
     // The octile distance is admissible and consistent for the grid's steps.
     constexpr double kDiag = 1.4142135623730951;
     auto octile = [&](std::size_t i) {
@@ -424,12 +441,13 @@ Approach RoutePlanner::approach(Point2 from, Point2 target, double within, const
     out.route = Route{{from}, 0.0};
     return out;
   }
-  const OccupancyGrid& map = impl_->world->map;
-  const int w = impl_->width, h = impl_->height;
+  const Impl& inflated = impl();
+  const OccupancyGrid& map = inflated.world->map;
+  const int w = inflated.width, h = inflated.height;
   const std::vector<std::uint8_t> blocked = blocked_grid(closed);
   auto index = [w](int c, int r) { return static_cast<std::size_t>(r) * w + c; };
   auto start = cell_at(map, from);
-  if (start && !impl_->base.empty() && !blocked[index(start->col, start->row)]) {
+  if (start && !inflated.base.empty() && !blocked[index(start->col, start->row)]) {
     // Towards the disc of radius `within` round the target: the distance to the disc is
     // admissible and consistent (it shrinks by at most the length of a step).
     const double res = map.resolution_m;
@@ -449,29 +467,29 @@ Approach RoutePlanner::approach(Point2 from, Point2 target, double within, const
     }
   }
   // No way into the disc: what stands between the nearest place and the target, first.
-  const World& world = *impl_->world;
+  const World& world = *inflated.world;
   double step = map.resolution_m / 2;
   for (double t = 0; t <= out.closest_m; t += step) {
     Point2 p{out.closest.x + (target.x - out.closest.x) * t / out.closest_m,
              out.closest.y + (target.y - out.closest.y) * t / out.closest_m};
     auto cell = cell_at(map, p);
-    if (!cell || impl_->base.empty()) {
+    if (!cell || inflated.base.empty()) {
       out.blocker = Approach::Blocker::Outside;
       return out;
     }
     std::size_t i = index(cell->col, cell->row);
-    if (impl_->base[i] == kObstacle) {
+    if (inflated.base[i] == kObstacle) {
       out.blocker = Approach::Blocker::Obstacle;
       return out;
     }
-    if (impl_->forbidden_zone[i] >= 0) {
+    if (inflated.forbidden_zone[i] >= 0) {
       out.blocker = Approach::Blocker::Forbidden;
-      out.blocker_name = world.forbidden[impl_->forbidden_zone[i]].name;
+      out.blocker_name = world.forbidden[inflated.forbidden_zone[i]].name;
       return out;
     }
     for (std::size_t d = 0; d < world.doors.size(); ++d)
       if (closed.count(world.doors[d].name) &&
-          std::binary_search(impl_->door_cells[d].begin(), impl_->door_cells[d].end(), i)) {
+          std::binary_search(inflated.door_cells[d].begin(), inflated.door_cells[d].end(), i)) {
         out.blocker = Approach::Blocker::Door;
         out.blocker_name = world.doors[d].name;
         return out;

@@ -5,7 +5,8 @@
 //
 // The search is A* on the 8-connected grid (octile distance; a diagonal step needs both cells
 // beside it free, so a route never cuts a corner). The inflated grid and each door's cells are
-// computed once in the constructor; route() copies the grid, blocks the closed doors and
+// computed once, by the first call that needs them (a robot whose first action is not a drive
+// starts without waiting for them); route() copies the grid, blocks the closed doors and
 // searches, so that a call costs about a millisecond on the example flat (routes() searches
 // from one start to many goals on buffers it keeps between them). route() is const and
 // keeps no state between calls: several threads may call it at once.
@@ -41,7 +42,7 @@ struct Approach {
 
 class RoutePlanner {
  public:
-  // Inflates the map once; `world` must outlive the planner.
+  // The map is inflated at the first call that needs it; `world` must outlive the planner.
   explicit RoutePlanner(const World& world);
 
   // The shortest collision-free route with the given doors closed (other doors open, whatever
@@ -78,7 +79,9 @@ class RoutePlanner {
 
  private:
   struct Impl;
-  std::shared_ptr<const Impl> impl_;
+  struct Lazy;
+  const Impl& impl() const;  // built once, whichever thread asks first
+  std::shared_ptr<Lazy> lazy_;
 };
 
 // RoutePlanner(world).why_blocked(p, closed_doors), without inflating the whole map: only the
