@@ -47,6 +47,13 @@ class Fingerprint {
   std::uint64_t hash_ = 14695981039346656037ull;
 };
 
+// The fingerprint as the file names and holds it: 16 hexadecimal digits.
+std::string hex(std::uint64_t fingerprint) {
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(fingerprint));
+  return out;
+}
+
 using nlohmann::json;
 
 json points_json(const std::vector<Point2>& line) {
@@ -123,9 +130,7 @@ json to_json(std::uint64_t fingerprint, const Connectivity& c) {
                      {"route", points_json(k.route)}, {"doors", k.doors}});
   json unreachable = json::array();
   for (const auto& [a, b] : c.unreachable) unreachable.push_back({a, b});
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fingerprint));
-  return {{"midas_routes", kVersion}, {"fingerprint", hex},       {"paths", paths},
+  return {{"midas_routes", kVersion}, {"fingerprint", hex(fingerprint)},       {"paths", paths},
           {"via", c.via},             {"unreachable", unreachable}, {"many_doors", c.many_doors}};
 }
 
@@ -160,9 +165,7 @@ RouteCache RouteCache::from_environment() {
 }
 
 std::string RouteCache::file_for(std::uint64_t fingerprint) const {
-  char name[40];
-  std::snprintf(name, sizeof name, "routes-%016llx.json", static_cast<unsigned long long>(fingerprint));
-  return dir_ + "/" + name;
+  return dir_ + "/routes-" + hex(fingerprint) + ".json";
 }
 
 std::optional<Connectivity> RouteCache::read(std::uint64_t fingerprint, const World& world) const {
@@ -175,9 +178,7 @@ std::optional<Connectivity> RouteCache::read(std::uint64_t fingerprint, const Wo
   std::stringstream text;
   text << in.rdbuf();
   json j = json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fingerprint));
-  if (!j.is_object() || j.value("midas_routes", json()) != kVersion || j.value("fingerprint", json()) != hex)
+  if (!j.is_object() || j.value("midas_routes", json()) != kVersion || j.value("fingerprint", json()) != hex(fingerprint))
     return std::nullopt;
   return from_json(j, world);
 }

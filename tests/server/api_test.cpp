@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mission_double.hpp"
+#include "running_server.hpp"
 #include "robot/sim_link.hpp"
 #include "server/server.hpp"
 
@@ -23,28 +24,9 @@ using midas::server::Server;
 using midas::server::ServerOptions;
 using midas::server::doubles::MissionDouble;
 
-struct Running {
-  explicit Running(double speed, ServerOptions options = {}) : mission(speed) {
-    options.host = "127.0.0.1";
-    options.port = 0;
-    server = std::make_unique<Server>(mission, options);
-    port = server->start();
-  }
-  httplib::Client client() const {
-    httplib::Client c("127.0.0.1", port);
-    c.set_read_timeout(30, 0);
-    return c;
-  }
-  MissionDouble mission;
-  std::unique_ptr<Server> server;
-  int port = 0;
-};
-
-json body_of(const httplib::Result& r) { return json::parse(r->body); }
-
-httplib::Result submit(httplib::Client& c, const std::string& goal) {
-  return c.Post("/api/missions", json{{"goal", goal}}.dump(), "application/json");
-}
+using midas::server::testing::body_of;
+using midas::server::testing::Running;
+using midas::server::testing::submit;
 
 httplib::Result submit_from(httplib::Client& c, const std::string& goal, const httplib::Headers& headers) {
   return c.Post("/api/missions", headers, json{{"goal", goal}}.dump(), "application/json");

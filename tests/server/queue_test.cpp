@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mission_double.hpp"
+#include "running_server.hpp"
 #include "robot/sim_link.hpp"
 #include "server/server.hpp"
 
@@ -25,31 +26,16 @@ namespace {
 using nlohmann::json;
 using midas::server::Server;
 using midas::server::ServerOptions;
-using midas::server::doubles::MissionDouble;
 
-struct Running {
-  explicit Running(double speed, std::size_t capacity = 8) : mission(speed) {
-    ServerOptions options;
-    options.host = "127.0.0.1";
-    options.port = 0;
-    options.queue_capacity = capacity;
-    server = std::make_unique<Server>(mission, options);
-    port = server->start();
-  }
-  httplib::Client client() const {
-    httplib::Client c("127.0.0.1", port);
-    c.set_read_timeout(30, 0);
-    return c;
-  }
-  MissionDouble mission;
-  std::unique_ptr<Server> server;
-  int port = 0;
-};
+using midas::server::testing::body_of;
+using midas::server::testing::Running;
+using midas::server::testing::submit;
 
-json body_of(const httplib::Result& r) { return json::parse(r->body); }
-
-httplib::Result submit(httplib::Client& c, const std::string& goal) {
-  return c.Post("/api/missions", json{{"goal", goal}}.dump(), "application/json");
+// A server whose queue holds `capacity` requests.
+ServerOptions queue_of(std::size_t capacity) {
+  ServerOptions o;
+  o.queue_capacity = capacity;
+  return o;
 }
 
 // Polls until `done` holds of the status; bounded, so that a hang fails the test.
@@ -96,7 +82,7 @@ TEST(ServerQueue, AGoalWhileBusyIsQueuedListedAndStartedWhenTheMissionEnds) {
 }
 
 TEST(ServerQueue, AFullQueueIs429WithTheReason) {
-  Running s(2, 2);
+  Running s(2, queue_of(2));
   auto c = s.client();
   ASSERT_EQ(submit(c, "bring migralgine to the person")->status, 202);
   EXPECT_EQ(submit(c, "bring water to the person")->status, 202);
@@ -110,7 +96,7 @@ TEST(ServerQueue, AFullQueueIs429WithTheReason) {
 }
 
 TEST(ServerQueue, WithoutAQueueASecondGoalIs409AsBefore) {
-  Running s(2, 0);
+  Running s(2, queue_of(0));
   auto c = s.client();
   ASSERT_EQ(submit(c, "bring migralgine to the person")->status, 202);
   auto r = submit(c, "bring water to the person");
@@ -199,7 +185,7 @@ TEST(ServerQueue, AStopHoldsTheQueueUntilThePersonGoesOn) {
 // Twenty goals at once while busy, against a bound of 8: exactly 8 queued, each with its own id,
 // the others refused with 429; none lost, none twice.
 TEST(ServerQueue, ManyRequestsAtOnce) {
-  Running s(2, 8);
+  Running s(2, queue_of(8));
   auto c = s.client();
   ASSERT_EQ(submit(c, "bring migralgine to the person")->status, 202);
   std::vector<int> statuses(20, 0), ids(20, 0);
